@@ -1,0 +1,23 @@
+# illum_engine: everything but the command line, so tests and samples link the same code.
+add_library(illum_engine STATIC
+  util/Log.cpp
+  gl/Buffer.cpp gl/Texture.cpp gl/Framebuffer.cpp gl/Program.cpp gl/RenderState.cpp gl/Debug.cpp
+  context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp
+  scene/Light.cpp scene/Material.cpp scene/Camera.cpp scene/Scene.cpp
+  scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
+  render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
+  render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
+  image/Image.cpp
+  ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/DebugViewPass.cpp)
+
+file(GLOB_RECURSE ILLUM_SHADERS CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.comp
+  ${CMAKE_SOURCE_DIR}/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/shared/*.h)
+illum_embed_shaders(illum_engine ${ILLUM_SHADERS})
+
+target_include_directories(illum_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
+target_compile_options(illum_engine PRIVATE -Wall -Wextra)
+target_link_libraries(illum_engine PUBLIC glad glm::glm TinyGLTF::TinyGLTF fmt::fmt
+  PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL)

@@ -1,0 +1,24 @@
+#pragma once
+#include "gl/Handle.hpp"
+#include "gl/Texture.hpp"
+
+#include <initializer_list>
+#include <vector>
+
+namespace illum::gl {
+
+// A framebuffer over textures owned elsewhere (the frame's targets); colour i goes to draw buffer i.
+class Framebuffer {
+public:
+  Framebuffer() = default;
+  Framebuffer(const std::vector<const Texture2D*>& colors, const Texture2D* depth);
+
+  void bind() const;
+  GLuint id() const { return handle_.id(); }
+
+private:
+  FramebufferHandle handle_;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace illum::gl

@@ -1,0 +1,51 @@
+#include "gl/Texture.hpp"
+
+#include <algorithm>
+#include <bit>
+
+namespace illum::gl {
+
+namespace {
+TextureHandle create2D() {
+  GLuint id = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &id);
+  return TextureHandle(id);
+}
+}  // namespace
+
+Texture2D Texture2D::renderTarget(GLenum internalFormat, int width, int height) {
+  Texture2D t;
+  t.handle_ = create2D();
+  t.format_ = internalFormat;
+  t.width_ = width;
+  t.height_ = height;
+  const GLuint id = t.handle_.id();
+  glTextureStorage2D(id, 1, internalFormat, width, height);
+  // Targets are read with texelFetch, one texel per pixel: no filtering, no wrap.
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb, const SamplerDesc& s) {
+  Texture2D t;
+  t.handle_ = create2D();
+  t.format_ = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  t.width_ = width;
+  t.height_ = height;
+  const GLuint id = t.handle_.id();
+  const int levels = 1 + std::bit_width(static_cast<unsigned>(std::max(width, height))) - 1;
+  glTextureStorage2D(id, levels, t.format_, width, height);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(id, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
+  glGenerateTextureMipmap(id);
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.minFilter));
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.magFilter));
+  glTextureParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrapS));
+  glTextureParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrapT));
+  return t;
+}
+
+}  // namespace illum::gl

@@ -1,0 +1,37 @@
+#include "render/FrameTargets.hpp"
+
+#include "render/GBufferLayout.hpp"
+
+namespace illum {
+
+namespace {
+int bytesOf(GLenum format) {
+  switch (format) {
+    case GL_RGBA32F: return 16;
+    case GL_RGBA16F: return 8;
+    default: return 4;  // RGBA8, R11F_G11F_B10F, DEPTH_COMPONENT32F
+  }
+}
+}  // namespace
+
+FrameTargets::FrameTargets(int w, int h, GLenum hdrFormat) : width(w), height(h) {
+  std::vector<const gl::Texture2D*> channels;
+  gbuffer.reserve(kGBufferChannels.size());
+  for (const auto& c : kGBufferChannels) gbuffer.push_back(gl::Texture2D::renderTarget(c.format, w, h));
+  for (const auto& t : gbuffer) channels.push_back(&t);
+  depth = gl::Texture2D::renderTarget(kDepthFormat, w, h);
+  hdr = gl::Texture2D::renderTarget(hdrFormat, w, h);
+  ldr = gl::Texture2D::renderTarget(GL_RGBA8, w, h);
+  gbufferFbo = gl::Framebuffer(channels, &depth);
+  hdrFbo = gl::Framebuffer({&hdr}, &depth);
+  ldrFbo = gl::Framebuffer({&ldr}, nullptr);
+}
+
+std::size_t FrameTargets::bytes() const {
+  std::size_t perPixel = 0;
+  for (const auto& t : gbuffer) perPixel += bytesOf(t.format());
+  perPixel += bytesOf(depth.format()) + bytesOf(hdr.format()) + bytesOf(ldr.format());
+  return perPixel * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+}  // namespace illum

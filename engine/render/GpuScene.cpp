@@ -1,0 +1,90 @@
+#include "render/GpuScene.hpp"
+
+
+#include <cstddef>
+#include <glm/matrix.hpp>
+
+namespace illum {
+
+namespace {
+GLenum orDefault(int value, GLenum fallback) { return value > 0 ? static_cast<GLenum>(value) : fallback; }
+}  // namespace
+
+GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
+  for (const auto& t : scene.textures) {
+    if (t.rgba.empty()) {
+      textures_.emplace_back();
+      continue;
+    }
+    const gl::SamplerDesc sampler{orDefault(t.minFilter, GL_LINEAR_MIPMAP_LINEAR), orDefault(t.magFilter, GL_LINEAR),
+                                  orDefault(t.wrapS, GL_REPEAT), orDefault(t.wrapT, GL_REPEAT)};
+    // Base colour and emissive are the only textures read, and both are sRGB.
+    textures_.push_back(gl::Texture2D::image(t.rgba.data(), t.width, t.height, true, sampler));
+  }
+  for (const auto& mesh : scene.meshes) {
+    auto& out = meshes_.emplace_back();
+    for (const auto& p : mesh.primitives) {
+      GpuPrimitive g;
+      g.vertices.upload(std::span<const Vertex>(p.vertices));
+      g.indices.upload(std::span<const std::uint32_t>(p.indices));
+      g.indexCount = static_cast<GLsizei>(p.indices.size());
+      g.material = p.material;
+      g.hasTexcoords = p.hasTexcoords;
+      GLuint vao = 0;
+      glCreateVertexArrays(1, &vao);
+      g.vao = gl::VertexArrayHandle(vao);
+      glVertexArrayVertexBuffer(vao, 0, g.vertices.id(), 0, sizeof(Vertex));
+      glVertexArrayElementBuffer(vao, g.indices.id());
+      const GLuint offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal), offsetof(Vertex, texcoord)};
+      const GLint sizes[] = {3, 3, 2};
+      for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexArrayAttrib(vao, a);
+        glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
+        glVertexArrayAttribBinding(vao, a, 0);
+      }
+      out.push_back(std::move(g));
+    }
+  }
+}
+
+void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
+  const Material& m = scene_.material(primitive.material);
+  auto usable = [&](int t) { return primitive.hasTexcoords && t >= 0 && textures_[t].id() != 0; };
+  int textures = 0;
+  if (usable(m.baseColorTexture)) textures |= 1, textures_[m.baseColorTexture].bind(0);
+  if (usable(m.emissiveTexture)) textures |= 2, textures_[m.emissiveTexture].bind(1);
+  program.set("uBaseColor", glm::vec4(m.diffuseFactor(), m.baseColor.a));
+  program.set("uEmissive", m.emissive);
+  program.set("uMetallic", m.metallic);
+  program.set("uKa", m.ka.value_or(glm::vec3(0.0f)));
+  program.set("uKs", m.ks.value_or(glm::vec3(0.0f)));
+  program.set("uGiven", (m.ka ? 1 : 0) | (m.ks ? 2 : 0));
+  program.set("uShininess", m.specularExponent());
+  program.set("uModel", static_cast<int>(m.shadingModel()));
+  program.set("uToonBands", static_cast<float>(m.toonBands));
+  program.set("uTextures", textures);
+  program.set("uAlphaCutoff", m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
+  program.set("uDoubleSided", m.doubleSided ? 1 : 0);
+}
+
+void GpuScene::draw(const gl::Program& program, const glm::mat4& view) const {
+  program.use();
+  for (const auto& instance : scene_.instances) {
+    const glm::mat4 modelView = view * instance.world;
+    program.set("uModelView", modelView);
+    program.set("uNormalMatrix", glm::transpose(glm::inverse(glm::mat3(modelView))));
+    for (const auto& primitive : meshes_[instance.mesh]) {
+      const bool doubleSided = scene_.material(primitive.material).doubleSided;
+      // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is front.
+      glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
+      doubleSided ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      setMaterial(program, primitive);
+      glBindVertexArray(primitive.vao.id());
+      glDrawElements(GL_TRIANGLES, primitive.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  glBindVertexArray(0);
+}
+
+}  // namespace illum

@@ -1,0 +1,36 @@
+#pragma once
+#include "gl/Buffer.hpp"
+#include "gl/Handle.hpp"
+#include "gl/Program.hpp"
+#include "gl/Texture.hpp"
+#include "scene/Scene.hpp"
+
+#include <vector>
+
+namespace illum {
+
+// The scene's meshes and textures on the GPU, and the one way to draw them: every pass that draws
+// geometry (G-buffer, forward) goes through draw(), so they set the same uniforms and cull the same faces.
+class GpuScene {
+public:
+  explicit GpuScene(const Scene& scene);
+
+  // Draws every instance with `program` (mesh.vert + a material.glsl fragment shader).
+  void draw(const gl::Program& program, const glm::mat4& view) const;
+
+private:
+  struct GpuPrimitive {
+    gl::VertexArrayHandle vao;
+    gl::Buffer vertices, indices;
+    GLsizei indexCount = 0;
+    int material = -1;
+    bool hasTexcoords = false;
+  };
+  void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
+
+  const Scene& scene_;
+  std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
+  std::vector<gl::Texture2D> textures_;            // per Scene::textures; id 0: no usable image
+};
+
+}  // namespace illum

@@ -1,0 +1,23 @@
+#include "render/LightList.hpp"
+
+namespace illum {
+
+LightList::Volume LightList::volumeOf(const Light& light) {
+  if (light.type() == LIGHT_DIRECTIONAL) return Volume::Fullscreen;
+  const auto* spot = std::get_if<SpotLight>(&light.kind);
+  return spot && spot->outerCone <= kWidestConeVolume ? Volume::Cone : Volume::Sphere;
+}
+
+void LightList::update(const std::vector<Light>& lights, const glm::mat4& view, float cutoff) {
+  std::vector<gpu::GpuLight> groups[3];
+  for (const auto& light : lights) groups[static_cast<int>(volumeOf(light))].push_back(light.pack(view, cutoff));
+  packed_.clear();
+  Range* ranges[3] = {&directional, &spheres, &cones};
+  for (int g = 0; g < 3; ++g) {
+    *ranges[g] = {static_cast<int>(packed_.size()), static_cast<int>(groups[g].size())};
+    packed_.insert(packed_.end(), groups[g].begin(), groups[g].end());
+  }
+  buffer_.upload(std::span<const gpu::GpuLight>(packed_));
+}
+
+}  // namespace illum

@@ -1,0 +1,35 @@
+#pragma once
+#include "gl/Buffer.hpp"
+#include "scene/Light.hpp"
+
+#include <vector>
+
+namespace illum {
+
+// The scene's lights packed for the GPU in view space, grouped by the volume that bounds them, so each
+// group is one instanced draw: [directional | sphere volumes | cone volumes].
+class LightList {
+public:
+  struct Range {
+    int first = 0, count = 0;
+  };
+
+  enum class Volume { Fullscreen = 0, Sphere = 1, Cone = 2 };  // also the order of the groups
+  static Volume volumeOf(const Light& light);
+
+  void update(const std::vector<Light>& lights, const glm::mat4& view, float cutoff);
+
+  const gl::Buffer& buffer() const { return buffer_; }
+  const std::vector<gpu::GpuLight>& packed() const { return packed_; }
+  Range directional, spheres, cones;
+  int size() const { return static_cast<int>(packed_.size()); }
+
+  // Spots wider than this are bounded by a sphere: a cone's base grows as tan(outer).
+  static constexpr float kWidestConeVolume = 1.2f;  // radians, ~69 degrees
+
+private:
+  std::vector<gpu::GpuLight> packed_;
+  gl::Buffer buffer_;
+};
+
+}  // namespace illum

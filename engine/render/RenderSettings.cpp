@@ -1,0 +1,56 @@
+#include "render/RenderSettings.hpp"
+
+#include "util/Errors.hpp"
+
+#include <array>
+#include <utility>
+
+namespace illum {
+
+namespace {
+
+template <class E, std::size_t N>
+E parseEnum(const std::array<std::pair<const char*, E>, N>& names, const std::string& value, const char* option) {
+  std::string all;
+  for (const auto& [name, e] : names) {
+    if (value == name) return e;
+    all += std::string(all.empty() ? "" : "|") + name;
+  }
+  throw UsageError(std::string(option) + " must be " + all + ", not '" + value + "'");
+}
+
+template <class E, std::size_t N>
+const char* nameOf(const std::array<std::pair<const char*, E>, N>& names, E e) {
+  for (const auto& [name, v] : names)
+    if (v == e) return name;
+  return "?";
+}
+
+constexpr std::array<std::pair<const char*, RenderPath>, 2> kPaths{{{"deferred", RenderPath::Deferred}, {"forward", RenderPath::Forward}}};
+constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::Final},
+                                                               {"albedo", View::Albedo},
+                                                               {"normal", View::Normal},
+                                                               {"depth", View::Depth},
+                                                               {"position", View::Position},
+                                                               {"material", View::Material},
+                                                               {"ambient", View::Ambient},
+                                                               {"diffuse", View::Diffuse},
+                                                               {"specular", View::Specular},
+                                                               {"light-count", View::LightCount}}};
+constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{{{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
+
+}  // namespace
+
+bool RenderSettings::gbufferView() const {
+  return view == View::Albedo || view == View::Normal || view == View::Depth || view == View::Position ||
+         view == View::Material || view == View::LightCount;
+}
+
+RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }
+View parseView(const std::string& s) { return parseEnum(kViews, s, "--view"); }
+ToneMap parseToneMap(const std::string& s) { return parseEnum(kToneMaps, s, "--tonemap"); }
+const char* toString(RenderPath p) { return nameOf(kPaths, p); }
+const char* toString(View v) { return nameOf(kViews, v); }
+const char* toString(ToneMap t) { return nameOf(kToneMaps, t); }
+
+}  // namespace illum

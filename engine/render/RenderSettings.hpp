@@ -1,0 +1,38 @@
+#pragma once
+#include "gl/Gl.hpp"
+#include "scene/Material.hpp"
+
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+
+namespace illum {
+
+enum class RenderPath { Deferred, Forward };
+enum class View { Final, Albedo, Normal, Depth, Position, Material, Ambient, Diffuse, Specular, LightCount };
+enum class ToneMap { Clamp, Reinhard, Aces };
+
+// Everything `illum render` can change about a frame; the defaults are the engine's defaults.
+struct RenderSettings {
+  int width = 1280, height = 720;
+  RenderPath path = RenderPath::Deferred;
+  std::optional<ShadingModel> model;  // overrides every material's model
+  View view = View::Final;
+  float exposure = 1.0f;
+  ToneMap tonemap = ToneMap::Clamp;
+  std::optional<glm::vec3> ambient;   // overrides the scene's ambient
+  float cutoff = 1.0f / 256.0f;       // tau: light volumes end where I·max(c)/d^2 falls to it
+  bool toonSpecular = true;
+  GLenum hdrFormat = GL_RGBA16F;
+
+  bool gbufferView() const;           // a view that shows a G-buffer channel, so needs the deferred path
+};
+
+RenderPath parsePath(const std::string&);
+View parseView(const std::string&);
+ToneMap parseToneMap(const std::string&);
+const char* toString(RenderPath);
+const char* toString(View);
+const char* toString(ToneMap);
+
+}  // namespace illum

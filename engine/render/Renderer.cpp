@@ -1,0 +1,128 @@
+#include "render/Renderer.hpp"
+
+#include "passes/DebugViewPass.hpp"
+#include "passes/ForwardPhongPass.hpp"
+#include "passes/GBufferPass.hpp"
+#include "passes/LightingPass.hpp"
+#include "passes/ToneMapPass.hpp"
+#include "render/GBufferLayout.hpp"
+#include "util/Errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/matrix.hpp>
+
+namespace illum {
+
+namespace {
+
+glm::vec4 termWeights(View view) {
+  switch (view) {
+    case View::Ambient: return {0, 1, 0, 0};
+    case View::Diffuse: return {0, 0, 1, 0};
+    case View::Specular: return {0, 0, 0, 1};
+    default: return {1, 1, 1, 1};  // emissive, ambient, diffuse, specular
+  }
+}
+
+GLuint makeEmptyVao() {
+  GLuint vao = 0;
+  glCreateVertexArrays(1, &vao);
+  return vao;
+}
+
+template <class T>
+Image<T> readback(const gl::Framebuffer& fbo, int width, int height, GLenum type) {
+  Image<T> image{width, height, std::vector<T>(static_cast<std::size_t>(width) * height * 3)};
+  std::vector<T> rows(image.rgb.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, type, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom
+    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * stride), stride,
+                image.rgb.begin() + static_cast<std::ptrdiff_t>(y * stride));
+  return image;
+}
+
+RenderSettings checked(const RenderSettings& settings) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  Renderer::validate(settings, maxSize);
+  return settings;
+}
+
+}  // namespace
+
+void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
+  if (s.width < 1 || s.height < 1 || s.width > maxTextureSize || s.height > maxTextureSize)
+    throw UsageError("--size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                     " is outside 1x1 .. " + std::to_string(maxTextureSize) + "x" + std::to_string(maxTextureSize) +
+                     " (the context's largest texture)");
+  if (!(std::isfinite(s.exposure) && s.exposure >= 0.0f)) throw UsageError("--exposure must be a finite number >= 0");
+  if (!(s.cutoff > 0.0f && s.cutoff <= 1.0f)) throw UsageError("--cutoff must be in (0, 1]");
+  if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
+                     std::isfinite(s.ambient->r + s.ambient->g + s.ambient->b)))
+    throw UsageError("--ambient must be three finite values >= 0");
+  if (s.path == RenderPath::Forward && s.gbufferView())
+    throw UsageError(std::string("--view ") + toString(s.view) + " shows the G-buffer and needs --path deferred");
+}
+
+Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
+    : scene_(scene),
+      settings_(checked(settings)),
+      shaders_(gbufferDefines()),
+      gpuScene_(scene),
+      targets_(settings.width, settings.height, settings.hdrFormat),
+      emptyVao_(makeEmptyVao()),
+      gbufferPass_(std::make_unique<GBufferPass>()),
+      lightingPass_(std::make_unique<LightingPass>()),
+      forwardPass_(std::make_unique<ForwardPhongPass>()),
+      toneMapPass_(std::make_unique<ToneMapPass>()),
+      debugViewPass_(std::make_unique<DebugViewPass>()) {
+  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+  camera_ = scene.camera ? *scene.camera : Camera::framing(scene.bounds(), aspect);
+}
+
+Renderer::~Renderer() = default;
+
+glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
+
+void Renderer::render() {
+  const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
+  const glm::mat4 view = camera_.view();
+  const glm::mat4 projection = camera_.projection(aspect);
+  const gpu::FrameData data{projection,
+                            glm::inverse(projection),
+                            glm::vec4(ambient(), 0.0f),
+                            glm::vec4(settings_.width, settings_.height, 1.0f / settings_.width, 1.0f / settings_.height),
+                            termWeights(settings_.view),
+                            glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1, settings_.toonSpecular, 0, 0)};
+  frameData_.upload(&data, sizeof data);
+  frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
+  lights_.update(scene_.lights, view, settings_.cutoff);
+
+  // Depth ramp and position scale of the debug views follow the scene's bounds as the camera sees them.
+  const Bounds bounds = scene_.bounds();
+  const float distance = bounds.valid() ? glm::length(glm::vec3(view * glm::vec4(bounds.center(), 1.0f))) : 1.0f;
+  const float radius = bounds.valid() ? std::max(bounds.radius(), 1e-6f) : 1.0f;
+  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view,
+                           glm::vec2(std::max(distance - radius, 0.0f), distance + radius), radius, emptyVao_.id()};
+
+  if (settings_.path == RenderPath::Forward) {
+    forwardPass_->execute(frame);
+  } else {
+    gbufferPass_->execute(frame);
+    lightingPass_->execute(frame);
+  }
+  settings_.gbufferView() ? debugViewPass_->execute(frame) : toneMapPass_->execute(frame);
+  glBindVertexArray(0);
+}
+
+HdrImage Renderer::readHdr() const { return readback<float>(targets_.hdrFbo, targets_.width, targets_.height, GL_FLOAT); }
+LdrImage Renderer::readLdr() const {
+  return readback<std::uint8_t>(targets_.ldrFbo, targets_.width, targets_.height, GL_UNSIGNED_BYTE);
+}
+
+}  // namespace illum

@@ -1,0 +1,56 @@
+#pragma once
+#include "gl/Handle.hpp"
+#include "image/Image.hpp"
+#include "render/FrameTargets.hpp"
+#include "render/GpuScene.hpp"
+#include "render/LightList.hpp"
+#include "render/RenderSettings.hpp"
+#include "render/ShaderLibrary.hpp"
+#include "scene/Scene.hpp"
+
+#include <memory>
+
+namespace illum {
+
+class GBufferPass;
+class LightingPass;
+class ForwardPhongPass;
+class ToneMapPass;
+class DebugViewPass;
+
+// Owns one frame of one scene: its GPU resources, targets and passes, in the order the path needs.
+// Needs a current GL context (see Context). The scene must outlive the renderer.
+class Renderer {
+public:
+  Renderer(const Scene& scene, const RenderSettings& settings);
+  ~Renderer();
+
+  void render();
+  HdrImage readHdr() const;  // linear radiance of the last frame
+  LdrImage readLdr() const;  // what a PNG holds
+
+  const RenderSettings& settings() const { return settings_; }
+  const Camera& camera() const { return camera_; }
+  const FrameTargets& targets() const { return targets_; }
+  glm::vec3 ambient() const;  // La as LIGHTING.md resolves it
+
+  static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
+
+private:
+  const Scene& scene_;
+  RenderSettings settings_;
+  Camera camera_;
+  ShaderLibrary shaders_;
+  GpuScene gpuScene_;
+  LightList lights_;
+  FrameTargets targets_;
+  gl::Buffer frameData_;
+  gl::VertexArrayHandle emptyVao_;
+  std::unique_ptr<GBufferPass> gbufferPass_;
+  std::unique_ptr<LightingPass> lightingPass_;
+  std::unique_ptr<ForwardPhongPass> forwardPass_;
+  std::unique_ptr<ToneMapPass> toneMapPass_;
+  std::unique_ptr<DebugViewPass> debugViewPass_;
+};
+
+}  // namespace illum

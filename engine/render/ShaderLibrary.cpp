@@ -1,0 +1,81 @@
+#include "render/ShaderLibrary.hpp"
+
+#include "render/ShaderSources.hpp"
+
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace illum {
+
+namespace {
+
+std::string_view sourceOf(const std::string& file) {
+  const auto& table = shaderSources();
+  const auto it = table.find(file);
+  if (it == table.end()) throw std::runtime_error("no shader file '" + file + "'");
+  return it->second;
+}
+
+// Appends `file` to `out` with its includes expanded; each file is included once (#pragma once semantics).
+void expand(const std::string& file, std::string& out, std::vector<std::string>& files, std::set<std::string>& seen) {
+  if (!seen.insert(file).second) return;
+  const int index = static_cast<int>(files.size());
+  files.push_back(file);
+  std::istringstream in{std::string(sourceOf(file))};
+  std::string line;
+  int lineNo = 0;
+  out += "#line 1 " + std::to_string(index) + "\n";
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const auto pos = line.find("#include");
+    const bool directive = pos != std::string::npos && line.find_first_not_of(" \t") == pos;
+    if (directive && line.find('<') != std::string::npos) {
+      out += "\n";  // a system header of the C++ side of a shared file (inside #ifdef __cplusplus)
+    } else if (directive) {
+      const auto open = line.find('"'), close = line.rfind('"');
+      if (open == std::string::npos || close <= open)
+        throw std::runtime_error(file + ":" + std::to_string(lineNo) + ": malformed #include");
+      expand(line.substr(open + 1, close - open - 1), out, files, seen);
+      out += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(index) + "\n";
+    } else {
+      out += line + "\n";
+    }
+  }
+}
+
+}  // namespace
+
+gl::ShaderStage ShaderLibrary::preprocess(GLenum type, const std::string& file,
+                                          const std::vector<std::string>& defines) const {
+  gl::ShaderStage stage{type, "#version 450 core\n" + commonDefines_, {}};
+  for (const auto& d : defines) stage.source += "#define " + d + "\n";
+  std::set<std::string> seen;
+  expand(file, stage.source, stage.files, seen);
+  return stage;
+}
+
+const gl::Program& ShaderLibrary::build(const std::vector<std::pair<GLenum, std::string>>& stages,
+                                        const std::vector<std::string>& defines) {
+  std::string key;
+  for (const auto& [type, file] : stages) key += file + "|";
+  for (const auto& d : defines) key += d + ";";
+  auto& slot = cache_[key];
+  if (!slot) {
+    std::vector<gl::ShaderStage> built;
+    for (const auto& [type, file] : stages) built.push_back(preprocess(type, file, defines));
+    slot = std::make_unique<gl::Program>(built);
+  }
+  return *slot;
+}
+
+const gl::Program& ShaderLibrary::program(const std::string& vertex, const std::string& fragment,
+                                          const std::vector<std::string>& defines) {
+  return build({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}, defines);
+}
+
+const gl::Program& ShaderLibrary::compute(const std::string& file, const std::vector<std::string>& defines) {
+  return build({{GL_COMPUTE_SHADER, file}}, defines);
+}
+
+}  // namespace illum

@@ -1,0 +1,23 @@
+#pragma once
+#include "scene/Bounds.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <optional>
+
+namespace illum {
+
+// A perspective camera: the world transform of its node and the glTF projection parameters.
+struct Camera {
+  glm::mat4 world{1.0f};           // camera-to-world; looks down its local -Z
+  float yfov = 0.785398163f;       // radians
+  float znear = 0.1f;
+  std::optional<float> zfar;       // absent: infinite far plane
+
+  glm::mat4 view() const;
+  glm::mat4 projection(float aspect) const;
+
+  // Frames `bounds` from the front (+Z), a little above, so the whole box fits the vertical field of view.
+  static Camera framing(const Bounds& bounds, float aspect);
+};
+
+}  // namespace illum

@@ -1,0 +1,182 @@
+#include "scene/GltfConvert.hpp"
+
+#include "scene/GltfExtras.hpp"
+#include "util/Errors.hpp"
+#include "util/Log.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <tiny_gltf.h>
+
+namespace illum {
+
+namespace {
+
+glm::vec3 toVec3(const std::vector<double>& v, glm::vec3 fallback) {
+  return v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : fallback;
+}
+
+bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+// Decodes an image to RGBA8 whatever tinygltf gave (1-4 components, 8 or 16 bits).
+std::vector<std::uint8_t> toRgba8(const tinygltf::Image& image) {
+  const int c = image.component, bytes = image.bits / 8;
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (c < 1 || c > 4 || (bytes != 1 && bytes != 2) || image.image.size() < pixels * c * bytes) return {};
+  std::vector<std::uint8_t> out(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i)
+    for (int k = 0; k < 4; ++k) {
+      // Grey fills rgb; a missing alpha is opaque. 16-bit channels keep their high byte.
+      const int src = c >= 3 ? k : (k < 3 ? 0 : 1);
+      out[i * 4 + k] = (k == 3 && c != 2 && c != 4) ? 255 : image.image[(i * c + std::min(src, c - 1)) * bytes + (bytes - 1)];
+    }
+  return out;
+}
+
+int textureIndex(const tinygltf::Model& model, int index, int texCoord, const std::string& where) {
+  if (index < 0) return -1;
+  if (index >= static_cast<int>(model.textures.size())) throw Error(where + ": texture " + std::to_string(index) + " does not exist");
+  if (texCoord != 0) {
+    log::warn("{}: texture uses TEXCOORD_{}, only TEXCOORD_0 is supported; the texture is ignored", where, texCoord);
+    return -1;
+  }
+  return index;
+}
+
+}  // namespace
+
+Material convertMaterial(const tinygltf::Model& model, int index) {
+  const auto& src = model.materials[index];
+  Material m;
+  m.name = src.name.empty() ? "material " + std::to_string(index) : src.name;
+  const std::string where = "material '" + m.name + "'";
+  const auto& pbr = src.pbrMetallicRoughness;
+  if (pbr.baseColorFactor.size() == 4) m.baseColor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
+  m.metallic = static_cast<float>(pbr.metallicFactor);
+  m.roughness = static_cast<float>(pbr.roughnessFactor);
+  m.emissive = toVec3(src.emissiveFactor, glm::vec3(0.0f));
+  for (float v : {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
+    if (!finiteNonNegative(v)) throw Error(where + ": colour and factor values must be finite and >= 0");
+  m.baseColorTexture = textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
+  m.emissiveTexture = textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
+  m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+  m.alphaCutoff = static_cast<float>(src.alphaCutoff);
+  m.doubleSided = src.doubleSided;
+
+  const IllumExtras extras(src.extras, where);
+  if (auto name = extras.string("model")) {
+    m.model = parseShadingModel(*name);
+    if (!m.model) throw Error(where + ": extras.illum.model must be phong, blinn-phong or toon, not '" + *name + "'");
+  }
+  m.ka = extras.color("ka");
+  m.kd = extras.color("kd");
+  m.ks = extras.color("ks");
+  if (auto s = extras.number("shininess")) m.shininess = static_cast<float>(*s);  // clamped when used
+  if (auto bands = extras.number("toonBands")) {
+    if (*bands < 1 || *bands > 256 || *bands != std::floor(*bands)) throw Error(where + ": extras.illum.toonBands must be an integer in [1, 256]");
+    m.toonBands = static_cast<int>(*bands);
+  }
+  return m;
+}
+
+std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
+  std::vector<TextureImage> out;
+  for (std::size_t i = 0; i < model.textures.size(); ++i) {
+    const auto& t = model.textures[i];
+    TextureImage image;
+    image.name = "texture " + std::to_string(i);
+    if (t.source >= 0 && t.source < static_cast<int>(model.images.size())) {
+      const auto& src = model.images[t.source];
+      image.name = src.uri.empty() ? src.name : src.uri;
+      image.rgba = toRgba8(src);
+      image.width = image.rgba.empty() ? 0 : src.width;
+      image.height = image.rgba.empty() ? 0 : src.height;
+    }
+    if (image.rgba.empty()) log::warn("texture {} ('{}') has no usable image; it is ignored", i, image.name);
+    if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
+      const auto& s = model.samplers[t.sampler];
+      image.minFilter = s.minFilter > 0 ? s.minFilter : 0;
+      image.magFilter = s.magFilter > 0 ? s.magFilter : 0;
+      image.wrapS = s.wrapS, image.wrapT = s.wrapT;
+    }
+    out.push_back(std::move(image));
+  }
+  return out;
+}
+
+Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int index) {
+  const std::string where = "camera " + std::to_string(index);
+  if (camera.type != "perspective") throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
+  const auto& p = camera.perspective;
+  if (!(p.yfov > 0.0 && p.yfov < std::numbers::pi)) throw Error(where + ": yfov must be in (0, pi)");
+  if (!(p.znear > 0.0) || !std::isfinite(p.znear)) throw Error(where + ": znear must be > 0");
+  if (p.zfar != 0.0 && !(p.zfar > p.znear)) throw Error(where + ": zfar must be greater than znear");
+  Camera c;
+  c.world = world;
+  c.yfov = static_cast<float>(p.yfov);
+  c.znear = static_cast<float>(p.znear);
+  if (p.zfar != 0.0 && std::isfinite(p.zfar)) c.zfar = static_cast<float>(p.zfar);
+  return c;
+}
+
+std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Node& node, int nodeIndex, const glm::mat4& world) {
+  const auto ext = node.extensions.find("KHR_lights_punctual");
+  if (ext == node.extensions.end()) return std::nullopt;
+  const std::string where = "node " + std::to_string(nodeIndex) + " light";
+  if (!ext->second.Has("light") || !ext->second.Get("light").IsInt()) throw Error(where + ": KHR_lights_punctual.light must be an index");
+  const int index = ext->second.Get("light").Get<int>();
+  if (index < 0 || index >= static_cast<int>(model.lights.size())) throw Error(where + " " + std::to_string(index) + " does not exist");
+  const auto& src = model.lights[index];
+  const std::string name = src.name.empty() ? "light " + std::to_string(index) : src.name;
+  const std::string at = "light '" + name + "'";
+
+  LightColor color;
+  color.color = toVec3(src.color, glm::vec3(1.0f));
+  color.intensity = static_cast<float>(src.intensity);
+  for (float v : {color.color.r, color.color.g, color.color.b, color.intensity})
+    if (!finiteNonNegative(v)) throw Error(at + ": colour and intensity must be finite and >= 0");
+  if (!(src.range >= 0.0) || !std::isfinite(src.range)) throw Error(at + ": range must be > 0");
+
+  // Lights shine down the node's local -Z; node scale changes neither range nor intensity.
+  const glm::vec3 position(world[3]);
+  const glm::vec3 axis = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+  const glm::vec3 direction = glm::length(axis) > 0.0f ? glm::normalize(axis) : glm::vec3(0, 0, -1);
+  auto local = [&](LocalLight& l) {
+    static_cast<LightColor&>(l) = color;
+    l.position = position;
+    if (src.range > 0.0) l.range = static_cast<float>(src.range);
+  };
+  if (src.type == "point") {
+    PointLight p;
+    local(p);
+    return Light{name, p};
+  }
+  if (src.type == "spot") {
+    SpotLight s;
+    local(s);
+    s.direction = direction;
+    s.innerCone = static_cast<float>(src.spot.innerConeAngle);
+    s.outerCone = static_cast<float>(src.spot.outerConeAngle);
+    if (!(s.innerCone >= 0.0f && s.innerCone <= s.outerCone && s.outerCone <= std::numbers::pi / 2 + 1e-6))
+      throw Error(at + ": spot cone angles must satisfy 0 <= inner <= outer <= pi/2");
+    auto exponent = IllumExtras(src.extras, at).number("spotExponent");
+    if (!exponent) exponent = IllumExtras(node.extras, where).number("spotExponent");
+    if (exponent && *exponent < 0) throw Error(at + ": spotExponent must be >= 0");
+    s.exponent = static_cast<float>(exponent.value_or(0.0));
+    return Light{name, s};
+  }
+  if (src.type == "directional") {
+    DirectionalLight d;
+    static_cast<LightColor&>(d) = color;
+    d.direction = direction;
+    return Light{name, d};
+  }
+  log::warn("{}: unknown light type '{}' is ignored", at, src.type);
+  return std::nullopt;
+}
+
+std::optional<glm::vec3> sceneAmbient(const tinygltf::Scene& scene) {
+  return IllumExtras(scene.extras, "scene '" + scene.name + "'").color("ambient");
+}
+
+}  // namespace illum

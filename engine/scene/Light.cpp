@@ -1,0 +1,50 @@
+#include "scene/Light.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+namespace {
+glm::vec3 toView(const glm::mat4& view, const glm::vec3& p) { return glm::vec3(view * glm::vec4(p, 1.0f)); }
+glm::vec3 directionToView(const glm::mat4& view, const glm::vec3& d) {
+  const glm::vec3 v = glm::vec3(view * glm::vec4(d, 0.0f));
+  const float len2 = std::max(glm::dot(v, v), 1e-24f);
+  return v / std::sqrt(len2);
+}
+}  // namespace
+
+float LightColor::peak() const { return intensity * std::max({color.r, color.g, color.b}); }
+
+float LocalLight::effectiveRange(float cutoff) const {
+  if (range) return *range;
+  // The distance where intensity x max(colour) / d^2 falls to the cutoff threshold.
+  return std::sqrt(std::max(peak(), 0.0f) / cutoff);
+}
+
+gpu::GpuLight PointLight::pack(const glm::mat4& view, float cutoff) const {
+  return {glm::vec4(toView(view, position), effectiveRange(cutoff)), glm::vec4(0, 0, -1, LIGHT_POINT),
+          glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
+}
+
+float SpotLight::coneScale() const { return 1.0f / std::max(1e-3f, std::cos(innerCone) - std::cos(outerCone)); }
+float SpotLight::coneOffset() const { return -std::cos(outerCone) * coneScale(); }
+
+gpu::GpuLight SpotLight::pack(const glm::mat4& view, float cutoff) const {
+  return {glm::vec4(toView(view, position), effectiveRange(cutoff)),
+          glm::vec4(directionToView(view, direction), LIGHT_SPOT), glm::vec4(color * intensity, 0.0f),
+          glm::vec4(coneScale(), coneOffset(), exponent, std::tan(outerCone))};
+}
+
+gpu::GpuLight DirectionalLight::pack(const glm::mat4& view, float) const {
+  return {glm::vec4(0.0f), glm::vec4(directionToView(view, direction), LIGHT_DIRECTIONAL),
+          glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
+}
+
+int Light::type() const {
+  if (std::holds_alternative<PointLight>(kind)) return LIGHT_POINT;
+  if (std::holds_alternative<SpotLight>(kind)) return LIGHT_SPOT;
+  return LIGHT_DIRECTIONAL;
+}
+
+}  // namespace illum

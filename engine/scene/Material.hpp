@@ -1,0 +1,44 @@
+#pragma once
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <optional>
+#include <string>
+
+namespace illum {
+
+enum class ShadingModel { Phong = 0, BlinnPhong = 1, Toon = 2 };  // values match MODEL_* in light_data.h
+enum class AlphaMode { Opaque, Mask, Blend };
+
+const char* toString(ShadingModel);
+std::optional<ShadingModel> parseShadingModel(const std::string& name);  // "phong" | "blinn-phong" | "toon"
+
+// A glTF material with the `extras.illum` overrides, mapped as LIGHTING.md says.
+struct Material {
+  std::string name;
+  glm::vec4 baseColor{1.0f};
+  int baseColorTexture = -1;  // index into Scene::textures, sRGB
+  glm::vec3 emissive{0.0f};
+  int emissiveTexture = -1;   // sRGB
+  float metallic = 1.0f;
+  float roughness = 1.0f;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+
+  // extras.illum
+  std::optional<ShadingModel> model;
+  std::optional<glm::vec3> ka, kd, ks;
+  std::optional<float> shininess;
+  int toonBands = 4;
+
+  // Derived as LIGHTING.md says; the shaders apply the same rule per pixel once textures are sampled.
+  glm::vec3 diffuseFactor() const { return kd ? *kd : glm::vec3(baseColor); }
+  float specularExponent() const;  // given or from roughness, clamped to [1, 10000]
+  ShadingModel shadingModel() const { return model.value_or(ShadingModel::Phong); }
+};
+
+// s = clamp(2/alpha^2 - 2, 1, 10000) with alpha = clamp(roughness, 0.03, 1)^2.
+float shininessFromRoughness(float roughness);
+float clampShininess(float s);
+
+}  // namespace illum

@@ -1,0 +1,28 @@
+#include "scene/Scene.hpp"
+
+#include <glm/matrix.hpp>
+
+namespace illum {
+
+bool MeshInstance::mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
+
+Bounds Scene::bounds() const {
+  Bounds b;
+  for (const auto& instance : instances)
+    for (const auto& primitive : meshes[instance.mesh].primitives) b.add(primitive.bounds.transformed(instance.world));
+  return b;
+}
+
+std::size_t Scene::triangleCount() const {
+  std::size_t n = 0;
+  for (const auto& instance : instances)
+    for (const auto& primitive : meshes[instance.mesh].primitives) n += primitive.triangleCount();
+  return n;
+}
+
+const Material& Scene::material(int index) const {
+  static const Material defaultMaterial{.name = "(default)"};
+  return index >= 0 && index < static_cast<int>(materials.size()) ? materials[index] : defaultMaterial;
+}
+
+}  // namespace illum

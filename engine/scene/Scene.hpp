@@ -1,0 +1,66 @@
+#pragma once
+#include "scene/Bounds.hpp"
+#include "scene/Camera.hpp"
+#include "scene/Light.hpp"
+#include "scene/Material.hpp"
+
+#include <cstdint>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 texcoord;
+};
+
+// Indexed triangles with one material; flat-normal primitives are stored unindexed-by-corner.
+struct Primitive {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+  int material = -1;  // -1: the glTF default material
+  bool hasTexcoords = false;
+  Bounds bounds;
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Primitive> primitives;
+};
+
+// One node's use of a mesh; `world` may mirror (negative determinant), which reverses the winding.
+struct MeshInstance {
+  int mesh = 0;
+  glm::mat4 world{1.0f};
+  bool mirrored() const;
+};
+
+struct TextureImage {
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // RGBA8, row 0 at the top (as glTF images are stored)
+  int minFilter = 0, magFilter = 0, wrapS = 0, wrapT = 0;  // GL enums; 0: glTF default
+};
+
+struct Scene {
+  std::string source;  // the file it came from, for messages
+  std::vector<Mesh> meshes;
+  std::vector<MeshInstance> instances;
+  std::vector<Material> materials;
+  std::vector<TextureImage> textures;
+  std::vector<Light> lights;
+  std::optional<Camera> camera;
+  std::optional<glm::vec3> ambient;  // extras.illum.ambient of the glTF scene
+
+  Bounds bounds() const;
+  std::size_t triangleCount() const;
+  const Material& material(int index) const;  // -1 gives the glTF default material
+};
+
+}  // namespace illum

@@ -1,0 +1,69 @@
+// LIGHTING.md in GLSL. engine/shading/Shading.hpp is the same code in C++ (double), the reference the
+// tests compare against: change both or neither.
+#include "shared/light_data.h"
+
+// Every normalize is guarded so a zero vector gives zero, not NaN.
+vec3 safeNormalize(vec3 x) { return x * inversesqrt(max(dot(x, x), 1e-12)); }
+
+// pow() is only ever called with a base in (0, 1] and an exponent >= 1; 0 gives 0 (GLSL leaves pow(0, y) loose).
+float safePow(float base, float exponent) { return base > 0.0 ? pow(min(base, 1.0), exponent) : 0.0; }
+
+float attenuation(float d, float range) {
+  float q = d / range;
+  q *= q;
+  return clamp(1.0 - q * q, 0.0, 1.0) / max(d * d, 1e-8);
+}
+
+float spotFactor(float cd, vec4 spot) {
+  float t = clamp(cd * spot.x + spot.y, 0.0, 1.0);
+  return t * t * (spot.z > 0.0 ? safePow(cd, spot.z) : 1.0);
+}
+
+struct Surface {
+  vec3 p;   // view space
+  vec3 n;   // unit, on the viewer's side for double-sided materials
+  vec3 kd, ks, ka, emissive;
+  float shininess;  // in [1, 10000]
+  int model;        // MODEL_*
+  float toonBands;
+};
+
+// Unit direction toward the light and the light's colour arriving at p: Lk = colour·I·att·spot.
+struct Incident {
+  vec3 l;
+  vec3 radiance;
+};
+
+Incident incident(GpuLight light, vec3 p) {
+  int type = int(light.directionType.w);
+  if (type == LIGHT_DIRECTIONAL) return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb);
+  vec3 toLight = light.positionRange.xyz - p;
+  float d = length(toLight);
+  Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w));
+  if (type == LIGHT_SPOT) result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);
+  return result;
+}
+
+struct Terms {
+  vec3 diffuse;
+  vec3 specular;
+};
+
+Terms shade(Surface s, Incident light, bool toonSpecular) {
+  vec3 e = safeNormalize(-s.p);
+  float ndotl = dot(s.n, light.l);
+  if (ndotl <= 0.0) return Terms(vec3(0.0), vec3(0.0));  // no light and no highlight behind the terminator
+  float k = ndotl;
+  float spec;
+  vec3 h = safeNormalize(light.l + e);
+  if (s.model == MODEL_PHONG) {
+    vec3 r = 2.0 * ndotl * s.n - light.l;
+    spec = safePow(dot(r, e), s.shininess);
+  } else if (s.model == MODEL_BLINN_PHONG) {
+    spec = safePow(dot(s.n, h), s.shininess);
+  } else {
+    k = ceil(k * s.toonBands) / s.toonBands;
+    spec = toonSpecular && safePow(dot(s.n, h), s.shininess) >= 0.5 ? 1.0 : 0.0;
+  }
+  return Terms(light.radiance * s.kd * k, light.radiance * s.ks * spec);
+}

@@ -1,0 +1,46 @@
+// G-buffer channels and the light-count heat map, as displayable 8-bit colours.
+#include "common/frame.glsl"
+#include "common/gbuffer.glsl"
+
+#define VIEW_ALBEDO 0
+#define VIEW_NORMAL 1
+#define VIEW_DEPTH 2
+#define VIEW_POSITION 3
+#define VIEW_MATERIAL 4
+#define VIEW_LIGHT_COUNT 5
+
+layout(binding = 7) uniform sampler2D uDepth;
+layout(binding = 8) uniform sampler2D uLightCount;
+
+uniform int uView;
+uniform vec2 uDepthRange;   // nearest and farthest view distance of the scene, for the depth ramp
+uniform float uExtent;      // scene radius, for the position view
+uniform float uMaxCount;    // light count that maps to the top of the heat ramp
+
+layout(location = 0) out vec4 outColor;
+
+vec3 heat(float t) {
+  // black -> blue -> cyan -> green -> yellow -> red -> white
+  const vec3 ramp[7] = vec3[](vec3(0), vec3(0, 0, 1), vec3(0, 1, 1), vec3(0, 1, 0), vec3(1, 1, 0), vec3(1, 0, 0), vec3(1));
+  float x = clamp(t, 0.0, 1.0) * 6.0;
+  int i = min(int(x), 5);
+  return mix(ramp[i], ramp[i + 1], x - float(i));
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  bool geometry = texelFetch(uDepth, pixel, 0).r < 1.0;
+  vec3 c = vec3(0.0);
+  if (uView == VIEW_LIGHT_COUNT) {
+    float n = texelFetch(uLightCount, pixel, 0).r;
+    c = n > 0.0 ? heat(log2(1.0 + n) / log2(1.0 + uMaxCount)) : vec3(0.0);
+  } else if (geometry) {
+    Surface s = readGBuffer(pixel);
+    if (uView == VIEW_ALBEDO) c = pow(clamp(s.kd, 0.0, 1.0), vec3(1.0 / 2.2));
+    else if (uView == VIEW_NORMAL) c = s.n * 0.5 + 0.5;
+    else if (uView == VIEW_DEPTH) c = vec3(1.0 - clamp((-s.p.z - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0));
+    else if (uView == VIEW_POSITION) c = clamp(s.p / uExtent * 0.5 + 0.5, 0.0, 1.0);
+    else c = vec3(log(s.shininess) / log(10000.0), float(s.model) / 2.0, s.toonBands / 8.0);
+  }
+  outColor = vec4(c, 1.0);
+}

@@ -1,0 +1,3 @@
+#include "common/fullscreen.glsl"
+
+void main() { gl_Position = fullscreenTriangle(gl_VertexID); }

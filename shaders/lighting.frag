@@ -1,0 +1,17 @@
+// One light's contribution at the G-buffer pixel under this fragment, added to the HDR target.
+#include "common/frame.glsl"
+#include "common/gbuffer.glsl"
+
+flat in int vLight;
+
+layout(location = 0) out vec4 outRadiance;
+
+void main() {
+#ifdef LIGHT_COUNT
+  outRadiance = vec4(1.0);  // the light-count view: one per pixel-light pair shaded
+#else
+  Surface s = readGBuffer(ivec2(gl_FragCoord.xy));
+  Terms t = shade(s, incident(lights[vLight], s.p), frame.options.y != 0);
+  outRadiance = vec4(frame.terms.z * t.diffuse + frame.terms.w * t.specular, 0.0);
+#endif
+}

@@ -1,0 +1,46 @@
+// One definition of the data the lighting shaders read, compiled as C++ (engine) and as GLSL (shaders).
+// Only vec4/mat4/ivec4 members: std140 and std430 then lay them out exactly as C++ does.
+#ifdef __cplusplus
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+namespace illum::gpu {
+using glm::ivec4;
+using glm::mat4;
+using glm::vec4;
+#endif
+
+#define LIGHT_DIRECTIONAL 0
+#define LIGHT_POINT 1
+#define LIGHT_SPOT 2
+
+#define MODEL_PHONG 0
+#define MODEL_BLINN_PHONG 1
+#define MODEL_TOON 2
+
+#define BINDING_FRAME 0
+#define BINDING_LIGHTS 0
+
+// One punctual light in view space (storage buffer, std430).
+struct GpuLight {
+  vec4 positionRange;  // xyz: position; w: range (attenuation window and light-volume radius)
+  vec4 directionType;  // xyz: unit direction the light shines along; w: LIGHT_* type
+  vec4 radiance;       // rgb: colour x intensity
+  vec4 spot;           // x: cone scale, y: cone offset, z: exponent, w: tan(outer) for the cone volume
+};
+
+// Per-frame constants (uniform buffer, std140).
+struct FrameData {
+  mat4 projection;
+  mat4 inverseProjection;
+  vec4 ambient;      // rgb: scene ambient La
+  vec4 viewport;     // width, height, 1/width, 1/height
+  vec4 terms;        // weights of emissive, ambient, diffuse, specular (debug views isolate one)
+  ivec4 options;     // x: shading-model override (-1: per material), y: toon specular on
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuLight) == 64);
+static_assert(sizeof(FrameData) == 2 * 64 + 4 * 16);
+}  // namespace illum::gpu
+#endif

@@ -1,0 +1,100 @@
+#include "Arguments.hpp"
+#include "Commands.hpp"
+#include "render/GBufferLayout.hpp"
+#include "render/LightList.hpp"
+#include "scene/GltfLoader.hpp"
+#include "util/Errors.hpp"
+
+#include <cstdio>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+#include <set>
+
+namespace illum::cli {
+
+namespace {
+
+nlohmann::json describe(const Scene& scene) {
+  using nlohmann::json;
+  json lights = {{"point", 0}, {"spot", 0}, {"directional", 0}};
+  int volumes[3] = {0, 0, 0};
+  for (const auto& l : scene.lights) {
+    lights[l.type() == LIGHT_POINT ? "point" : l.type() == LIGHT_SPOT ? "spot" : "directional"] =
+        lights[l.type() == LIGHT_POINT ? "point" : l.type() == LIGHT_SPOT ? "spot" : "directional"].get<int>() + 1;
+    ++volumes[static_cast<int>(LightList::volumeOf(l))];
+  }
+  json materials = json::array();
+  std::set<std::string> models;
+  for (const auto& m : scene.materials) {
+    models.insert(toString(m.shadingModel()));
+    materials.push_back({{"name", m.name},
+                         {"model", toString(m.shadingModel())},
+                         {"shininess", m.specularExponent()},
+                         {"doubleSided", m.doubleSided},
+                         {"alphaMode", m.alphaMode == AlphaMode::Blend ? "BLEND (drawn opaque)"
+                                       : m.alphaMode == AlphaMode::Mask ? "MASK" : "OPAQUE"},
+                         {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
+  }
+  if (scene.materials.empty()) models.insert("phong");
+  json channels = json::array();
+  for (const auto& c : kGBufferChannels)
+    channels.push_back({{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
+  const Bounds b = scene.bounds();
+  json camera = scene.camera ? json{{"source", "file"}, {"yfov", scene.camera->yfov}, {"znear", scene.camera->znear},
+                                    {"zfar", scene.camera->zfar ? json(*scene.camera->zfar) : json("infinite")}}
+                             : json{{"source", "framed from the scene bounds"}};
+  std::size_t primitives = 0;
+  for (const auto& m : scene.meshes) primitives += m.primitives.size();
+  return {{"file", scene.source},
+          {"meshes", scene.meshes.size()},
+          {"primitives", primitives},
+          {"instances", scene.instances.size()},
+          {"triangles", scene.triangleCount()},
+          {"materials", materials},
+          {"textures", scene.textures.size()},
+          {"lights", lights},
+          {"camera", camera},
+          {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}} : json()},
+          {"frame",
+           {{"passes", {"GBufferPass", "LightingPass", "ToneMapPass"}},
+            {"shadingModels", models},
+            {"gbuffer", channels},
+            {"gbufferBytesPerPixel", gbufferBytesPerPixel()},
+            {"lightDraws", {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
+}
+
+void printText(const nlohmann::json& j) {
+  std::printf("%s\n", j["file"].get<std::string>().c_str());
+  std::printf("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n", j["meshes"].get<std::size_t>(),
+              j["primitives"].get<std::size_t>(), j["instances"].get<std::size_t>(), j["triangles"].get<std::size_t>());
+  std::printf("  materials %zu, textures %zu\n", j["materials"].size(), j["textures"].get<std::size_t>());
+  for (const auto& m : j["materials"])
+    std::printf("    %-24s %-12s shininess %-8.1f %s%s\n", m["name"].get<std::string>().c_str(),
+                m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
+                m["alphaMode"].get<std::string>().c_str(), m["doubleSided"].get<bool>() ? ", double-sided" : "");
+  std::printf("  lights: %d point, %d spot, %d directional\n", j["lights"]["point"].get<int>(),
+              j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>());
+  std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
+  const auto& f = j["frame"];
+  std::printf("  frame: %s\n", f["passes"].dump().c_str());
+  std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
+  std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n", f["lightDraws"]["fullscreen"].get<int>(),
+              f["lightDraws"]["spheres"].get<int>(), f["lightDraws"]["cones"].get<int>());
+  std::printf("    G-buffer, %d bytes per pixel with depth:\n", f["gbufferBytesPerPixel"].get<int>());
+  for (const auto& c : f["gbuffer"])
+    std::printf("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(), c["bytesPerPixel"].get<int>(),
+                c["holds"].get<std::string>().c_str());
+}
+
+}  // namespace
+
+int infoCommand(const std::vector<std::string>& args) {
+  const Arguments a(args, {}, {"--json"});
+  if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
+  const auto j = describe(loadGltf(a.positional()[0]));
+  if (a.flag("--json")) std::printf("%s\n", j.dump(2).c_str());
+  else printText(j);
+  return 0;
+}
+
+}  // namespace illum::cli

@@ -1,0 +1,45 @@
+// illum: a deferred-shading mini engine. `illum render`, `illum info`; `illum --help` for the reference.
+#include "Commands.hpp"
+#include "util/Errors.hpp"
+#include "util/Log.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage = R"(usage:
+  illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward]
+               [--model phong|blinn-phong|toon]
+               [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
+               [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
+               [--no-toon-specular] [--context osmesa|egl] [--verbose]
+  illum info SCENE [--json]
+SCENE is a glTF 2.0 file (.gltf or .glb). Exit status: 0 success, 1 error, 2 usage error.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "render") return illum::cli::renderCommand(args);
+    if (command == "info") return illum::cli::infoCommand(args);
+    throw illum::UsageError("unknown command '" + command + "'");
+  } catch (const illum::UsageError& e) {
+    illum::log::error("{}", e.what());
+    std::fputs(kUsage, stderr);
+    return 2;
+  } catch (const std::exception& e) {
+    illum::log::error("{}", e.what());
+    return 1;
+  }
+}
