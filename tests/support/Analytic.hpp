@@ -1,0 +1,29 @@
+#pragma once
+#include "image/Image.hpp"
+#include "render/RenderSettings.hpp"
+#include "scene/Scene.hpp"
+#include "shading/Shading.hpp"
+
+namespace illum::test {
+
+// A square plane at z = -distance facing +z (toward the camera at the origin, which looks down -z with
+// an identity transform, so view space = world space). Large enough to fill the view.
+Scene facingPlane(const Material& material, float distance);
+
+// The plane of `facingPlane` shaded by the double-precision reference of LIGHTING.md at every pixel
+// centre (row 0 at the top), with the settings' size, model override, ambient and cutoff.
+HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance);
+
+// The worst relative error max(|gl - ref| / (|ref| + floor)) over all pixels and channels.
+struct RelativeError {
+  double worst = 0.0;
+  int x = 0, y = 0;
+  double gl = 0.0, ref = 0.0;
+};
+RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor);
+
+// The reference's Surface for a material at a point (the per-pixel rule of LIGHTING.md, no texture).
+reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
+reference::Incident referenceIncident(const Light& light, const glm::dvec3& p, float cutoff);
+
+}  // namespace illum::test
