@@ -7,7 +7,7 @@ if(NOT EXISTS "${ILLUM_ASSETS}/gltf/Box")
   message(FATAL_ERROR "illum tests need the shared assets at ${ILLUM_ASSETS} (set ILLUM_ASSETS)")
 endif()
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC

@@ -1,1 +1,66 @@
+// The deferred image equals the per-pixel forward image on real models: the two paths share the vertex
+// shader, material code and lighting functions, and differ only in the G-buffer's precision (RGBA16F).
+#include "render/Renderer.hpp"
+#include "scene/GltfLoader.hpp"
 #include "support/GlEnvironment.hpp"
+#include "support/ImageCompare.hpp"
+#include "support/Models.hpp"
+
+namespace illum::test {
+namespace {
+
+struct Case {
+  const char* name;
+  const char* file;
+  bool ownLights;
+  float exposure;
+};
+
+class DeferredForwardGLTest : public GLTest, public ::testing::WithParamInterface<Case> {};
+
+LdrImage renderWith(const Scene& scene, RenderPath path, float exposure) {
+  RenderSettings s;
+  s.width = 192;
+  s.height = 144;
+  s.path = path;
+  s.exposure = exposure;
+  s.tonemap = ToneMap::Aces;
+  Renderer renderer(scene, s);
+  renderer.render();
+  return renderer.readLdr();
+}
+
+TEST_P(DeferredForwardGLTest, ImagesAgree) {
+  const Case c = GetParam();
+  const std::string file(c.file);
+  Scene scene = loadGltf(file.rfind("samples/", 0) == 0 ? sample(file.substr(8)) : asset(file));
+  if (!c.ownLights) addTestLights(scene);
+  const LdrImage deferred = renderWith(scene, RenderPath::Deferred, c.exposure);
+  const LdrImage forward = renderWith(scene, RenderPath::Forward, c.exposure);
+  const Difference d = compare(deferred, forward, 2);
+  const Difference large = compare(deferred, forward, 8);
+  // Half-float G-buffer rounding (normal, albedo, shininess: 2^-11 relative) moves a channel by a level
+  // or two in 8 bits. Near a very bright light the terminator amplifies it: n·l off by 5e-4 times a
+  // radiance of 1e4 is visible, so a handful of pixels may differ more. Tolerance: at most 0.5% of pixels
+  // off by more than 2 levels, at most 0.05% off by more than 8, mean difference under 0.1 level.
+  EXPECT_LE(d.fractionOver, 0.005) << "diff: " << writeDiff(deferred, forward, c.name);
+  EXPECT_LE(large.fractionOver, 0.0005) << "worst " << d.maxAbs << " at " << d.worstX << "," << d.worstY
+                                        << "; diff: " << writeDiff(deferred, forward, c.name);
+  EXPECT_LE(d.meanAbs, 0.1);
+  // Something was drawn and lit.
+  EXPECT_GT(*std::max_element(forward.rgb.begin(), forward.rgb.end()), 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RealModels, DeferredForwardGLTest,
+    ::testing::Values(Case{"Box", "gltf/Box/glTF/Box.gltf", false, 1.0f},
+                      Case{"Duck", "gltf/Duck/glTF/Duck.gltf", false, 1.0f},
+                      Case{"Suzanne", "gltf/Suzanne/glTF/Suzanne.gltf", false, 1.0f},
+                      Case{"LightsPunctualLamp", "gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", true, 0.03f},
+                      Case{"NegativeScaleTest", "gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf", false, 1.0f},
+                      Case{"IridescenceSuzanne", "gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf", true, 1.0f},
+                      Case{"SpotAndSun", "samples/spot_and_sun.gltf", true, 1.0f}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace illum::test

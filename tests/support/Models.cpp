@@ -1,0 +1,36 @@
+#include "support/Models.hpp"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+namespace illum::test {
+
+std::filesystem::path asset(const std::string& relative) { return std::filesystem::path(ILLUM_ASSETS) / relative; }
+std::filesystem::path sample(const std::string& name) { return std::filesystem::path(ILLUM_SOURCE_DIR) / "samples" / name; }
+
+std::vector<std::filesystem::path> allModels() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(asset("gltf"))) {
+    const auto ext = entry.path().extension();
+    if (ext == ".gltf" || ext == ".glb") out.push_back(entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void addTestLights(Scene& scene) {
+  const Bounds b = scene.bounds();
+  const glm::vec3 c = b.valid() ? b.center() : glm::vec3(0.0f);
+  const float r = b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
+  PointLight p;
+  p.position = c + r * glm::vec3(0.6f, 0.9f, 1.2f);
+  p.color = {1.0f, 0.95f, 0.85f};
+  p.intensity = 3.0f * r * r;
+  scene.lights.push_back({"test point", p});
+  DirectionalLight d;
+  d.direction = glm::normalize(glm::vec3(-0.4f, -0.7f, -0.5f));
+  d.intensity = 0.4f;
+  scene.lights.push_back({"test directional", d});
+}
+
+}  // namespace illum::test
