@@ -100,3 +100,30 @@ INSTANTIATE_TEST_SUITE_P(AllLightsModelsPaths, AnalyticGLTest,
 
 }  // namespace
 }  // namespace illum::test
+
+namespace illum::test {
+namespace {
+
+// A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the front face
+// so the single-sided plane is still drawn, and the normal matrix keeps its normal at +z: the image is
+// the unmirrored plane's, which the reference gives.
+TEST_F(GLTest, MirroredNodeKeepsFrontFacesAndNormals) {
+  Scene scene = facingPlane(testMaterial(), kDistance);
+  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
+  ASSERT_TRUE(scene.instances[0].mirrored());
+  RenderSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.hdrFormat = GL_RGBA32F;
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    Renderer renderer(scene, settings);
+    renderer.render();
+    const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, kDistance), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
+  }
+}
+
+}  // namespace
+}  // namespace illum::test
