@@ -2,6 +2,8 @@
 
 #include "scene/GltfAccessor.hpp"
 #include "scene/GltfConvert.hpp"
+#include "scene/GltfFiles.hpp"
+#include "scene/GltfSchema.hpp"
 #include "scene/PrimitiveBuilder.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -21,20 +23,27 @@ const char* modeName(int mode) {
   return mode >= 0 && mode < 7 ? names[mode] : "unknown mode";
 }
 
+// A GLB starts with "glTF" and a version; only version 2 (glTF 2.0) is read.
 bool isBinary(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
-  return in.gcount() == 4 && std::string(magic, 4) == "glTF";
+  char header[8] = {};
+  in.read(header, 8);
+  if (in.gcount() < 4 || std::string(header, 4) != "glTF") return false;
+  if (in.gcount() == 8 && header[4] != 2)
+    throw Error("GLB version " + std::to_string(static_cast<unsigned char>(header[4])) + " is not supported (glTF 2.0 only)");
+  return true;
 }
 
 tinygltf::Model parse(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw Error("cannot read '" + file.string() + "': no such file");
+  const bool binary = isBinary(file);
+  checkGltfSchema(gltfJson(file, binary));
   tinygltf::TinyGLTF loader;
+  useSafeFileCallbacks(loader);
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = isBinary(file) ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
                                  : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
   if (!warn.empty()) log::warn("{}: {}", file.string(), warn.substr(0, warn.find_last_not_of("\n") + 1));
   if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : err.substr(0, err.find_last_not_of("\n") + 1));
@@ -92,7 +101,8 @@ Mesh convertMesh(const tinygltf::Model& model, int index) {
       if (report.droppedTriangles > 0)
         log::warn("{}: dropped {} triangles with out-of-range indices or non-finite positions", where, report.droppedTriangles);
       if (report.repairedNormals > 0) log::warn("{}: replaced {} zero-length or non-finite normals", where, report.repairedNormals);
-      if (out.indices.empty() && report.droppedTriangles > 0) throw Error("no valid triangle is left");
+      if (out.indices.empty() && report.droppedTriangles > 0)
+        throw Error("all " + std::to_string(report.droppedTriangles) + " triangles have out-of-range indices or non-finite positions");
       if (!out.indices.empty()) mesh.primitives.push_back(std::move(out));
     } catch (const Error& e) {
       throw Error(where + ": " + e.what());

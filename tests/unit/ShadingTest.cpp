@@ -1,1 +1,97 @@
+// The double-precision reference itself follows LIGHTING.md: the GL tests are only as good as it is.
+#include "shading/Shading.hpp"
+
 #include <gtest/gtest.h>
+#include <numbers>
+
+namespace illum::reference {
+namespace {
+
+Surface facing(Model model, double shininess = 16.0) {
+  Surface s;
+  s.p = dvec3(0, 0, -2);
+  s.n = dvec3(0, 0, 1);
+  s.kd = dvec3(0.5);
+  s.ks = dvec3(1.0);
+  s.ka = dvec3(0.5);
+  s.shininess = shininess;
+  s.model = model;
+  return s;
+}
+
+TEST(ShadingTest, AttenuationIsInverseSquareWindowedToZeroAtRange) {
+  EXPECT_NEAR(attenuation(0.5, 100.0), 4.0, 1e-6);   // window ~1 far inside the range
+  EXPECT_DOUBLE_EQ(attenuation(10.0, 10.0), 0.0);
+  EXPECT_DOUBLE_EQ(attenuation(12.0, 10.0), 0.0);
+  EXPECT_NEAR(attenuation(5.0, 10.0), (1.0 - 1.0 / 16.0) / 25.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(attenuation(0.0, 1.0)));  // a light at the shaded point: 1e8, not Inf
+}
+
+TEST(ShadingTest, SpotConeIsOneInsideInnerZeroOutsideOuter) {
+  const double inner = 0.2, outer = 0.5;
+  const double scale = coneScale(inner, outer), offset = coneOffset(inner, outer);
+  EXPECT_NEAR(spotFactor(std::cos(inner), scale, offset, 0.0), 1.0, 1e-12);
+  EXPECT_NEAR(spotFactor(std::cos(0.1), scale, offset, 0.0), 1.0, 1e-12);
+  EXPECT_NEAR(spotFactor(std::cos(outer), scale, offset, 0.0), 0.0, 1e-12);
+  const double mid = spotFactor(std::cos(0.35), scale, offset, 0.0);
+  EXPECT_GT(mid, 0.0);
+  EXPECT_LT(mid, 1.0);
+  // The seed's exponent multiplies by cd^e.
+  EXPECT_NEAR(spotFactor(std::cos(0.1), scale, offset, 4.0), std::pow(std::cos(0.1), 4.0), 1e-12);
+  // inner == outer (the seed's hard cut-off) is accepted: scale saturates at 1/1e-3.
+  EXPECT_NEAR(coneScale(0.3, 0.3), 1000.0, 1e-9);
+}
+
+TEST(ShadingTest, PhongPeaksWhereTheReflectionMeetsTheEye) {
+  const Surface s = facing(Model::Phong);
+  // Light straight above the point along the normal: r = n, e = n at p = (0, 0, -2).
+  const Terms t = shade(s, {dvec3(0, 0, 1), dvec3(1.0)});
+  EXPECT_NEAR(t.specular.x, 1.0, 1e-12);
+  EXPECT_NEAR(t.diffuse.x, 0.5, 1e-12);
+  // Tilting the light by 0.2 rad tilts r by 0.2 rad: S = cos(0.4)^16 as r·e = cos(2 x 0.2).
+  const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
+  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.4), 16.0), 1e-12);
+}
+
+TEST(ShadingTest, BlinnPhongUsesTheHalfVector) {
+  const Surface s = facing(Model::BlinnPhong);
+  const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
+  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.1), 16.0), 1e-12);  // h is halfway: n·h = cos(0.1)
+}
+
+TEST(ShadingTest, NothingBehindTheTerminator) {
+  for (Model m : {Model::Phong, Model::BlinnPhong, Model::Toon}) {
+    const Surface s = facing(m);
+    for (const dvec3 l : {dvec3(1, 0, 0), dvec3(0, 0.6, -0.8)}) {
+      const Terms t = shade(s, {l, dvec3(1.0)});
+      EXPECT_EQ(t.diffuse, dvec3(0.0));
+      EXPECT_EQ(t.specular, dvec3(0.0));
+    }
+  }
+}
+
+TEST(ShadingTest, ToonQuantisesDiffuseIntoBandsAndStepsSpecular) {
+  Surface s = facing(Model::Toon, 64.0);
+  s.toonBands = 4;
+  const double angle = std::acos(0.3);  // n·l = 0.3 -> ceil(1.2)/4 = 0.5
+  const Terms t = shade(s, {dvec3(std::sin(angle), 0, std::cos(angle)), dvec3(1.0)});
+  EXPECT_NEAR(t.diffuse.x, 0.5 * 0.5, 1e-12);
+  EXPECT_EQ(t.specular.x, 0.0);  // n·h ~ 0.8 and 0.8^64 < 0.5
+  const Terms peak = shade(s, {dvec3(0, 0, 1), dvec3(1.0)});
+  EXPECT_EQ(peak.specular.x, 1.0);
+  s.toonSpecular = false;
+  EXPECT_EQ(shade(s, {dvec3(0, 0, 1), dvec3(1.0)}).specular.x, 0.0);
+}
+
+TEST(ShadingTest, HalfVectorOfZeroLengthGivesNoNaN) {
+  Surface s = facing(Model::BlinnPhong);
+  s.p = dvec3(0, 0, -1);
+  s.n = safeNormalize(dvec3(0, 1e-3, 1));
+  // l = -e: the half vector is zero; the guarded normalize keeps everything finite.
+  const Terms t = shade(s, {dvec3(0, 0, -1) * -1.0 * -1.0, dvec3(1.0)});
+  EXPECT_TRUE(std::isfinite(t.specular.x));
+  EXPECT_EQ(safeNormalize(dvec3(0.0)), dvec3(0.0));
+}
+
+}  // namespace
+}  // namespace illum::reference

@@ -1,0 +1,118 @@
+#include "scene/GltfSchema.hpp"
+
+#include "util/Errors.hpp"
+
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace illum {
+
+namespace {
+
+using nlohmann::json;
+
+enum class Kind { Index, Number, String, Bool, Object, Numbers, Indices, ObjectArray, TextureInfo };
+
+// Per top-level array: the properties of its elements that illum reads, and their kinds.
+using Shape = std::map<std::string, Kind>;
+const std::map<std::string, Shape>& shapes() {
+  static const std::map<std::string, Shape> table = {
+      {"accessors", {{"bufferView", Kind::Index}, {"byteOffset", Kind::Index}, {"componentType", Kind::Index},
+                     {"normalized", Kind::Bool}, {"count", Kind::Index}, {"type", Kind::String},
+                     {"max", Kind::Numbers}, {"min", Kind::Numbers}, {"sparse", Kind::Object}}},
+      {"bufferViews", {{"buffer", Kind::Index}, {"byteOffset", Kind::Index}, {"byteLength", Kind::Index},
+                       {"byteStride", Kind::Index}, {"target", Kind::Index}}},
+      {"buffers", {{"byteLength", Kind::Index}, {"uri", Kind::String}}},
+      {"cameras", {{"type", Kind::String}, {"perspective", Kind::Object}}},
+      {"images", {{"uri", Kind::String}, {"bufferView", Kind::Index}, {"mimeType", Kind::String}}},
+      {"materials", {{"pbrMetallicRoughness", Kind::Object}, {"emissiveFactor", Kind::Numbers},
+                     {"emissiveTexture", Kind::TextureInfo}, {"normalTexture", Kind::TextureInfo},
+                     {"occlusionTexture", Kind::TextureInfo}, {"alphaMode", Kind::String},
+                     {"alphaCutoff", Kind::Number}, {"doubleSided", Kind::Bool}}},
+      {"meshes", {{"primitives", Kind::ObjectArray}, {"weights", Kind::Numbers}}},
+      {"nodes", {{"camera", Kind::Index}, {"mesh", Kind::Index}, {"skin", Kind::Index}, {"children", Kind::Indices},
+                 {"matrix", Kind::Numbers}, {"rotation", Kind::Numbers}, {"scale", Kind::Numbers},
+                 {"translation", Kind::Numbers}}},
+      {"samplers", {{"magFilter", Kind::Index}, {"minFilter", Kind::Index}, {"wrapS", Kind::Index}, {"wrapT", Kind::Index}}},
+      {"scenes", {{"nodes", Kind::Indices}}},
+      {"textures", {{"sampler", Kind::Index}, {"source", Kind::Index}}},
+      {"animations", {}},
+      {"skins", {}},
+  };
+  return table;
+}
+
+const Shape kPrimitive = {{"attributes", Kind::Object}, {"indices", Kind::Index}, {"material", Kind::Index},
+                          {"mode", Kind::Index}, {"targets", Kind::ObjectArray}};
+const Shape kPbr = {{"baseColorFactor", Kind::Numbers}, {"metallicFactor", Kind::Number}, {"roughnessFactor", Kind::Number},
+                    {"baseColorTexture", Kind::TextureInfo}, {"metallicRoughnessTexture", Kind::TextureInfo}};
+const Shape kTextureInfo = {{"index", Kind::Index}, {"texCoord", Kind::Index}, {"scale", Kind::Number}, {"strength", Kind::Number}};
+const Shape kPerspective = {{"yfov", Kind::Number}, {"znear", Kind::Number}, {"zfar", Kind::Number}, {"aspectRatio", Kind::Number}};
+
+bool isIndex(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }
+
+const char* expected(Kind k) {
+  switch (k) {
+    case Kind::Index: return "a non-negative integer";
+    case Kind::Number: return "a number";
+    case Kind::String: return "a string";
+    case Kind::Bool: return "a boolean";
+    case Kind::Numbers: return "an array of numbers";
+    case Kind::Indices: return "an array of non-negative integers";
+    case Kind::ObjectArray: return "an array of objects";
+    default: return "an object";
+  }
+}
+
+void checkObject(const json& object, const Shape& shape, const std::string& where);
+
+void checkValue(const json& v, Kind kind, const std::string& where) {
+  bool ok = false;
+  switch (kind) {
+    case Kind::Index: ok = isIndex(v); break;
+    case Kind::Number: ok = v.is_number(); break;
+    case Kind::String: ok = v.is_string(); break;
+    case Kind::Bool: ok = v.is_boolean(); break;
+    case Kind::Object: ok = v.is_object(); break;
+    case Kind::TextureInfo: ok = v.is_object(); if (ok) checkObject(v, kTextureInfo, where); break;
+    case Kind::Numbers: ok = v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }); break;
+    case Kind::Indices: ok = v.is_array() && std::all_of(v.begin(), v.end(), isIndex); break;
+    case Kind::ObjectArray: ok = v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_object(); }); break;
+  }
+  if (!ok) throw Error(where + " must be " + expected(kind));
+}
+
+void checkObject(const json& object, const Shape& shape, const std::string& where) {
+  if (object.contains("name") && !object["name"].is_string()) throw Error(where + ".name must be a string");
+  for (const auto& [key, kind] : shape)
+    if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
+}
+
+}  // namespace
+
+void checkGltfSchema(const std::string& text) {
+  const json root = json::parse(text, nullptr, false);
+  if (root.is_discarded()) return;  // not JSON at all: tinygltf's parser reports where
+  if (!root.is_object()) throw Error("the glTF JSON must be an object");
+  if (root.contains("scene")) checkValue(root["scene"], Kind::Index, "scene");
+  for (const auto& [key, shape] : shapes()) {
+    if (!root.contains(key)) continue;
+    checkValue(root[key], Kind::ObjectArray, key);
+    for (std::size_t i = 0; i < root[key].size(); ++i) {
+      const std::string where = key + "[" + std::to_string(i) + "]";
+      const json& element = root[key][i];
+      checkObject(element, shape, where);
+      if (key == "meshes" && element.contains("primitives"))
+        for (std::size_t p = 0; p < element["primitives"].size(); ++p)
+          checkObject(element["primitives"][p], kPrimitive, where + ".primitives[" + std::to_string(p) + "]");
+      if (key == "materials" && element.contains("pbrMetallicRoughness"))
+        checkObject(element["pbrMetallicRoughness"], kPbr, where + ".pbrMetallicRoughness");
+      if (key == "cameras" && element.contains("perspective"))
+        checkObject(element["perspective"], kPerspective, where + ".perspective");
+    }
+  }
+}
+
+}  // namespace illum
