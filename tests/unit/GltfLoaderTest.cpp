@@ -1,1 +1,138 @@
+#include "scene/GltfLoader.hpp"
+#include "support/Models.hpp"
+#include "util/Errors.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+namespace illum::test {
+namespace {
+
+TEST(GltfLoaderTest, BoxHasTwelveTrianglesUnderARotatedRoot) {
+  const Scene s = loadGltf(asset("gltf/Box/glTF/Box.gltf"));
+  EXPECT_EQ(s.triangleCount(), 12u);
+  ASSERT_EQ(s.instances.size(), 1u);
+  // The root's matrix rotates +y to +z (a -90 degree turn about x): the child inherits it.
+  const glm::vec4 up = s.instances[0].world * glm::vec4(0, 1, 0, 0);
+  EXPECT_NEAR(std::abs(up.z), 1.0f, 1e-5f);
+  EXPECT_FALSE(s.camera);
+}
+
+TEST(GltfLoaderTest, AllFormsOfAModelLoadTheSame) {
+  const std::size_t gltf = loadGltf(asset("gltf/Box/glTF/Box.gltf")).triangleCount();
+  EXPECT_EQ(loadGltf(asset("gltf/Box/glTF-Binary/Box.glb")).triangleCount(), gltf);
+  EXPECT_EQ(loadGltf(asset("gltf/Box/glTF-Embedded/Box.gltf")).triangleCount(), gltf);
+  // Interleaved attributes (byteStride) give the same vertices as the plain file.
+  const Scene a = loadGltf(asset("gltf/Box/glTF/Box.gltf")), b = loadGltf(asset("gltf/BoxInterleaved/glTF/BoxInterleaved.gltf"));
+  ASSERT_EQ(a.meshes[0].primitives[0].vertices.size(), b.meshes[0].primitives[0].vertices.size());
+  EXPECT_EQ(a.meshes[0].primitives[0].vertices[5].normal, b.meshes[0].primitives[0].vertices[5].normal);
+}
+
+TEST(GltfLoaderTest, NoNormalsGivesFlatFrontFacingNormals) {
+  for (const char* file : {"gltf/Triangle/glTF/Triangle.gltf", "gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf"}) {
+    const Scene s = loadGltf(asset(file));
+    const Primitive& p = s.meshes.at(0).primitives.at(0);
+    ASSERT_EQ(p.triangleCount(), 1u);
+    for (const auto& v : p.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1)) << file;  // CCW in the xy plane
+  }
+}
+
+TEST(GltfLoaderTest, MeshSharedByTwoNodesIsLoadedOnce) {
+  const Scene s = loadGltf(asset("gltf/SimpleMeshes/glTF/SimpleMeshes.gltf"));
+  EXPECT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.instances.size(), 2u);
+  EXPECT_EQ(s.triangleCount(), 2u);
+}
+
+TEST(GltfLoaderTest, StripsAndFansAreTriangulatedLinesAndPointsSkipped) {
+  const Scene s = loadGltf(asset("gltf/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"));
+  // TRIANGLES (2), TRIANGLE_STRIP and TRIANGLE_FAN over the same quad-ring data: 16 in all (assets README).
+  EXPECT_EQ(s.triangleCount(), 16u);
+  EXPECT_EQ(s.meshes.size(), 7u);
+}
+
+TEST(GltfLoaderTest, NegativeScaleNodesAreMirrored) {
+  const Scene s = loadGltf(asset("gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf"));
+  int mirrored = 0;
+  for (const auto& i : s.instances) mirrored += i.mirrored();
+  EXPECT_GT(mirrored, 0);
+  EXPECT_LT(mirrored, static_cast<int>(s.instances.size()));
+}
+
+TEST(GltfLoaderTest, PunctualLightsComeFromTheirNodes) {
+  const Scene lamp = loadGltf(asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"));
+  ASSERT_EQ(lamp.lights.size(), 5u);
+  for (const auto& l : lamp.lights) EXPECT_EQ(l.type(), LIGHT_POINT);
+  const auto& first = std::get<PointLight>(lamp.lights[0].kind);
+  EXPECT_FLOAT_EQ(first.intensity, 15.0f);
+  EXPECT_FALSE(first.range);  // absent: the cutoff decides
+  const Scene suzanne = loadGltf(asset("gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf"));
+  ASSERT_EQ(suzanne.lights.size(), 1u);
+  const auto& sun = std::get<DirectionalLight>(suzanne.lights[0].kind);
+  EXPECT_NEAR(glm::length(sun.direction), 1.0f, 1e-5f);
+}
+
+TEST(GltfLoaderTest, SampleSpotHasItsConeAndTheCameraIsTheFiles) {
+  const Scene s = loadGltf(sample("spot_and_sun.gltf"));
+  ASSERT_EQ(s.lights.size(), 2u);
+  const auto& spot = std::get<SpotLight>(s.lights[0].kind);
+  EXPECT_NEAR(spot.innerCone, 0.35f, 1e-6f);
+  EXPECT_NEAR(spot.outerCone, 0.6f, 1e-6f);
+  EXPECT_LT(spot.direction.y, -0.5f);  // it points down at the floor
+  ASSERT_TRUE(s.camera);
+  EXPECT_NEAR(s.camera->yfov, 0.75f, 1e-6f);
+  EXPECT_EQ(s.materials[2].model, ShadingModel::BlinnPhong);
+  EXPECT_EQ(s.materials[3].toonBands, 4);
+  EXPECT_FLOAT_EQ(*s.materials[1].shininess, 48.0f);
+}
+
+// Writes a minimal glTF with `material` and `light` JSON into a temporary file.
+std::filesystem::path writeGltf(const std::string& name, const std::string& material, const std::string& light = "") {
+  const auto path = std::filesystem::temp_directory_path() / ("illum_" + name + ".gltf");
+  std::ofstream(path) << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0)" << (light.empty() ? "" : ",1") << R"(]}],
+    "nodes":[{"mesh":0})" << (light.empty() ? "" : R"(,{"extensions":{"KHR_lights_punctual":{"light":0}}})") << R"(],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+    "materials":[)" << material << R"(],)" << (light.empty() ? "" : R"("extensions":{"KHR_lights_punctual":{"lights":[)" + light + "]}},") << R"(
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+    "bufferViews":[{"buffer":0,"byteLength":36}],
+    "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+  return path;
+}
+
+TEST(GltfLoaderTest, IllumExtrasOverrideTheMaterial) {
+  const Scene s = loadGltf(writeGltf("extras", R"({"extras":{"illum":{"model":"toon","ka":[0.1,0.2,0.3],"kd":[0.5,0.5,0.5],
+      "ks":[1,1,1],"shininess":64,"toonBands":3}}})"));
+  const Material& m = s.materials.at(0);
+  EXPECT_EQ(m.model, ShadingModel::Toon);
+  EXPECT_EQ(*m.ka, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(m.diffuseFactor(), glm::vec3(0.5f));
+  EXPECT_FLOAT_EQ(m.specularExponent(), 64.0f);
+  EXPECT_EQ(m.toonBands, 3);
+}
+
+TEST(GltfLoaderTest, BadExtrasAndLightsAreErrorsNamingTheFileAndField) {
+  auto failure = [](const std::filesystem::path& file) {
+    try {
+      loadGltf(file);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(loaded)");
+  };
+  std::string what = failure(writeGltf("badmodel", R"({"extras":{"illum":{"model":"lambert"}}})"));
+  EXPECT_NE(what.find("illum_badmodel.gltf"), std::string::npos) << what;
+  EXPECT_NE(what.find("extras.illum.model"), std::string::npos) << what;
+  what = failure(writeGltf("badka", R"({"extras":{"illum":{"ka":[1,2]}}})"));
+  EXPECT_NE(what.find("extras.illum.ka"), std::string::npos) << what;
+  what = failure(writeGltf("badlight", "{}", R"({"type":"point","intensity":-1})"));
+  EXPECT_NE(what.find("intensity"), std::string::npos) << what;
+  what = failure(writeGltf("badcone", "{}", R"({"type":"spot","spot":{"innerConeAngle":0.8,"outerConeAngle":0.4}})"));
+  EXPECT_NE(what.find("cone"), std::string::npos) << what;
+  what = failure(std::filesystem::temp_directory_path() / "illum_does_not_exist.gltf");
+  EXPECT_NE(what.find("no such file"), std::string::npos) << what;
+}
+
+}  // namespace
+}  // namespace illum::test

@@ -1,5 +1,6 @@
 #include "scene/Material.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 namespace illum {

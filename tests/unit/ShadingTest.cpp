@@ -48,9 +48,10 @@ TEST(ShadingTest, PhongPeaksWhereTheReflectionMeetsTheEye) {
   const Terms t = shade(s, {dvec3(0, 0, 1), dvec3(1.0)});
   EXPECT_NEAR(t.specular.x, 1.0, 1e-12);
   EXPECT_NEAR(t.diffuse.x, 0.5, 1e-12);
-  // Tilting the light by 0.2 rad tilts r by 0.2 rad: S = cos(0.4)^16 as r·e = cos(2 x 0.2).
+  // Tilting the light 0.2 rad off the normal puts r 0.2 rad the other side, and e is the normal here.
   const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
-  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.4), 16.0), 1e-12);
+  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.2), 16.0), 1e-12);
+  EXPECT_NEAR(tilted.diffuse.x, 0.5 * std::cos(0.2), 1e-12);
 }
 
 TEST(ShadingTest, BlinnPhongUsesTheHalfVector) {
