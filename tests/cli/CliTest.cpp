@@ -1,1 +1,155 @@
+// The `illum` program as a user runs it: exit codes (0 ok, 1 error, 2 usage), messages that name the
+// problem, outputs that exist only on success, and both headless contexts.
+#include "image/Image.hpp"
+#include "support/ImageCompare.hpp"
+#include "support/Models.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace illum::test {
+namespace {
+
+struct Outcome {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+Outcome illum(const std::string& args) {
+  // stderr joins stdout first, so an argument list may still send it elsewhere.
+  const std::string command = std::string(ILLUM_BINARY) + " 2>&1 " + args;
+  FILE* pipe = popen(command.c_str(), "r");
+  Outcome run{-1, ""};
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run;
+}
+
+std::filesystem::path out(const std::string& name) {
+  const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "cli";
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / name);
+  return dir / name;
+}
+
+const std::string kBox = quote(asset("gltf/Box/glTF/Box.gltf").string());
+const std::string kSample = quote(sample("spot_and_sun.gltf").string());
+
+TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
+  EXPECT_EQ(illum("").status, 2);
+  EXPECT_EQ(illum("--help").status, 0);
+  const std::pair<const char*, const char*> cases[] = {
+      {"frobnicate", "unknown command"},
+      {"render", "one SCENE"},
+      {"render BOX", "needs -o"},
+      {"render BOX -o out.jpg", ".png or .exr"},
+      {"render BOX -o x.png --size 0x10", "--size"},
+      {"render BOX -o x.png --size 640", "WxH"},
+      {"render BOX -o x.png --path sideways", "--path must be deferred|forward"},
+      {"render BOX -o x.png --model lambert", "--model"},
+      {"render BOX -o x.png --view bogus", "--view must be"},
+      {"render BOX -o x.png --tonemap filmic", "--tonemap"},
+      {"render BOX -o x.png --exposure -1", "--exposure"},
+      {"render BOX -o x.png --cutoff 0", "--cutoff"},
+      {"render BOX -o x.png --ambient 1,2", "R,G,B"},
+      {"render BOX -o x.png --context vulkan", "--context"},
+      {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
+      {"render BOX -o x.exr --view albedo", "write it to a .png"},
+      {"render BOX -o x.png --size 100000x100000", "largest texture"},
+      {"info", "one SCENE"},
+      {"info BOX --bogus", "unknown option"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::string a = args;
+    if (const auto pos = a.find("BOX"); pos != std::string::npos) a.replace(pos, 3, kBox);
+    const Outcome r = illum(a + " ");
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
+  const auto png = out("never.png");
+  Outcome r = illum("render /nonexistent/scene.gltf -o " + png.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/scene.gltf"), std::string::npos) << r.output;
+  const auto broken = quote(asset("broken/assimp/wrongTypes/badArray.gltf").string());
+  r = illum("render " + broken + " -o " + png.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("badArray.gltf: meshes[0].primitives"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(png));
+  // An output folder that does not exist: an error, and no stray partial file.
+  r = illum("render " + kBox + " -o /nonexistent/dir/out.png --size 8x8");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/dir/out.png"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, RendersPngOfTheRequestedSize) {
+  const auto png = out("sample.png");
+  const Outcome r = illum("render " + kSample + " -o " + png.string() + " --size 96x64");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const LdrImage image = readPng(png);
+  EXPECT_EQ(image.width, 96);
+  EXPECT_EQ(image.height, 64);
+  EXPECT_GT(*std::max_element(image.rgb.begin(), image.rgb.end()), 150);
+  for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+}
+
+TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {
+  const auto exr = out("sample.exr"), dim = out("dim.png"), bright = out("bright.png");
+  ASSERT_EQ(illum("render " + kSample + " -o " + exr.string() + " --size 48x32 --exposure 4").status, 0);
+  ASSERT_EQ(illum("render " + kSample + " -o " + dim.string() + " --size 48x32 --exposure 0.25").status, 0);
+  ASSERT_EQ(illum("render " + kSample + " -o " + bright.string() + " --size 48x32 --exposure 4").status, 0);
+  auto in = OIIO::ImageInput::open(exr.string());
+  ASSERT_TRUE(in);
+  std::vector<float> pixels(48 * 32 * in->spec().nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+  const float peak = *std::max_element(pixels.begin(), pixels.end());
+  EXPECT_GT(peak, 1.0f);  // HDR: not clamped to the 8-bit range
+  for (float v : pixels) ASSERT_TRUE(std::isfinite(v));
+  // Exposure changes the PNG but not the EXR: the linear value at the centre, through the sRGB curve
+  // at exposure 0.25, is what the dim PNG holds.
+  const LdrImage d = readPng(dim);
+  const int c = (16 * 48 + 24);
+  const float linear = std::min(1.0f, 0.25f * pixels[c * in->spec().nchannels]);
+  const float srgb = linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  EXPECT_NEAR(d.rgb[c * 3], 255.0f * srgb, 1.5f);
+  EXPECT_GT(readPng(bright).rgb[c * 3], d.rgb[c * 3]);
+}
+
+TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
+  const auto a = out("osmesa.png"), b = out("egl.png");
+  ASSERT_EQ(illum("render " + kSample + " -o " + a.string() + " --size 96x64 --context osmesa").status, 0);
+  const Outcome r = illum("render " + kSample + " -o " + b.string() + " --size 96x64 --context egl");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Difference d = compare(readPng(a), readPng(b), 1);
+  EXPECT_LE(d.fractionOver, 0.001) << "max " << d.maxAbs;
+}
+
+TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
+  Outcome r = illum("info " + kBox + " --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["triangles"], 12);
+  EXPECT_EQ(j["frame"]["gbuffer"].size(), 6u);
+  r = illum("info " + quote(asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) + " --json 2>/dev/null");
+  const auto lamp = nlohmann::json::parse(r.output);
+  EXPECT_EQ(lamp["lights"]["point"], 5);
+  EXPECT_EQ(lamp["frame"]["lightDraws"]["spheres"], 5);
+  r = illum("info " + kSample);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace illum::test
