@@ -26,6 +26,7 @@ include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(tools)
+add_subdirectory(samples)
 
 if(ILLUM_BUILD_TESTS)
   enable_testing()
