@@ -4,8 +4,11 @@ include(GoogleTest)
 # Real glTF models and broken files live in ../shared/assets (see its README); tests read them in place.
 set(ILLUM_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "shared glTF test assets")
 if(NOT EXISTS "${ILLUM_ASSETS}/gltf/Box")
-  message(FATAL_ERROR "illum tests need the shared assets at ${ILLUM_ASSETS} (set ILLUM_ASSETS)")
+  message(WARNING "illum tests need the shared assets at ${ILLUM_ASSETS} (set ILLUM_ASSETS); the tests that read them will fail")
 endif()
+# Fails loudly, rather than letting the tests that read the assets fail one by one, when they are absent.
+add_test(NAME SharedAssetsPresent COMMAND ${CMAKE_COMMAND} -E cat "${ILLUM_ASSETS}/MANIFEST.tsv")
+set_tests_properties(SharedAssetsPresent PROPERTIES PASS_REGULAR_EXPRESSION "gltf/Box")
 
 add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
