@@ -6,6 +6,7 @@
 #include "support/ImageCompare.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <tuple>
 
 namespace illum::test {
@@ -122,6 +123,96 @@ TEST_F(GLTest, MirroredNodeKeepsFrontFacesAndNormals) {
     renderer.render();
     const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, kDistance), 1e-3);
     EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
+  }
+}
+
+}  // namespace
+}  // namespace illum::test
+
+namespace illum::test {
+namespace {
+
+// A tilted plane under a non-uniform node scale: its normal must go through the normal matrix
+// (inverse transpose), not the model-view matrix, or the lighting tilts the wrong way.
+TEST_F(GLTest, NonUniformScaleUsesTheNormalMatrix) {
+  const glm::dvec3 modelNormal = glm::normalize(glm::dvec3(1.0, 0.0, 1.0));
+  const glm::dvec3 scale(1.0, 1.0, 0.25);
+  const glm::dvec3 worldPoint(0.0, 0.0, -4.0);
+  // Model-space plane through worldPoint / scale with normal modelNormal; world normal = M^-T n.
+  Scene scene = facingPlane(testMaterial(), kDistance);
+  Primitive& prim = scene.meshes[0].primitives[0];
+  const glm::dvec3 centre = worldPoint / scale;
+  const glm::dvec3 u = glm::normalize(glm::cross(modelNormal, glm::dvec3(0, 1, 0))), v = glm::cross(modelNormal, u);
+  const double h = 200.0;
+  for (int i = 0; i < 4; ++i) {
+    const double a = (i == 1 || i == 2) ? h : -h, b = i >= 2 ? h : -h;
+    prim.vertices[i] = {glm::vec3(centre + a * u + b * v), glm::vec3(modelNormal), glm::vec2(0.0f)};
+  }
+  prim.bounds = Bounds{};
+  for (const auto& vert : prim.vertices) prim.bounds.add(vert.position);
+  scene.materials[0].doubleSided = true;  // which winding faces the camera is not what this test is about
+  scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), scale));
+  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  const PlaneGeometry plane{worldPoint, glm::normalize(modelNormal / scale)};
+  RenderSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.hdrFormat = GL_RGBA32F;
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    Renderer renderer(scene, settings);
+    renderer.render();
+    const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, plane), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
+  }
+}
+
+// Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
+// 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
+TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
+  Scene one = facingPlane(testMaterial(), kDistance), many = one;
+  DirectionalLight d;
+  d.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
+  one.lights.push_back({"one", d});
+  d.intensity = 1.0f / 3000.0f;
+  for (int i = 0; i < 3000; ++i) many.lights.push_back({"many", d});
+  RenderSettings settings;
+  settings.width = 48;
+  settings.height = 32;
+  settings.hdrFormat = GL_RGBA32F;
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    Renderer a(one, settings), b(many, settings);
+    a.render();
+    const HdrImage single = a.readHdr();
+    b.render();
+    // fp32 sums of 3000 terms: relative rounding ~3000 x 6e-8.
+    EXPECT_LE(relativeError(b.readHdr(), single, 1e-3).worst, 5e-4) << toString(path);
+  }
+}
+
+// Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
+TEST_F(GLTest, TexturesAreDecodedFromSrgb) {
+  Material m;
+  m.baseColorTexture = 0;
+  m.emissiveTexture = 0;
+  m.emissive = glm::vec3(1.0f);
+  m.ks = glm::vec3(0.0f);
+  Scene scene = facingPlane(m, kDistance);
+  scene.meshes[0].primitives[0].hasTexcoords = true;
+  scene.textures.push_back({"grey", 4, 4, std::vector<std::uint8_t>(4 * 4 * 4, 188), 0, 0, 0, 0});
+  RenderSettings settings;
+  settings.width = 32;
+  settings.height = 24;
+  settings.hdrFormat = GL_RGBA32F;
+  settings.ambient = glm::vec3(1.0f);
+  const double linear = std::pow((188.0 / 255.0 + 0.055) / 1.055, 2.4);
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    Renderer renderer(scene, settings);
+    renderer.render();
+    // emissive (1 x texture) + ambient (rho_a = rho_d = texture, La = 1): twice the linear value.
+    EXPECT_NEAR(renderer.readHdr().at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3) << toString(path);
   }
 }
 

@@ -56,17 +56,25 @@ reference::Incident referenceIncident(const Light& light, const dvec3& p, float 
 }
 
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance) {
+  return referenceImage(scene, settings, PlaneGeometry{dvec3(0, 0, -distance), dvec3(0, 0, 1)});
+}
+
+HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane) {
   HdrImage image{settings.width, settings.height, std::vector<float>(static_cast<std::size_t>(settings.width) * settings.height * 3)};
   const double aspect = static_cast<double>(settings.width) / settings.height;
   const double t = std::tan(static_cast<double>(scene.camera->yfov) / 2.0);
   const dvec3 La = dvec3(settings.ambient.value_or(scene.ambient.value_or(glm::vec3(0.03f))));
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
-      // The centre of pixel (x, y), row 0 at the top, on the plane z = -distance.
+      // The ray through the centre of pixel (x, y), row 0 at the top, meets the plane at p.
       const double ndcX = (x + 0.5) / settings.width * 2.0 - 1.0;
       const double ndcY = 1.0 - (y + 0.5) / settings.height * 2.0;
-      const dvec3 p = dvec3(ndcX * t * aspect, ndcY * t, -1.0) * static_cast<double>(distance);
-      const reference::Surface s = referenceSurface(scene.materials[0], settings, p, dvec3(0, 0, 1));
+      const dvec3 ray(ndcX * t * aspect, ndcY * t, -1.0);
+      const double along = glm::dot(plane.normal, plane.point) / glm::dot(plane.normal, ray);
+      if (!(along > 0.0)) continue;
+      const dvec3 p = ray * along;
+      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal : -plane.normal;  // the side facing the eye
+      const reference::Surface s = referenceSurface(scene.materials[0], settings, p, n);
       dvec3 L = reference::ambient(s, La);
       for (const auto& light : scene.lights) {
         const auto terms = reference::shade(s, referenceIncident(light, p, settings.cutoff));

@@ -10,8 +10,14 @@ namespace illum::test {
 // an identity transform, so view space = world space). Large enough to fill the view.
 Scene facingPlane(const Material& material, float distance);
 
-// The plane of `facingPlane` shaded by the double-precision reference of LIGHTING.md at every pixel
-// centre (row 0 at the top), with the settings' size, model override, ambient and cutoff.
+// A plane through `point` with unit normal `normal` (world = view space), as the reference sees it.
+struct PlaneGeometry {
+  glm::dvec3 point, normal;
+};
+
+// The scene's plane shaded by the double-precision reference of LIGHTING.md at every pixel centre (row 0
+// at the top), with the settings' size, model override, ambient and cutoff; 0 where a ray misses it.
+HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane);
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance);
 
 // The worst relative error max(|gl - ref| / (|ref| + floor)) over all pixels and channels.
