@@ -82,7 +82,12 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       toneMapPass_(std::make_unique<ToneMapPass>()),
       debugViewPass_(std::make_unique<DebugViewPass>()) {
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
-  camera_ = scene.camera ? *scene.camera : Camera::framing(scene.bounds(), aspect);
+  const Bounds bounds = scene.bounds();
+  camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
+  // The depth ramp and position scale of the debug views span the scene's bounds as the camera sees them.
+  const float distance = bounds.valid() ? glm::length(glm::vec3(camera_.view() * glm::vec4(bounds.center(), 1.0f))) : 1.0f;
+  extent_ = bounds.valid() ? std::max(bounds.radius(), 1e-6f) : 1.0f;
+  depthRange_ = glm::vec2(std::max(distance - extent_, 0.0f), distance + extent_);
 }
 
 Renderer::~Renderer() = default;
@@ -103,12 +108,7 @@ void Renderer::render() {
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff);
 
-  // Depth ramp and position scale of the debug views follow the scene's bounds as the camera sees them.
-  const Bounds bounds = scene_.bounds();
-  const float distance = bounds.valid() ? glm::length(glm::vec3(view * glm::vec4(bounds.center(), 1.0f))) : 1.0f;
-  const float radius = bounds.valid() ? std::max(bounds.radius(), 1e-6f) : 1.0f;
-  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view,
-                           glm::vec2(std::max(distance - radius, 0.0f), distance + radius), radius, emptyVao_.id()};
+  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view, depthRange_, extent_, emptyVao_.id()};
 
   if (settings_.path == RenderPath::Forward) {
     forwardPass_->execute(frame);

@@ -40,6 +40,8 @@ private:
   const Scene& scene_;
   RenderSettings settings_;
   Camera camera_;
+  glm::vec2 depthRange_{0.0f};  // debug views: nearest and farthest view distance of the scene
+  float extent_ = 1.0f;         // debug views: scene radius
   ShaderLibrary shaders_;
   GpuScene gpuScene_;
   LightList lights_;

@@ -48,6 +48,17 @@ Material testMaterial() {
   return m;
 }
 
+// Deferred and forward images of `scene` both match the reference of `plane` (2.5e-3: see below).
+void expectBothPathsMatch(const Scene& scene, RenderSettings settings, const PlaneGeometry& plane) {
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, plane), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
+  }
+}
+
+const PlaneGeometry kFacing{glm::dvec3(0, 0, -kDistance), glm::dvec3(0, 0, 1)};
+
 using Param = std::tuple<int, ShadingModel, RenderPath>;
 
 class AnalyticGLTest : public GLTest, public ::testing::WithParamInterface<Param> {};
@@ -56,15 +67,10 @@ TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
   const auto [type, model, path] = GetParam();
   Scene scene = facingPlane(testMaterial(), kDistance);
   scene.lights.push_back(lightOfType(type));
-  RenderSettings settings;
-  settings.width = 96;
-  settings.height = 64;
+  RenderSettings settings = exactSettings(96, 64);
   settings.model = model;
   settings.path = path;
-  settings.hdrFormat = GL_RGBA32F;
-  Renderer renderer(scene, settings);
-  renderer.render();
-  const HdrImage gl = renderer.readHdr();
+  const HdrImage gl = renderHdr(scene, settings);
   const HdrImage ref = referenceImage(scene, settings, kDistance);
   ASSERT_TRUE(allFinite(gl));
   // Forward shades in fp32 from fp32 inputs: a few ulps through pow() and the attenuation (measured:
@@ -99,11 +105,6 @@ INSTANTIATE_TEST_SUITE_P(AllLightsModelsPaths, AnalyticGLTest,
                                             ::testing::Values(RenderPath::Deferred, RenderPath::Forward)),
                          name);
 
-}  // namespace
-}  // namespace illum::test
-
-namespace illum::test {
-namespace {
 
 // A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the front face
 // so the single-sided plane is still drawn, and the normal matrix keeps its normal at +z: the image is
@@ -113,24 +114,9 @@ TEST_F(GLTest, MirroredNodeKeepsFrontFacesAndNormals) {
   scene.lights.push_back(lightOfType(LIGHT_POINT));
   scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   ASSERT_TRUE(scene.instances[0].mirrored());
-  RenderSettings settings;
-  settings.width = 64;
-  settings.height = 48;
-  settings.hdrFormat = GL_RGBA32F;
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-    settings.path = path;
-    Renderer renderer(scene, settings);
-    renderer.render();
-    const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, kDistance), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
-  }
+  expectBothPathsMatch(scene, exactSettings(64, 48), kFacing);
 }
 
-}  // namespace
-}  // namespace illum::test
-
-namespace illum::test {
-namespace {
 
 // A tilted plane under a non-uniform node scale: its normal must go through the normal matrix
 // (inverse transpose), not the model-view matrix, or the lighting tilts the wrong way.
@@ -153,18 +139,7 @@ TEST_F(GLTest, NonUniformScaleUsesTheNormalMatrix) {
   scene.materials[0].doubleSided = true;  // which winding faces the camera is not what this test is about
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), scale));
   scene.lights.push_back(lightOfType(LIGHT_POINT));
-  const PlaneGeometry plane{worldPoint, glm::normalize(modelNormal / scale)};
-  RenderSettings settings;
-  settings.width = 64;
-  settings.height = 48;
-  settings.hdrFormat = GL_RGBA32F;
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-    settings.path = path;
-    Renderer renderer(scene, settings);
-    renderer.render();
-    const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, plane), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
-  }
+  expectBothPathsMatch(scene, exactSettings(64, 48), {worldPoint, glm::normalize(modelNormal / scale)});
 }
 
 // Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
@@ -176,18 +151,11 @@ TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
   one.lights.push_back({"one", d});
   d.intensity = 1.0f / 3000.0f;
   for (int i = 0; i < 3000; ++i) many.lights.push_back({"many", d});
-  RenderSettings settings;
-  settings.width = 48;
-  settings.height = 32;
-  settings.hdrFormat = GL_RGBA32F;
+  RenderSettings settings = exactSettings(48, 32);
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
-    Renderer a(one, settings), b(many, settings);
-    a.render();
-    const HdrImage single = a.readHdr();
-    b.render();
     // fp32 sums of 3000 terms: relative rounding ~3000 x 6e-8.
-    EXPECT_LE(relativeError(b.readHdr(), single, 1e-3).worst, 5e-4) << toString(path);
+    EXPECT_LE(relativeError(renderHdr(many, settings), renderHdr(one, settings), 1e-3).worst, 5e-4) << toString(path);
   }
 }
 
@@ -201,18 +169,13 @@ TEST_F(GLTest, TexturesAreDecodedFromSrgb) {
   Scene scene = facingPlane(m, kDistance);
   scene.meshes[0].primitives[0].hasTexcoords = true;
   scene.textures.push_back({"grey", 4, 4, std::vector<std::uint8_t>(4 * 4 * 4, 188), 0, 0, 0, 0});
-  RenderSettings settings;
-  settings.width = 32;
-  settings.height = 24;
-  settings.hdrFormat = GL_RGBA32F;
+  RenderSettings settings = exactSettings(32, 24);
   settings.ambient = glm::vec3(1.0f);
   const double linear = std::pow((188.0 / 255.0 + 0.055) / 1.055, 2.4);
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
-    Renderer renderer(scene, settings);
-    renderer.render();
     // emissive (1 x texture) + ambient (rho_a = rho_d = texture, La = 1): twice the linear value.
-    EXPECT_NEAR(renderer.readHdr().at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3) << toString(path);
+    EXPECT_NEAR(renderHdr(scene, settings).at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3) << toString(path);
   }
 }
 

@@ -26,24 +26,11 @@ Scene litPlane() {
   return scene;
 }
 
-RenderSettings settingsFor(View view) {
-  RenderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.view = view;
-  s.hdrFormat = GL_RGBA32F;
-  return s;
-}
-
 class DebugViewGLTest : public GLTest {};
 
 TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
   const Scene scene = litPlane();
-  auto hdr = [&](View v) {
-    Renderer r(scene, settingsFor(v));
-    r.render();
-    return r.readHdr();
-  };
+  auto hdr = [&](View v) { return renderHdr(scene, exactSettings(64, 48, v)); };
   const HdrImage final = hdr(View::Final), ambient = hdr(View::Ambient), diffuse = hdr(View::Diffuse), specular = hdr(View::Specular);
   HdrImage sum = ambient;
   double specularEnergy = 0.0;
@@ -62,11 +49,7 @@ TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
 
 TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
   const Scene scene = litPlane();
-  auto ldr = [&](View v) {
-    Renderer r(scene, settingsFor(v));
-    r.render();
-    return r.readLdr();
-  };
+  auto ldr = [&](View v) { return renderLdr(scene, exactSettings(64, 48, v)); };
   // Normal (0, 0, 1) shown as n * 0.5 + 0.5.
   const auto normal = ldr(View::Normal);
   EXPECT_NEAR(normal.at(32, 24)[0], 128, 1);
@@ -94,11 +77,9 @@ TEST_F(DebugViewGLTest, LightCountCountsOverlappingLights) {
   }
   DirectionalLight d;
   scene.lights.push_back({"d", d});
-  Renderer r(scene, settingsFor(View::LightCount));
-  r.render();
-  const HdrImage counts = r.readHdr();
+  const HdrImage counts = renderHdr(scene, exactSettings(64, 48, View::LightCount));
   EXPECT_FLOAT_EQ(counts.at(32, 24)[0], 4.0f);
-  const LdrImage heat = r.readLdr();
+  const LdrImage heat = renderLdr(scene, exactSettings(64, 48, View::LightCount));
   EXPECT_GT(heat.at(32, 24)[0] + heat.at(32, 24)[1] + heat.at(32, 24)[2], 0);
 }
 

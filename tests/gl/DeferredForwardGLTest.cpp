@@ -1,7 +1,7 @@
 // The deferred image equals the per-pixel forward image on real models: the two paths share the vertex
 // shader, material code and lighting functions, and differ only in the G-buffer's precision (RGBA16F).
-#include "render/Renderer.hpp"
 #include "scene/GltfLoader.hpp"
+#include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
@@ -25,9 +25,7 @@ LdrImage renderWith(const Scene& scene, RenderPath path, float exposure) {
   s.path = path;
   s.exposure = exposure;
   s.tonemap = ToneMap::Aces;
-  Renderer renderer(scene, s);
-  renderer.render();
-  return renderer.readLdr();
+  return renderLdr(scene, s);
 }
 
 TEST_P(DeferredForwardGLTest, ImagesAgree) {

@@ -1,7 +1,7 @@
 // Golden images: a change that alters what the engine draws shows up here, with a diff image written
 // next to the test output. Regenerate on purpose with tools/update-goldens.sh, and look at the result.
-#include "render/Renderer.hpp"
 #include "scene/GltfLoader.hpp"
+#include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
@@ -46,10 +46,7 @@ class GoldenGLTest : public GLTest, public ::testing::WithParamInterface<Golden>
 
 TEST_P(GoldenGLTest, MatchesGoldenImage) {
   const Golden& g = GetParam();
-  const Scene scene = loadGltf(g.scene);
-  Renderer renderer(scene, g.settings);
-  renderer.render();
-  const LdrImage actual = renderer.readLdr();
+  const LdrImage actual = renderLdr(loadGltf(g.scene), g.settings);
   const std::filesystem::path file = std::filesystem::path(ILLUM_SOURCE_DIR) / "tests/golden" / (std::string(g.name) + ".png");
   if (std::getenv("ILLUM_UPDATE_GOLDENS")) {
     writePng(actual, file);

@@ -12,14 +12,7 @@ namespace {
 
 constexpr float kDistance = 4.0f;
 
-RenderSettings small(View view = View::Final) {
-  RenderSettings s;
-  s.width = 128;
-  s.height = 96;
-  s.view = view;
-  s.hdrFormat = GL_RGBA32F;
-  return s;
-}
+RenderSettings small() { return exactSettings(128, 96); }
 
 Material plain() {
   Material m;
@@ -37,9 +30,7 @@ struct Coverage {
 
 Coverage coverage(const Scene& scene, RenderSettings settings) {
   settings.view = View::LightCount;
-  Renderer renderer(scene, settings);
-  renderer.render();
-  const HdrImage counts = renderer.readHdr();
+  const HdrImage counts = renderHdr(scene, settings);
   Scene unlit = scene;
   unlit.lights.clear();
   const HdrImage withLight = referenceImage(scene, settings, kDistance);
@@ -95,10 +86,7 @@ TEST_F(LightVolumeGLTest, CameraInsideAVolumeIsStillLitCorrectly) {
   p.intensity = 6.0f;
   p.range = 30.0f;
   scene.lights.push_back({"surrounding point", p});
-  RenderSettings settings = small();
-  Renderer renderer(scene, settings);
-  renderer.render();
-  const RelativeError e = relativeError(renderer.readHdr(), referenceImage(scene, settings, kDistance), 1e-3);
+  const RelativeError e = relativeError(renderHdr(scene, small()), referenceImage(scene, small(), kDistance), 1e-3);
   EXPECT_LE(e.worst, 2.5e-3) << "at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
 }
 

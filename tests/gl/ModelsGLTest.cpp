@@ -1,6 +1,6 @@
 // Every model in shared/assets/gltf loads and renders on both paths without a GL error or a non-finite pixel.
-#include "render/Renderer.hpp"
 #include "scene/GltfLoader.hpp"
+#include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
@@ -18,9 +18,7 @@ TEST_P(ModelsGLTest, RendersFinite) {
     s.width = 64;
     s.height = 48;
     s.path = path;
-    Renderer renderer(scene, s);
-    renderer.render();
-    const HdrImage hdr = renderer.readHdr();
+    const HdrImage hdr = renderHdr(scene, s);
     EXPECT_TRUE(allFinite(hdr)) << toString(path);
     // Geometry was drawn: some pixel holds more than the black background.
     EXPECT_GT(*std::max_element(hdr.rgb.begin(), hdr.rgb.end()), 0.0f) << toString(path);

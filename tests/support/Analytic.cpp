@@ -1,5 +1,7 @@
 #include "support/Analytic.hpp"
 
+#include "render/Renderer.hpp"
+
 #include <cmath>
 
 namespace illum::test {
@@ -83,6 +85,27 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, cons
       for (int c = 0; c < 3; ++c) image.at(x, y)[c] = static_cast<float>(L[c]);
     }
   return image;
+}
+
+RenderSettings exactSettings(int width, int height, View view) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.view = view;
+  s.hdrFormat = GL_RGBA32F;
+  return s;
+}
+
+HdrImage renderHdr(const Scene& scene, const RenderSettings& settings) {
+  Renderer renderer(scene, settings);
+  renderer.render();
+  return renderer.readHdr();
+}
+
+LdrImage renderLdr(const Scene& scene, const RenderSettings& settings) {
+  Renderer renderer(scene, settings);
+  renderer.render();
+  return renderer.readLdr();
 }
 
 RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor) {

@@ -20,6 +20,11 @@ struct PlaneGeometry {
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane);
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance);
 
+// A small frame with an RGBA32F HDR target, so the G-buffer's own precision is the only rounding left.
+RenderSettings exactSettings(int width, int height, View view = View::Final);
+HdrImage renderHdr(const Scene& scene, const RenderSettings& settings);
+LdrImage renderLdr(const Scene& scene, const RenderSettings& settings);
+
 // The worst relative error max(|gl - ref| / (|ref| + floor)) over all pixels and channels.
 struct RelativeError {
   double worst = 0.0;
