@@ -22,12 +22,6 @@ std::string Context::renderer() const {
   return text ? text : "unknown";
 }
 
-int Context::maxTextureSize() const {
-  GLint size = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
-  return size;
-}
-
 void initialiseGl(void* (*getProcAddress)(const char*), std::string_view backendName) {
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(getProcAddress));
   if (version == 0) throw Error(std::string(backendName) + ": could not load OpenGL entry points");

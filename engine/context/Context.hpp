@@ -14,7 +14,6 @@ public:
   virtual ~Context() = default;
   virtual Backend backend() const = 0;
   std::string renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  int maxTextureSize() const;
 
   static std::unique_ptr<Context> create(Backend backend);
   static Backend parseBackend(std::string_view name);  // "osmesa" | "egl"; throws UsageError

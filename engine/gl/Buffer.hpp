@@ -10,8 +10,6 @@ namespace illum::gl {
 class Buffer {
 public:
   Buffer();
-  template <class T>
-  explicit Buffer(std::span<const T> data) : Buffer() { upload(data.data(), data.size_bytes()); }
 
   void upload(const void* data, std::size_t bytes);
   template <class T>

@@ -20,7 +20,6 @@ public:
   void update(const std::vector<Light>& lights, const glm::mat4& view, float cutoff);
 
   const gl::Buffer& buffer() const { return buffer_; }
-  const std::vector<gpu::GpuLight>& packed() const { return packed_; }
   Range directional, spheres, cones;
   int size() const { return static_cast<int>(packed_.size()); }
 

@@ -98,11 +98,7 @@ void Renderer::render() {
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::mat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
-  const gpu::FrameData data{projection,
-                            glm::inverse(projection),
-                            glm::vec4(ambient(), 0.0f),
-                            glm::vec4(settings_.width, settings_.height, 1.0f / settings_.width, 1.0f / settings_.height),
-                            termWeights(settings_.view),
+  const gpu::FrameData data{projection, glm::vec4(ambient(), 0.0f), termWeights(settings_.view),
                             glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1, settings_.toonSpecular, 0, 0)};
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);

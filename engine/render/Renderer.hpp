@@ -29,8 +29,6 @@ public:
   HdrImage readHdr() const;  // linear radiance of the last frame
   LdrImage readLdr() const;  // what a PNG holds
 
-  const RenderSettings& settings() const { return settings_; }
-  const Camera& camera() const { return camera_; }
   const FrameTargets& targets() const { return targets_; }
   glm::vec3 ambient() const;  // La as LIGHTING.md resolves it
 

@@ -74,8 +74,4 @@ const gl::Program& ShaderLibrary::program(const std::string& vertex, const std::
   return build({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}, defines);
 }
 
-const gl::Program& ShaderLibrary::compute(const std::string& file, const std::vector<std::string>& defines) {
-  return build({{GL_COMPUTE_SHADER, file}}, defines);
-}
-
 }  // namespace illum

@@ -21,7 +21,11 @@ std::size_t Scene::triangleCount() const {
 }
 
 const Material& Scene::material(int index) const {
-  static const Material defaultMaterial{.name = "(default)"};
+  static const Material defaultMaterial = [] {
+    Material m;
+    m.name = "(default)";
+    return m;
+  }();
   return index >= 0 && index < static_cast<int>(materials.size()) ? materials[index] : defaultMaterial;
 }
 

@@ -60,8 +60,9 @@ int renderCommand(const std::vector<std::string>& args) {
   glFinish();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   exr ? writeExr(renderer.readHdr(), output) : writePng(renderer.readLdr(), output);
-  log::info("{}: {}x{} {} {} in {:.1f} ms -> {}", scene.source, settings.width, settings.height, toString(settings.path),
-            toString(settings.view), ms, output.string());
+  log::info("{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}", scene.source, settings.width,
+            settings.height, toString(settings.path), toString(settings.view), ms,
+            static_cast<double>(renderer.targets().bytes()) / (1 << 20), output.string());
   return 0;
 }
 
