@@ -9,7 +9,7 @@ namespace {
 constexpr int kFullscreen = 0, kSphere = 1, kCone = 2;  // VOLUME_* in light_volume.vert
 }
 
-LightingPass::LightingPass() : sphere_(unitSphereVolume(2)), cone_(unitConeVolume(24)) {}
+LightingPass::LightingPass() : sphere_(unitSphereVolume(kLightSphereSubdivisions)), cone_(unitConeVolume(kLightConeSegments)) {}
 
 void LightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("LightingPass");

@@ -1,6 +1,8 @@
 #include "render/GpuScene.hpp"
 
 
+#include "util/Log.hpp"
+
 #include <cstddef>
 #include <glm/matrix.hpp>
 
@@ -11,8 +13,12 @@ GLenum orDefault(int value, GLenum fallback) { return value > 0 ? static_cast<GL
 }  // namespace
 
 GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   for (const auto& t : scene.textures) {
-    if (t.rgba.empty()) {
+    if (t.width > maxSize || t.height > maxSize)
+      log::warn("{}: texture '{}' is {}x{}, over this context's {}; it is ignored", scene.source, t.name, t.width, t.height, maxSize);
+    if (t.rgba.empty() || t.width > maxSize || t.height > maxSize) {
       textures_.emplace_back();
       continue;
     }

@@ -31,8 +31,8 @@ bool inside(const std::vector<Plane>& planes, const glm::vec3& p, float slack) {
 }
 
 TEST(VolumeMeshesTest, SphereVolumeEnclosesTheUnitSphereTightly) {
-  const VolumeMesh mesh = unitSphereVolume(2);
-  EXPECT_EQ(mesh.vertices.size(), 320u * 3u);
+  const VolumeMesh mesh = unitSphereVolume(kLightSphereSubdivisions);
+  EXPECT_EQ(mesh.vertices.size(), 20u * 3u * (1u << (2 * kLightSphereSubdivisions)));
   const auto planes = faces(mesh);
   for (const auto& f : planes) EXPECT_GT(f.d, 0.0f) << "a face points inward";
   std::mt19937 rng(7);
@@ -45,7 +45,7 @@ TEST(VolumeMeshesTest, SphereVolumeEnclosesTheUnitSphereTightly) {
 }
 
 TEST(VolumeMeshesTest, ConeVolumeEnclosesTheSpotsSphericalSector) {
-  const VolumeMesh unit = unitConeVolume(24);
+  const VolumeMesh unit = unitConeVolume(kLightConeSegments);
   for (const float outer : {0.1f, 0.6f, 1.2f}) {
     // light_volume.vert: x, y scaled by tan(outer), z along the axis, all by the range (1 here).
     VolumeMesh mesh = unit;
