@@ -16,13 +16,12 @@ namespace {
 
 nlohmann::json describe(const Scene& scene) {
   using nlohmann::json;
-  json lights = {{"point", 0}, {"spot", 0}, {"directional", 0}};
-  int volumes[3] = {0, 0, 0};
+  int types[3] = {0, 0, 0}, volumes[3] = {0, 0, 0};  // by LIGHT_* type, by LightList::Volume
   for (const auto& l : scene.lights) {
-    lights[l.type() == LIGHT_POINT ? "point" : l.type() == LIGHT_SPOT ? "spot" : "directional"] =
-        lights[l.type() == LIGHT_POINT ? "point" : l.type() == LIGHT_SPOT ? "spot" : "directional"].get<int>() + 1;
+    ++types[l.type()];
     ++volumes[static_cast<int>(LightList::volumeOf(l))];
   }
+  const json lights = {{"point", types[LIGHT_POINT]}, {"spot", types[LIGHT_SPOT]}, {"directional", types[LIGHT_DIRECTIONAL]}};
   json materials = json::array();
   std::set<std::string> models;
   for (const auto& m : scene.materials) {
