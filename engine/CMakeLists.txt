@@ -3,13 +3,14 @@ add_library(illum_engine STATIC
   util/Log.cpp
   gl/Buffer.cpp gl/Texture.cpp gl/Framebuffer.cpp gl/Program.cpp gl/RenderState.cpp gl/Debug.cpp
   context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp
-  scene/Light.cpp scene/Material.cpp scene/Camera.cpp scene/Scene.cpp
+  scene/Light.cpp scene/Material.cpp scene/Shapes.cpp scene/Camera.cpp scene/Scene.cpp
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
   render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
   image/Image.cpp
   ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/ForwardGouraudPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/DebugViewPass.cpp)
 
 file(GLOB_RECURSE ILLUM_SHADERS CONFIGURE_DEPENDS

@@ -1,21 +1,13 @@
 #include "passes/ForwardPhongPass.hpp"
 
 #include "gl/Debug.hpp"
-#include "gl/RenderState.hpp"
+#include "passes/ForwardPass.hpp"
 
 namespace illum {
 
 void ForwardPhongPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("ForwardPhongPass");
-  frame.targets.hdrFbo.bind();
-  gl::RenderState{.depthTest = true, .depthFunc = GL_LESS, .depthWrite = true}.apply();
-  const float zero[4] = {0, 0, 0, 0};
-  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, zero);
-  glClearNamedFramebufferfi(frame.targets.hdrFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
-  const auto& program = frame.shaders.program("mesh.vert", "forward_phong.frag");
-  program.set("uLightCount", frame.lights.size());
-  frame.scene.draw(program, frame.view);
+  drawForward(frame, frame.shaders.program("mesh.vert", "forward_phong.frag"));
 }
 
 }  // namespace illum

@@ -13,7 +13,7 @@ void GBufferPass::execute(const FrameContext& frame) {
   for (std::size_t i = 0; i < frame.targets.gbuffer.size(); ++i)
     glClearNamedFramebufferfv(frame.targets.gbufferFbo.id(), GL_COLOR, static_cast<GLint>(i), zero);
   glClearNamedFramebufferfi(frame.targets.gbufferFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  frame.scene.draw(frame.shaders.program("mesh.vert", "gbuffer.frag"), frame.view);
+  frame.scene.draw(frame.shaders.program("mesh.vert", "gbuffer.frag"), frame.view, frame.settings.modelViewNormals);
 }
 
 }  // namespace illum

@@ -73,12 +73,12 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   program.set("uDoubleSided", m.doubleSided ? 1 : 0);
 }
 
-void GpuScene::draw(const gl::Program& program, const glm::mat4& view) const {
+void GpuScene::draw(const gl::Program& program, const glm::mat4& view, bool modelViewNormals) const {
   program.use();
   for (const auto& instance : scene_.instances) {
     const glm::mat4 modelView = view * instance.world;
     program.set("uModelView", modelView);
-    program.set("uNormalMatrix", glm::transpose(glm::inverse(glm::mat3(modelView))));
+    program.set("uNormalMatrix", modelViewNormals ? glm::mat3(modelView) : glm::transpose(glm::inverse(glm::mat3(modelView))));
     for (const auto& primitive : meshes_[instance.mesh]) {
       const bool doubleSided = scene_.material(primitive.material).doubleSided;
       // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is front.

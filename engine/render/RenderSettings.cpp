@@ -26,7 +26,10 @@ const char* nameOf(const std::array<std::pair<const char*, E>, N>& names, E e) {
   return "?";
 }
 
-constexpr std::array<std::pair<const char*, RenderPath>, 2> kPaths{{{"deferred", RenderPath::Deferred}, {"forward", RenderPath::Forward}}};
+constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{{{"deferred", RenderPath::Deferred},
+                                                                   {"forward", RenderPath::Forward},
+                                                                   {"gouraud", RenderPath::Gouraud},
+                                                                   {"gouraud-flat", RenderPath::GouraudFlat}}};
 constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::Final},
                                                                {"albedo", View::Albedo},
                                                                {"normal", View::Normal},

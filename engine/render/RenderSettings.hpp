@@ -8,7 +8,7 @@
 
 namespace illum {
 
-enum class RenderPath { Deferred, Forward };
+enum class RenderPath { Deferred, Forward, Gouraud, GouraudFlat };
 enum class View { Final, Albedo, Normal, Depth, Position, Material, Ambient, Diffuse, Specular, LightCount };
 enum class ToneMap { Clamp, Reinhard, Aces };
 
@@ -24,6 +24,7 @@ struct RenderSettings {
   float cutoff = 1.0f / 256.0f;       // tau: light volumes end where I·max(c)/d^2 falls to it
   bool toonSpecular = true;
   GLenum hdrFormat = GL_RGBA16F;
+  bool modelViewNormals = false;      // the wrong normal transform, for the report's picture only
 
   bool gbufferView() const;           // a view that shows a G-buffer channel, so needs the deferred path
 };

@@ -1,6 +1,7 @@
 #include "render/Renderer.hpp"
 
 #include "passes/DebugViewPass.hpp"
+#include "passes/ForwardGouraudPass.hpp"
 #include "passes/ForwardPhongPass.hpp"
 #include "passes/GBufferPass.hpp"
 #include "passes/LightingPass.hpp"
@@ -65,7 +66,7 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
   if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
                      std::isfinite(s.ambient->r + s.ambient->g + s.ambient->b)))
     throw UsageError("--ambient must be three finite values >= 0");
-  if (s.path == RenderPath::Forward && s.gbufferView())
+  if (s.path != RenderPath::Deferred && s.gbufferView())
     throw UsageError(std::string("--view ") + toString(s.view) + " shows the G-buffer and needs --path deferred");
 }
 
@@ -79,6 +80,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       gbufferPass_(std::make_unique<GBufferPass>()),
       lightingPass_(std::make_unique<LightingPass>()),
       forwardPass_(std::make_unique<ForwardPhongPass>()),
+      gouraudPass_(std::make_unique<ForwardGouraudPass>()),
       toneMapPass_(std::make_unique<ToneMapPass>()),
       debugViewPass_(std::make_unique<DebugViewPass>()) {
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
@@ -106,11 +108,14 @@ void Renderer::render() {
 
   const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view, depthRange_, extent_, emptyVao_.id()};
 
-  if (settings_.path == RenderPath::Forward) {
-    forwardPass_->execute(frame);
-  } else {
-    gbufferPass_->execute(frame);
-    lightingPass_->execute(frame);
+  switch (settings_.path) {
+    case RenderPath::Deferred:
+      gbufferPass_->execute(frame);
+      lightingPass_->execute(frame);
+      break;
+    case RenderPath::Forward: forwardPass_->execute(frame); break;
+    case RenderPath::Gouraud:
+    case RenderPath::GouraudFlat: gouraudPass_->execute(frame); break;
   }
   settings_.gbufferView() ? debugViewPass_->execute(frame) : toneMapPass_->execute(frame);
   glBindVertexArray(0);

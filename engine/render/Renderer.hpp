@@ -15,6 +15,7 @@ namespace illum {
 class GBufferPass;
 class LightingPass;
 class ForwardPhongPass;
+class ForwardGouraudPass;
 class ToneMapPass;
 class DebugViewPass;
 
@@ -49,6 +50,7 @@ private:
   std::unique_ptr<GBufferPass> gbufferPass_;
   std::unique_ptr<LightingPass> lightingPass_;
   std::unique_ptr<ForwardPhongPass> forwardPass_;
+  std::unique_ptr<ForwardGouraudPass> gouraudPass_;
   std::unique_ptr<ToneMapPass> toneMapPass_;
   std::unique_ptr<DebugViewPass> debugViewPass_;
 };

@@ -11,7 +11,7 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage:
-  illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward]
+  illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward|gouraud|gouraud-flat]
                [--model phong|blinn-phong|toon]
                [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]

@@ -1,0 +1,25 @@
+// Gouraud shading, the fragment half: the interpolated light factors times the material's colours.
+#include "common/frame.glsl"
+#include "common/material.glsl"
+
+#ifdef FLAT
+#define INTERPOLATION flat
+#else
+#define INTERPOLATION smooth
+#endif
+
+INTERPOLATION in vec3 vDiffuse[2];
+INTERPOLATION in vec3 vSpecular[2];
+in vec2 vTexcoord;
+
+layout(location = 0) out vec4 outRadiance;
+
+void main() {
+  Surface s;
+  // Only the material's colours are used: the position and normal did their work per vertex.
+  if (!materialSurface(vec3(0.0), vec3(0.0, 0.0, 1.0), vTexcoord, s)) discard;
+  int side = (uDoubleSided != 0 && !gl_FrontFacing) ? 1 : 0;
+  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb +
+                  frame.terms.z * s.kd * vDiffuse[side] + frame.terms.w * s.ks * vSpecular[side];
+  outRadiance = vec4(radiance, 1.0);
+}

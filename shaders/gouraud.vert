@@ -1,0 +1,57 @@
+// Gouraud shading: LIGHTING.md's model evaluated per vertex for every light and interpolated. The vertex
+// sums each light's diffuse and specular factors (Lk·k and Lk·S); gouraud.frag multiplies them by the
+// material's colours, which for an untextured material is the per-vertex colour exactly.
+#include "common/frame.glsl"
+#include "common/lighting.glsl"
+#include "common/material_params.glsl"
+
+#ifdef FLAT
+#define INTERPOLATION flat  // the provoking vertex's value over the whole triangle
+#else
+#define INTERPOLATION smooth
+#endif
+
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aTexcoord;
+
+uniform mat4 uModelView;
+uniform mat3 uNormalMatrix;
+uniform int uLightCount;
+
+// [0]: the front side; [1]: the back side of a double-sided material, whose normal is flipped.
+INTERPOLATION out vec3 vDiffuse[2];
+INTERPOLATION out vec3 vSpecular[2];
+out vec2 vTexcoord;
+invariant gl_Position;
+
+void sumLights(Surface s, out vec3 diffuse, out vec3 specular) {
+  diffuse = vec3(0.0);
+  specular = vec3(0.0);
+  for (int i = 0; i < uLightCount; ++i) {
+    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
+    diffuse += t.diffuse;
+    specular += t.specular;
+  }
+}
+
+void main() {
+  vec4 p = uModelView * vec4(aPosition, 1.0);
+  Surface s;
+  s.p = p.xyz;
+  s.n = safeNormalize(uNormalMatrix * aNormal);
+  s.kd = vec3(1.0);  // unit colours: the factors alone
+  s.ks = vec3(1.0);
+  s.shininess = uShininess;
+  s.model = shadingModel();
+  s.toonBands = uToonBands;
+  sumLights(s, vDiffuse[0], vSpecular[0]);
+  vDiffuse[1] = vec3(0.0);
+  vSpecular[1] = vec3(0.0);
+  if (uDoubleSided != 0) {
+    s.n = -s.n;
+    sumLights(s, vDiffuse[1], vSpecular[1]);
+  }
+  vTexcoord = aTexcoord;
+  gl_Position = frame.projection * p;
+}
