@@ -7,7 +7,7 @@ add_library(illum_engine STATIC
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
   render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
-  image/Image.cpp
+  image/Image.cpp image/ImageMetrics.cpp
   ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/ForwardGouraudPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp

@@ -60,6 +60,22 @@ Primitive makePlane(int divisions, int material) {
   return finish(std::move(p));
 }
 
+Scene shapeScene(Primitive shape, const Material& material, float distance, float yfov) {
+  Scene scene;
+  scene.source = "(generated shape)";
+  shape.material = 0;
+  scene.meshes.push_back({"shape", {std::move(shape)}});
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  scene.materials.push_back(material);
+  Camera camera;
+  camera.world[3] = glm::vec4(0.0f, 0.0f, distance, 1.0f);
+  camera.yfov = yfov;
+  camera.znear = distance * 0.05f;
+  camera.zfar = distance * 10.0f;
+  scene.camera = camera;
+  return scene;
+}
+
 Primitive makeBox(int material) {
   Primitive p;
   p.material = material;

@@ -8,10 +8,10 @@ namespace illum::test {
 
 using glm::dvec3;
 
-Scene facingPlane(const Material& material, float distance) {
+Scene facingPlane(const Material& material, float distance, float halfSize) {
   Scene scene;
   scene.source = "(analytic plane)";
-  const float h = 50.0f * distance;
+  const float h = halfSize > 0.0f ? halfSize : 50.0f * distance;
   Primitive p;
   const glm::vec3 n(0, 0, 1);
   p.vertices = {{{-h, -h, -distance}, n, {0, 0}}, {{h, -h, -distance}, n, {1, 0}},
@@ -65,7 +65,6 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, cons
   HdrImage image{settings.width, settings.height, std::vector<float>(static_cast<std::size_t>(settings.width) * settings.height * 3)};
   const double aspect = static_cast<double>(settings.width) / settings.height;
   const double t = std::tan(static_cast<double>(scene.camera->yfov) / 2.0);
-  const dvec3 La = dvec3(settings.ambient.value_or(scene.ambient.value_or(glm::vec3(0.03f))));
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
       // The ray through the centre of pixel (x, y), row 0 at the top, meets the plane at p.
@@ -76,15 +75,21 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, cons
       if (!(along > 0.0)) continue;
       const dvec3 p = ray * along;
       const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal : -plane.normal;  // the side facing the eye
-      const reference::Surface s = referenceSurface(scene.materials[0], settings, p, n);
-      dvec3 L = reference::ambient(s, La);
-      for (const auto& light : scene.lights) {
-        const auto terms = reference::shade(s, referenceIncident(light, p, settings.cutoff));
-        L += terms.diffuse + terms.specular;
-      }
+      const dvec3 L = referenceRadiance(scene, settings, p, n);
       for (int c = 0; c < 3; ++c) image.at(x, y)[c] = static_cast<float>(L[c]);
     }
   return image;
+}
+
+dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const dvec3& p, const dvec3& n) {
+  const dvec3 La = dvec3(settings.ambient.value_or(scene.ambient.value_or(glm::vec3(0.03f))));
+  const reference::Surface s = referenceSurface(scene.materials[0], settings, p, n);
+  dvec3 L = reference::ambient(s, La);
+  for (const auto& light : scene.lights) {
+    const auto terms = reference::shade(s, referenceIncident(light, p, settings.cutoff));
+    L += terms.diffuse + terms.specular;
+  }
+  return L;
 }
 
 RenderSettings exactSettings(int width, int height, View view) {

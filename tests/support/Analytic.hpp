@@ -8,7 +8,7 @@ namespace illum::test {
 
 // A square plane at z = -distance facing +z (toward the camera at the origin, which looks down -z with
 // an identity transform, so view space = world space). Large enough to fill the view.
-Scene facingPlane(const Material& material, float distance);
+Scene facingPlane(const Material& material, float distance, float halfSize = 0.0f);  // 0: 50 x distance
 
 // A plane through `point` with unit normal `normal` (world = view space), as the reference sees it.
 struct PlaneGeometry {
@@ -34,6 +34,9 @@ struct RelativeError {
 RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor);
 
 // The reference's Surface for a material at a point (the per-pixel rule of LIGHTING.md, no texture).
+// LIGHTING.md's radiance at one point of the scene's material (emissive, ambient and every light).
+glm::dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
+
 reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
 reference::Incident referenceIncident(const Light& light, const glm::dvec3& p, float cutoff);
 
