@@ -112,7 +112,11 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   if (!(p.znear > 0.0) || !std::isfinite(p.znear)) throw Error(where + ": znear must be > 0");
   if (p.zfar != 0.0 && !(p.zfar > p.znear)) throw Error(where + ": zfar must be greater than znear");
   Camera c;
-  c.world = world;
+  // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's camera
+  // sits under a 0.01 root) would otherwise scale every light distance. Keep position and orientation.
+  const glm::vec3 z = glm::normalize(glm::vec3(world[2]));
+  const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(world[1]), z));
+  c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f), world[3]);
   c.yfov = static_cast<float>(p.yfov);
   c.znear = static_cast<float>(p.znear);
   if (p.zfar != 0.0 && std::isfinite(p.zfar)) c.zfar = static_cast<float>(p.zfar);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -134,6 +135,27 @@ TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
   ASSERT_EQ(r.status, 0) << r.output;
   const Difference d = compare(readPng(a), readPng(b), 1);
   EXPECT_LE(d.fractionOver, 0.001) << "max " << d.maxAbs;
+}
+
+TEST(CliTest, ReportWritesEveryImageItLists) {
+  const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "report";
+  std::filesystem::remove_all(dir);
+  const Outcome r = illum("report " + dir.string() + " --model " + quote(sample("models/Duck/glTF/Duck.gltf").string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t images = 0;
+  for (std::size_t pos = 0; (pos = md.find("](report/", pos)) != std::string::npos; ++pos) {
+    const std::string link = md.substr(pos + 2, md.find(')', pos) - pos - 2);
+    const LdrImage image = readPng(dir / link);
+    EXPECT_EQ(image.width, 256) << link;
+    ++images;
+  }
+  EXPECT_GE(images, 30u);
+  for (const char* section : {"## 1.", "## 2.", "## 3.", "## 4.", "## 5.", "## 6.", "normal matrix"})
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  EXPECT_EQ(md.find("nan"), std::string::npos);
+  EXPECT_EQ(illum("report " + dir.string() + " --model /nonexistent.gltf").status, 1);
 }
 
 TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {

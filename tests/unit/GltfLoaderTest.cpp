@@ -39,6 +39,15 @@ TEST(GltfLoaderTest, NoNormalsGivesFlatFrontFacingNormals) {
   }
 }
 
+TEST(GltfLoaderTest, CameraUnderAScaledNodeKeepsARigidView) {
+  // The Duck's camera hangs under a root scaled by 0.01: the view must not scale light distances by 100.
+  const Scene s = loadGltf(asset("gltf/Duck/glTF/Duck.gltf"));
+  ASSERT_TRUE(s.camera);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(glm::length(glm::vec3(s.camera->world[i])), 1.0f, 1e-5f);
+  EXPECT_NEAR(glm::dot(glm::vec3(s.camera->world[0]), glm::vec3(s.camera->world[1])), 0.0f, 1e-5f);
+  EXPECT_NEAR(s.camera->world[3].x, 4.0011f, 1e-3f);  // 400.113 x 0.01: the position keeps the scale
+}
+
 TEST(GltfLoaderTest, MeshSharedByTwoNodesIsLoadedOnce) {
   const Scene s = loadGltf(asset("gltf/SimpleMeshes/glTF/SimpleMeshes.gltf"));
   EXPECT_EQ(s.meshes.size(), 1u);

@@ -17,6 +17,7 @@ constexpr const char* kUsage = R"(usage:
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
                [--no-toon-specular] [--context osmesa|egl] [--verbose]
   illum info SCENE [--json]
+  illum report OUT_DIR [--model FILE] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf or .glb). Exit status: 0 success, 1 error, 2 usage error.
 )";
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "render") return illum::cli::renderCommand(args);
     if (command == "info") return illum::cli::infoCommand(args);
+    if (command == "report") return illum::cli::reportCommand(args);
     throw illum::UsageError("unknown command '" + command + "'");
   } catch (const illum::UsageError& e) {
     illum::log::error("{}", e.what());

@@ -1,0 +1,80 @@
+#include "Gallery.hpp"
+
+#include "render/Renderer.hpp"
+#include "util/Errors.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+
+namespace illum::report {
+
+Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
+  std::error_code ec;
+  std::filesystem::create_directories(outDir_ / "report", ec);
+  if (ec) throw Error("cannot create '" + (outDir_ / "report").string() + "': " + ec.message());
+}
+
+namespace {
+// File names from captions: lower case letters, digits, '-' and '_' only.
+std::string link(const std::string& name) {
+  std::string file;
+  for (const char c : name) file += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? static_cast<char>(std::tolower(c)) : '_';
+  return "report/" + file + ".png";
+}
+}  // namespace
+
+Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene, const RenderSettings& settings) {
+  Renderer renderer(scene, settings);
+  renderer.render();
+  Shot s{renderer.readHdr(), renderer.readLdr(), link(name)};
+  writePng(s.ldr, outDir_ / s.link);
+  written_.push_back(s.link);
+  return s;
+}
+
+std::string Gallery::difference(const std::string& name, const LdrImage& a, const LdrImage& b, int gain) {
+  LdrImage d{a.width, a.height, std::vector<std::uint8_t>(a.rgb.size())};
+  for (std::size_t i = 0; i < a.rgb.size(); ++i)
+    d.rgb[i] = static_cast<std::uint8_t>(std::min(255, gain * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
+  const std::string file = link(name);
+  writePng(d, outDir_ / file);
+  written_.push_back(file);
+  return file;
+}
+
+double Gallery::medianMs(const Scene& scene, const RenderSettings& settings, int frames) {
+  Renderer renderer(scene, settings);
+  renderer.render();  // compiles the shaders
+  glFinish();
+  std::vector<double> ms;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.render();
+    glFinish();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+void Gallery::images(const std::vector<std::pair<std::string, std::string>>& captionedLinks) {
+  std::string header = "|", rule = "|", row = "|";
+  for (const auto& [caption, link] : captionedLinks) {
+    header += " " + caption + " |";
+    rule += "---|";
+    row += " ![" + caption + "](" + link + ") |";
+  }
+  text << header << "\n" << rule << "\n" << row << "\n\n";
+}
+
+void Gallery::save() const {
+  const auto file = outDir_ / "report.md";
+  std::ofstream out(file);
+  out << text.str();
+  if (!out) throw Error("cannot write '" + file.string() + "'");
+}
+
+}  // namespace illum::report
