@@ -30,9 +30,12 @@ void gouraudTermByTerm(Gallery& g) {
          << "The Phong model evaluated in the vertex shader (`shaders/gouraud.vert`) for every light, the colour "
             "interpolated across each triangle. A 24-ring sphere, one point light:\n\n";
   std::vector<std::pair<std::string, std::string>> row;
-  for (const auto& [name, view] : {std::pair{"ambient", View::Ambient}, {"diffuse", View::Diffuse},
-                                   {"specular", View::Specular}, {"all three", View::Final}})
-    row.push_back({name, g.shot(std::string("gouraud_") + toString(view), s, frame(RenderPath::Gouraud, view)).link});
+  for (const auto& [name, view] : {std::pair{"ambient", View::Ambient}, {"diffuse", View::Diffuse}, {"specular", View::Specular}})
+    row.push_back({name + std::string(" alone"), g.shot(std::string("gouraud_") + toString(view), s, frame(RenderPath::Gouraud, view)).link});
+  Scene matte = s;
+  matte.materials[0].ks = glm::vec3(0.0f);
+  row.push_back({"ambient + diffuse", g.shot("gouraud_ambient_diffuse", matte, frame(RenderPath::Gouraud)).link});
+  row.push_back({"+ specular", g.shot("gouraud_final", s, frame(RenderPath::Gouraud)).link});
   g.images(row);
   g.text << "**Which space?** Everything is in view (camera) space: positions by the model-view matrix, normals by "
             "the normal matrix `transpose(inverse(mat3(modelView)))`, lights by the view matrix once per frame on "
