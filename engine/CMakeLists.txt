@@ -3,7 +3,7 @@ add_library(illum_engine STATIC
   util/Log.cpp
   gl/Buffer.cpp gl/Texture.cpp gl/Framebuffer.cpp gl/Program.cpp gl/RenderState.cpp gl/Debug.cpp
   context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp
-  scene/Light.cpp scene/Material.cpp scene/Shapes.cpp scene/Camera.cpp scene/Scene.cpp
+  scene/Light.cpp scene/Material.cpp scene/Shapes.cpp scene/Sun.cpp scene/Animation.cpp scene/LightGenerator.cpp scene/JsonReader.cpp scene/SceneFile.cpp scene/Camera.cpp scene/Scene.cpp
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
   render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp

@@ -7,8 +7,7 @@ namespace illum {
 void drawForward(const FrameContext& frame, const gl::Program& program) {
   frame.targets.hdrFbo.bind();
   gl::RenderState{.depthTest = true, .depthFunc = GL_LESS, .depthWrite = true}.apply();
-  const float zero[4] = {0, 0, 0, 0};
-  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, zero);
+  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, &frame.background.r);
   glClearNamedFramebufferfi(frame.targets.hdrFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   program.set("uLightCount", frame.lights.size());

@@ -14,8 +14,7 @@ LightingPass::LightingPass() : sphere_(unitSphereVolume(kLightSphereSubdivisions
 void LightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("LightingPass");
   frame.targets.hdrFbo.bind();
-  const float zero[4] = {0, 0, 0, 0};
-  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, zero);
+  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, &frame.background.r);
   frame.bindGBuffer();
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   const bool count = frame.settings.view == View::LightCount;

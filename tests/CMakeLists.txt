@@ -20,7 +20,7 @@ target_compile_definitions(illum_test_support PUBLIC
 # *Test: no GL context. *GLTest: an OSMesa context per process (GL errors fail the test).
 add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
-  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp
+  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp
   ${CMAKE_SOURCE_DIR}/tools/illum/Arguments.cpp)
 target_include_directories(illum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/illum)
 target_link_libraries(illum_unit_tests PRIVATE illum_test_support GTest::gtest_main)

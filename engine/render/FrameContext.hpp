@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 namespace illum {
 
@@ -19,6 +20,7 @@ struct FrameContext {
   FrameTargets& targets;
   ShaderLibrary& shaders;
   glm::mat4 view;
+  glm::vec4 background;  // the HDR clear colour: the scene's sky in the final view, else 0
   glm::vec2 depthRange;  // nearest and farthest view distance of the scene bounds (debug views)
   float extent;          // scene radius (debug views)
   GLuint emptyVao;       // core profile needs a VAO bound even for attribute-less draws

@@ -106,7 +106,8 @@ void Renderer::render() {
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff);
 
-  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view, depthRange_, extent_, emptyVao_.id()};
+  const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f), 0.0f);
+  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view, background, depthRange_, extent_, emptyVao_.id()};
 
   switch (settings_.path) {
     case RenderPath::Deferred:

@@ -1,7 +1,9 @@
 #pragma once
+#include "scene/Animation.hpp"
 #include "scene/Bounds.hpp"
 #include "scene/Camera.hpp"
 #include "scene/Light.hpp"
+#include "scene/LightGenerator.hpp"
 #include "scene/Material.hpp"
 
 #include <cstdint>
@@ -57,6 +59,11 @@ struct Scene {
   std::vector<Light> lights;
   std::optional<Camera> camera;
   std::optional<glm::vec3> ambient;  // extras.illum.ambient of the glTF scene
+  glm::vec3 background{0.0f};        // linear radiance where no geometry is (the sky)
+  Animation animation;
+  std::vector<LightGenerator> generators;  // a scene file's; their lights follow the fixed ones
+  std::size_t fixedLights = 0;             // lights before the generated ones
+  std::optional<std::string> defaultPath, defaultModel;  // a scene file's preferred --path and --model
 
   Bounds bounds() const;
   std::size_t triangleCount() const;

@@ -2,7 +2,7 @@
 #include "Commands.hpp"
 #include "render/GBufferLayout.hpp"
 #include "render/LightList.hpp"
-#include "scene/GltfLoader.hpp"
+#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 
 #include <cstdio>
@@ -90,7 +90,7 @@ void printText(const nlohmann::json& j) {
 int infoCommand(const std::vector<std::string>& args) {
   const Arguments a(args, {}, {"--json"});
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
-  const auto j = describe(loadGltf(a.positional()[0]));
+  const auto j = describe(loadScene(a.positional()[0]));
   if (a.flag("--json")) std::printf("%s\n", j.dump(2).c_str());
   else printText(j);
   return 0;

@@ -1,0 +1,251 @@
+#include "scene/SceneFile.hpp"
+
+#include "scene/GltfLoader.hpp"
+#include "scene/JsonReader.hpp"
+#include "scene/Shapes.hpp"
+#include "util/Errors.hpp"
+
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <map>
+
+namespace illum {
+
+namespace {
+
+constexpr float kBig = 1e7f;
+
+glm::mat4 transformOf(const JsonObject& o) {
+  const glm::vec3 position = o.vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f));
+  const glm::vec3 degrees = o.vec3("rotation", -3600.0f, 3600.0f).value_or(glm::vec3(0.0f));
+  const glm::vec3 scale = o.scalarOrVec3("scale", -1e6f, 1e6f).value_or(glm::vec3(1.0f));
+  if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) o.fail("scale", "must not be zero");
+  // Rotations in degrees about x, then y, then z.
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+  m = glm::rotate(m, glm::radians(degrees.z), glm::vec3(0, 0, 1));
+  m = glm::rotate(m, glm::radians(degrees.y), glm::vec3(0, 1, 0));
+  m = glm::rotate(m, glm::radians(degrees.x), glm::vec3(1, 0, 0));
+  return glm::scale(m, scale);
+}
+
+Material materialOf(const JsonObject& o, const std::string& name) {
+  Material m;
+  m.name = name;
+  if (auto c = o.vec3("baseColor", 0.0f, 1e4f)) m.baseColor = glm::vec4(*c, 1.0f);
+  m.kd = o.vec3("kd", 0.0f, 1e4f);
+  m.ks = o.vec3("ks", 0.0f, 1e4f);
+  m.ka = o.vec3("ka", 0.0f, 1e4f);
+  m.emissive = o.vec3("emissive", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
+  m.metallic = static_cast<float>(o.number("metallic", 0.0, 1.0).value_or(0.0));
+  m.roughness = static_cast<float>(o.number("roughness", 0.0, 1.0).value_or(0.5));
+  if (auto s = o.number("shininess", -1e9, 1e9)) m.shininess = static_cast<float>(*s);  // clamped when used
+  if (auto model = o.string("model", {"phong", "blinn-phong", "toon"})) m.model = parseShadingModel(*model);
+  m.toonBands = o.integer("toonBands", 1, 256).value_or(4);
+  m.doubleSided = o.boolean("doubleSided").value_or(false);
+  o.finish();
+  return m;
+}
+
+// Appends a loaded glTF scene under `transform`: meshes, materials, textures and lights (its camera is
+// the scene file's business).
+void merge(Scene& into, Scene part, const glm::mat4& transform) {
+  const int meshes = static_cast<int>(into.meshes.size()), materials = static_cast<int>(into.materials.size()),
+            textures = static_cast<int>(into.textures.size());
+  for (auto& m : part.materials) {
+    if (m.baseColorTexture >= 0) m.baseColorTexture += textures;
+    if (m.emissiveTexture >= 0) m.emissiveTexture += textures;
+  }
+  for (auto& mesh : part.meshes)
+    for (auto& p : mesh.primitives) p.material = p.material >= 0 ? p.material + materials : -1;
+  for (auto& i : part.instances) into.instances.push_back({i.mesh + meshes, transform * i.world});
+  for (auto& light : part.lights) {
+    std::visit([&](auto& l) {
+      if constexpr (requires { l.position; }) l.position = glm::vec3(transform * glm::vec4(l.position, 1.0f));
+      if constexpr (requires { l.direction; }) l.direction = glm::normalize(glm::vec3(transform * glm::vec4(l.direction, 0.0f)));
+    }, light.kind);
+    into.lights.push_back(std::move(light));
+  }
+  std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
+  std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
+  std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
+}
+
+void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials,
+               const std::filesystem::path& dir) {
+  glm::mat4 transform = transformOf(o);
+  // `repeat`: a grid of copies, count [x, y, z] with spacing [x, y, z], centred on the object's position.
+  glm::ivec3 count(1);
+  glm::vec3 spacing(0.0f);
+  if (auto r = o.object("repeat")) {
+    count = glm::ivec3(r->scalarOrVec3("count", 1.0f, 1000.0f).value_or(glm::vec3(1.0f)));
+    spacing = r->vec3("spacing", -kBig, kBig).value_or(glm::vec3(1.0f));
+    r->finish();
+    if (count.x * count.y * count.z > 100000) o.fail("repeat", "more than 100000 copies");
+  }
+  Scene part;
+  if (auto file = o.string("gltf")) {
+    try {
+      part = loadGltf(dir / *file);
+    } catch (const Error& e) {
+      o.fail("gltf", e.what());
+    }
+  } else {
+    const auto shape = o.string("shape", {"sphere", "plane", "box"});
+    if (!shape) o.fail("shape", "each object needs \"gltf\": FILE or \"shape\": sphere|plane|box");
+    int material = -1;
+    if (auto name = o.string("material")) {
+      const auto it = materials.find(*name);
+      if (it == materials.end()) o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
+      material = it->second;
+    }
+    const int rings = o.integer("rings", 2, 1024).value_or(32);
+    const int divisions = o.integer("divisions", 1, 1024).value_or(1);
+    Primitive p = *shape == "sphere" ? makeSphere(rings, 2 * rings, material)
+                  : *shape == "plane" ? makePlane(divisions, material) : makeBox(material);
+    part.meshes.push_back({*shape, {std::move(p)}});
+    part.instances.push_back({0, glm::mat4(1.0f)});
+  }
+  o.finish();
+  // A shape is one mesh, instanced per copy, using the scene's own materials; a glTF part is merged per copy.
+  const bool shape = !o.has("gltf");
+  const int shapeMesh = static_cast<int>(scene.meshes.size());
+  if (shape) scene.meshes.push_back(part.meshes[0]);
+  for (int x = 0; x < count.x; ++x)
+    for (int y = 0; y < count.y; ++y)
+      for (int z = 0; z < count.z; ++z) {
+        const glm::vec3 offset = spacing * (glm::vec3(x, y, z) - (glm::vec3(count) - 1.0f) * 0.5f);
+        const glm::mat4 at = glm::translate(glm::mat4(1.0f), offset) * transform;
+        if (shape) scene.instances.push_back({shapeMesh, at});
+        else merge(scene, part, at);
+      }
+}
+
+Light lightOf(const JsonObject& o) {
+  const auto type = o.string("type", {"point", "spot", "directional"});
+  if (!type) o.fail("type", "expected point|spot|directional");
+  LocalLight base;
+  base.color = o.vec3("color", 0.0f, 1e6f).value_or(glm::vec3(1.0f));
+  base.intensity = static_cast<float>(o.number("intensity", 0.0, 1e9).value_or(1.0));
+  if (auto r = o.number("range", 1e-6, 1e9)) base.range = static_cast<float>(*r);
+  base.position = o.vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f));
+  glm::vec3 direction = o.vec3("direction", -1e6f, 1e6f).value_or(glm::vec3(0.0f, -1.0f, 0.0f));
+  if (auto target = o.vec3("target", -kBig, kBig)) direction = *target - base.position;
+  if (glm::length(direction) < 1e-9f) o.fail("direction", "must not be zero (or equal to the position)");
+  direction = glm::normalize(direction);
+  Light light{o.string("name").value_or(*type), PointLight{}};
+  if (*type == "point") {
+    PointLight p;
+    static_cast<LocalLight&>(p) = base;
+    light.kind = p;
+  } else if (*type == "spot") {
+    SpotLight s;
+    static_cast<LocalLight&>(s) = base;
+    s.direction = direction;
+    s.outerCone = static_cast<float>(o.number("outer", 0.0, 1.5707964).value_or(0.785398));
+    s.innerCone = static_cast<float>(o.number("inner", 0.0, s.outerCone).value_or(0.0));
+    s.exponent = static_cast<float>(o.number("exponent", 0.0, 1e4).value_or(0.0));
+    light.kind = s;
+  } else {
+    DirectionalLight d;
+    static_cast<LightColor&>(d) = base;
+    d.direction = direction;
+    light.kind = d;
+  }
+  o.finish();
+  return light;
+}
+
+LightGenerator generatorOf(const JsonObject& o) {
+  LightGenerator g;
+  g.grid = *o.string("generate", {"grid", "random"}) == "grid";
+  g.count = o.integer("count", 1, 1 << 20).value_or(16);
+  g.type = o.string("type", {"point", "spot"}).value_or("point") == "spot" ? LIGHT_SPOT : LIGHT_POINT;
+  g.seed = static_cast<unsigned>(o.integer("seed", 0, 1 << 30).value_or(1));
+  g.min = o.vec3("min", -kBig, kBig).value_or(glm::vec3(-1.0f));
+  g.max = o.vec3("max", -kBig, kBig).value_or(glm::vec3(1.0f));
+  if (auto r = o.number("range", 1e-6, 1e9)) g.range = static_cast<float>(*r);
+  g.intensity = static_cast<float>(o.number("intensity", 0.0, 1e9).value_or(1.0));
+  g.color = o.vec3("color", 0.0f, 1e6f).value_or(glm::vec3(1.0f));
+  g.colorSpread = static_cast<float>(o.number("colorSpread", 0.0, 1.0).value_or(0.0));
+  g.spotOuter = static_cast<float>(o.number("outer", 0.0, 1.5707964).value_or(0.6));
+  g.spotInner = static_cast<float>(o.number("inner", 0.0, g.spotOuter).value_or(g.spotOuter * 0.7));
+  if (auto orbit = o.object("orbit")) {
+    g.orbitRadius = static_cast<float>(orbit->number("radius", 0.0, 1e6).value_or(1.0));
+    g.orbitPeriod = static_cast<float>(orbit->number("period", 0.01, 1e6).value_or(10.0));
+    orbit->finish();
+  }
+  o.finish();
+  return g;
+}
+
+}  // namespace
+
+Scene loadScene(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file) : loadGltf(file);
+}
+
+Scene loadSceneFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error("cannot read '" + file.string() + "': no such file");
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  if (json.is_discarded()) throw Error(file.string() + ": not valid JSON");
+  const JsonObject root(json, "", file.string());
+  const auto dir = file.parent_path();
+  Scene scene;
+  scene.source = file.string();
+  std::map<std::string, int> materials;
+  for (const auto& [name, m] : root.members("materials")) {
+    materials[name] = static_cast<int>(scene.materials.size());
+    scene.materials.push_back(materialOf(m, name));
+  }
+  for (const auto& o : root.objects("objects")) addObject(scene, o, materials, dir);
+  for (const auto& l : root.objects("lights"))
+    if (l.has("generate")) scene.generators.push_back(generatorOf(l));
+    else scene.lights.push_back(lightOf(l));
+  if (auto s = root.object("sun")) {
+    Sun sun;
+    sun.period = static_cast<float>(s->number("period", 0.01, 1e7).value_or(24.0));
+    sun.intensity = static_cast<float>(s->number("intensity", 0.0, 1e6).value_or(3.0));
+    if (auto a = s->vec3("axis", -1.0f, 1.0f)) sun.axis = glm::normalize(*a);
+    if (auto r = s->vec3("sunrise", -1.0f, 1.0f)) sun.sunrise = glm::normalize(*r);
+    if (auto a = s->vec3("dayAmbient", 0.0f, 1e3f)) sun.dayAmbient = *a;
+    if (auto a = s->vec3("nightAmbient", 0.0f, 1e3f)) sun.nightAmbient = *a;
+    s->finish();
+    scene.animation.sun = sun;
+    scene.animation.sunLight = static_cast<int>(scene.lights.size());
+    scene.lights.push_back({"sun", DirectionalLight{}});
+  }
+  scene.fixedLights = scene.lights.size();
+  for (const auto& g : scene.generators) generateLights(scene, g);
+  scene.ambient = root.vec3("ambient", 0.0f, 1e3f);
+  scene.background = root.vec3("background", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
+  scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
+  scene.defaultModel = root.string("model", {"phong", "blinn-phong", "toon"});
+  if (auto c = root.object("camera")) {
+    Camera camera;
+    const glm::vec3 eye = c->vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f, 0.0f, 5.0f));
+    const glm::vec3 target = c->vec3("target", -kBig, kBig).value_or(glm::vec3(0.0f));
+    if (glm::length(target - eye) < 1e-6f) c->fail("target", "must differ from the position");
+    const glm::vec3 forward = glm::normalize(target - eye);
+    const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    camera.world = glm::inverse(glm::lookAt(eye, target, up));
+    camera.yfov = static_cast<float>(c->number("yfov", 0.01, 3.1).value_or(0.8));
+    camera.znear = static_cast<float>(c->number("znear", 1e-6, 1e6).value_or(0.1));
+    if (auto far = c->number("zfar", camera.znear * 1.0001, 1e12)) camera.zfar = static_cast<float>(*far);
+    c->finish();
+    scene.camera = camera;
+  }
+  if (auto t = root.number("time", -1e9, 1e9)) animate(scene, static_cast<float>(*t));
+  else animate(scene, 0.0f);
+  root.finish();
+  return scene;
+}
+
+void regenerateLights(Scene& scene, float countScale) {
+  scene.lights.resize(scene.fixedLights);
+  std::erase_if(scene.animation.orbits, [&](const LightOrbit& o) { return o.light >= static_cast<int>(scene.fixedLights); });
+  for (const auto& g : scene.generators) generateLights(scene, g, countScale);
+}
+
+}  // namespace illum

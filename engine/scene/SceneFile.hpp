@@ -1,0 +1,16 @@
+#pragma once
+#include "scene/Scene.hpp"
+
+#include <filesystem>
+
+namespace illum {
+
+// Loads a scene: a glTF file (.gltf, .glb) or a scene file (.scene.json, documented in the README) that
+// composes glTF files, shapes, lights, light generators, the sun, the ambient and the camera.
+Scene loadScene(const std::filesystem::path& file);
+Scene loadSceneFile(const std::filesystem::path& file);
+
+// Drops the generated lights and generates them again with `countScale` (the viewer's L and Shift+L).
+void regenerateLights(Scene& scene, float countScale);
+
+}  // namespace illum

@@ -1,0 +1,106 @@
+#include "scene/SceneFile.hpp"
+#include "support/Models.hpp"
+#include "util/Errors.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace illum::test {
+namespace {
+
+std::filesystem::path write(const std::string& name, const std::string& json) {
+  const auto path = std::filesystem::temp_directory_path() / ("illum_" + name + ".scene.json");
+  std::ofstream(path) << json;
+  return path;
+}
+
+std::string failure(const std::filesystem::path& file) {
+  try {
+    loadScene(file);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+struct BadCase {
+  const char* name;
+  const char* json;
+  const char* message;  // expected after "FILE: "
+};
+
+const BadCase kBad[] = {
+    {"typo", R"({"objetcs": []})", "objetcs: unknown key (expected one of:"},
+    {"ambient", R"({"ambient": "grey"})", "ambient: expected [x, y, z]"},
+    {"intensity", R"({"lights": [{"type": "point", "intensity": "bright"}]})", "lights[0].intensity: expected a number"},
+    {"negative", R"({"lights": [{"type": "point", "intensity": -1}]})", "lights[0].intensity: expected a number in [0,"},
+    {"lighttype", R"({"lights": [{"type": "area"}]})", "lights[0].type: expected point|spot|directional"},
+    {"shape", R"({"objects": [{"shape": "cone"}]})", "objects[0].shape: expected sphere|plane|box"},
+    {"noshape", R"({"objects": [{"position": [0, 0, 0]}]})", "objects[0].shape: each object needs"},
+    {"material", R"({"objects": [{"shape": "box", "material": "nope"}]})", "objects[0].material: no material named \"nope\""},
+    {"kd", R"({"materials": {"red": {"kd": [1, 0]}}})", "materials.red.kd: expected [x, y, z]"},
+    {"matkey", R"({"materials": {"red": {"colour": [1, 0, 0]}}})", "materials.red.colour: unknown key"},
+    {"generator", R"({"lights": [{"generate": "spiral"}]})", "lights[0].generate: expected grid|random"},
+    {"count", R"({"lights": [{"generate": "random", "count": 2.5}]})", "lights[0].count: expected a whole number"},
+    {"orbit", R"({"lights": [{"generate": "random", "orbit": {"speed": 2}}]})", "lights[0].orbit.speed: unknown key"},
+    {"sun", R"({"sun": {"period": 0}})", "sun.period: expected a number in [0.01,"},
+    {"camera", R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})", "camera.target: must differ"},
+    {"path", R"({"path": "raytraced"})", "path: expected deferred|forward|gouraud|gouraud-flat"},
+    {"scale", R"({"objects": [{"shape": "box", "scale": 0}]})", "objects[0].scale: must not be zero"},
+    {"gltf", R"({"objects": [{"gltf": "missing.gltf"}]})", "missing.gltf': no such file"},
+    {"notjson", R"({"objects": [)", "not valid JSON"},
+    {"notobject", R"([1, 2])", "the scene must be an object"},
+};
+
+class SceneFileErrorTest : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SceneFileErrorTest, NamesTheFileTheKeyAndWhatWasExpected) {
+  const BadCase c = GetParam();
+  const auto file = write(c.name, c.json);
+  const std::string what = failure(file);
+  EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+  EXPECT_NE(what.find(c.message), std::string::npos) << what;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, SceneFileErrorTest, ::testing::ValuesIn(kBad),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SceneFileTest, EverySampleLoads) {
+  const std::pair<const char*, std::size_t> samples[] = {
+      {"tp3.scene.json", 1}, {"many_lights.scene.json", 400}, {"sun.scene.json", 4}, {"spots.scene.json", 4}};
+  for (const auto& [name, lights] : samples) {
+    const Scene s = loadScene(sample(name));
+    EXPECT_EQ(s.lights.size(), lights) << name;
+    EXPECT_TRUE(s.camera) << name;
+    EXPECT_GT(s.triangleCount(), 1000u) << name;
+  }
+  EXPECT_GT(loadScene(sample("many_lights.scene.json")).triangleCount(), 20000u);  // a field of objects
+}
+
+TEST(SceneFileTest, ObjectsLightsAndGeneratorsAreBuiltAsWritten) {
+  const auto file = write("good", R"({
+    "materials": {"red": {"kd": [0.8, 0.1, 0.1], "shininess": 40, "model": "toon"}},
+    "objects": [{"shape": "sphere", "rings": 8, "material": "red", "position": [1, 2, 3], "scale": 2,
+                 "repeat": {"count": [3, 1, 2], "spacing": [4, 0, 4]}}],
+    "lights": [{"type": "spot", "position": [0, 5, 0], "target": [0, 0, 0], "inner": 0.2, "outer": 0.4, "exponent": 3},
+               {"generate": "grid", "count": 3, "min": [-1, 1, -1], "max": [1, 1, 1], "range": 2,
+                "orbit": {"radius": 0.5, "period": 4}}],
+    "path": "forward", "model": "blinn-phong", "time": 0})");
+  Scene s = loadScene(file);
+  ASSERT_EQ(s.instances.size(), 6u);
+  EXPECT_FLOAT_EQ(s.instances[0].world[0][0], 2.0f);
+  EXPECT_FLOAT_EQ(s.instances[0].world[3].x, 1.0f - 4.0f);  // copies centred on the position
+  EXPECT_EQ(s.materials[0].model, ShadingModel::Toon);
+  ASSERT_EQ(s.lights.size(), 1u + 9u);
+  const auto& spot = std::get<SpotLight>(s.lights[0].kind);
+  EXPECT_NEAR(spot.direction.y, -1.0f, 1e-6f);
+  EXPECT_FLOAT_EQ(spot.exponent, 3.0f);
+  EXPECT_EQ(s.animation.orbits.size(), 9u);
+  EXPECT_EQ(*s.defaultPath, "forward");
+  regenerateLights(s, 4.0f);  // a grid doubles each side
+  EXPECT_EQ(s.lights.size(), 1u + 36u);
+  EXPECT_EQ(s.animation.orbits.size(), 36u);
+}
+
+}  // namespace
+}  // namespace illum::test

@@ -1,0 +1,36 @@
+#include "RenderOptions.hpp"
+
+#include "render/Renderer.hpp"
+#include "util/Errors.hpp"
+
+namespace illum::cli {
+
+const std::vector<std::string> kFrameOptions = {"--size", "--path", "--model", "--view", "--exposure", "--tonemap",
+                                                "--ambient", "--cutoff", "--context", "--time"};
+const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--verbose"};
+
+RenderSettings frameSettings(const Arguments& a) {
+  RenderSettings s;
+  if (auto size = a.size("--size")) std::tie(s.width, s.height) = *size;
+  if (auto v = a.value("--path")) s.path = parsePath(*v);
+  if (auto v = a.value("--model")) {
+    s.model = parseShadingModel(*v);
+    if (!s.model) throw UsageError("--model must be phong|blinn-phong|toon, not '" + *v + "'");
+  }
+  if (auto v = a.value("--view")) s.view = parseView(*v);
+  if (auto v = a.number("--exposure")) s.exposure = *v;
+  if (auto v = a.value("--tonemap")) s.tonemap = parseToneMap(*v);
+  s.ambient = a.triple("--ambient");
+  if (auto v = a.number("--cutoff")) s.cutoff = *v;
+  s.toonSpecular = !a.flag("--no-toon-specular");
+  Renderer::validate(s, 1 << 30);  // the context's own size limit is checked once it exists
+  return s;
+}
+
+void applySceneDefaults(RenderSettings& settings, const Scene& scene, const Arguments& a) {
+  if (!a.value("--path") && scene.defaultPath) settings.path = parsePath(*scene.defaultPath);
+  if (!a.value("--model") && scene.defaultModel) settings.model = parseShadingModel(*scene.defaultModel);
+  Renderer::validate(settings, 1 << 30);
+}
+
+}  // namespace illum::cli

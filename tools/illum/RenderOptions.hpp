@@ -1,0 +1,19 @@
+#pragma once
+#include "Arguments.hpp"
+#include "render/RenderSettings.hpp"
+#include "scene/Scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace illum::cli {
+
+// The options `render` and `view` share: what a frame looks like.
+extern const std::vector<std::string> kFrameOptions;  // take a value
+extern const std::vector<std::string> kFrameFlags;
+
+RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
+// A scene file's "path" and "model" apply where the command line gave none.
+void applySceneDefaults(RenderSettings& settings, const Scene& scene, const Arguments& a);
+
+}  // namespace illum::cli
