@@ -20,6 +20,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 include(cmake/Glad.cmake)
 include(cmake/EmbedShaders.cmake)

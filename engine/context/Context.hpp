@@ -6,10 +6,11 @@
 namespace illum {
 
 // An OpenGL 4.5 core context made current on this thread, with the glad loader initialised.
-// Headless backends render into the engine's own framebuffers; a window backend adds presentation.
+// Headless backends (OSMesa, EGL) render into the engine's own framebuffers; the window backend
+// (GlfwWindow) adds a window to present them in.
 class Context {
 public:
-  enum class Backend { OSMesa, EGL };
+  enum class Backend { OSMesa, EGL, GLFW };
 
   virtual ~Context() = default;
   virtual Backend backend() const = 0;

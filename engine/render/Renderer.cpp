@@ -94,6 +94,12 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 
 Renderer::~Renderer() = default;
 
+void Renderer::setSettings(const RenderSettings& settings) {
+  const bool resize = settings.width != settings_.width || settings.height != settings_.height || settings.hdrFormat != settings_.hdrFormat;
+  settings_ = checked(settings);
+  if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat);
+}
+
 glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
 
 void Renderer::render() {

@@ -27,6 +27,10 @@ public:
   ~Renderer();
 
   void render();
+  void setCamera(const Camera& camera) { camera_ = camera; }
+  void setSettings(const RenderSettings& settings);  // new targets only when the size or format changes
+  const RenderSettings& settings() const { return settings_; }
+  const Camera& camera() const { return camera_; }
   HdrImage readHdr() const;  // linear radiance of the last frame
   LdrImage readLdr() const;  // what a PNG holds
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -23,9 +24,7 @@ struct Outcome {
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-Outcome illum(const std::string& args) {
-  // stderr joins stdout first, so an argument list may still send it elsewhere.
-  const std::string command = std::string(ILLUM_BINARY) + " 2>&1 " + args;
+Outcome run(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   Outcome run{-1, ""};
   std::array<char, 4096> buffer{};
@@ -34,6 +33,9 @@ Outcome illum(const std::string& args) {
   run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return run;
 }
+
+// stderr joins stdout first, so an argument list may still send it elsewhere.
+Outcome illum(const std::string& args) { return run(std::string(ILLUM_BINARY) + " 2>&1 " + args); }
 
 std::filesystem::path out(const std::string& name) {
   const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "cli";
@@ -158,6 +160,39 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
   EXPECT_EQ(illum("report " + dir.string() + " --model /nonexistent.gltf").status, 1);
 }
 
+// The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static scene and
+// for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa builds): at most 0.5% of
+// pixels may differ by more than 2 levels.
+TEST(CliTest, ViewerShowsWhatRenderWrites) {
+  for (const std::string& args : {quote(sample("tp3.scene.json").string()), quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
+    const auto shot = out("view.png"), rendered = out("render.png");
+    const Outcome v = run("xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
+                          " --size 160x120 --frames 3 --screenshot " + shot.string() + " 2>&1");
+    ASSERT_EQ(v.status, 0) << v.output;
+    ASSERT_EQ(illum("render " + args + " --size 160x120 -o " + rendered.string()).status, 0);
+    const LdrImage a = readPng(shot), b = readPng(rendered);
+    ASSERT_EQ(a.width, 160);
+    ASSERT_EQ(a.height, 120);
+    const Difference d = compare(a, b, 2);
+    EXPECT_LE(d.fractionOver, 0.005) << args << ": max " << d.maxAbs << "; " << writeDiff(a, b, "viewer");
+    EXPECT_GT(*std::max_element(a.rgb.begin(), a.rgb.end()), 100);
+  }
+  EXPECT_EQ(illum("view " + kSample + " --screenshot x.png").status, 2);  // a screenshot needs --frames
+}
+
+TEST(CliTest, RenderWritesATimedSequence) {
+  const auto first = out("day_0000.png"), last = out("day_0003.png");
+  const Outcome r = illum("render " + quote(sample("sun.scene.json").string()) + " -o " + out("day.png").string() +
+                          " --size 48x32 --frames 4 --fps 0.2 --time 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(first));
+  EXPECT_TRUE(std::filesystem::exists(last));
+  // 2 s (morning) and 17 s (night, period 20): the night frame is darker.
+  auto mean = [](const LdrImage& i) { return std::accumulate(i.rgb.begin(), i.rgb.end(), 0.0) / i.rgb.size(); };
+  EXPECT_GT(mean(readPng(first)), 2.0 * mean(readPng(last)));
+  EXPECT_EQ(illum("render " + kBox + " -o x.png --frames 0").status, 2);
+}
+
 TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   Outcome r = illum("info " + kBox + " --json");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -168,6 +203,8 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   const auto lamp = nlohmann::json::parse(r.output);
   EXPECT_EQ(lamp["lights"]["point"], 5);
   EXPECT_EQ(lamp["frame"]["lightDraws"]["spheres"], 5);
+  r = illum("info " + quote(sample("many_lights.scene.json").string()) + " --json");
+  EXPECT_EQ(nlohmann::json::parse(r.output)["lights"]["point"], 400);
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;

@@ -8,5 +8,6 @@ namespace illum::cli {
 int renderCommand(const std::vector<std::string>& args);
 int infoCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
+int viewCommand(const std::vector<std::string>& args);
 
 }  // namespace illum::cli

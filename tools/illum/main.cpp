@@ -15,10 +15,11 @@ constexpr const char* kUsage = R"(usage:
                [--model phong|blinn-phong|toon]
                [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
-               [--no-toon-specular] [--context osmesa|egl] [--verbose]
+               [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
+  illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
   illum report OUT_DIR [--model FILE] [--context osmesa|egl]
-SCENE is a glTF 2.0 file (.gltf or .glb). Exit status: 0 success, 1 error, 2 usage error.
+SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
 )";
 
 }  // namespace
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (command == "render") return illum::cli::renderCommand(args);
     if (command == "info") return illum::cli::infoCommand(args);
     if (command == "report") return illum::cli::reportCommand(args);
+    if (command == "view") return illum::cli::viewCommand(args);
     throw illum::UsageError("unknown command '" + command + "'");
   } catch (const illum::UsageError& e) {
     illum::log::error("{}", e.what());

@@ -1,0 +1,104 @@
+#include "Viewer.hpp"
+
+#include "Controls.hpp"
+#include "context/GlfwWindow.hpp"
+#include "render/Renderer.hpp"
+#include "util/Log.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+
+namespace illum::viewer {
+
+namespace {
+
+// The window's back buffer as an image (read before the swap).
+LdrImage readBackBuffer(int width, int height) {
+  LdrImage image{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
+  std::vector<std::uint8_t> rows(image.rgb.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * stride), stride,
+                image.rgb.begin() + static_cast<std::ptrdiff_t>(y * stride));
+  return image;
+}
+
+float sceneRadius(const Scene& scene) {
+  const Bounds b = scene.bounds();
+  return b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
+}
+
+}  // namespace
+
+void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options) {
+  GlfwWindow window(initial.width, initial.height, "illum: " + scene.source);
+  Renderer renderer(scene, initial);
+  const float radius = sceneRadius(scene);
+  const Camera sceneCamera = renderer.camera();
+  const float distance = glm::length(glm::vec3(sceneCamera.view() * glm::vec4(scene.bounds().center(), 1.0f)));
+  OrbitCamera camera = OrbitCamera::from(sceneCamera, scene.bounds().valid() ? distance : radius * 3.0f);
+  ViewerState state{initial};
+  state.step = radius * 0.02f;
+
+  window.setCallbacks({[&](int key, int mods) {
+                         if (auto action = actionFor(key, mods)) apply(*action, state, scene, camera);
+                       },
+                       [&](double dx, double dy, bool dragging) {
+                         if (dragging) camera.orbit(static_cast<float>(dx) * 0.005f, static_cast<float>(dy) * 0.005f);
+                       },
+                       [&](double dy) { camera.zoom(static_cast<float>(dy)); }});
+  if (options.frames == 0) std::fputs(keyHelp(), stdout);
+
+  float time = options.time;
+  double averageMs = 0.0;
+  auto last = std::chrono::steady_clock::now(), titled = last;
+  int screenshots = 0, frame = 0;
+  for (; !window.shouldClose(); ++frame) {
+    window.pollEvents();
+    if (state.quit) break;
+    if (state.help) std::fputs(keyHelp(), stdout), state.help = false;
+    if (state.resetCamera) camera = OrbitCamera::from(sceneCamera, distance), state.resetCamera = false;
+
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+    averageMs = frame == 0 ? ms : 0.9 * averageMs + 0.1 * ms;
+    if (options.frames == 0 && !state.sunPaused) time += static_cast<float>(ms / 1000.0) * state.sunSpeed;
+    animate(scene, time);
+
+    const auto [w, h] = window.framebufferSize();
+    if (w > 0 && h > 0) {
+      state.settings.width = w;
+      state.settings.height = h;
+    }
+    renderer.setSettings(state.settings);
+    renderer.setCamera(camera.camera());
+    renderer.render();
+    glBlitNamedFramebuffer(renderer.targets().ldrFbo.id(), 0, 0, 0, state.settings.width, state.settings.height, 0, 0,
+                           state.settings.width, state.settings.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+
+    const bool last = options.frames > 0 && frame + 1 >= options.frames;
+    if (state.screenshot || (last && options.screenshot)) {
+      const auto file = last && options.screenshot ? *options.screenshot
+                                                   : std::filesystem::path(fmt::format("illum-screenshot-{:03d}.png", screenshots++));
+      writePng(readBackBuffer(state.settings.width, state.settings.height), file);
+      log::info("screenshot -> {}", file.string());
+      state.screenshot = false;
+    }
+    window.swapBuffers();
+    if (now - titled > std::chrono::milliseconds(500)) {
+      window.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs, describe(state, scene), time));
+      titled = now;
+    }
+    if (last) break;
+  }
+  log::info("{} frames at {}x{}, {:.1f} ms a frame (running average)", frame + 1, state.settings.width,
+            state.settings.height, averageMs);
+}
+
+}  // namespace illum::viewer
