@@ -13,3 +13,13 @@ for view in albedo normal depth material ambient diffuse specular light-count; d
 done
 $illum render samples/spot_and_sun.gltf -o "$out/model_toon.png" --size 288x192 --model toon
 $illum render samples/spot_and_sun.gltf -o "$out/model_blinn-phong.png" --size 288x192 --model blinn-phong
+for s in tp3 many_lights sun spots; do
+  $illum render "samples/$s.scene.json" -o "$out/sample_$s.png" --size 480x300
+done
+$illum render samples/many_lights.scene.json -o "$out/sample_many_lights_count.png" --size 480x300 --view light-count
+for t in 1 5 9 12; do
+  $illum render samples/sun.scene.json -o "$out/sun_t$t.png" --size 240x150 --time "$t"
+done
+# The window path: a screenshot of `illum view` (needs an X server; Xvfb stands in for one).
+xvfb-run -a -s "-screen 0 1280x1024x24" $illum view samples/many_lights.scene.json --size 480x300 --frames 5 \
+  --time 3 --screenshot "$out/viewer_many_lights.png"

@@ -142,7 +142,7 @@ TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
 TEST(CliTest, ReportWritesEveryImageItLists) {
   const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "report";
   std::filesystem::remove_all(dir);
-  const Outcome r = illum("report " + dir.string() + " --model " + quote(sample("models/Duck/glTF/Duck.gltf").string()));
+  const Outcome r = illum("report " + dir.string() + " --samples " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples"));
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(dir / "report.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -157,7 +157,7 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
   for (const char* section : {"## 1.", "## 2.", "## 3.", "## 4.", "## 5.", "## 6.", "normal matrix"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
   EXPECT_EQ(md.find("nan"), std::string::npos);
-  EXPECT_EQ(illum("report " + dir.string() + " --model /nonexistent.gltf").status, 1);
+  EXPECT_EQ(illum("report " + dir.string() + " --samples /nonexistent").status, 1);
 }
 
 // The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static scene and

@@ -11,11 +11,13 @@
 namespace illum::cli {
 
 int reportCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--model", "--context"}, {});
+  const Arguments a(args, {"--samples", "--context"}, {});
   if (a.positional().size() != 1) throw UsageError("report takes one OUT_DIR");
-  const std::filesystem::path model = a.value("--model").value_or("samples/models/Duck/glTF/Duck.gltf");
-  if (!std::filesystem::is_regular_file(model))
-    throw Error("the report's model '" + model.string() + "' is missing (run from the repository root, or pass --model)");
+  const std::filesystem::path samples = a.value("--samples").value_or("samples");
+  const auto model = samples / "models/Duck/glTF/Duck.gltf", sun = samples / "sun.scene.json";
+  for (const auto& file : {model, sun})
+    if (!std::filesystem::is_regular_file(file))
+      throw Error("the report needs '" + file.string() + "' (run it from the repository root, or pass --samples DIR)");
   const auto context = Context::create(Context::parseBackend(a.value("--context").value_or("osmesa")));
 
   report::Gallery g(a.positional()[0]);
@@ -28,7 +30,7 @@ int reportCommand(const std::vector<std::string>& args) {
   report::blinnPhongAgainstPhong(g);
   report::toonShading(g, model);
   report::lightTypes(g);
-  report::manyLightsAndSun(g);
+  report::manyLightsAndSun(g, sun);
   report::normalMatrix(g);
   g.save();
   log::info("wrote {}/report.md and {} images", a.positional()[0], g.written().size());

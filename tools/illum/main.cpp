@@ -18,7 +18,7 @@ constexpr const char* kUsage = R"(usage:
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
-  illum report OUT_DIR [--model FILE] [--context osmesa|egl]
+  illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
 )";
 

@@ -1,6 +1,7 @@
 // Exercises 5 and 6 (light types, many lights and a sun) and the normal-matrix picture.
 #include "Sections.hpp"
 
+#include "scene/SceneFile.hpp"
 #include "scene/Shapes.hpp"
 
 #include <algorithm>
@@ -56,7 +57,7 @@ void lightTypes(Gallery& g) {
             {"spot: KHR inner 0.2, outer 0.45", g.shot("light_spot_khr", tiltedPlane({"KHR spot", spotAt(above, {0, 0, 0}, 0.2f, 0.45f, 0.0f)}), frameOf).link}});
 }
 
-void manyLightsAndSun(Gallery& g) {
+void manyLightsAndSun(Gallery& g, const std::filesystem::path& sunScene) {
   Scene scene;
   scene.source = "(report: many lights)";
   Material floor = matte(), ball = plastic(48.0f);
@@ -108,8 +109,18 @@ void manyLightsAndSun(Gallery& g) {
             "there is no cap short of memory and no shader recompile when their number changes; the deferred path "
             "shades each light only where its volume reaches, so the cost follows the pixel-light pairs, not "
             "lights x pixels.\n\n"
-         << "**The sun** at a few times of day comes with the Sun class of the viewer issue (#4); this section "
-            "will show it once that lands.\n\n";
+         << "**The sun** (`samples/sun.scene.json`, a day of 20 s): a directional light turning about a tilted "
+            "axis, warm and dim near the horizon, gone below it, while the ambient and the sky follow; at night "
+            "the street lamps (spots) take over.\n\n";
+  Scene day = loadScene(sunScene);
+  std::vector<std::pair<std::string, std::string>> times;
+  for (const float t : {0.6f, 2.0f, 5.0f, 8.5f, 12.0f}) {
+    animate(day, t);
+    const auto state = day.animation.sun->at(t);
+    times.push_back({fmt::format("t = {} s, sun at {:.0f} deg", t, glm::degrees(std::asin(state.elevation))),
+                     g.shot(fmt::format("sun_{:04.1f}", t), day, frame(RenderPath::Deferred)).link});
+  }
+  g.images(times);
 }
 
 void normalMatrix(Gallery& g) {

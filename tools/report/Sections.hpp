@@ -12,7 +12,7 @@ void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model);
 void blinnPhongAgainstPhong(Gallery& g);
 void toonShading(Gallery& g, const std::filesystem::path& model);
 void lightTypes(Gallery& g);
-void manyLightsAndSun(Gallery& g);
+void manyLightsAndSun(Gallery& g, const std::filesystem::path& sunScene);
 void normalMatrix(Gallery& g);
 
 // Shared set-ups.
