@@ -6,6 +6,7 @@
 #include "passes/GBufferPass.hpp"
 #include "passes/LightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
+#include "gl/ReadPixels.hpp"
 #include "render/GBufferLayout.hpp"
 #include "util/Errors.hpp"
 
@@ -30,21 +31,6 @@ GLuint makeEmptyVao() {
   GLuint vao = 0;
   glCreateVertexArrays(1, &vao);
   return vao;
-}
-
-template <class T>
-Image<T> readback(const gl::Framebuffer& fbo, int width, int height, GLenum type) {
-  Image<T> image{width, height, std::vector<T>(static_cast<std::size_t>(width) * height * 3)};
-  std::vector<T> rows(image.rgb.size());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, type, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 3;
-  for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom
-    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * stride), stride,
-                image.rgb.begin() + static_cast<std::ptrdiff_t>(y * stride));
-  return image;
 }
 
 RenderSettings checked(const RenderSettings& settings) {
@@ -128,9 +114,11 @@ void Renderer::render() {
   glBindVertexArray(0);
 }
 
-HdrImage Renderer::readHdr() const { return readback<float>(targets_.hdrFbo, targets_.width, targets_.height, GL_FLOAT); }
+HdrImage Renderer::readHdr() const {
+  return gl::readPixels<float>(targets_.hdrFbo.id(), GL_COLOR_ATTACHMENT0, targets_.width, targets_.height);
+}
 LdrImage Renderer::readLdr() const {
-  return readback<std::uint8_t>(targets_.ldrFbo, targets_.width, targets_.height, GL_UNSIGNED_BYTE);
+  return gl::readPixels<std::uint8_t>(targets_.ldrFbo.id(), GL_COLOR_ATTACHMENT0, targets_.width, targets_.height);
 }
 
 }  // namespace illum

@@ -2,6 +2,7 @@
 
 #include "Controls.hpp"
 #include "context/GlfwWindow.hpp"
+#include "gl/ReadPixels.hpp"
 #include "render/Renderer.hpp"
 #include "util/Log.hpp"
 
@@ -12,21 +13,6 @@
 namespace illum::viewer {
 
 namespace {
-
-// The window's back buffer as an image (read before the swap).
-LdrImage readBackBuffer(int width, int height) {
-  LdrImage image{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
-  std::vector<std::uint8_t> rows(image.rgb.size());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 3;
-  for (int y = 0; y < height; ++y)
-    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * stride), stride,
-                image.rgb.begin() + static_cast<std::ptrdiff_t>(y * stride));
-  return image;
-}
 
 float sceneRadius(const Scene& scene) {
   const Bounds b = scene.bounds();
@@ -86,7 +72,7 @@ void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options
     if (state.screenshot || (last && options.screenshot)) {
       const auto file = last && options.screenshot ? *options.screenshot
                                                    : std::filesystem::path(fmt::format("illum-screenshot-{:03d}.png", screenshots++));
-      writePng(readBackBuffer(state.settings.width, state.settings.height), file);
+      writePng(gl::readPixels<std::uint8_t>(0, GL_BACK, state.settings.width, state.settings.height), file);  // before the swap
       log::info("screenshot -> {}", file.string());
       state.screenshot = false;
     }
