@@ -15,6 +15,7 @@ public:
   JsonObject(const nlohmann::json& value, std::string path, std::string file);
 
   bool has(const std::string& key) const { return value_.contains(key); }
+  bool isObject(const std::string& key) const { return has(key) && value_[key].is_object(); }
   std::optional<double> number(const std::string& key, double min, double max) const;
   std::optional<int> integer(const std::string& key, int min, int max) const;
   std::optional<bool> boolean(const std::string& key) const;

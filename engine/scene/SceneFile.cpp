@@ -72,6 +72,17 @@ void merge(Scene& into, Scene part, const glm::mat4& transform) {
 
 void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials,
                const std::filesystem::path& dir) {
+  // A shape's material: a name from "materials", or written inline.
+  if (o.has("gltf") && o.has("material")) o.fail("material", "applies to shapes; a glTF file brings its own");
+  int material = -1;
+  if (o.isObject("material")) {
+    material = static_cast<int>(scene.materials.size());
+    scene.materials.push_back(materialOf(*o.object("material"), o.path() + ".material"));
+  } else if (auto name = o.string("material")) {
+    const auto it = materials.find(*name);
+    if (it == materials.end()) o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
+    material = it->second;
+  }
   glm::mat4 transform = transformOf(o);
   // `repeat`: a grid of copies, count [x, y, z] with spacing [x, y, z], centred on the object's position.
   glm::ivec3 count(1);
@@ -92,12 +103,6 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
   } else {
     const auto shape = o.string("shape", {"sphere", "plane", "box"});
     if (!shape) o.fail("shape", "each object needs \"gltf\": FILE or \"shape\": sphere|plane|box");
-    int material = -1;
-    if (auto name = o.string("material")) {
-      const auto it = materials.find(*name);
-      if (it == materials.end()) o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
-      material = it->second;
-    }
     const int rings = o.integer("rings", 2, 1024).value_or(32);
     const int divisions = o.integer("divisions", 1, 1024).value_or(1);
     Primitive p = *shape == "sphere" ? makeSphere(rings, 2 * rings, material)

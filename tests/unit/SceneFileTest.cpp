@@ -39,6 +39,7 @@ const BadCase kBad[] = {
     {"noshape", R"({"objects": [{"position": [0, 0, 0]}]})", "objects[0].shape: each object needs"},
     {"material", R"({"objects": [{"shape": "box", "material": "nope"}]})", "objects[0].material: no material named \"nope\""},
     {"kd", R"({"materials": {"red": {"kd": [1, 0]}}})", "materials.red.kd: expected [x, y, z]"},
+    {"inline", R"({"objects": [{"shape": "box", "material": {"kd": "red"}}]})", "objects[0].material.kd: expected [x, y, z]"},
     {"matkey", R"({"materials": {"red": {"colour": [1, 0, 0]}}})", "materials.red.colour: unknown key"},
     {"generator", R"({"lights": [{"generate": "spiral"}]})", "lights[0].generate: expected grid|random"},
     {"count", R"({"lights": [{"generate": "random", "count": 2.5}]})", "lights[0].count: expected a whole number"},
@@ -81,13 +82,15 @@ TEST(SceneFileTest, ObjectsLightsAndGeneratorsAreBuiltAsWritten) {
   const auto file = write("good", R"({
     "materials": {"red": {"kd": [0.8, 0.1, 0.1], "shininess": 40, "model": "toon"}},
     "objects": [{"shape": "sphere", "rings": 8, "material": "red", "position": [1, 2, 3], "scale": 2,
-                 "repeat": {"count": [3, 1, 2], "spacing": [4, 0, 4]}}],
+                 "repeat": {"count": [3, 1, 2], "spacing": [4, 0, 4]}},
+                {"shape": "box", "material": {"kd": [0, 0, 1]}, "position": [0, -5, 0]}],
     "lights": [{"type": "spot", "position": [0, 5, 0], "target": [0, 0, 0], "inner": 0.2, "outer": 0.4, "exponent": 3},
                {"generate": "grid", "count": 3, "min": [-1, 1, -1], "max": [1, 1, 1], "range": 2,
                 "orbit": {"radius": 0.5, "period": 4}}],
     "path": "forward", "model": "blinn-phong", "time": 0})");
   Scene s = loadScene(file);
-  ASSERT_EQ(s.instances.size(), 6u);
+  ASSERT_EQ(s.instances.size(), 7u);
+  EXPECT_EQ(s.materials.at(1).diffuseFactor(), glm::vec3(0, 0, 1));  // the box's inline material
   EXPECT_FLOAT_EQ(s.instances[0].world[0][0], 2.0f);
   EXPECT_FLOAT_EQ(s.instances[0].world[3].x, 1.0f - 4.0f);  // copies centred on the position
   EXPECT_EQ(s.materials[0].model, ShadingModel::Toon);
