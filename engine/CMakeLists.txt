@@ -9,6 +9,7 @@ add_library(illum_engine STATIC
   render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
   image/Image.cpp image/ImageMetrics.cpp
   ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/FullscreenLightingPass.cpp ${CMAKE_SOURCE_DIR}/passes/TiledLightingPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/ForwardGouraudPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/DebugViewPass.cpp)

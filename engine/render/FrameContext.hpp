@@ -20,6 +20,7 @@ struct FrameContext {
   FrameTargets& targets;
   ShaderLibrary& shaders;
   glm::mat4 view;
+  glm::mat4 projection;
   glm::vec4 background;  // the HDR clear colour: the scene's sky in the final view, else 0
   glm::vec2 depthRange;  // nearest and farthest view distance of the scene bounds (debug views)
   float extent;          // scene radius (debug views)

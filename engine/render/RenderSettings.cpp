@@ -40,6 +40,7 @@ constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::F
                                                                {"diffuse", View::Diffuse},
                                                                {"specular", View::Specular},
                                                                {"light-count", View::LightCount}}};
+constexpr std::array<std::pair<const char*, Lighting>, 3> kLightings{{{"volumes", Lighting::Volumes}, {"fullscreen", Lighting::Fullscreen}, {"tiled", Lighting::Tiled}}};
 constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{{{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
 
 }  // namespace
@@ -52,6 +53,8 @@ bool RenderSettings::gbufferView() const {
 RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }
 View parseView(const std::string& s) { return parseEnum(kViews, s, "--view"); }
 ToneMap parseToneMap(const std::string& s) { return parseEnum(kToneMaps, s, "--tonemap"); }
+Lighting parseLighting(const std::string& s) { return parseEnum(kLightings, s, "--lighting"); }
+const char* toString(Lighting l) { return nameOf(kLightings, l); }
 const char* toString(RenderPath p) { return nameOf(kPaths, p); }
 const char* toString(View v) { return nameOf(kViews, v); }
 const char* toString(ToneMap t) { return nameOf(kToneMaps, t); }

@@ -11,11 +11,15 @@ namespace illum {
 enum class RenderPath { Deferred, Forward, Gouraud, GouraudFlat };
 enum class View { Final, Albedo, Normal, Depth, Position, Material, Ambient, Diffuse, Specular, LightCount };
 enum class ToneMap { Clamp, Reinhard, Aces };
+// How the deferred path applies its lights: light volumes (the default), one fullscreen pass over every
+// light, or tiles with per-tile light lists (a compute pass).
+enum class Lighting { Volumes, Fullscreen, Tiled };
 
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.
 struct RenderSettings {
   int width = 1280, height = 720;
   RenderPath path = RenderPath::Deferred;
+  Lighting lighting = Lighting::Volumes;
   std::optional<ShadingModel> model;  // overrides every material's model
   View view = View::Final;
   float exposure = 1.0f;
@@ -32,8 +36,10 @@ struct RenderSettings {
 RenderPath parsePath(const std::string&);
 View parseView(const std::string&);
 ToneMap parseToneMap(const std::string&);
+Lighting parseLighting(const std::string&);
 const char* toString(RenderPath);
 const char* toString(View);
 const char* toString(ToneMap);
+const char* toString(Lighting);
 
 }  // namespace illum

@@ -3,8 +3,10 @@
 #include "passes/DebugViewPass.hpp"
 #include "passes/ForwardGouraudPass.hpp"
 #include "passes/ForwardPhongPass.hpp"
+#include "passes/FullscreenLightingPass.hpp"
 #include "passes/GBufferPass.hpp"
 #include "passes/LightingPass.hpp"
+#include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
 #include "gl/ReadPixels.hpp"
 #include "render/GBufferLayout.hpp"
@@ -65,6 +67,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       emptyVao_(makeEmptyVao()),
       gbufferPass_(std::make_unique<GBufferPass>()),
       lightingPass_(std::make_unique<LightingPass>()),
+      fullscreenPass_(std::make_unique<FullscreenLightingPass>()),
+      tiledPass_(std::make_unique<TiledLightingPass>()),
       forwardPass_(std::make_unique<ForwardPhongPass>()),
       gouraudPass_(std::make_unique<ForwardGouraudPass>()),
       toneMapPass_(std::make_unique<ToneMapPass>()),
@@ -99,12 +103,17 @@ void Renderer::render() {
   lights_.update(scene_.lights, view, settings_.cutoff);
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f), 0.0f);
-  const FrameContext frame{settings_, gpuScene_, lights_, targets_, shaders_, view, background, depthRange_, extent_, emptyVao_.id()};
+  const FrameContext frame{settings_, gpuScene_, lights_,   targets_, shaders_,        view,
+                           projection, background, depthRange_, extent_, emptyVao_.id()};
 
   switch (settings_.path) {
     case RenderPath::Deferred:
       gbufferPass_->execute(frame);
-      lightingPass_->execute(frame);
+      switch (settings_.lighting) {
+        case Lighting::Volumes: lightingPass_->execute(frame); break;
+        case Lighting::Fullscreen: fullscreenPass_->execute(frame); break;
+        case Lighting::Tiled: tiledPass_->execute(frame); break;
+      }
       break;
     case RenderPath::Forward: forwardPass_->execute(frame); break;
     case RenderPath::Gouraud:

@@ -14,6 +14,8 @@ namespace illum {
 
 class GBufferPass;
 class LightingPass;
+class FullscreenLightingPass;
+class TiledLightingPass;
 class ForwardPhongPass;
 class ForwardGouraudPass;
 class ToneMapPass;
@@ -53,6 +55,8 @@ private:
   gl::VertexArrayHandle emptyVao_;
   std::unique_ptr<GBufferPass> gbufferPass_;
   std::unique_ptr<LightingPass> lightingPass_;
+  std::unique_ptr<FullscreenLightingPass> fullscreenPass_;
+  std::unique_ptr<TiledLightingPass> tiledPass_;
   std::unique_ptr<ForwardPhongPass> forwardPass_;
   std::unique_ptr<ForwardGouraudPass> gouraudPass_;
   std::unique_ptr<ToneMapPass> toneMapPass_;

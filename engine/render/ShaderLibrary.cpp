@@ -69,6 +69,10 @@ const gl::Program& ShaderLibrary::build(const std::vector<std::pair<GLenum, std:
   return *slot;
 }
 
+const gl::Program& ShaderLibrary::compute(const std::string& file, const std::vector<std::string>& defines) {
+  return build({{GL_COMPUTE_SHADER, file}}, defines);
+}
+
 const gl::Program& ShaderLibrary::program(const std::string& vertex, const std::string& fragment,
                                           const std::vector<std::string>& defines) {
   return build({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}, defines);

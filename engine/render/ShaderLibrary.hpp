@@ -16,6 +16,7 @@ public:
 
   const gl::Program& program(const std::string& vertex, const std::string& fragment,
                              const std::vector<std::string>& defines = {});
+  const gl::Program& compute(const std::string& file, const std::vector<std::string>& defines = {});
 
   // The preprocessed text of one stage (exposed for tests of the preprocessor).
   gl::ShaderStage preprocess(GLenum type, const std::string& file, const std::vector<std::string>& defines) const;

@@ -5,7 +5,7 @@
 
 namespace illum::cli {
 
-const std::vector<std::string> kFrameOptions = {"--size", "--path", "--model", "--view", "--exposure", "--tonemap",
+const std::vector<std::string> kFrameOptions = {"--size", "--path", "--lighting", "--model", "--view", "--exposure", "--tonemap",
                                                 "--ambient", "--cutoff", "--context", "--time"};
 const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--verbose"};
 
@@ -13,6 +13,7 @@ RenderSettings frameSettings(const Arguments& a) {
   RenderSettings s;
   if (auto size = a.size("--size")) std::tie(s.width, s.height) = *size;
   if (auto v = a.value("--path")) s.path = parsePath(*v);
+  if (auto v = a.value("--lighting")) s.lighting = parseLighting(*v);
   if (auto v = a.value("--model")) {
     s.model = parseShadingModel(*v);
     if (!s.model) throw UsageError("--model must be phong|blinn-phong|toon, not '" + *v + "'");

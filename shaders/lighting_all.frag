@@ -1,0 +1,22 @@
+// deferred-fullscreen: one fullscreen pass that loops over every light at every pixel (the common
+// tutorial's deferred shading; what the light volumes and tiles improve on).
+#include "common/frame.glsl"
+#include "common/gbuffer.glsl"
+
+uniform int uLightCount;
+
+layout(location = 0) out vec4 outRadiance;
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  Surface s = readGBuffer(pixel);
+  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+  for (int i = 0; i < uLightCount; ++i) {
+    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
+    radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
+  }
+#ifdef LIGHT_COUNT
+  radiance = vec3(float(uLightCount));
+#endif
+  outRadiance = vec4(radiance, 1.0);
+}
