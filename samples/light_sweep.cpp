@@ -3,7 +3,7 @@
 // steady clock: llvmpipe's timer queries under-read). A benchmark, not a test; `illum bench` will grow
 // out of it.
 //
-//   illum_light_sweep SCENE [WxH] [N,N,...] [frames] [deferred|forward]
+//   illum_light_sweep SCENE [WxH] [N,N,...] [frames] [PATH] [volumes|fullscreen|tiled]
 //   e.g. illum_light_sweep samples/spot_and_sun.gltf 1280x720 1,64,512 10
 #include "context/Context.hpp"
 #include "render/Renderer.hpp"
@@ -19,7 +19,7 @@ using namespace illum;
 
 int main(int argc, char** argv) try {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENE [WxH] [N,N,...] [frames] [deferred|forward]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENE [WxH] [N,N,...] [frames] [PATH] [volumes|fullscreen|tiled]\n", argv[0]);
     return 2;
   }
   const Scene base = loadGltf(argv[1]);
@@ -33,10 +33,11 @@ int main(int argc, char** argv) try {
   }
   const int frames = argc > 4 ? std::max(1, std::atoi(argv[4])) : 10;
   if (argc > 5) settings.path = parsePath(argv[5]);
+  if (argc > 6) settings.lighting = parseLighting(argv[6]);
 
   const auto context = Context::create(Context::Backend::OSMesa);
-  std::printf("# %s, %dx%d, %s path, %s, median of %d frames after one warm-up\n", argv[1], settings.width,
-              settings.height, toString(settings.path), context->renderer().c_str(), frames);
+  std::printf("# %s, %dx%d, %s path (%s lighting), %s, median of %d frames after one warm-up\n", argv[1], settings.width,
+              settings.height, toString(settings.path), toString(settings.lighting), context->renderer().c_str(), frames);
   std::printf("%8s %12s %12s %14s %12s\n", "lights", "median ms", "min ms", "pixel-lights", "ns/extra pair");
   const Bounds bounds = base.bounds();
   std::vector<double> first;  // median ms and pairs of the first row
@@ -65,6 +66,7 @@ int main(int argc, char** argv) try {
     // The light-count view counts the pixel-light pairs the volumes make the lighting pass shade.
     RenderSettings counting = settings;
     counting.path = RenderPath::Deferred;  // what the volumes cover; forward shades every pixel-light pair
+    counting.lighting = Lighting::Volumes;
     counting.view = View::LightCount;
     Renderer counter(scene, counting);
     counter.render();

@@ -81,7 +81,9 @@ void main() {
   // A tile with more lights than its list holds shades them all: slower, never wrong.
   uint count = sOverflow ? uint(uLightCount) : sCount;
   for (uint k = 0u; k < count; ++k) {
-    Terms t = shade(s, incident(lights[sOverflow ? k : sLights[k]], s.p), frame.options.y != 0);
+    Incident light = incident(lights[sOverflow ? k : sLights[k]], s.p);
+    if (all(equal(light.radiance, vec3(0.0)))) continue;  // the tile's box reaches further than the light
+    Terms t = shade(s, light, frame.options.y != 0);
     radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
   }
 #ifdef LIGHT_COUNT
