@@ -12,6 +12,9 @@ struct ErrorStats {
 ErrorStats compareImages(const HdrImage& a, const HdrImage& reference, double peak);
 ErrorStats compareImages(const LdrImage& a, const LdrImage& reference);  // peak 255
 
+// The share of pixels with any channel differing by more than `levels`.
+double fractionOver(const LdrImage& a, const LdrImage& b, int levels);
+
 // Pixels whose largest channel is at least `fraction` of the image's largest: the size of a highlight.
 std::size_t areaAbove(const HdrImage& image, double fraction);
 

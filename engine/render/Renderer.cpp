@@ -13,6 +13,7 @@
 #include "util/Errors.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <glm/matrix.hpp>
 
@@ -106,20 +107,29 @@ void Renderer::render() {
   const FrameContext frame{settings_, gpuScene_, lights_,   targets_, shaders_,        view,
                            projection, background, depthRange_, extent_, emptyVao_.id()};
 
+  passTimes_.clear();
+  auto run = [&](const char* name, auto& pass) {
+    if (!timePasses_) return pass->execute(frame);
+    glFinish();
+    const auto start = std::chrono::steady_clock::now();
+    pass->execute(frame);
+    glFinish();
+    passTimes_.push_back({name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
+  };
   switch (settings_.path) {
     case RenderPath::Deferred:
-      gbufferPass_->execute(frame);
+      run("GBufferPass", gbufferPass_);
       switch (settings_.lighting) {
-        case Lighting::Volumes: lightingPass_->execute(frame); break;
-        case Lighting::Fullscreen: fullscreenPass_->execute(frame); break;
-        case Lighting::Tiled: tiledPass_->execute(frame); break;
+        case Lighting::Volumes: run("LightingPass", lightingPass_); break;
+        case Lighting::Fullscreen: run("FullscreenLightingPass", fullscreenPass_); break;
+        case Lighting::Tiled: run("TiledLightingPass", tiledPass_); break;
       }
       break;
-    case RenderPath::Forward: forwardPass_->execute(frame); break;
+    case RenderPath::Forward: run("ForwardPhongPass", forwardPass_); break;
     case RenderPath::Gouraud:
-    case RenderPath::GouraudFlat: gouraudPass_->execute(frame); break;
+    case RenderPath::GouraudFlat: run("ForwardGouraudPass", gouraudPass_); break;
   }
-  settings_.gbufferView() ? debugViewPass_->execute(frame) : toneMapPass_->execute(frame);
+  settings_.gbufferView() ? run("DebugViewPass", debugViewPass_) : run("ToneMapPass", toneMapPass_);
   glBindVertexArray(0);
 }
 

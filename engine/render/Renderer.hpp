@@ -29,6 +29,14 @@ public:
   ~Renderer();
 
   void render();
+  // With timing on, each pass is bracketed by glFinish and a steady clock (llvmpipe's timer queries
+  // under-read); the last frame's times are kept in order.
+  struct PassTime {
+    const char* pass;
+    double ms;
+  };
+  void setPassTiming(bool on) { timePasses_ = on; }
+  const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
   void setSettings(const RenderSettings& settings);  // new targets only when the size or format changes
   const RenderSettings& settings() const { return settings_; }
@@ -53,6 +61,8 @@ private:
   FrameTargets targets_;
   gl::Buffer frameData_;
   gl::VertexArrayHandle emptyVao_;
+  bool timePasses_ = false;
+  std::vector<PassTime> passTimes_;
   std::unique_ptr<GBufferPass> gbufferPass_;
   std::unique_ptr<LightingPass> lightingPass_;
   std::unique_ptr<FullscreenLightingPass> fullscreenPass_;

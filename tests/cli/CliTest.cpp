@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <numeric>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -191,6 +192,37 @@ TEST(CliTest, RenderWritesATimedSequence) {
   auto mean = [](const LdrImage& i) { return std::accumulate(i.rgb.begin(), i.rgb.end(), 0.0) / i.rgb.size(); };
   EXPECT_GT(mean(readPng(first)), 2.0 * mean(readPng(last)));
   EXPECT_EQ(illum("render " + kBox + " -o x.png --frames 0").status, 2);
+}
+
+// A tiny sweep writes the documented schema; the reference configuration measured against itself has no
+// error; the techniques' pixel-light pairs order as their culling promises.
+TEST(CliTest, BenchWritesItsSchema) {
+  const auto json = out("bench.json"), md = out("bench.md");
+  const Outcome r = illum("bench " + kSample + " --json " + json.string() + " --md " + md.string() +
+                          " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "illum-bench/1");
+  EXPECT_FALSE(j["renderer"].get<std::string>().empty());
+  ASSERT_EQ(j["results"].size(), 2u * 6u * 2u);  // light counts x techniques x cutoffs
+  std::map<std::string, double> pairs;
+  for (const auto& e : j["results"]) {
+    for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms", "passes_ms", "target_bytes", "error"})
+      ASSERT_TRUE(e.contains(key)) << key;
+    EXPECT_GT(e["frame_ms"]["median"].get<double>(), 0.0);
+    EXPECT_LE(e["frame_ms"]["median"].get<double>(), e["frame_ms"]["max"].get<double>());
+    if (e["technique"] == "reference") {
+      EXPECT_EQ(e["error"]["hdr"]["max"], 0.0);
+      EXPECT_EQ(e["error"]["ldr_fraction_over_1"], 0.0);
+    }
+    if (e["lights"] == 32 && e["cutoff"] == 1.0 / 256 && !e["pixel_light_pairs"].is_null())
+      pairs[e["technique"]] = e["pixel_light_pairs"].get<double>();
+  }
+  EXPECT_LT(pairs["deferred-volumes"], pairs["deferred-fullscreen"] / 4);  // volumes shade a fraction
+  EXPECT_LT(pairs["deferred-tiled"], pairs["deferred-fullscreen"]);
+  EXPECT_EQ(pairs["forward"], pairs["deferred-fullscreen"]);  // every light at every covered pixel
+  EXPECT_EQ(illum("bench " + kSample + " --json x.json --techniques warp").status, 2);
 }
 
 TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {

@@ -18,6 +18,8 @@ constexpr const char* kUsage = R"(usage:
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
+  illum bench SCENE --json OUT.json [--md OUT.md] [--techniques T,T,...] [--lights N,N,...]
+              [--sizes WxH,...] [--cutoffs C,C,...] [--frames N] [--warmup N]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
 )";
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "info") return illum::cli::infoCommand(args);
     if (command == "report") return illum::cli::reportCommand(args);
     if (command == "view") return illum::cli::viewCommand(args);
+    if (command == "bench") return illum::cli::benchCommand(args);
     throw illum::UsageError("unknown command '" + command + "'");
   } catch (const illum::UsageError& e) {
     illum::log::error("{}", e.what());

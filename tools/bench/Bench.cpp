@@ -1,0 +1,173 @@
+#include "Bench.hpp"
+
+#include "image/ImageMetrics.hpp"
+#include "render/GBufferLayout.hpp"
+#include "render/Renderer.hpp"
+#include "util/Errors.hpp"
+#include "util/Log.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+
+namespace illum::bench {
+
+namespace {
+
+struct Technique {
+  const char* name;
+  RenderPath path;
+  Lighting lighting;
+  bool reference = false;  // 32-bit float HDR and every light unbounded, whatever --cutoffs says
+};
+constexpr Technique kTechniques[] = {{"forward", RenderPath::Forward, Lighting::Volumes},
+                                     {"deferred-fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
+                                     {"deferred-volumes", RenderPath::Deferred, Lighting::Volumes},
+                                     {"deferred-tiled", RenderPath::Deferred, Lighting::Tiled},
+                                     {"gouraud", RenderPath::Gouraud, Lighting::Volumes},
+                                     {"reference", RenderPath::Forward, Lighting::Volumes, true}};
+
+constexpr float kUnbounded = 1e-9f;  // a cutoff so small that every light's range covers the scene
+
+const Technique& technique(const std::string& name) {
+  for (const auto& t : kTechniques)
+    if (name == t.name) return t;
+  throw UsageError("unknown technique '" + name + "'");
+}
+
+// N coloured point lights scattered over the scene, each reaching a fifth of it at the default cutoff
+// (no explicit range, so the cutoff decides how far they reach).
+Scene withLights(const Scene& base, int count) {
+  Scene scene = base;
+  scene.lights.clear();
+  scene.animation = {};
+  const Bounds b = base.bounds();
+  const float reach = (b.valid() ? b.radius() : 1.0f) * 0.2f;
+  LightGenerator g;
+  g.count = count;
+  g.seed = 1234;
+  g.min = b.valid() ? b.min : glm::vec3(-1.0f);
+  g.max = b.valid() ? glm::mix(b.min, b.max, glm::vec3(1.0f, 0.5f, 1.0f)) : glm::vec3(1.0f);
+  g.intensity = reach * reach / 256.0f;
+  g.colorSpread = 0.7f;
+  generateLights(scene, g);
+  return scene;
+}
+
+nlohmann::json errorJson(const ErrorStats& e) {
+  return {{"psnr_db", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")}, {"max", e.maxAbs}, {"mean", e.meanAbs}};
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+}  // namespace
+
+const std::vector<std::string>& techniqueNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& t : kTechniques) n.push_back(t.name);
+    return n;
+  }();
+  return names;
+}
+
+nlohmann::json run(const Scene& base, const Options& o, const std::string& renderer) {
+  nlohmann::json results = nlohmann::json::array();
+  const std::vector<int> counts = o.lights.empty() ? std::vector<int>{-1} : o.lights;
+  for (const auto& [width, height] : o.sizes)
+    for (const int count : counts) {
+      const Scene scene = count < 0 ? base : withLights(base, count);
+      // The reference: per-pixel forward, 32-bit float, every light unbounded (a vanishing cutoff).
+      RenderSettings reference;
+      reference.width = width, reference.height = height;
+      reference.path = RenderPath::Forward;
+      reference.hdrFormat = GL_RGBA32F;
+      reference.cutoff = kUnbounded;
+      Renderer refRenderer(scene, reference);
+      refRenderer.render();
+      const HdrImage refHdr = refRenderer.readHdr();
+      const LdrImage refLdr = refRenderer.readLdr();
+      const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
+      for (const auto& name : o.techniques)
+        for (const float cutoff : o.cutoffs) {
+          const Technique& t = technique(name);
+          RenderSettings s;
+          s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+          s.cutoff = t.reference ? kUnbounded : cutoff;
+          if (t.reference) s.hdrFormat = GL_RGBA32F;
+          Renderer r(scene, s);
+          std::vector<double> ms;
+          for (int f = 0; f < o.warmup + o.frames; ++f) {
+            const auto start = std::chrono::steady_clock::now();
+            r.render();
+            glFinish();
+            if (f >= o.warmup) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+          }
+          r.setPassTiming(true);
+          r.render();
+          nlohmann::json passes = nlohmann::json::object();
+          for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
+          const HdrImage hdr = r.readHdr();
+          const LdrImage ldr = r.readLdr();
+          // Pixel-light pairs: what the deferred techniques' light-count view counts (forward and the
+          // fullscreen pass shade every light at every covered pixel; per-vertex Gouraud has no such count).
+          nlohmann::json pairs = nullptr;
+          if (t.path != RenderPath::Gouraud) {
+            RenderSettings counting = s;
+            counting.path = RenderPath::Deferred;
+            counting.lighting = t.path == RenderPath::Forward ? Lighting::Fullscreen : t.lighting;
+            counting.view = View::LightCount;
+            counting.hdrFormat = GL_RGBA32F;
+            Renderer counter(scene, counting);
+            counter.render();
+            const HdrImage c = counter.readHdr();
+            double sum = 0.0;
+            for (std::size_t i = 0; i < c.rgb.size(); i += 3) sum += c.rgb[i];
+            pairs = sum;
+          }
+          const double median = percentile(ms, 0.5);
+          nlohmann::json entry = {
+              {"technique", name}, {"width", width}, {"height", height},
+              {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff},
+              {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
+              {"passes_ms", passes},
+              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? gbufferBytesPerPixel() : 0},
+              {"target_bytes", r.targets().bytes()},
+              {"pixel_light_pairs", pairs},
+              {"error", {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
+                         {"ldr", errorJson(compareImages(ldr, refLdr))},
+                         {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
+          if (!pairs.is_null() && pairs.get<double>() > 0) entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
+          log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height, scene.lights.size(), cutoff, median);
+          results.push_back(entry);
+        }
+    }
+  return {{"schema", "illum-bench/1"}, {"scene", base.source}, {"renderer", renderer},
+          {"clock", "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
+          {"frames", o.frames}, {"warmup", o.warmup},
+          {"reference", {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
+          {"results", results}};
+}
+
+std::string markdown(const nlohmann::json& run) {
+  std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n", run["scene"].get<std::string>(),
+                               run["renderer"].get<std::string>(), run["clock"].get<std::string>(), run["frames"].get<int>());
+  md += "| technique | size | lights | cutoff | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : run["results"]) {
+    const auto& e = r["error"];
+    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
+                      r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(), r["cutoff"].get<double>(),
+                      r["frame_ms"]["median"].get<double>(), r["frame_ms"]["p95"].get<double>(),
+                      r["pixel_light_pairs"].is_null() ? "-" : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
+                      r.contains("ns_per_pair") ? fmt::format("{:.1f}", r["ns_per_pair"].get<double>()) : "-",
+                      e["ldr"]["psnr_db"].is_string() ? "inf" : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
+                      100.0 * e["ldr_fraction_over_1"].get<double>());
+  }
+  return md;
+}
+
+}  // namespace illum::bench

@@ -1,0 +1,27 @@
+#pragma once
+#include "scene/Scene.hpp"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace illum::bench {
+
+struct Options {
+  std::vector<std::string> techniques;   // forward, deferred-fullscreen, deferred-volumes, deferred-tiled, gouraud, reference
+  std::vector<int> lights;               // empty: the scene's own lights
+  std::vector<std::pair<int, int>> sizes;
+  std::vector<float> cutoffs;
+  int frames = 10, warmup = 2;
+};
+
+const std::vector<std::string>& techniqueNames();
+
+// Runs every configuration in one process (a current GL context is needed) and returns the results in
+// the documented schema (README, "Benchmarks"): "illum-bench/1".
+nlohmann::json run(const Scene& scene, const Options& options, const std::string& renderer);
+
+// The Markdown table of a run's results.
+std::string markdown(const nlohmann::json& results);
+
+}  // namespace illum::bench

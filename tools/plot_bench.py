@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Plots an `illum bench` JSON file (schema illum-bench/1): frame time against light count per technique
+(log-log), and 8-bit error against frame time with the Pareto front marked.
+
+    tools/plot_bench.py BENCH.json OUT.png
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def pareto(points):
+    """The points no other point beats in both time and error (lower is better in both)."""
+    return [p for p in points if not any(q[0] <= p[0] and q[1] <= p[1] and q != p for q in points)]
+
+
+def main(path, out):
+    run = json.load(open(path))
+    results = run["results"]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    for name in sorted({r["technique"] for r in results}):
+        rows = sorted((r for r in results if r["technique"] == name), key=lambda r: r["lights"])
+        left.plot([r["lights"] for r in rows], [r["frame_ms"]["median"] for r in rows], marker="o", label=name)
+    left.set(xscale="log", yscale="log", xlabel="lights", ylabel="frame time (ms, median)", title="Frame time")
+    left.grid(True, which="both", alpha=0.3)
+    left.legend()
+    points = [(r["frame_ms"]["median"], 100.0 * r["error"]["ldr_fraction_over_1"], r["technique"]) for r in results]
+    for t, e, name in points:
+        right.scatter(t, e, label=name)
+    front = sorted(pareto([(t, e) for t, e, _ in points]))
+    right.plot([p[0] for p in front], [p[1] for p in front], "k--", label="Pareto front")
+    right.set(xscale="log", xlabel="frame time (ms)", ylabel="8-bit pixels off by > 1/255 (%)", title="Error against time")
+    right.grid(True, alpha=0.3)
+    handles, labels = right.get_legend_handles_labels()
+    right.legend(dict(zip(labels, handles)).values(), dict(zip(labels, handles)).keys(), fontsize=8)
+    fig.suptitle(f"{run['scene']} on {run['renderer']}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
