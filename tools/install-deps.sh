@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libglm-dev libopenimageio-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libfmt-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri
   python3-glad libgtest-dev
-  xvfb xauth
+  xvfb xauth python3-matplotlib
 )
 
 missing=()

@@ -1,6 +1,7 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots an `illum bench` JSON file (schema illum-bench/1): frame time against light count per technique
-(log-log), and 8-bit error against frame time with the Pareto front marked.
+(log-log), and, at the largest light count, 8-bit error against frame time with the Pareto front marked.
+Uses Debian's python3 and python3-matplotlib (hence /usr/bin/python3).
 
     tools/plot_bench.py BENCH.json OUT.png
 """
@@ -22,18 +23,23 @@ def main(path, out):
     run = json.load(open(path))
     results = run["results"]
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    colour = {}
     for name in sorted({r["technique"] for r in results}):
         rows = sorted((r for r in results if r["technique"] == name), key=lambda r: r["lights"])
-        left.plot([r["lights"] for r in rows], [r["frame_ms"]["median"] for r in rows], marker="o", label=name)
+        line, = left.plot([r["lights"] for r in rows], [r["frame_ms"]["median"] for r in rows], marker="o", label=name)
+        colour[name] = line.get_color()
     left.set(xscale="log", yscale="log", xlabel="lights", ylabel="frame time (ms, median)", title="Frame time")
     left.grid(True, which="both", alpha=0.3)
     left.legend()
-    points = [(r["frame_ms"]["median"], 100.0 * r["error"]["ldr_fraction_over_1"], r["technique"]) for r in results]
+    most = max(r["lights"] for r in results)
+    points = [(r["frame_ms"]["median"], 100.0 * r["error"]["ldr_fraction_over_1"], r["technique"]) for r in results
+              if r["lights"] == most]
     for t, e, name in points:
-        right.scatter(t, e, label=name)
+        right.scatter(t, e, color=colour[name], label=name)
     front = sorted(pareto([(t, e) for t, e, _ in points]))
     right.plot([p[0] for p in front], [p[1] for p in front], "k--", label="Pareto front")
-    right.set(xscale="log", xlabel="frame time (ms)", ylabel="8-bit pixels off by > 1/255 (%)", title="Error against time")
+    right.set(xscale="log", xlabel="frame time (ms)", ylabel="8-bit pixels off by > 1/255 (%)",
+              title=f"Error against time at {most} lights")
     right.grid(True, alpha=0.3)
     handles, labels = right.get_legend_handles_labels()
     right.legend(dict(zip(labels, handles)).values(), dict(zip(labels, handles)).keys(), fontsize=8)
