@@ -55,6 +55,13 @@ View parseView(const std::string& s) { return parseEnum(kViews, s, "--view"); }
 ToneMap parseToneMap(const std::string& s) { return parseEnum(kToneMaps, s, "--tonemap"); }
 Lighting parseLighting(const std::string& s) { return parseEnum(kLightings, s, "--lighting"); }
 const char* toString(Lighting l) { return nameOf(kLightings, l); }
+
+namespace {
+constexpr std::array<std::pair<const char*, GLenum>, 3> kHdrFormats{{{"rgba16f", GL_RGBA16F}, {"rgba32f", GL_RGBA32F}, {"r11g11b10f", GL_R11F_G11F_B10F}}};
+}  // namespace
+
+GLenum parseHdrFormat(const std::string& s) { return parseEnum(kHdrFormats, s, "--hdr"); }
+const char* hdrFormatName(GLenum format) { return nameOf(kHdrFormats, format); }
 const char* toString(RenderPath p) { return nameOf(kPaths, p); }
 const char* toString(View v) { return nameOf(kViews, v); }
 const char* toString(ToneMap t) { return nameOf(kToneMaps, t); }

@@ -27,7 +27,7 @@ struct RenderSettings {
   std::optional<glm::vec3> ambient;   // overrides the scene's ambient
   float cutoff = 1.0f / 256.0f;       // tau: light volumes end where I·max(c)/d^2 falls to it
   bool toonSpecular = true;
-  GLenum hdrFormat = GL_RGBA16F;
+  GLenum hdrFormat = GL_RGBA16F;      // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
   bool modelViewNormals = false;      // the wrong normal transform, for the report's picture only
 
   bool gbufferView() const;           // a view that shows a G-buffer channel, so needs the deferred path
@@ -37,6 +37,8 @@ RenderPath parsePath(const std::string&);
 View parseView(const std::string&);
 ToneMap parseToneMap(const std::string&);
 Lighting parseLighting(const std::string&);
+GLenum parseHdrFormat(const std::string&);  // rgba16f | rgba32f | r11g11b10f
+const char* hdrFormatName(GLenum);
 const char* toString(RenderPath);
 const char* toString(View);
 const char* toString(ToneMap);

@@ -66,6 +66,8 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --cutoff 0", "--cutoff"},
       {"render BOX -o x.png --ambient 1,2", "R,G,B"},
       {"render BOX -o x.png --context vulkan", "--context"},
+      {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
+      {"render BOX -o x.png --lighting clustered", "--lighting must be volumes|fullscreen|tiled"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
       {"render BOX -o x.png --size 100000x100000", "largest texture"},
@@ -199,7 +201,7 @@ TEST(CliTest, RenderWritesATimedSequence) {
 TEST(CliTest, BenchWritesItsSchema) {
   const auto json = out("bench.json"), md = out("bench.md");
   const Outcome r = illum("bench " + kSample + " --json " + json.string() + " --md " + md.string() +
-                          " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096");
+                          " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096 --hdrs rgba16f");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);

@@ -159,6 +159,23 @@ TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
   }
 }
 
+// The HDR accumulation target's precision: each format against the reference, with the tolerance its
+// mantissa allows (RGBA32F: the G-buffer's 2.5e-3 dominates; RGBA16F: + 2^-11; R11G11B10F: blue keeps
+// 5 mantissa bits, and the ambient write and the light's blend each round by up to 2^-6: 5e-2 with the
+// dim pixels near the floor, measured 4.1%).
+TEST_F(GLTest, HdrFormatsKeepTheirPrecision) {
+  Scene scene = facingPlane(testMaterial(), kDistance);
+  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  for (const auto& [format, tolerance] : {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
+    for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled}) {
+      RenderSettings settings = exactSettings(64, 48);
+      settings.hdrFormat = format;
+      settings.lighting = lighting;
+      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, kDistance), 1e-3);
+      EXPECT_LE(e.worst, tolerance) << hdrFormatName(format) << " " << toString(lighting) << " at " << e.x << "," << e.y;
+    }
+}
+
 // Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
 TEST_F(GLTest, TexturesAreDecodedFromSrgb) {
   Material m;

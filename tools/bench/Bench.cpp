@@ -92,12 +92,13 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       const LdrImage refLdr = refRenderer.readLdr();
       const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
       for (const auto& name : o.techniques)
-        for (const float cutoff : o.cutoffs) {
+        for (const float cutoff : o.cutoffs)
+        for (const GLenum hdrFormat : o.hdrFormats) {
           const Technique& t = technique(name);
           RenderSettings s;
           s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
           s.cutoff = t.reference ? kUnbounded : cutoff;
-          if (t.reference) s.hdrFormat = GL_RGBA32F;
+          s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
           Renderer r(scene, s);
           std::vector<double> ms;
           for (int f = 0; f < o.warmup + o.frames; ++f) {
@@ -131,7 +132,7 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
           const double median = percentile(ms, 0.5);
           nlohmann::json entry = {
               {"technique", name}, {"width", width}, {"height", height},
-              {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff},
+              {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff}, {"hdr", hdrFormatName(s.hdrFormat)},
               {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
               {"passes_ms", passes},
               {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? gbufferBytesPerPixel() : 0},
@@ -155,12 +156,13 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
 std::string markdown(const nlohmann::json& run) {
   std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n", run["scene"].get<std::string>(),
                                run["renderer"].get<std::string>(), run["clock"].get<std::string>(), run["frames"].get<int>());
-  md += "| technique | size | lights | cutoff | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md += "| technique | size | lights | cutoff | HDR | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+        "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
-    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
+    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
                       r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(), r["cutoff"].get<double>(),
+                      r["hdr"].get<std::string>(),
                       r["frame_ms"]["median"].get<double>(), r["frame_ms"]["p95"].get<double>(),
                       r["pixel_light_pairs"].is_null() ? "-" : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
                       r.contains("ns_per_pair") ? fmt::format("{:.1f}", r["ns_per_pair"].get<double>()) : "-",

@@ -1,4 +1,5 @@
 #pragma once
+#include "gl/Gl.hpp"
 #include "scene/Scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@ struct Options {
   std::vector<int> lights;               // empty: the scene's own lights
   std::vector<std::pair<int, int>> sizes;
   std::vector<float> cutoffs;
+  std::vector<GLenum> hdrFormats;       // the HDR accumulation target of each configuration
   int frames = 10, warmup = 2;
 };
 

@@ -1,6 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "bench/Bench.hpp"
+#include "render/RenderSettings.hpp"
 #include "context/Context.hpp"
 #include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
@@ -44,7 +45,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--techniques", "--lights", "--sizes", "--cutoffs", "--frames", "--warmup", "--context"}, {});
+  const Arguments a(args, {"--json", "--md", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--frames", "--warmup", "--context"}, {});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
@@ -69,6 +70,7 @@ int benchCommand(const std::vector<std::string>& args) {
     if (!(c > 0.0f && c <= 1.0f)) throw UsageError("out of range");
     return c;
   });
+  o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs", [](const std::string& s) { return parseHdrFormat(s); });
   o.frames = static_cast<int>(a.number("--frames").value_or(10.0f));
   o.warmup = static_cast<int>(a.number("--warmup").value_or(2.0f));
   if (o.frames < 1 || o.frames > 10000 || o.warmup < 0 || o.warmup > 1000) throw UsageError("--frames must be 1..10000, --warmup 0..1000");

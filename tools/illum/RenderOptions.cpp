@@ -6,7 +6,7 @@
 namespace illum::cli {
 
 const std::vector<std::string> kFrameOptions = {"--size", "--path", "--lighting", "--model", "--view", "--exposure", "--tonemap",
-                                                "--ambient", "--cutoff", "--context", "--time"};
+                                                "--ambient", "--cutoff", "--hdr", "--context", "--time"};
 const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--verbose"};
 
 RenderSettings frameSettings(const Arguments& a) {
@@ -23,6 +23,7 @@ RenderSettings frameSettings(const Arguments& a) {
   if (auto v = a.value("--tonemap")) s.tonemap = parseToneMap(*v);
   s.ambient = a.triple("--ambient");
   if (auto v = a.number("--cutoff")) s.cutoff = *v;
+  if (auto v = a.value("--hdr")) s.hdrFormat = parseHdrFormat(*v);
   s.toonSpecular = !a.flag("--no-toon-specular");
   Renderer::validate(s, 1 << 30);  // the context's own size limit is checked once it exists
   return s;

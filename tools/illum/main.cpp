@@ -15,11 +15,12 @@ constexpr const char* kUsage = R"(usage:
                [--model phong|blinn-phong|toon]
                [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
+               [--lighting volumes|fullscreen|tiled] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
   illum bench SCENE --json OUT.json [--md OUT.md] [--techniques T,T,...] [--lights N,N,...]
-              [--sizes WxH,...] [--cutoffs C,C,...] [--frames N] [--warmup N]
+              [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--frames N] [--warmup N]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
 )";
