@@ -26,7 +26,6 @@ void DebugViewPass::execute(const FrameContext& frame) {
   frame.targets.ldrFbo.bind();
   gl::RenderState{}.apply();
   frame.bindGBuffer();
-  frame.targets.depth.bind(7);
   frame.targets.hdr.bind(8);
   const auto& program = frame.shaders.program("fullscreen.vert", "debug_view.frag");
   program.use();

@@ -13,13 +13,17 @@ LightingPass::LightingPass() : sphere_(unitSphereVolume(kLightSphereSubdivisions
 
 void LightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("LightingPass");
-  frame.targets.hdrFbo.bind();
-  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, &frame.background.r);
+  const gl::Framebuffer& target = frame.lightingTarget();
+  target.bind();
+  glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &frame.background.r);
   frame.bindGBuffer();
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   const bool count = frame.settings.view == View::LightCount;
 
-  gl::RenderState state{.depthTest = true, .depthFunc = GL_GREATER, .depthWrite = false, .depthClamp = true};
+  // Depth GREATER against the G-buffer depth skips the background and what lies outside a volume's depth
+  // span; a layout that rebuilds positions from depth reads it instead, and the shaders skip the background.
+  gl::RenderState state{.depthTest = !frame.targets.layout.positionFromDepth(), .depthFunc = GL_GREATER,
+                        .depthWrite = false, .depthClamp = true};
   if (!count) {
     state.apply();
     frame.shaders.program("fullscreen.vert", "ambient.frag").use();

@@ -19,7 +19,6 @@ std::string imageFormat(GLenum format) {
 void TiledLightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("TiledLightingPass");
   frame.bindGBuffer();
-  frame.targets.depth.bind(7);
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   std::vector<std::string> defines = {"HDR_IMAGE_FORMAT " + imageFormat(frame.targets.hdr.format())};
   if (frame.settings.view == View::LightCount) defines.push_back("LIGHT_COUNT");

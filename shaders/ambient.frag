@@ -5,6 +5,10 @@
 layout(location = 0) out vec4 outRadiance;
 
 void main() {
-  Surface s = readGBuffer(ivec2(gl_FragCoord.xy));
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+#ifdef POSITION_FROM_DEPTH
+  if (!hasGeometry(pixel)) discard;  // no depth test when the depth buffer is being read
+#endif
+  Surface s = readGBuffer(pixel);
   outRadiance = vec4(frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb, 1.0);
 }

@@ -9,7 +9,6 @@
 #define VIEW_MATERIAL 4
 #define VIEW_LIGHT_COUNT 5
 
-layout(binding = 7) uniform sampler2D uDepth;
 layout(binding = 8) uniform sampler2D uLightCount;
 
 uniform int uView;
@@ -29,7 +28,7 @@ vec3 heat(float t) {
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  bool geometry = texelFetch(uDepth, pixel, 0).r < 1.0;
+  bool geometry = hasGeometry(pixel);
   vec3 c = vec3(0.0);
   if (uView == VIEW_LIGHT_COUNT) {
     float n = texelFetch(uLightCount, pixel, 0).r;

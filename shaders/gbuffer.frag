@@ -1,24 +1,42 @@
 #include "common/frame.glsl"
+#include "common/gbuffer_encoding.glsl"
 #include "common/material.glsl"
 
 in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vTexcoord;
 
+// Only the channels the layout holds are written (engine/render/GBufferLayout.cpp).
 layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
 layout(location = GBUFFER_NORMAL) out vec4 outNormal;
+#ifdef GBUFFER_SPECULAR
 layout(location = GBUFFER_SPECULAR) out vec4 outSpecular;
+#endif
+#ifdef GBUFFER_AMBIENT
 layout(location = GBUFFER_AMBIENT) out vec4 outAmbient;
+#endif
+#ifdef GBUFFER_EMISSIVE
 layout(location = GBUFFER_EMISSIVE) out vec4 outEmissive;
+#endif
+#ifdef GBUFFER_POSITION
 layout(location = GBUFFER_POSITION) out vec4 outPosition;
+#endif
 
 void main() {
   Surface s;
   if (!materialSurface(vPosition, vNormal, vTexcoord, s)) discard;
-  outAlbedo = vec4(s.kd, float(s.model));
-  outNormal = vec4(s.n, s.toonBands);
+  outAlbedo = vec4(s.kd, encodeModel(s.model, s.toonBands));
+  outNormal = encodeNormal(s.n);
+#ifdef GBUFFER_SPECULAR
   outSpecular = vec4(s.ks, s.shininess);
+#endif
+#ifdef GBUFFER_AMBIENT
   outAmbient = vec4(s.ka, 1.0);
+#endif
+#ifdef GBUFFER_EMISSIVE
   outEmissive = vec4(s.emissive, 1.0);
+#endif
+#ifdef GBUFFER_POSITION
   outPosition = vec4(s.p, 1.0);
+#endif
 }

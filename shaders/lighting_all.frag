@@ -9,6 +9,9 @@ layout(location = 0) out vec4 outRadiance;
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
+#ifdef POSITION_FROM_DEPTH
+  if (!hasGeometry(pixel)) discard;  // no depth test when the depth buffer is being read
+#endif
   Surface s = readGBuffer(pixel);
   vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
   for (int i = 0; i < uLightCount; ++i) {

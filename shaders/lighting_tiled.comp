@@ -8,7 +8,6 @@
 #define MAX_TILE_LIGHTS 1024
 
 layout(local_size_x = TILE, local_size_y = TILE) in;
-layout(binding = 7) uniform sampler2D uDepth;
 layout(HDR_IMAGE_FORMAT, binding = 0) uniform writeonly image2D uHdr;
 
 uniform int uLightCount;
@@ -37,8 +36,8 @@ bool touches(GpuLight light, vec3 boxMin, vec3 boxMax) {
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   bool inside = all(lessThan(pixel, ivec2(uSize)));
-  bool geometry = inside && texelFetch(uDepth, pixel, 0).r < 1.0;
-  vec3 p = geometry ? texelFetch(gPosition, pixel, 0).xyz : vec3(0.0);
+  bool geometry = inside && hasGeometry(pixel);
+  vec3 p = geometry ? readPosition(pixel) : vec3(0.0);
   if (gl_LocalInvocationIndex == 0u) {
     sNear = floatBitsToUint(3.0e38);
     sFar = 0u;

@@ -30,8 +30,14 @@ struct FrameContext {
     glBindVertexArray(emptyVao);
     glDrawArraysInstanced(GL_TRIANGLES, 0, 3, instances);
   }
+  // The G-buffer channels at their units and the depth at GBUFFER_DEPTH_UNIT (7, common/gbuffer.glsl).
   void bindGBuffer() const {
     for (std::size_t i = 0; i < targets.gbuffer.size(); ++i) targets.gbuffer[i].bind(static_cast<GLuint>(i));
+    targets.depth.bind(7);
+  }
+  // Where lighting passes draw: with the depth attached for the GREATER test, unless they read it.
+  const gl::Framebuffer& lightingTarget() const {
+    return targets.layout.positionFromDepth() ? targets.hdrColorFbo : targets.hdrFbo;
   }
 };
 

@@ -1,6 +1,5 @@
 #include "render/FrameTargets.hpp"
 
-#include "render/GBufferLayout.hpp"
 
 namespace illum {
 
@@ -9,21 +8,23 @@ int bytesOf(GLenum format) {
   switch (format) {
     case GL_RGBA32F: return 16;
     case GL_RGBA16F: return 8;
+    case GL_DEPTH_COMPONENT24: return 4;
     default: return 4;  // RGBA8, R11F_G11F_B10F, DEPTH_COMPONENT32F
   }
 }
 }  // namespace
 
-FrameTargets::FrameTargets(int w, int h, GLenum hdrFormat) : width(w), height(h) {
+FrameTargets::FrameTargets(int w, int h, GLenum hdrFormat, const GBufferLayout& l) : width(w), height(h), layout(l) {
   std::vector<const gl::Texture2D*> channels;
-  gbuffer.reserve(kGBufferChannels.size());
-  for (const auto& c : kGBufferChannels) gbuffer.push_back(gl::Texture2D::renderTarget(c.format, w, h));
+  gbuffer.reserve(layout.channels.size());
+  for (const auto& c : layout.channels) gbuffer.push_back(gl::Texture2D::renderTarget(c.format, w, h));
   for (const auto& t : gbuffer) channels.push_back(&t);
-  depth = gl::Texture2D::renderTarget(kDepthFormat, w, h);
+  depth = gl::Texture2D::renderTarget(layout.depthFormat, w, h);
   hdr = gl::Texture2D::renderTarget(hdrFormat, w, h);
   ldr = gl::Texture2D::renderTarget(GL_RGBA8, w, h);
   gbufferFbo = gl::Framebuffer(channels, &depth);
   hdrFbo = gl::Framebuffer({&hdr}, &depth);
+  hdrColorFbo = gl::Framebuffer({&hdr}, nullptr);
   ldrFbo = gl::Framebuffer({&ldr}, nullptr);
 }
 

@@ -1,17 +1,92 @@
 #include "render/GBufferLayout.hpp"
 
+#include "scene/Scene.hpp"
+#include "util/Errors.hpp"
+
+#include <array>
+
 namespace illum {
 
-std::string gbufferDefines() {
+namespace {
+
+constexpr std::array<std::pair<const char*, NormalEncoding>, 4> kNormals{
+    {{"rgba8", NormalEncoding::Rgba8}, {"oct16", NormalEncoding::Octahedral16}, {"rgba16f", NormalEncoding::Rgba16f}, {"rgba32f", NormalEncoding::Rgba32f}}};
+constexpr std::array<std::pair<const char*, PositionEncoding>, 4> kPositions{
+    {{"rgba16f", PositionEncoding::Rgba16f}, {"rgba32f", PositionEncoding::Rgba32f}, {"depth24", PositionEncoding::Depth24}, {"depth32", PositionEncoding::Depth32}}};
+
+template <class E, std::size_t N>
+E parse(const std::array<std::pair<const char*, E>, N>& names, const std::string& s, const char* what) {
+  std::string all;
+  for (const auto& [n, e] : names) {
+    if (s == n) return e;
+    all += std::string(all.empty() ? "" : "|") + n;
+  }
+  throw UsageError(std::string(what) + " must be " + all + ", not '" + s + "'");
+}
+
+template <class E, std::size_t N>
+const char* name(const std::array<std::pair<const char*, E>, N>& names, E e) {
+  for (const auto& [n, v] : names)
+    if (v == e) return n;
+  return "?";
+}
+
+}  // namespace
+
+NormalEncoding parseNormalEncoding(const std::string& s) { return parse(kNormals, s, "--normals"); }
+PositionEncoding parsePositionEncoding(const std::string& s) { return parse(kPositions, s, "--positions"); }
+const char* toString(NormalEncoding e) { return name(kNormals, e); }
+const char* toString(PositionEncoding e) { return name(kPositions, e); }
+
+GBufferNeeds GBufferNeeds::all() { return {true, true, true, {"full layout: every channel"}}; }
+
+GBufferNeeds GBufferNeeds::of(const Scene& scene) {
+  GBufferNeeds n{false, false, false, {}};
+  // A scene with no materials uses the glTF default one (specular from metallic 1, no emission).
+  const std::size_t count = std::max<std::size_t>(scene.materials.size(), 1);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Material& m = scene.material(static_cast<int>(i) < static_cast<int>(scene.materials.size()) ? static_cast<int>(i) : -1);
+    n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
+    n.ambient = n.ambient || m.ka.has_value();
+    n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
+  }
+  n.reasons.push_back(n.specular ? "specular: some material has a specular colour" : "no specular channel: every ks is 0");
+  n.reasons.push_back(n.ambient ? "ambient: some material sets ka" : "no ambient channel: rho_a = rho_d everywhere");
+  n.reasons.push_back(n.emissive ? "emissive: some material emits" : "no emissive channel: nothing emits");
+  return n;
+}
+
+GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding position, const GBufferNeeds& needs) {
+  GBufferLayout l;
+  l.normal = normal;
+  l.position = position;
+  l.channels.push_back({"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, model + 4 x toon bands"});
+  switch (normal) {
+    case NormalEncoding::Rgba8: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, 4, "n.xyz x 0.5 + 0.5 (8-bit)"}); break;
+    case NormalEncoding::Octahedral16: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RG16, 4, "n, octahedral in 2 x 16 bits"}); break;
+    case NormalEncoding::Rgba16f: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA16F, 8, "view-space n.xyz"}); break;
+    case NormalEncoding::Rgba32f: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA32F, 16, "view-space n.xyz"}); break;
+  }
+  if (needs.specular) l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, 8, "rho_s.rgb, shininess"});
+  if (needs.ambient) l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, 8, "rho_a.rgb"});
+  if (needs.emissive) l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, 8, "emissive.rgb"});
+  if (position == PositionEncoding::Rgba16f) l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA16F, 8, "view-space p.xyz"});
+  if (position == PositionEncoding::Rgba32f) l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"});
+  l.depthFormat = position == PositionEncoding::Depth24 ? GL_DEPTH_COMPONENT24 : GL_DEPTH_COMPONENT32F;
+  return l;
+}
+
+std::string GBufferLayout::defines() const {
   std::string out;
-  for (std::size_t i = 0; i < kGBufferChannels.size(); ++i)
-    out += "#define " + std::string(kGBufferChannels[i].define) + " " + std::to_string(i) + "\n";
+  for (std::size_t i = 0; i < channels.size(); ++i) out += "#define " + channels[i].define + " " + std::to_string(i) + "\n";
+  out += std::string("#define NORMAL_") + toString(normal) + "\n";
+  if (positionFromDepth()) out += "#define POSITION_FROM_DEPTH\n";
   return out;
 }
 
-int gbufferBytesPerPixel() {
-  int bytes = kDepthBytesPerPixel;
-  for (const auto& c : kGBufferChannels) bytes += c.bytesPerPixel;
+int GBufferLayout::bytesPerPixel() const {
+  int bytes = 4;  // depth, 24 or 32 bits
+  for (const auto& c : channels) bytes += c.bytesPerPixel;
   return bytes;
 }
 

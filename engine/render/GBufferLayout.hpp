@@ -1,35 +1,52 @@
 #pragma once
 #include "gl/Gl.hpp"
 
-#include <array>
 #include <string>
-#include <string_view>
+#include <vector>
 
 namespace illum {
+
+struct Scene;
+
+// How the G-buffer stores normals and positions: the precision knobs whose trade `illum bench` measures.
+enum class NormalEncoding { Rgba8, Octahedral16, Rgba16f, Rgba32f };
+enum class PositionEncoding { Rgba16f, Rgba32f, Depth24, Depth32 };  // Depth*: rebuilt from the depth buffer
+
+// What the scene's materials use; a channel nothing reads is left out (with the reason).
+struct GBufferNeeds {
+  bool specular = true;  // some material has a non-zero specular colour
+  bool ambient = true;   // some material's rho_a differs from rho_d (extras.illum.ka)
+  bool emissive = true;  // some material emits
+  std::vector<std::string> reasons;  // why each channel is in or out, for `illum info`
+  static GBufferNeeds of(const Scene& scene);
+  static GBufferNeeds all();
+};
 
 // The G-buffer, one row per render target; the row's index is its attachment, fragment output location
 // and texture unit. The FBO, the GLSL #defines and the debug-view names all come from this table.
 struct GBufferChannel {
-  std::string_view name;      // also the debug view that shows it
-  std::string_view define;    // GLSL macro holding the location
+  std::string name;      // also the debug view that shows it
+  std::string define;    // GLSL macro holding the location
   GLenum format;
   int bytesPerPixel;
-  std::string_view contents;  // what gbuffer.frag packs into it
+  std::string contents;  // what gbuffer.frag packs into it
 };
 
-inline constexpr std::array<GBufferChannel, 6> kGBufferChannels{{
-    {"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, shading model"},
-    {"normal", "GBUFFER_NORMAL", GL_RGBA16F, 8, "view-space n.xyz, toon bands"},
-    {"specular", "GBUFFER_SPECULAR", GL_RGBA16F, 8, "rho_s.rgb, shininess"},
-    {"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, 8, "rho_a.rgb"},
-    {"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, 8, "emissive.rgb"},
-    {"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"},
-}};
-inline constexpr GLenum kDepthFormat = GL_DEPTH_COMPONENT32F;
-inline constexpr int kDepthBytesPerPixel = 4;
+struct GBufferLayout {
+  std::vector<GBufferChannel> channels;
+  GLenum depthFormat = GL_DEPTH_COMPONENT32F;
+  NormalEncoding normal = NormalEncoding::Rgba16f;
+  PositionEncoding position = PositionEncoding::Rgba32f;
 
-// "#define GBUFFER_ALBEDO 0\n..." for every shader.
-std::string gbufferDefines();
-int gbufferBytesPerPixel();  // colour channels and depth
+  static GBufferLayout make(NormalEncoding normal, PositionEncoding position, const GBufferNeeds& needs);
+  std::string defines() const;  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
+  int bytesPerPixel() const;    // colour channels and depth
+  bool positionFromDepth() const { return position == PositionEncoding::Depth24 || position == PositionEncoding::Depth32; }
+};
+
+NormalEncoding parseNormalEncoding(const std::string&);      // rgba8 | oct16 | rgba16f | rgba32f
+PositionEncoding parsePositionEncoding(const std::string&);  // rgba16f | rgba32f | depth24 | depth32
+const char* toString(NormalEncoding);
+const char* toString(PositionEncoding);
 
 }  // namespace illum

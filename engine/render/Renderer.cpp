@@ -36,6 +36,10 @@ GLuint makeEmptyVao() {
   return vao;
 }
 
+GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
+  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? GBufferNeeds::all() : GBufferNeeds::of(scene));
+}
+
 RenderSettings checked(const RenderSettings& settings) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -62,9 +66,10 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene),
       settings_(checked(settings)),
-      shaders_(gbufferDefines()),
+      layout_(layoutFor(scene, settings_)),
+      shaders_(layout_.defines()),
       gpuScene_(scene),
-      targets_(settings.width, settings.height, settings.hdrFormat),
+      targets_(settings.width, settings.height, settings.hdrFormat, layout_),
       emptyVao_(makeEmptyVao()),
       gbufferPass_(std::make_unique<GBufferPass>()),
       lightingPass_(std::make_unique<LightingPass>()),
@@ -86,9 +91,16 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const RenderSettings& settings) {
-  const bool resize = settings.width != settings_.width || settings.height != settings_.height || settings.hdrFormat != settings_.hdrFormat;
+  const bool relayout = settings.normals != settings_.normals || settings.positions != settings_.positions ||
+                        settings.fullGBuffer != settings_.fullGBuffer;
+  const bool resize = relayout || settings.width != settings_.width || settings.height != settings_.height ||
+                      settings.hdrFormat != settings_.hdrFormat;
   settings_ = checked(settings);
-  if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat);
+  if (relayout) {
+    layout_ = layoutFor(scene_, settings_);
+    shaders_ = ShaderLibrary(layout_.defines());
+  }
+  if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat, layout_);
 }
 
 glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
@@ -97,7 +109,7 @@ void Renderer::render() {
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::mat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
-  const gpu::FrameData data{projection, glm::vec4(ambient(), 0.0f), termWeights(settings_.view),
+  const gpu::FrameData data{projection, glm::inverse(projection), glm::vec4(ambient(), 0.0f), termWeights(settings_.view),
                             glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1, settings_.toonSpecular, 0, 0)};
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);

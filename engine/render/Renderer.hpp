@@ -55,6 +55,7 @@ private:
   Camera camera_;
   glm::vec2 depthRange_{0.0f};  // debug views: nearest and farthest view distance of the scene
   float extent_ = 1.0f;         // debug views: scene radius
+  GBufferLayout layout_;
   ShaderLibrary shaders_;
   GpuScene gpuScene_;
   LightList lights_;

@@ -1,27 +1,64 @@
-// Reading the G-buffer back into a Surface. The channel locations (GBUFFER_*) come from the channel
-// table in engine/render/GBufferLayout.cpp; the packing below is the one gbuffer.frag writes.
+// Reading the G-buffer back into a Surface. The channel locations (GBUFFER_*) and encodings come from the
+// layout (engine/render/GBufferLayout.cpp); a channel the scene does not need is absent, and its value
+// is what every material has (no specular, rho_a = rho_d, no emission).
+#include "common/gbuffer_encoding.glsl"
 #include "common/lighting.glsl"
 
-layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;      // kd.rgb, model
-layout(binding = GBUFFER_NORMAL) uniform sampler2D gNormal;      // n.xyz, toon bands
+#define GBUFFER_DEPTH_UNIT 7
+layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;  // kd.rgb, model + 4 x toon bands
+layout(binding = GBUFFER_NORMAL) uniform sampler2D gNormal;
+#ifdef GBUFFER_SPECULAR
 layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;  // ks.rgb, shininess
-layout(binding = GBUFFER_AMBIENT) uniform sampler2D gAmbient;    // ka.rgb
+#endif
+#ifdef GBUFFER_AMBIENT
+layout(binding = GBUFFER_AMBIENT) uniform sampler2D gAmbient;  // ka.rgb
+#endif
+#ifdef GBUFFER_EMISSIVE
 layout(binding = GBUFFER_EMISSIVE) uniform sampler2D gEmissive;  // emissive.rgb
+#endif
+#ifdef GBUFFER_POSITION
 layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;  // view-space p.xyz
+#endif
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D gDepth;
+
+bool hasGeometry(ivec2 pixel) { return texelFetch(gDepth, pixel, 0).r < 1.0; }
+
+vec3 readPosition(ivec2 pixel) {
+#ifdef GBUFFER_POSITION
+  return texelFetch(gPosition, pixel, 0).xyz;
+#else
+  // Rebuilt from depth at the pixel centre through the inverse projection.
+  vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(gDepth, 0)) * 2.0 - 1.0;
+  vec4 p = frame.inverseProjection * vec4(ndc, texelFetch(gDepth, pixel, 0).r * 2.0 - 1.0, 1.0);
+  return p.xyz / p.w;
+#endif
+}
 
 Surface readGBuffer(ivec2 pixel) {
   vec4 albedo = texelFetch(gAlbedo, pixel, 0);
-  vec4 normal = texelFetch(gNormal, pixel, 0);
-  vec4 specular = texelFetch(gSpecular, pixel, 0);
   Surface s;
-  s.p = texelFetch(gPosition, pixel, 0).xyz;
-  s.n = safeNormalize(normal.xyz);  // re-normalised: the channel rounds to half precision
+  s.p = readPosition(pixel);
+  s.n = safeNormalize(decodeNormal(texelFetch(gNormal, pixel, 0)));  // re-normalised after rounding
   s.kd = albedo.rgb;
+#ifdef GBUFFER_SPECULAR
+  vec4 specular = texelFetch(gSpecular, pixel, 0);
   s.ks = specular.rgb;
-  s.ka = texelFetch(gAmbient, pixel, 0).rgb;
-  s.emissive = texelFetch(gEmissive, pixel, 0).rgb;
   s.shininess = specular.a;
-  s.model = int(albedo.a + 0.5);
-  s.toonBands = normal.w;
+#else
+  s.ks = vec3(0.0);
+  s.shininess = 1.0;
+#endif
+#ifdef GBUFFER_AMBIENT
+  s.ka = texelFetch(gAmbient, pixel, 0).rgb;
+#else
+  s.ka = s.kd;
+#endif
+#ifdef GBUFFER_EMISSIVE
+  s.emissive = texelFetch(gEmissive, pixel, 0).rgb;
+#else
+  s.emissive = vec3(0.0);
+#endif
+  s.model = decodeModel(albedo.a);
+  s.toonBands = decodeBands(albedo.a);
   return s;
 }

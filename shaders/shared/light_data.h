@@ -32,6 +32,7 @@ struct GpuLight {
 // Per-frame constants (uniform buffer, std140).
 struct FrameData {
   mat4 projection;
+  mat4 inverseProjection;  // rebuilds view-space positions from depth
   vec4 ambient;      // rgb: scene ambient La
   vec4 terms;        // weights of emissive, ambient, diffuse, specular (debug views isolate one)
   ivec4 options;     // x: shading-model override (-1: per material), y: toon specular on
@@ -39,6 +40,6 @@ struct FrameData {
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 64);
-static_assert(sizeof(FrameData) == 64 + 3 * 16);
+static_assert(sizeof(FrameData) == 2 * 64 + 3 * 16);
 }  // namespace illum::gpu
 #endif

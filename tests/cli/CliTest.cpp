@@ -232,7 +232,10 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["triangles"], 12);
-  EXPECT_EQ(j["frame"]["gbuffer"].size(), 6u);
+  // Box: derived specular (no ks given) but no ka and no emission, so 4 channels of the full 6.
+  EXPECT_EQ(j["frame"]["gbuffer"].size(), 4u);
+  EXPECT_EQ(j["frame"]["fullGbufferBytesPerPixel"], 60);
+  EXPECT_EQ(j["frame"]["gbufferBytesPerPixel"], 44);
   r = illum("info " + quote(asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) + " --json 2>/dev/null");
   const auto lamp = nlohmann::json::parse(r.output);
   EXPECT_EQ(lamp["lights"]["point"], 5);

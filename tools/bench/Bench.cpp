@@ -1,7 +1,6 @@
 #include "Bench.hpp"
 
 #include "image/ImageMetrics.hpp"
-#include "render/GBufferLayout.hpp"
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -93,12 +92,19 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
       for (const auto& name : o.techniques)
         for (const float cutoff : o.cutoffs)
-        for (const GLenum hdrFormat : o.hdrFormats) {
+        for (const GLenum hdrFormat : o.hdrFormats)
+        for (const NormalEncoding normals : o.normals)
+        for (const PositionEncoding positions : o.positions)
+        for (const bool fullLayout : o.fullLayouts) {
           const Technique& t = technique(name);
           RenderSettings s;
           s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
           s.cutoff = t.reference ? kUnbounded : cutoff;
           s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+          s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+          // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+          const bool gbufferKnobs = normals != o.normals.front() || positions != o.positions.front() || fullLayout != o.fullLayouts.front();
+          if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
           Renderer r(scene, s);
           std::vector<double> ms;
           for (int f = 0; f < o.warmup + o.frames; ++f) {
@@ -133,9 +139,10 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
           nlohmann::json entry = {
               {"technique", name}, {"width", width}, {"height", height},
               {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff}, {"hdr", hdrFormatName(s.hdrFormat)},
+              {"normals", toString(normals)}, {"positions", toString(positions)}, {"layout", fullLayout ? "full" : "derived"},
               {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
               {"passes_ms", passes},
-              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? gbufferBytesPerPixel() : 0},
+              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.targets().layout.bytesPerPixel() : 0},
               {"target_bytes", r.targets().bytes()},
               {"pixel_light_pairs", pairs},
               {"error", {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},

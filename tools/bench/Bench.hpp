@@ -1,5 +1,6 @@
 #pragma once
 #include "gl/Gl.hpp"
+#include "render/GBufferLayout.hpp"
 #include "scene/Scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,9 @@ struct Options {
   std::vector<std::pair<int, int>> sizes;
   std::vector<float> cutoffs;
   std::vector<GLenum> hdrFormats;       // the HDR accumulation target of each configuration
+  std::vector<NormalEncoding> normals;
+  std::vector<PositionEncoding> positions;
+  std::vector<bool> fullLayouts;        // false: the layout derived from the scene; true: every channel
   int frames = 10, warmup = 2;
 };
 

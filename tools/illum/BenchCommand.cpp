@@ -45,7 +45,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--frames", "--warmup", "--context"}, {});
+  const Arguments a(args, {"--json", "--md", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--frames", "--warmup", "--context"}, {});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
@@ -71,6 +71,12 @@ int benchCommand(const std::vector<std::string>& args) {
     return c;
   });
   o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs", [](const std::string& s) { return parseHdrFormat(s); });
+  o.normals = parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Rgba16f}, "--normals", [](const std::string& s) { return parseNormalEncoding(s); });
+  o.positions = parsed<PositionEncoding>(a.value("--positions"), {PositionEncoding::Rgba32f}, "--positions", [](const std::string& s) { return parsePositionEncoding(s); });
+  o.fullLayouts = parsed<bool>(a.value("--layouts"), {false}, "--layouts", [](const std::string& s) {
+    if (s != "derived" && s != "full") throw UsageError("derived or full");
+    return s == "full";
+  });
   o.frames = static_cast<int>(a.number("--frames").value_or(10.0f));
   o.warmup = static_cast<int>(a.number("--warmup").value_or(2.0f));
   if (o.frames < 1 || o.frames > 10000 || o.warmup < 0 || o.warmup > 1000) throw UsageError("--frames must be 1..10000, --warmup 0..1000");

@@ -35,8 +35,11 @@ nlohmann::json describe(const Scene& scene) {
                          {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
   }
   if (scene.materials.empty()) models.insert("phong");
+  const GBufferNeeds needs = GBufferNeeds::of(scene);
+  const GBufferLayout layout = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, needs);
+  const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, GBufferNeeds::all());
   json channels = json::array();
-  for (const auto& c : kGBufferChannels)
+  for (const auto& c : layout.channels)
     channels.push_back({{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
   const Bounds b = scene.bounds();
   json camera = scene.camera ? json{{"source", "file"}, {"yfov", scene.camera->yfov}, {"znear", scene.camera->znear},
@@ -58,7 +61,9 @@ nlohmann::json describe(const Scene& scene) {
            {{"passes", {"GBufferPass", "LightingPass", "ToneMapPass"}},
             {"shadingModels", models},
             {"gbuffer", channels},
-            {"gbufferBytesPerPixel", gbufferBytesPerPixel()},
+            {"gbufferBytesPerPixel", layout.bytesPerPixel()},
+            {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
+            {"gbufferWhy", needs.reasons},
             {"lightDraws", {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
 
@@ -79,7 +84,9 @@ void printText(const nlohmann::json& j) {
   std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
   std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n", f["lightDraws"]["fullscreen"].get<int>(),
               f["lightDraws"]["spheres"].get<int>(), f["lightDraws"]["cones"].get<int>());
-  std::printf("    G-buffer, %d bytes per pixel with depth:\n", f["gbufferBytesPerPixel"].get<int>());
+  std::printf("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n", f["gbufferBytesPerPixel"].get<int>(),
+              f["fullGbufferBytesPerPixel"].get<int>());
+  for (const auto& why : f["gbufferWhy"]) std::printf("      - %s\n", why.get<std::string>().c_str());
   for (const auto& c : f["gbuffer"])
     std::printf("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(), c["bytesPerPixel"].get<int>(),
                 c["holds"].get<std::string>().c_str());

@@ -6,8 +6,8 @@
 namespace illum::cli {
 
 const std::vector<std::string> kFrameOptions = {"--size", "--path", "--lighting", "--model", "--view", "--exposure", "--tonemap",
-                                                "--ambient", "--cutoff", "--hdr", "--context", "--time"};
-const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--verbose"};
+                                                "--ambient", "--cutoff", "--hdr", "--normals", "--positions", "--context", "--time"};
+const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose"};
 
 RenderSettings frameSettings(const Arguments& a) {
   RenderSettings s;
@@ -24,6 +24,9 @@ RenderSettings frameSettings(const Arguments& a) {
   s.ambient = a.triple("--ambient");
   if (auto v = a.number("--cutoff")) s.cutoff = *v;
   if (auto v = a.value("--hdr")) s.hdrFormat = parseHdrFormat(*v);
+  if (auto v = a.value("--normals")) s.normals = parseNormalEncoding(*v);
+  if (auto v = a.value("--positions")) s.positions = parsePositionEncoding(*v);
+  s.fullGBuffer = a.flag("--full-gbuffer");
   s.toonSpecular = !a.flag("--no-toon-specular");
   Renderer::validate(s, 1 << 30);  // the context's own size limit is checked once it exists
   return s;
