@@ -1,7 +1,20 @@
 #!/usr/bin/env bash
-# Regenerates docs/bench/many_lights.{json,md,png} with the current build (about 2 minutes on 2 cores).
+# Regenerates docs/bench/ with the current build: the techniques against the light count on the
+# many-lights sample, then each knob alone on deferred-volumes at 256 lights (about 5 minutes on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build/tools/illum bench samples/many_lights.scene.json --json docs/bench/many_lights.json --md docs/bench/many_lights.md \
-  --lights 16,64,256,1024 --sizes 640x360 --frames 3 --warmup 1
-tools/plot_bench.py docs/bench/many_lights.json docs/bench/many_lights.png
+illum=build/tools/illum
+scene=samples/many_lights.scene.json
+out=docs/bench
+mkdir -p "$out"
+$illum bench $scene --json $out/many_lights.json --md $out/many_lights.md --lights 16,64,256,1024 --sizes 640x360 --frames 3 --warmup 1
+tools/plot_bench.py $out/many_lights.json $out/many_lights.png
+: > $out/knobs.md
+for knob in "--cutoffs 1/16,1/256,1/4096,1/65536" "--hdrs r11g11b10f,rgba16f,rgba32f" "--normals rgba8,oct16,rgba16f,rgba32f" \
+            "--positions rgba16f,rgba32f,depth24,depth32" "--layouts derived,full"; do
+  name=$(echo "$knob" | cut -d' ' -f1 | tr -d -)
+  $illum bench $scene --json $out/knob_$name.json --md $out/knob_$name.md --techniques deferred-volumes \
+    --lights 256 --sizes 640x360 --frames 3 --warmup 1 $knob
+  { echo "### $knob"; echo; tail -n +3 $out/knob_$name.md; echo; } >> $out/knobs.md
+  rm $out/knob_$name.md
+done

@@ -139,7 +139,9 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
           nlohmann::json entry = {
               {"technique", name}, {"width", width}, {"height", height},
               {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff}, {"hdr", hdrFormatName(s.hdrFormat)},
-              {"normals", toString(normals)}, {"positions", toString(positions)}, {"layout", fullLayout ? "full" : "derived"},
+              {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
+              {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
+              {"layout", t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
               {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
               {"passes_ms", passes},
               {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.targets().layout.bytesPerPixel() : 0},
@@ -163,13 +165,14 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
 std::string markdown(const nlohmann::json& run) {
   std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n", run["scene"].get<std::string>(),
                                run["renderer"].get<std::string>(), run["clock"].get<std::string>(), run["frames"].get<int>());
-  md += "| technique | size | lights | cutoff | HDR | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-        "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+  md += "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+        "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
-    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
+    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
                       r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(), r["cutoff"].get<double>(),
-                      r["hdr"].get<std::string>(),
+                      r["hdr"].get<std::string>(), r["normals"].get<std::string>(), r["positions"].get<std::string>(),
+                      r["layout"].get<std::string>(), r["gbuffer_bytes_per_pixel"].get<int>(),
                       r["frame_ms"]["median"].get<double>(), r["frame_ms"]["p95"].get<double>(),
                       r["pixel_light_pairs"].is_null() ? "-" : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
                       r.contains("ns_per_pair") ? fmt::format("{:.1f}", r["ns_per_pair"].get<double>()) : "-",
