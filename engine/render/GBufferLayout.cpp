@@ -38,10 +38,10 @@ PositionEncoding parsePositionEncoding(const std::string& s) { return parse(kPos
 const char* toString(NormalEncoding e) { return name(kNormals, e); }
 const char* toString(PositionEncoding e) { return name(kPositions, e); }
 
-GBufferNeeds GBufferNeeds::all() { return {true, true, true, {"full layout: every channel"}}; }
+FrameNeeds FrameNeeds::all() { return {true, true, true, 7, 7, {"full layout: every channel and shader variant"}}; }
 
-GBufferNeeds GBufferNeeds::of(const Scene& scene) {
-  GBufferNeeds n{false, false, false, {}};
+FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
+  FrameNeeds n{false, false, false, 0, 0, {}};
   // A scene with no materials uses the glTF default one (specular from metallic 1, no emission).
   const std::size_t count = std::max<std::size_t>(scene.materials.size(), 1);
   for (std::size_t i = 0; i < count; ++i) {
@@ -49,15 +49,27 @@ GBufferNeeds GBufferNeeds::of(const Scene& scene) {
     n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
     n.ambient = n.ambient || m.ka.has_value();
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
+    n.models |= 1u << (modelOverride ? *modelOverride : static_cast<int>(m.shadingModel()));
   }
+  for (const auto& light : scene.lights) n.lightTypes |= 1u << light.type();
+  static const char* modelNames[] = {"phong", "blinn-phong", "toon"};
+  static const char* lightNames[] = {"directional", "point", "spot"};
+  std::string models, lights;
+  for (int i = 0; i < 3; ++i) {
+    if (n.models & (1u << i)) models += std::string(models.empty() ? "" : ", ") + modelNames[i];
+    if (n.lightTypes & (1u << i)) lights += std::string(lights.empty() ? "" : ", ") + lightNames[i];
+  }
+  n.reasons.push_back("shaders compiled for the models " + models + " and the lights " + (lights.empty() ? "(none)" : lights));
   n.reasons.push_back(n.specular ? "specular: some material has a specular colour" : "no specular channel: every ks is 0");
   n.reasons.push_back(n.ambient ? "ambient: some material sets ka" : "no ambient channel: rho_a = rho_d everywhere");
   n.reasons.push_back(n.emissive ? "emissive: some material emits" : "no emissive channel: nothing emits");
   return n;
 }
 
-GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding position, const GBufferNeeds& needs) {
+GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding position, const FrameNeeds& needs) {
   GBufferLayout l;
+  l.models = needs.models;
+  l.lightTypes = needs.lightTypes;
   l.normal = normal;
   l.position = position;
   l.channels.push_back({"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, model + 4 x toon bands"});
@@ -81,6 +93,13 @@ std::string GBufferLayout::defines() const {
   for (std::size_t i = 0; i < channels.size(); ++i) out += "#define " + channels[i].define + " " + std::to_string(i) + "\n";
   out += std::string("#define NORMAL_") + toString(normal) + "\n";
   if (positionFromDepth()) out += "#define POSITION_FROM_DEPTH\n";
+  // Variants: the branches of models and lights the scene does not have are compiled out.
+  const char* models[] = {"HAS_PHONG", "HAS_BLINN_PHONG", "HAS_TOON"};
+  const char* lights[] = {"HAS_DIRECTIONAL", "HAS_POINT", "HAS_SPOT"};
+  for (int i = 0; i < 3; ++i) {
+    if (this->models & (1u << i)) out += std::string("#define ") + models[i] + "\n";
+    if (lightTypes & (1u << i)) out += std::string("#define ") + lights[i] + "\n";
+  }
   return out;
 }
 

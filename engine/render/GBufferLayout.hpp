@@ -1,6 +1,7 @@
 #pragma once
 #include "gl/Gl.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,14 +13,18 @@ struct Scene;
 enum class NormalEncoding { Rgba8, Octahedral16, Rgba16f, Rgba32f };
 enum class PositionEncoding { Rgba16f, Rgba32f, Depth24, Depth32 };  // Depth*: rebuilt from the depth buffer
 
-// What the scene's materials use; a channel nothing reads is left out (with the reason).
-struct GBufferNeeds {
+// What the scene uses: a G-buffer channel nothing reads is left out, and the shaders are compiled only
+// for the shading models and light types present (the reasons go to `illum info`).
+struct FrameNeeds {
   bool specular = true;  // some material has a non-zero specular colour
   bool ambient = true;   // some material's rho_a differs from rho_d (extras.illum.ka)
   bool emissive = true;  // some material emits
-  std::vector<std::string> reasons;  // why each channel is in or out, for `illum info`
-  static GBufferNeeds of(const Scene& scene);
-  static GBufferNeeds all();
+  unsigned models = 7;      // bit MODEL_*: the shading models in use
+  unsigned lightTypes = 7;  // bit LIGHT_*: the light types in the scene
+  std::vector<std::string> reasons;
+  // `modelOverride`: --model, which replaces every material's model.
+  static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);
+  static FrameNeeds all();
 };
 
 // The G-buffer, one row per render target; the row's index is its attachment, fragment output location
@@ -38,7 +43,9 @@ struct GBufferLayout {
   NormalEncoding normal = NormalEncoding::Rgba16f;
   PositionEncoding position = PositionEncoding::Rgba32f;
 
-  static GBufferLayout make(NormalEncoding normal, PositionEncoding position, const GBufferNeeds& needs);
+  unsigned models = 7, lightTypes = 7;  // the shader variants (FrameNeeds)
+
+  static GBufferLayout make(NormalEncoding normal, PositionEncoding position, const FrameNeeds& needs);
   std::string defines() const;  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
   int bytesPerPixel() const;    // colour channels and depth
   bool positionFromDepth() const { return position == PositionEncoding::Depth24 || position == PositionEncoding::Depth32; }

@@ -37,7 +37,8 @@ GLuint makeEmptyVao() {
 }
 
 GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
-  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? GBufferNeeds::all() : GBufferNeeds::of(scene));
+  const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
+  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
 }
 
 RenderSettings checked(const RenderSettings& settings) {
@@ -92,7 +93,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const RenderSettings& settings) {
   const bool relayout = settings.normals != settings_.normals || settings.positions != settings_.positions ||
-                        settings.fullGBuffer != settings_.fullGBuffer;
+                        settings.fullGBuffer != settings_.fullGBuffer || settings.model != settings_.model;
   const bool resize = relayout || settings.width != settings_.width || settings.height != settings_.height ||
                       settings.hdrFormat != settings_.hdrFormat;
   settings_ = checked(settings);
@@ -106,6 +107,14 @@ void Renderer::setSettings(const RenderSettings& settings) {
 glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
 
 void Renderer::render() {
+  // Lights may have been added since the shaders were built: a light type they lack means new variants.
+  unsigned types = 0;
+  for (const auto& light : scene_.lights) types |= 1u << light.type();
+  if (types & ~layout_.lightTypes) {
+    layout_ = layoutFor(scene_, settings_);
+    shaders_ = ShaderLibrary(layout_.defines());
+    targets_ = FrameTargets(settings_.width, settings_.height, settings_.hdrFormat, layout_);
+  }
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::mat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);

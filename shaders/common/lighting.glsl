@@ -2,6 +2,19 @@
 // tests compare against: change both or neither.
 #include "shared/light_data.h"
 
+// Shader variants: the renderer defines HAS_<MODEL> and HAS_<LIGHT> for what the scene has; without any,
+// everything is compiled in.
+#if !defined(HAS_PHONG) && !defined(HAS_BLINN_PHONG) && !defined(HAS_TOON)
+#define HAS_PHONG
+#define HAS_BLINN_PHONG
+#define HAS_TOON
+#endif
+#if !defined(HAS_DIRECTIONAL) && !defined(HAS_POINT) && !defined(HAS_SPOT)
+#define HAS_DIRECTIONAL
+#define HAS_POINT
+#define HAS_SPOT
+#endif
+
 // Every normalize is guarded so a zero vector gives zero, not NaN.
 vec3 safeNormalize(vec3 x) { return x * inversesqrt(max(dot(x, x), 1e-12)); }
 
@@ -36,11 +49,15 @@ struct Incident {
 
 Incident incident(GpuLight light, vec3 p) {
   int type = int(light.directionType.w);
+#ifdef HAS_DIRECTIONAL
   if (type == LIGHT_DIRECTIONAL) return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb);
+#endif
   vec3 toLight = light.positionRange.xyz - p;
   float d = length(toLight);
   Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w));
+#ifdef HAS_SPOT
   if (type == LIGHT_SPOT) result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);
+#endif
   return result;
 }
 
@@ -54,16 +71,22 @@ Terms shade(Surface s, Incident light, bool toonSpecular) {
   float ndotl = dot(s.n, light.l);
   if (ndotl <= 0.0) return Terms(vec3(0.0), vec3(0.0));  // no light and no highlight behind the terminator
   float k = ndotl;
-  float spec;
+  float spec = 0.0;
   vec3 h = safeNormalize(light.l + e);
+#ifdef HAS_PHONG
   if (s.model == MODEL_PHONG) {
     vec3 r = 2.0 * ndotl * s.n - light.l;
     spec = safePow(dot(r, e), s.shininess);
-  } else if (s.model == MODEL_BLINN_PHONG) {
-    spec = safePow(dot(s.n, h), s.shininess);
-  } else {
+  }
+#endif
+#ifdef HAS_BLINN_PHONG
+  if (s.model == MODEL_BLINN_PHONG) spec = safePow(dot(s.n, h), s.shininess);
+#endif
+#ifdef HAS_TOON
+  if (s.model == MODEL_TOON) {
     k = ceil(k * s.toonBands) / s.toonBands;
     spec = toonSpecular && safePow(dot(s.n, h), s.shininess) >= 0.5 ? 1.0 : 0.0;
   }
+#endif
   return Terms(light.radiance * s.kd * k, light.radiance * s.ks * spec);
 }

@@ -20,8 +20,8 @@ TEST_P(GBufferLayoutGLTest, DerivedLayoutRendersWhatTheFullOneDoes) {
   // A left-out channel holds what every material has (no specular, rho_a = rho_d, no emission): the
   // same half-float values the full layout stores, so the images are identical.
   EXPECT_EQ(compare(derived, full, 0.0).maxAbs, 0.0);
-  EXPECT_LT(GBufferLayout::make(settings.normals, settings.positions, GBufferNeeds::of(scene)).bytesPerPixel(),
-            GBufferLayout::make(settings.normals, settings.positions, GBufferNeeds::all()).bytesPerPixel());
+  EXPECT_LT(GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::of(scene)).bytesPerPixel(),
+            GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all()).bytesPerPixel());
 }
 
 INSTANTIATE_TEST_SUITE_P(Samples, GBufferLayoutGLTest, ::testing::Values("spot_and_sun.gltf", "spots.scene.json", "tp3.scene.json"),

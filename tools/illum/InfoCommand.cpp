@@ -35,9 +35,9 @@ nlohmann::json describe(const Scene& scene) {
                          {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
   }
   if (scene.materials.empty()) models.insert("phong");
-  const GBufferNeeds needs = GBufferNeeds::of(scene);
+  const FrameNeeds needs = FrameNeeds::of(scene);
   const GBufferLayout layout = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, needs);
-  const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, GBufferNeeds::all());
+  const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all());
   json channels = json::array();
   for (const auto& c : layout.channels)
     channels.push_back({{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
