@@ -1,9 +1,7 @@
 #include "render/GBufferLayout.hpp"
 
 #include "scene/Scene.hpp"
-#include "util/Errors.hpp"
-
-#include <array>
+#include "util/EnumNames.hpp"
 
 namespace illum {
 
@@ -14,29 +12,12 @@ constexpr std::array<std::pair<const char*, NormalEncoding>, 4> kNormals{
 constexpr std::array<std::pair<const char*, PositionEncoding>, 4> kPositions{
     {{"rgba16f", PositionEncoding::Rgba16f}, {"rgba32f", PositionEncoding::Rgba32f}, {"depth24", PositionEncoding::Depth24}, {"depth32", PositionEncoding::Depth32}}};
 
-template <class E, std::size_t N>
-E parse(const std::array<std::pair<const char*, E>, N>& names, const std::string& s, const char* what) {
-  std::string all;
-  for (const auto& [n, e] : names) {
-    if (s == n) return e;
-    all += std::string(all.empty() ? "" : "|") + n;
-  }
-  throw UsageError(std::string(what) + " must be " + all + ", not '" + s + "'");
-}
-
-template <class E, std::size_t N>
-const char* name(const std::array<std::pair<const char*, E>, N>& names, E e) {
-  for (const auto& [n, v] : names)
-    if (v == e) return n;
-  return "?";
-}
-
 }  // namespace
 
-NormalEncoding parseNormalEncoding(const std::string& s) { return parse(kNormals, s, "--normals"); }
-PositionEncoding parsePositionEncoding(const std::string& s) { return parse(kPositions, s, "--positions"); }
-const char* toString(NormalEncoding e) { return name(kNormals, e); }
-const char* toString(PositionEncoding e) { return name(kPositions, e); }
+NormalEncoding parseNormalEncoding(const std::string& s) { return parseEnum(kNormals, s, "--normals"); }
+PositionEncoding parsePositionEncoding(const std::string& s) { return parseEnum(kPositions, s, "--positions"); }
+const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
+const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
 
 FrameNeeds FrameNeeds::all() { return {true, true, true, 7, 7, {"full layout: every channel and shader variant"}}; }
 

@@ -1,30 +1,10 @@
 #include "render/RenderSettings.hpp"
 
-#include "util/Errors.hpp"
-
-#include <array>
-#include <utility>
+#include "util/EnumNames.hpp"
 
 namespace illum {
 
 namespace {
-
-template <class E, std::size_t N>
-E parseEnum(const std::array<std::pair<const char*, E>, N>& names, const std::string& value, const char* option) {
-  std::string all;
-  for (const auto& [name, e] : names) {
-    if (value == name) return e;
-    all += std::string(all.empty() ? "" : "|") + name;
-  }
-  throw UsageError(std::string(option) + " must be " + all + ", not '" + value + "'");
-}
-
-template <class E, std::size_t N>
-const char* nameOf(const std::array<std::pair<const char*, E>, N>& names, E e) {
-  for (const auto& [name, v] : names)
-    if (v == e) return name;
-  return "?";
-}
 
 constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{{{"deferred", RenderPath::Deferred},
                                                                    {"forward", RenderPath::Forward},

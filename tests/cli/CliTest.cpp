@@ -199,13 +199,14 @@ TEST(CliTest, RenderWritesATimedSequence) {
 // A tiny sweep writes the documented schema; the reference configuration measured against itself has no
 // error; the techniques' pixel-light pairs order as their culling promises.
 TEST(CliTest, BenchWritesItsSchema) {
-  const auto json = out("bench.json"), md = out("bench.md");
-  const Outcome r = illum("bench " + kSample + " --json " + json.string() + " --md " + md.string() +
+  const auto json = out("bench.json"), md = out("bench.md"), plot = out("bench.png");
+  const Outcome r = illum("bench " + kSample + " --json " + json.string() + " --md " + md.string() + " --plot " + plot.string() +
                           " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096 --hdrs rgba16f");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["schema"], "illum-bench/1");
+  EXPECT_GT(readPng(plot).width, 100);
   EXPECT_FALSE(j["renderer"].get<std::string>().empty());
   ASSERT_EQ(j["results"].size(), 2u * 6u * 2u);  // light counts x techniques x cutoffs
   std::map<std::string, double> pairs;

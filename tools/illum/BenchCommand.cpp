@@ -7,6 +7,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -45,7 +46,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--frames", "--warmup", "--context"}, {});
+  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--frames", "--warmup", "--context"}, {});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
@@ -87,6 +88,11 @@ int benchCommand(const std::vector<std::string>& args) {
   const nlohmann::json results = bench::run(scene, o, context->renderer());
   writeText(*json, results.dump(2) + "\n");
   if (auto md = a.value("--md")) writeText(*md, bench::markdown(results));
+  if (auto plot = a.value("--plot")) {
+    // The plot is drawn from the JSON by tools/plot_bench.py (Debian's python3-matplotlib).
+    const std::string command = "/usr/bin/python3 '" + std::string(ILLUM_TOOLS_DIR) + "/plot_bench.py' '" + *json + "' '" + *plot + "'";
+    if (std::system(command.c_str()) != 0) throw Error("plotting failed: " + command);
+  }
   log::info("wrote {} configurations to {}", results["results"].size(), *json);
   return 0;
 }

@@ -19,7 +19,7 @@ constexpr const char* kUsage = R"(usage:
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
-  illum bench SCENE --json OUT.json [--md OUT.md] [--techniques T,T,...] [--lights N,N,...]
+  illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--frames N] [--warmup N]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
