@@ -2,6 +2,7 @@
 
 #include "image/ImageMetrics.hpp"
 #include "render/Renderer.hpp"
+#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
@@ -34,10 +35,16 @@ const Technique& technique(const std::string& name) {
   throw UsageError("unknown technique '" + name + "'");
 }
 
-// N coloured point lights scattered over the scene, each reaching a fifth of it at the default cutoff
-// (no explicit range, so the cutoff decides how far they reach).
+// The scene with N lights. A scene file's light generators are scaled to make them (its lights keep
+// their ranges and colours); otherwise N coloured point lights are scattered over the scene, each
+// reaching a fifth of it at the default cutoff (no explicit range, so the cutoff decides their reach).
 Scene withLights(const Scene& base, int count) {
   Scene scene = base;
+  const std::size_t generated = base.lights.size() - base.fixedLights;
+  if (!base.generators.empty() && generated > 0) {
+    regenerateLights(scene, static_cast<float>(std::max(0, count - static_cast<int>(base.fixedLights))) / static_cast<float>(generated));
+    return scene;
+  }
   scene.lights.clear();
   scene.animation = {};
   const Bounds b = base.bounds();
