@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <random>
 #include <sstream>
 
 using namespace illum;
@@ -44,16 +43,15 @@ int main(int argc, char** argv) try {
   for (const int n : counts) {
     Scene scene = base;
     scene.lights.clear();
-    std::mt19937 rng(1234);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    for (int i = 0; i < n; ++i) {
-      PointLight p;
-      p.position = glm::mix(bounds.min, bounds.max, glm::vec3(u(rng), 0.1f + 0.4f * u(rng), u(rng)));
-      p.color = glm::vec3(0.3f) + 0.7f * glm::vec3(u(rng), u(rng), u(rng));
-      p.range = bounds.radius() * 0.2f;  // each light reaches a fifth of the scene
-      p.intensity = 0.5f * *p.range * *p.range;
-      scene.lights.push_back({"sweep", p});
-    }
+    LightGenerator lights;  // n seeded coloured point lights in the lower half of the scene's box
+    lights.count = n;
+    lights.seed = 1234;
+    lights.min = glm::mix(bounds.min, bounds.max, glm::vec3(0.0f, 0.1f, 0.0f));
+    lights.max = glm::mix(bounds.min, bounds.max, glm::vec3(1.0f, 0.5f, 1.0f));
+    lights.range = bounds.radius() * 0.2f;  // each light reaches a fifth of the scene
+    lights.intensity = 0.5f * *lights.range * *lights.range;
+    lights.colorSpread = 0.7f;
+    generateLights(scene, lights);
     Renderer renderer(scene, settings);
     std::vector<double> ms;
     for (int f = 0; f <= frames; ++f) {
