@@ -40,6 +40,7 @@ inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 inline void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 inline void deleteProgram(GLuint id) { glDeleteProgram(id); }
+inline void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
 }  // namespace detail
 
 using BufferHandle = Handle<detail::deleteBuffer>;
@@ -47,5 +48,6 @@ using TextureHandle = Handle<detail::deleteTexture>;
 using FramebufferHandle = Handle<detail::deleteFramebuffer>;
 using VertexArrayHandle = Handle<detail::deleteVertexArray>;
 using ProgramHandle = Handle<detail::deleteProgram>;
+using QueryHandle = Handle<detail::deleteQuery>;
 
 }  // namespace illum::gl

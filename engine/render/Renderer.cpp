@@ -130,7 +130,19 @@ void Renderer::render() {
 
   passTimes_.clear();
   auto run = [&](const char* name, auto& pass) {
-    if (!timePasses_) return pass->execute(frame);
+    if (passClock_ == PassClock::Off) return pass->execute(frame);
+    if (passClock_ == PassClock::TimerQuery) {
+      if (queries_.size() <= passTimes_.size()) {
+        GLuint id = 0;
+        glCreateQueries(GL_TIME_ELAPSED, 1, &id);
+        queries_.emplace_back(id);
+      }
+      glBeginQuery(GL_TIME_ELAPSED, queries_[passTimes_.size()].id());
+      pass->execute(frame);
+      glEndQuery(GL_TIME_ELAPSED);
+      passTimes_.push_back({name, 0.0});  // read back after the frame, without stalling between passes
+      return;
+    }
     glFinish();
     const auto start = std::chrono::steady_clock::now();
     pass->execute(frame);
@@ -151,6 +163,12 @@ void Renderer::render() {
     case RenderPath::GouraudFlat: run("ForwardGouraudPass", gouraudPass_); break;
   }
   settings_.gbufferView() ? run("DebugViewPass", debugViewPass_) : run("ToneMapPass", toneMapPass_);
+  if (passClock_ == PassClock::TimerQuery)
+    for (std::size_t i = 0; i < passTimes_.size(); ++i) {
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(queries_[i].id(), GL_QUERY_RESULT, &ns);
+      passTimes_[i].ms = static_cast<double>(ns) * 1e-6;
+    }
   glBindVertexArray(0);
 }
 

@@ -29,13 +29,15 @@ public:
   ~Renderer();
 
   void render();
-  // With timing on, each pass is bracketed by glFinish and a steady clock (llvmpipe's timer queries
-  // under-read); the last frame's times are kept in order.
+  // Per-pass times of the last frame, in order. `Finish` brackets each pass with glFinish and a steady
+  // clock (right on llvmpipe, whose timer queries under-read 100x); `TimerQuery` uses GL_TIME_ELAPSED
+  // queries (right on a GPU, where glFinish stalls the pipeline).
+  enum class PassClock { Off, Finish, TimerQuery };
   struct PassTime {
     const char* pass;
     double ms;
   };
-  void setPassTiming(bool on) { timePasses_ = on; }
+  void setPassTiming(PassClock clock) { passClock_ = clock; }
   const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
   void setSettings(const RenderSettings& settings);  // new targets only when the size or format changes
@@ -62,8 +64,9 @@ private:
   FrameTargets targets_;
   gl::Buffer frameData_;
   gl::VertexArrayHandle emptyVao_;
-  bool timePasses_ = false;
+  PassClock passClock_ = PassClock::Off;
   std::vector<PassTime> passTimes_;
+  std::vector<gl::QueryHandle> queries_;  // one per pass timed with PassClock::TimerQuery
   std::unique_ptr<GBufferPass> gbufferPass_;
   std::unique_ptr<LightingPass> lightingPass_;
   std::unique_ptr<FullscreenLightingPass> fullscreenPass_;

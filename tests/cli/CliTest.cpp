@@ -226,6 +226,13 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_LT(pairs["deferred-tiled"], pairs["deferred-fullscreen"]);
   EXPECT_EQ(pairs["forward"], pairs["deferred-fullscreen"]);  // every light at every covered pixel
   EXPECT_EQ(illum("bench " + kSample + " --json x.json --techniques warp").status, 2);
+  // The GPU clock path (timer queries) runs here too; llvmpipe's readings are low but present.
+  const Outcome t = illum("bench " + kSample + " --json " + json.string() + " --techniques deferred-tiled --lights 4 --sizes 32x32 --frames 1 --clock timer");
+  ASSERT_EQ(t.status, 0) << t.output;
+  std::ifstream again(json);
+  const auto timed = nlohmann::json::parse(again);
+  EXPECT_NE(timed["clock"].get<std::string>().find("GL_TIME_ELAPSED"), std::string::npos);
+  EXPECT_TRUE(timed["results"][0]["passes_ms"].contains("TiledLightingPass"));
 }
 
 TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {

@@ -82,6 +82,8 @@ const std::vector<std::string>& techniqueNames() {
 
 nlohmann::json run(const Scene& base, const Options& o, const std::string& renderer) {
   nlohmann::json results = nlohmann::json::array();
+  const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+  const bool timerQueries = o.clock == "timer" || (o.clock == "auto" && !software);
   const std::vector<int> counts = o.lights.empty() ? std::vector<int>{-1} : o.lights;
   for (const auto& [width, height] : o.sizes)
     for (const int count : counts) {
@@ -120,7 +122,7 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
             glFinish();
             if (f >= o.warmup) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
           }
-          r.setPassTiming(true);
+          r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery : Renderer::PassClock::Finish);
           r.render();
           nlohmann::json passes = nlohmann::json::object();
           for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
@@ -163,7 +165,8 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
         }
     }
   return {{"schema", "illum-bench/1"}, {"scene", base.source}, {"renderer", renderer},
-          {"clock", "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
+          {"clock", timerQueries ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
+                                 : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
           {"frames", o.frames}, {"warmup", o.warmup},
           {"reference", {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
           {"results", results}};

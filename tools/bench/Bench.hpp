@@ -19,6 +19,7 @@ struct Options {
   std::vector<PositionEncoding> positions;
   std::vector<bool> fullLayouts;        // false: the layout derived from the scene; true: every channel
   int frames = 10, warmup = 2;
+  std::string clock = "auto";  // auto: timer queries on a GPU, glFinish + steady clock on a software renderer
 };
 
 const std::vector<std::string>& techniqueNames();

@@ -46,7 +46,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--frames", "--warmup", "--context"}, {});
+  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"}, {});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
@@ -78,6 +78,8 @@ int benchCommand(const std::vector<std::string>& args) {
     if (s != "derived" && s != "full") throw UsageError("derived or full");
     return s == "full";
   });
+  o.clock = a.value("--clock").value_or("auto");
+  if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer") throw UsageError("--clock must be auto|finish|timer");
   o.frames = static_cast<int>(a.number("--frames").value_or(10.0f));
   o.warmup = static_cast<int>(a.number("--warmup").value_or(2.0f));
   if (o.frames < 1 || o.frames > 10000 || o.warmup < 0 || o.warmup > 1000) throw UsageError("--frames must be 1..10000, --warmup 0..1000");

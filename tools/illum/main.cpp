@@ -21,7 +21,8 @@ constexpr const char* kUsage = R"(usage:
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
   illum info SCENE [--json]
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
-              [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--frames N] [--warmup N]
+              [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
+              [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
 )";
