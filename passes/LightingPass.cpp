@@ -13,25 +13,14 @@ LightingPass::LightingPass() : sphere_(unitSphereVolume(kLightSphereSubdivisions
 
 void LightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("LightingPass");
-  const gl::Framebuffer& target = frame.lightingTarget();
-  target.bind();
-  glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &frame.background.r);
-  frame.bindGBuffer();
-  frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
-  const bool count = frame.settings.view == View::LightCount;
-
-  // Depth GREATER against the G-buffer depth skips the background and what lies outside a volume's depth
-  // span; a layout that rebuilds positions from depth reads it instead, and the shaders skip the background.
-  gl::RenderState state{.depthTest = !frame.targets.layout.positionFromDepth(), .depthFunc = GL_GREATER,
-                        .depthWrite = false, .depthClamp = true};
-  if (!count) {
+  gl::RenderState state = frame.beginLighting();
+  if (frame.settings.view != View::LightCount) {
     state.apply();
     frame.shaders.program("fullscreen.vert", "ambient.frag").use();
     frame.drawFullscreen();
   }
 
-  const auto& program = frame.shaders.program("light_volume.vert", "lighting.frag",
-                                              count ? std::vector<std::string>{"LIGHT_COUNT"} : std::vector<std::string>{});
+  const auto& program = frame.shaders.program("light_volume.vert", "lighting.frag", frame.viewDefines());
   program.use();
   state.additiveBlend = true;
   state.apply();

@@ -20,8 +20,8 @@ void TiledLightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("TiledLightingPass");
   frame.bindGBuffer();
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
-  std::vector<std::string> defines = {"HDR_IMAGE_FORMAT " + imageFormat(frame.targets.hdr.format())};
-  if (frame.settings.view == View::LightCount) defines.push_back("LIGHT_COUNT");
+  std::vector<std::string> defines = frame.viewDefines();
+  defines.push_back("HDR_IMAGE_FORMAT " + imageFormat(frame.targets.hdr.format()));
   const auto& program = frame.shaders.compute("lighting_tiled.comp", defines);
   program.use();
   // The projection's diagonal gives the half-angle tangents of a symmetric frustum.

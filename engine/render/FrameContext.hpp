@@ -1,5 +1,6 @@
 #pragma once
 #include "gl/Handle.hpp"
+#include "gl/RenderState.hpp"
 #include "render/FrameTargets.hpp"
 #include "render/GpuScene.hpp"
 #include "render/LightList.hpp"
@@ -35,9 +36,22 @@ struct FrameContext {
     for (std::size_t i = 0; i < targets.gbuffer.size(); ++i) targets.gbuffer[i].bind(static_cast<GLuint>(i));
     targets.depth.bind(7);
   }
-  // Where lighting passes draw: with the depth attached for the GREATER test, unless they read it.
-  const gl::Framebuffer& lightingTarget() const {
-    return targets.layout.positionFromDepth() ? targets.hdrColorFbo : targets.hdrFbo;
+  // Starts a deferred lighting pass that draws: binds its target (with the depth attached for the
+  // GREATER test, unless the layout reads the depth as a texture), clears it to the background, binds
+  // the G-buffer and the lights, and returns the render state. Depth GREATER against the G-buffer
+  // depth (a far-plane triangle, or a volume's back faces) reaches exactly the pixels with geometry
+  // inside the volume's depth span; without it the shaders skip the background themselves.
+  gl::RenderState beginLighting() const {
+    const gl::Framebuffer& target = targets.layout.positionFromDepth() ? targets.hdrColorFbo : targets.hdrFbo;
+    target.bind();
+    glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &background.r);
+    bindGBuffer();
+    lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
+    return {.depthTest = !targets.layout.positionFromDepth(), .depthFunc = GL_GREATER, .depthWrite = false, .depthClamp = true};
+  }
+  // The shader variant of the current view: the light-count view counts instead of shading.
+  std::vector<std::string> viewDefines() const {
+    return settings.view == View::LightCount ? std::vector<std::string>{"LIGHT_COUNT"} : std::vector<std::string>{};
   }
 };
 

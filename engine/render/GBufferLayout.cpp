@@ -3,6 +3,8 @@
 #include "scene/Scene.hpp"
 #include "util/EnumNames.hpp"
 
+#include <set>
+
 namespace illum {
 
 namespace {
@@ -23,10 +25,12 @@ FrameNeeds FrameNeeds::all() { return {true, true, true, 7, 7, {"full layout: ev
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
   FrameNeeds n{false, false, false, 0, 0, {}};
-  // A scene with no materials uses the glTF default one (specular from metallic 1, no emission).
-  const std::size_t count = std::max<std::size_t>(scene.materials.size(), 1);
-  for (std::size_t i = 0; i < count; ++i) {
-    const Material& m = scene.material(static_cast<int>(i) < static_cast<int>(scene.materials.size()) ? static_cast<int>(i) : -1);
+  // The materials the primitives draw with, the glTF default one (-1) included where it is used.
+  std::set<int> used;
+  for (const auto& mesh : scene.meshes)
+    for (const auto& p : mesh.primitives) used.insert(p.material);
+  for (const int index : used) {
+    const Material& m = scene.material(index);
     n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
     n.ambient = n.ambient || m.ka.has_value();
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));

@@ -97,11 +97,14 @@ void Renderer::setSettings(const RenderSettings& settings) {
   const bool resize = relayout || settings.width != settings_.width || settings.height != settings_.height ||
                       settings.hdrFormat != settings_.hdrFormat;
   settings_ = checked(settings);
-  if (relayout) {
-    layout_ = layoutFor(scene_, settings_);
-    shaders_ = ShaderLibrary(layout_.defines());
-  }
-  if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat, layout_);
+  if (relayout) rebuildLayout();
+  else if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat, layout_);
+}
+
+void Renderer::rebuildLayout() {
+  layout_ = layoutFor(scene_, settings_);
+  shaders_ = ShaderLibrary(layout_.defines());
+  targets_ = FrameTargets(settings_.width, settings_.height, settings_.hdrFormat, layout_);
 }
 
 glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
@@ -110,11 +113,7 @@ void Renderer::render() {
   // Lights may have been added since the shaders were built: a light type they lack means new variants.
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
-  if (types & ~layout_.lightTypes) {
-    layout_ = layoutFor(scene_, settings_);
-    shaders_ = ShaderLibrary(layout_.defines());
-    targets_ = FrameTargets(settings_.width, settings_.height, settings_.hdrFormat, layout_);
-  }
+  if (types & ~layout_.lightTypes) rebuildLayout();
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::mat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);

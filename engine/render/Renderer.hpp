@@ -52,6 +52,7 @@ public:
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
 
 private:
+  void rebuildLayout();  // G-buffer layout, shader variants and targets, from the scene and settings
   const Scene& scene_;
   RenderSettings settings_;
   Camera camera_;

@@ -164,8 +164,8 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
 }
 
 // The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static scene and
-// for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa builds): at most 0.5% of
-// pixels may differ by more than 2 levels.
+// for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa builds), which round a
+// channel at most one 8-bit level apart (measured: max 1, on both scenes).
 TEST(CliTest, ViewerShowsWhatRenderWrites) {
   for (const std::string& args : {quote(sample("tp3.scene.json").string()), quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
     const auto shot = out("view.png"), rendered = out("render.png");
@@ -176,8 +176,8 @@ TEST(CliTest, ViewerShowsWhatRenderWrites) {
     const LdrImage a = readPng(shot), b = readPng(rendered);
     ASSERT_EQ(a.width, 160);
     ASSERT_EQ(a.height, 120);
-    const Difference d = compare(a, b, 2);
-    EXPECT_LE(d.fractionOver, 0.005) << args << ": max " << d.maxAbs << "; " << writeDiff(a, b, "viewer");
+    const Difference d = compare(a, b, 1);
+    EXPECT_LE(d.maxAbs, 1.0) << args << ": max " << d.maxAbs << "; " << writeDiff(a, b, "viewer");
     EXPECT_GT(*std::max_element(a.rgb.begin(), a.rgb.end()), 100);
   }
   EXPECT_EQ(illum("view " + kSample + " --screenshot x.png").status, 2);  // a screenshot needs --frames

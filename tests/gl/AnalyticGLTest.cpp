@@ -154,8 +154,8 @@ TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
   RenderSettings settings = exactSettings(48, 32);
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
-    // fp32 sums of 3000 terms: relative rounding ~3000 x 6e-8.
-    EXPECT_LE(relativeError(renderHdr(many, settings), renderHdr(one, settings), 1e-3).worst, 5e-4) << toString(path);
+    // fp32 sums of 3000 terms: at worst 3000 x 6e-8 = 1.8e-4 relative (measured 4.7e-5 and 7.7e-5).
+    EXPECT_LE(relativeError(renderHdr(many, settings), renderHdr(one, settings), 1e-3).worst, 2e-4) << toString(path);
   }
 }
 

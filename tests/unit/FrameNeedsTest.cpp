@@ -1,0 +1,32 @@
+#include "render/GBufferLayout.hpp"
+#include "scene/Shapes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace illum {
+namespace {
+
+// The needs follow the materials the primitives draw with: a primitive without a material uses the glTF
+// default one (metallic 1: specular = rho_d), even when every named material has ks = 0.
+TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
+  Material matte;
+  matte.ks = glm::vec3(0.0f);
+  Scene scene = shapeScene(makeSphere(4, 8, 0), matte, 3.0f);
+  EXPECT_FALSE(FrameNeeds::of(scene).specular);
+  EXPECT_FALSE(FrameNeeds::of(scene).ambient);
+  EXPECT_FALSE(FrameNeeds::of(scene).emissive);
+  scene.meshes[0].primitives.push_back(makeBox(-1));
+  EXPECT_TRUE(FrameNeeds::of(scene).specular);
+  // An unused material asks for nothing.
+  Material glowing;
+  glowing.emissive = glm::vec3(1.0f);
+  glowing.ka = glm::vec3(0.5f);
+  scene.materials.push_back(glowing);
+  EXPECT_FALSE(FrameNeeds::of(scene).emissive);
+  EXPECT_FALSE(FrameNeeds::of(scene).ambient);
+  // The model override decides the shading-model variants.
+  EXPECT_EQ(FrameNeeds::of(scene, MODEL_TOON).models, 1u << MODEL_TOON);
+}
+
+}  // namespace
+}  // namespace illum
