@@ -10,6 +10,10 @@ std::filesystem::path sample(const std::string& name) { return std::filesystem::
 
 std::vector<std::filesystem::path> allModels() {
   std::vector<std::filesystem::path> out;
+  // Called while tests are registered (and listed at build time): without the assets, list none rather
+  // than abort, and let SharedAssetsPresent fail with the reason.
+  std::error_code ec;
+  if (!std::filesystem::is_directory(asset("gltf"), ec)) return out;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(asset("gltf"))) {
     const auto ext = entry.path().extension();
     if (ext == ".gltf" || ext == ".glb") out.push_back(entry.path());
