@@ -20,7 +20,8 @@ constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::F
                                                                {"diffuse", View::Diffuse},
                                                                {"specular", View::Specular},
                                                                {"light-count", View::LightCount}}};
-constexpr std::array<std::pair<const char*, Lighting>, 3> kLightings{{{"volumes", Lighting::Volumes}, {"fullscreen", Lighting::Fullscreen}, {"tiled", Lighting::Tiled}}};
+constexpr std::array<std::pair<const char*, Lighting>, 4> kLightings{
+    {{"auto", Lighting::Auto}, {"volumes", Lighting::Volumes}, {"fullscreen", Lighting::Fullscreen}, {"tiled", Lighting::Tiled}}};
 constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{{{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
 
 }  // namespace

@@ -12,15 +12,16 @@ namespace illum {
 enum class RenderPath { Deferred, Forward, Gouraud, GouraudFlat };
 enum class View { Final, Albedo, Normal, Depth, Position, Material, Ambient, Diffuse, Specular, LightCount };
 enum class ToneMap { Clamp, Reinhard, Aces };
-// How the deferred path applies its lights: light volumes (the default), one fullscreen pass over every
-// light, or tiles with per-tile light lists (a compute pass).
-enum class Lighting { Volumes, Fullscreen, Tiled };
+// How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
+// tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few lights and
+// tiles for many (Renderer::lightingFor).
+enum class Lighting { Auto, Volumes, Fullscreen, Tiled };
 
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.
 struct RenderSettings {
   int width = 1280, height = 720;
   RenderPath path = RenderPath::Deferred;
-  Lighting lighting = Lighting::Volumes;
+  Lighting lighting = Lighting::Auto;
   std::optional<ShadingModel> model;  // overrides every material's model
   View view = View::Final;
   float exposure = 1.0f;

@@ -50,6 +50,17 @@ RenderSettings checked(const RenderSettings& settings) {
 
 }  // namespace
 
+// Measured on many_lights at 1280x720 (docs/bench): volumes beat tiles at 64 lights (86 against 104 ms)
+// and lose from 256 (170 against 130), where the tiles' fixed cost (depth bounds, culling) is repaid.
+Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights) {
+  if (requested != Lighting::Auto) return requested;
+  return boundedLights >= kTiledFromLights ? Lighting::Tiled : Lighting::Volumes;
+}
+
+Lighting Renderer::lighting() const {
+  return lightingFor(settings_.lighting, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
+}
+
 void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
   if (s.width < 1 || s.height < 1 || s.width > maxTextureSize || s.height > maxTextureSize)
     throw UsageError("--size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
@@ -151,7 +162,8 @@ void Renderer::render() {
   switch (settings_.path) {
     case RenderPath::Deferred:
       run("GBufferPass", gbufferPass_);
-      switch (settings_.lighting) {
+      switch (lighting()) {
+        case Lighting::Auto:
         case Lighting::Volumes: run("LightingPass", lightingPass_); break;
         case Lighting::Fullscreen: run("FullscreenLightingPass", fullscreenPass_); break;
         case Lighting::Tiled: run("TiledLightingPass", tiledPass_); break;

@@ -50,6 +50,10 @@ public:
   glm::vec3 ambient() const;  // La as LIGHTING.md resolves it
 
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
+  // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
+  static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
+  static constexpr std::size_t kTiledFromLights = 128;
+  Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
 
 private:
   void rebuildLayout();  // G-buffer layout, shader variants and targets, from the scene and settings

@@ -67,7 +67,7 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --ambient 1,2", "R,G,B"},
       {"render BOX -o x.png --context vulkan", "--context"},
       {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
-      {"render BOX -o x.png --lighting clustered", "--lighting must be volumes|fullscreen|tiled"},
+      {"render BOX -o x.png --lighting clustered", "--lighting must be auto|volumes|fullscreen|tiled"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
       {"render BOX -o x.png --size 100000x100000", "largest texture"},
@@ -208,13 +208,14 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_EQ(j["schema"], "illum-bench/1");
   EXPECT_GT(readPng(plot).width, 100);
   EXPECT_FALSE(j["renderer"].get<std::string>().empty());
-  ASSERT_EQ(j["results"].size(), 2u * 6u * 2u);  // light counts x techniques x cutoffs
+  ASSERT_EQ(j["results"].size(), 2u * 7u * 2u);  // light counts x techniques x cutoffs
   std::map<std::string, double> pairs;
   for (const auto& e : j["results"]) {
     for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms", "passes_ms", "target_bytes", "error"})
       ASSERT_TRUE(e.contains(key)) << key;
     EXPECT_GT(e["frame_ms"]["median"].get<double>(), 0.0);
     EXPECT_LE(e["frame_ms"]["median"].get<double>(), e["frame_ms"]["max"].get<double>());
+    if (e["technique"] == "default") EXPECT_EQ(e["lighting"], "volumes");  // a few lights: volumes
     if (e["technique"] == "reference") {
       EXPECT_EQ(e["error"]["hdr"]["max"], 0.0);
       EXPECT_EQ(e["error"]["ldr_fraction_over_1"], 0.0);
@@ -249,7 +250,10 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   EXPECT_EQ(lamp["lights"]["point"], 5);
   EXPECT_EQ(lamp["frame"]["lightDraws"]["spheres"], 5);
   r = illum("info " + quote(sample("many_lights.scene.json").string()) + " --json");
-  EXPECT_EQ(nlohmann::json::parse(r.output)["lights"]["point"], 400);
+  const auto many = nlohmann::json::parse(r.output);
+  EXPECT_EQ(many["lights"]["point"], 400);
+  EXPECT_EQ(many["frame"]["passes"][1], "TiledLightingPass");  // the default for hundreds of lights
+  EXPECT_EQ(j["frame"]["passes"][1], "LightingPass");
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;

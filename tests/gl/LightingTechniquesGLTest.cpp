@@ -13,8 +13,9 @@ class LightingTechniquesGLTest : public GLTest, public ::testing::WithParamInter
 TEST_P(LightingTechniquesGLTest, VolumesFullscreenAndTilesAgree) {
   Scene scene = loadScene(sample(GetParam()));
   RenderSettings settings = exactSettings(160, 96);
+  settings.lighting = Lighting::Volumes;
   const HdrImage volumes = renderHdr(scene, settings);
-  for (const Lighting technique : {Lighting::Fullscreen, Lighting::Tiled}) {
+  for (const Lighting technique : {Lighting::Fullscreen, Lighting::Tiled, Lighting::Auto}) {
     settings.lighting = technique;
     // fp32 sums of up to a few hundred terms in another order: relative 1e-5 (measured: a few 1e-7);
     // a light cut off by its volume or missing from a tile would be off by its whole contribution.

@@ -1,4 +1,5 @@
 #include "render/GBufferLayout.hpp"
+#include "render/Renderer.hpp"
 #include "scene/Shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,16 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   EXPECT_FALSE(FrameNeeds::of(scene).ambient);
   // The model override decides the shading-model variants.
   EXPECT_EQ(FrameNeeds::of(scene, MODEL_TOON).models, 1u << MODEL_TOON);
+}
+
+// The default technique follows the light count: volumes for a few lights, tiles for many; a technique
+// asked for by name is kept.
+TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 0), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights - 1), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights), Lighting::Tiled);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Volumes, 5000), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Fullscreen, 1), Lighting::Fullscreen);
 }
 
 }  // namespace

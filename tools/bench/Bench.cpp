@@ -24,6 +24,7 @@ constexpr Technique kTechniques[] = {{"forward", RenderPath::Forward, Lighting::
                                      {"deferred-fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
                                      {"deferred-volumes", RenderPath::Deferred, Lighting::Volumes},
                                      {"deferred-tiled", RenderPath::Deferred, Lighting::Tiled},
+                                     {"default", RenderPath::Deferred, Lighting::Auto},  // what `illum render` does
                                      {"gouraud", RenderPath::Gouraud, Lighting::Volumes},
                                      {"reference", RenderPath::Forward, Lighting::Volumes, true}};
 
@@ -134,7 +135,7 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
           if (t.path != RenderPath::Gouraud) {
             RenderSettings counting = s;
             counting.path = RenderPath::Deferred;
-            counting.lighting = t.path == RenderPath::Forward ? Lighting::Fullscreen : t.lighting;
+            counting.lighting = t.path == RenderPath::Forward ? Lighting::Fullscreen : r.lighting();
             counting.view = View::LightCount;
             counting.hdrFormat = GL_RGBA32F;
             Renderer counter(scene, counting);
@@ -151,6 +152,7 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
               {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
               {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
               {"layout", t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
+              {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
               {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
               {"passes_ms", passes},
               {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.targets().layout.bytesPerPixel() : 0},
@@ -159,7 +161,13 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
               {"error", {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
                          {"ldr", errorJson(compareImages(ldr, refLdr))},
                          {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
-          if (!pairs.is_null() && pairs.get<double>() > 0) entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
+          if (!pairs.is_null() && pairs.get<double>() > 0) {
+            entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
+            // The pass that shades the pairs alone, without the fixed cost of the G-buffer and tone map.
+            for (const auto& p : r.passTimes())
+              if (std::string(p.pass).find("Lighting") != std::string::npos || std::string(p.pass).find("Forward") != std::string::npos)
+                entry["lighting_ns_per_pair"] = p.ms * 1e6 / pairs.get<double>();
+          }
           log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height, scene.lights.size(), cutoff, median);
           results.push_back(entry);
         }
@@ -175,17 +183,20 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
 std::string markdown(const nlohmann::json& run) {
   std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n", run["scene"].get<std::string>(),
                                run["renderer"].get<std::string>(), run["clock"].get<std::string>(), run["frames"].get<int>());
-  md += "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-        "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  md += "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+        "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
-    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {:.4f}% |\n", r["technique"].get<std::string>(),
+    const auto nsPerPair = [&](const char* key) { return r.contains(key) ? fmt::format("{:.1f}", r[key].get<double>()) : std::string("-"); };
+    std::string technique = r["technique"].get<std::string>();
+    if (technique == "default") technique += " (" + r["lighting"].get<std::string>() + ")";
+    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.4f}% |\n", technique,
                       r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(), r["cutoff"].get<double>(),
                       r["hdr"].get<std::string>(), r["normals"].get<std::string>(), r["positions"].get<std::string>(),
                       r["layout"].get<std::string>(), r["gbuffer_bytes_per_pixel"].get<int>(),
                       r["frame_ms"]["median"].get<double>(), r["frame_ms"]["p95"].get<double>(),
                       r["pixel_light_pairs"].is_null() ? "-" : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
-                      r.contains("ns_per_pair") ? fmt::format("{:.1f}", r["ns_per_pair"].get<double>()) : "-",
+                      nsPerPair("ns_per_pair"), nsPerPair("lighting_ns_per_pair"),
                       e["ldr"]["psnr_db"].is_string() ? "inf" : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
                       100.0 * e["ldr_fraction_over_1"].get<double>());
   }

@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 #include "render/GBufferLayout.hpp"
 #include "render/LightList.hpp"
+#include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 
@@ -36,6 +37,8 @@ nlohmann::json describe(const Scene& scene) {
   }
   if (scene.materials.empty()) models.insert("phong");
   const FrameNeeds needs = FrameNeeds::of(scene);
+  const auto bounded = static_cast<std::size_t>(volumes[1] + volumes[2]);
+  const bool tiled = Renderer::lightingFor(Lighting::Auto, bounded) == Lighting::Tiled;
   const GBufferLayout layout = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, needs);
   const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all());
   json channels = json::array();
@@ -58,7 +61,7 @@ nlohmann::json describe(const Scene& scene) {
           {"camera", camera},
           {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}} : json()},
           {"frame",
-           {{"passes", {"GBufferPass", "LightingPass", "ToneMapPass"}},
+           {{"passes", {"GBufferPass", tiled ? "TiledLightingPass" : "LightingPass", "ToneMapPass"}},
             {"shadingModels", models},
             {"gbuffer", channels},
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
