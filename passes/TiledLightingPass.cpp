@@ -2,26 +2,15 @@
 
 #include "gl/Debug.hpp"
 
-#include <cmath>
 
 namespace illum {
-
-namespace {
-std::string imageFormat(GLenum format) {
-  switch (format) {
-    case GL_RGBA32F: return "rgba32f";
-    case GL_R11F_G11F_B10F: return "r11f_g11f_b10f";
-    default: return "rgba16f";
-  }
-}
-}  // namespace
 
 void TiledLightingPass::execute(const FrameContext& frame) {
   gl::DebugGroup group("TiledLightingPass");
   frame.bindGBuffer();
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   std::vector<std::string> defines = frame.viewDefines();
-  defines.push_back("HDR_IMAGE_FORMAT " + imageFormat(frame.targets.hdr.format()));
+  defines.push_back(frame.hdrImageFormat());
   const auto& program = frame.shaders.compute("lighting_tiled.comp", defines);
   program.use();
   // The projection's diagonal gives the half-angle tangents of a symmetric frustum.

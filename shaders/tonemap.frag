@@ -1,6 +1,10 @@
-// HDR radiance -> 8-bit sRGB: exposure, then the tone map, then the sRGB transfer function.
-layout(binding = 0) uniform sampler2D uHdr;
+// HDR radiance -> 8-bit sRGB: exposure, then the tone map, then the sRGB transfer function. It also
+// leaves the HDR target finite (what `-o x.exr` saves): a sum of lights beyond the format's largest value
+// overflows to +Inf in a half-float target, and is saturated to that value here. NaN cannot arise from
+// the shaders (every normalize and pow is guarded); should one appear, it becomes 0.
+layout(HDR_IMAGE_FORMAT, binding = 0) uniform image2D uHdr;
 
+uniform float uHdrMax;
 uniform float uExposure;
 uniform int uOperator;  // 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit)
 
@@ -17,9 +21,9 @@ vec3 srgbEncode(vec3 c) {
 }
 
 void main() {
-  vec3 radiance = texelFetch(uHdr, ivec2(gl_FragCoord.xy), 0).rgb;
-  // Nothing non-finite reaches an image: NaN becomes 0, +Inf saturates.
-  radiance = mix(radiance, vec3(0.0), isnan(radiance));
-  radiance = clamp(radiance, 0.0, 3.0e38);
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 stored = imageLoad(uHdr, pixel);
+  vec3 radiance = clamp(mix(stored.rgb, vec3(0.0), isnan(stored.rgb)), 0.0, uHdrMax);
+  if (any(notEqual(radiance, stored.rgb))) imageStore(uHdr, pixel, vec4(radiance, stored.a));
   outColor = vec4(srgbEncode(toneMap(uExposure * radiance)), 1.0);
 }

@@ -20,7 +20,7 @@ struct FrameContext {
   const LightList& lights;
   FrameTargets& targets;
   ShaderLibrary& shaders;
-  glm::mat4 view;
+  glm::dmat4 view;
   glm::mat4 projection;
   glm::vec4 background;  // the HDR clear colour: the scene's sky in the final view, else 0
   glm::vec2 depthRange;  // nearest and farthest view distance of the scene bounds (debug views)
@@ -48,6 +48,22 @@ struct FrameContext {
     bindGBuffer();
     lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
     return {.depthTest = !targets.layout.positionFromDepth(), .depthFunc = GL_GREATER, .depthWrite = false, .depthClamp = true};
+  }
+  // "HDR_IMAGE_FORMAT <layout qualifier>": the HDR target's format, for shaders that load or store it as an image.
+  std::string hdrImageFormat() const {
+    switch (targets.hdr.format()) {
+      case GL_RGBA32F: return "HDR_IMAGE_FORMAT rgba32f";
+      case GL_R11F_G11F_B10F: return "HDR_IMAGE_FORMAT r11f_g11f_b10f";
+      default: return "HDR_IMAGE_FORMAT rgba16f";
+    }
+  }
+  // The largest finite value the HDR target holds: sums beyond it saturate there (ToneMapPass).
+  float hdrMax() const {
+    switch (targets.hdr.format()) {
+      case GL_RGBA32F: return 3.4e38f;
+      case GL_R11F_G11F_B10F: return 64512.0f;  // the 10-bit blue channel's largest value (red, green: 65024)
+      default: return 65504.0f;
+    }
   }
   // The shader variant of the current view: the light-count view counts instead of shading.
   std::vector<std::string> viewDefines() const {

@@ -73,10 +73,10 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   program.set("uDoubleSided", m.doubleSided ? 1 : 0);
 }
 
-void GpuScene::draw(const gl::Program& program, const glm::mat4& view, bool modelViewNormals) const {
+void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, bool modelViewNormals) const {
   program.use();
   for (const auto& instance : scene_.instances) {
-    const glm::mat4 modelView = view * instance.world;
+    const glm::mat4 modelView(view * glm::dmat4(instance.world));  // in double: see Light.cpp
     program.set("uModelView", modelView);
     program.set("uNormalMatrix", modelViewNormals ? glm::mat3(modelView) : glm::transpose(glm::inverse(glm::mat3(modelView))));
     for (const auto& primitive : meshes_[instance.mesh]) {

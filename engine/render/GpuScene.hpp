@@ -18,7 +18,7 @@ public:
   // Draws every instance with `program` (a mesh-drawing vertex stage + a material.glsl fragment stage).
   // `modelViewNormals` transforms normals by the model-view matrix instead of the normal matrix: wrong
   // under non-uniform scale, and there only to show why (the report's picture).
-  void draw(const gl::Program& program, const glm::mat4& view, bool modelViewNormals = false) const;
+  void draw(const gl::Program& program, const glm::dmat4& view, bool modelViewNormals = false) const;
 
 private:
   struct GpuPrimitive {

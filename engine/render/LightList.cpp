@@ -8,7 +8,7 @@ LightList::Volume LightList::volumeOf(const Light& light) {
   return spot && spot->outerCone <= kWidestConeVolume ? Volume::Cone : Volume::Sphere;
 }
 
-void LightList::update(const std::vector<Light>& lights, const glm::mat4& view, float cutoff) {
+void LightList::update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff) {
   std::vector<gpu::GpuLight> groups[3];
   for (const auto& light : lights) groups[static_cast<int>(volumeOf(light))].push_back(light.pack(view, cutoff));
   packed_.clear();

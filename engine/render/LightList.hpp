@@ -17,7 +17,7 @@ public:
   enum class Volume { Fullscreen = 0, Sphere = 1, Cone = 2 };  // also the order of the groups
   static Volume volumeOf(const Light& light);
 
-  void update(const std::vector<Light>& lights, const glm::mat4& view, float cutoff);
+  void update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff);
 
   const gl::Buffer& buffer() const { return buffer_; }
   Range directional, spheres, cones;

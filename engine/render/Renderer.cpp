@@ -11,6 +11,7 @@
 #include "gl/ReadPixels.hpp"
 #include "render/GBufferLayout.hpp"
 #include "util/Errors.hpp"
+#include "util/Log.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -61,6 +62,15 @@ Lighting Renderer::lighting() const {
   return lightingFor(settings_.lighting, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
 }
 
+const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t boundedLights) {
+  const bool volumes = s.path == RenderPath::Deferred && lightingFor(s.lighting, boundedLights) == Lighting::Volumes;
+  if (volumes && s.hdrFormat != GL_RGBA32F && boundedLights >= kHalfFloatVolumesLimit)
+    return "light volumes blend each light into a half-float HDR target, whose sums round to 11 bits: where "
+           "many lights overlap, their small contributions are lost (4096 overlapping lights measured 62% dark); "
+           "use --lighting tiled or --hdr rgba32f";
+  return nullptr;
+}
+
 void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
   if (s.width < 1 || s.height < 1 || s.width > maxTextureSize || s.height > maxTextureSize)
     throw UsageError("--size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
@@ -95,7 +105,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   const Bounds bounds = scene.bounds();
   camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
   // The depth ramp and position scale of the debug views span the scene's bounds as the camera sees them.
-  const float distance = bounds.valid() ? glm::length(glm::vec3(camera_.view() * glm::vec4(bounds.center(), 1.0f))) : 1.0f;
+  const float distance = bounds.valid() ? static_cast<float>(glm::length(glm::dvec3(camera_.view() * glm::dvec4(glm::dvec3(bounds.center()), 1.0)))) : 1.0f;
   extent_ = bounds.valid() ? std::max(bounds.radius(), 1e-6f) : 1.0f;
   depthRange_ = glm::vec2(std::max(distance - extent_, 0.0f), distance + extent_);
 }
@@ -126,13 +136,16 @@ void Renderer::render() {
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if (types & ~layout_.lightTypes) rebuildLayout();
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
-  const glm::mat4 view = camera_.view();
+  const glm::dmat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
   const gpu::FrameData data{projection, glm::inverse(projection), glm::vec4(ambient(), 0.0f), termWeights(settings_.view),
                             glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1, settings_.toonSpecular, 0, 0)};
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff);
+  const char* warning = accuracyWarning(settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
+  if (warning && warning != warned_) log::warn("{}: {}", scene_.source, warning);
+  warned_ = warning;
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f), 0.0f);
   const FrameContext frame{settings_, gpuScene_, lights_,   targets_, shaders_,        view,

@@ -54,6 +54,10 @@ public:
   static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
   static constexpr std::size_t kTiledFromLights = 128;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
+  // Why these settings may give a visibly wrong image with this many point and spot lights, or null:
+  // light volumes blending many lights into a half-float target (partial sums round to 11 bits).
+  static const char* accuracyWarning(const RenderSettings& settings, std::size_t boundedLights);
+  static constexpr std::size_t kHalfFloatVolumesLimit = 1024;
 
 private:
   void rebuildLayout();  // G-buffer layout, shader variants and targets, from the scene and settings
@@ -71,6 +75,7 @@ private:
   gl::VertexArrayHandle emptyVao_;
   PassClock passClock_ = PassClock::Off;
   std::vector<PassTime> passTimes_;
+  const char* warned_ = nullptr;  // the accuracy warning last logged, so a viewer logs it once
   std::vector<gl::QueryHandle> queries_;  // one per pass timed with PassClock::TimerQuery
   std::unique_ptr<GBufferPass> gbufferPass_;
   std::unique_ptr<LightingPass> lightingPass_;

@@ -6,7 +6,7 @@
 
 namespace illum {
 
-glm::mat4 Camera::view() const { return glm::inverse(world); }
+glm::dmat4 Camera::view() const { return glm::inverse(glm::dmat4(world)); }
 
 glm::mat4 Camera::projection(float aspect) const {
   return zfar ? glm::perspective(yfov, aspect, znear, *zfar) : glm::infinitePerspective(yfov, aspect, znear);

@@ -6,11 +6,12 @@
 namespace illum {
 
 namespace {
-glm::vec3 toView(const glm::mat4& view, const glm::vec3& p) { return glm::vec3(view * glm::vec4(p, 1.0f)); }
-glm::vec3 directionToView(const glm::mat4& view, const glm::vec3& d) {
-  const glm::vec3 v = glm::vec3(view * glm::vec4(d, 0.0f));
-  const float len2 = std::max(glm::dot(v, v), 1e-24f);
-  return v / std::sqrt(len2);
+// In double: far from the origin the world position and the view translation are both large, and only
+// their difference, small, goes to the GPU.
+glm::vec3 toView(const glm::dmat4& view, const glm::vec3& p) { return glm::vec3(view * glm::dvec4(glm::dvec3(p), 1.0)); }
+glm::vec3 directionToView(const glm::dmat4& view, const glm::vec3& d) {
+  const glm::dvec3 v = glm::dvec3(view * glm::dvec4(glm::dvec3(d), 0.0));
+  return glm::vec3(v / std::sqrt(std::max(glm::dot(v, v), 1e-24)));
 }
 }  // namespace
 
@@ -22,7 +23,7 @@ float LocalLight::effectiveRange(float cutoff) const {
   return std::sqrt(std::max(peak(), 0.0f) / cutoff);
 }
 
-gpu::GpuLight PointLight::pack(const glm::mat4& view, float cutoff) const {
+gpu::GpuLight PointLight::pack(const glm::dmat4& view, float cutoff) const {
   return {glm::vec4(toView(view, position), effectiveRange(cutoff)), glm::vec4(0, 0, -1, LIGHT_POINT),
           glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
 }
@@ -30,13 +31,13 @@ gpu::GpuLight PointLight::pack(const glm::mat4& view, float cutoff) const {
 float SpotLight::coneScale() const { return 1.0f / std::max(1e-3f, std::cos(innerCone) - std::cos(outerCone)); }
 float SpotLight::coneOffset() const { return -std::cos(outerCone) * coneScale(); }
 
-gpu::GpuLight SpotLight::pack(const glm::mat4& view, float cutoff) const {
+gpu::GpuLight SpotLight::pack(const glm::dmat4& view, float cutoff) const {
   return {glm::vec4(toView(view, position), effectiveRange(cutoff)),
           glm::vec4(directionToView(view, direction), LIGHT_SPOT), glm::vec4(color * intensity, 0.0f),
           glm::vec4(coneScale(), coneOffset(), exponent, std::tan(outerCone))};
 }
 
-gpu::GpuLight DirectionalLight::pack(const glm::mat4& view, float) const {
+gpu::GpuLight DirectionalLight::pack(const glm::dmat4& view, float) const {
   return {glm::vec4(0.0f), glm::vec4(directionToView(view, direction), LIGHT_DIRECTIONAL),
           glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
 }

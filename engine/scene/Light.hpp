@@ -25,7 +25,7 @@ struct LocalLight : LightColor {
 
 class PointLight : public LocalLight {
 public:
-  gpu::GpuLight pack(const glm::mat4& view, float cutoff) const;
+  gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const;
 };
 
 class SpotLight : public LocalLight {
@@ -37,13 +37,13 @@ public:
 
   float coneScale() const;
   float coneOffset() const;
-  gpu::GpuLight pack(const glm::mat4& view, float cutoff) const;
+  gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const;
 };
 
 class DirectionalLight : public LightColor {
 public:
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, unit: the direction it shines along
-  gpu::GpuLight pack(const glm::mat4& view, float cutoff) const;
+  gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const;
 };
 
 struct Light {
@@ -51,7 +51,7 @@ struct Light {
   std::variant<PointLight, SpotLight, DirectionalLight> kind;
 
   int type() const;  // LIGHT_* constant
-  gpu::GpuLight pack(const glm::mat4& view, float cutoff) const {
+  gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const {
     return std::visit([&](const auto& l) { return l.pack(view, cutoff); }, kind);
   }
 };

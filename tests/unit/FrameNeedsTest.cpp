@@ -39,5 +39,22 @@ TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
   EXPECT_EQ(Renderer::lightingFor(Lighting::Fullscreen, 1), Lighting::Fullscreen);
 }
 
+// Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and only
+// that, is warned about.
+TEST(FrameNeedsTest, WarnsWhereHalfFloatVolumeSumsStall) {
+  RenderSettings s;
+  s.lighting = Lighting::Volumes;
+  EXPECT_NE(Renderer::accuracyWarning(s, Renderer::kHalfFloatVolumesLimit), nullptr);
+  EXPECT_EQ(Renderer::accuracyWarning(s, Renderer::kHalfFloatVolumesLimit - 1), nullptr);
+  s.hdrFormat = GL_RGBA32F;
+  EXPECT_EQ(Renderer::accuracyWarning(s, 5000), nullptr);
+  s.hdrFormat = GL_RGBA16F;
+  s.lighting = Lighting::Auto;  // tiles at that count: fp32 sums
+  EXPECT_EQ(Renderer::accuracyWarning(s, 5000), nullptr);
+  s.lighting = Lighting::Volumes;
+  s.path = RenderPath::Forward;
+  EXPECT_EQ(Renderer::accuracyWarning(s, 5000), nullptr);
+}
+
 }  // namespace
 }  // namespace illum

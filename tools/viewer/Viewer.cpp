@@ -26,7 +26,7 @@ void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options
   Renderer renderer(scene, initial);
   const float radius = sceneRadius(scene);
   const Camera sceneCamera = renderer.camera();
-  const float distance = glm::length(glm::vec3(sceneCamera.view() * glm::vec4(scene.bounds().center(), 1.0f)));
+  const float distance = static_cast<float>(glm::length(glm::dvec3(sceneCamera.view() * glm::dvec4(glm::dvec3(scene.bounds().center()), 1.0))));
   OrbitCamera camera = OrbitCamera::from(sceneCamera, scene.bounds().valid() ? distance : radius * 3.0f);
   ViewerState state{initial};
   state.step = radius * 0.02f;
