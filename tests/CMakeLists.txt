@@ -10,7 +10,7 @@ endif()
 add_test(NAME SharedAssetsPresent COMMAND ${CMAKE_COMMAND} -E cat "${ILLUM_ASSETS}/MANIFEST.tsv")
 set_tests_properties(SharedAssetsPresent PROPERTIES PASS_REGULAR_EXPRESSION "gltf/Box")
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC
@@ -21,7 +21,7 @@ target_compile_definitions(illum_test_support PUBLIC
 add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
   unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp
-  unit/ControlsTest.cpp unit/FrameNeedsTest.cpp
+  unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/HostileInputTest.cpp
   ${CMAKE_SOURCE_DIR}/tools/illum/Arguments.cpp ${CMAKE_SOURCE_DIR}/tools/viewer/Controls.cpp
   ${CMAKE_SOURCE_DIR}/tools/viewer/OrbitCamera.cpp)
 target_include_directories(illum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/illum ${CMAKE_SOURCE_DIR}/tools)
@@ -30,11 +30,12 @@ gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(illum_gl_tests
   gl/AnalyticGLTest.cpp gl/LightVolumeGLTest.cpp gl/DeferredForwardGLTest.cpp gl/ModelsGLTest.cpp
-  gl/GoldenGLTest.cpp gl/DebugViewGLTest.cpp gl/GouraudGLTest.cpp gl/LightingTechniquesGLTest.cpp gl/GBufferLayoutGLTest.cpp gl/ContextGLTest.cpp gl/GlMain.cpp)
+  gl/GoldenGLTest.cpp gl/DebugViewGLTest.cpp gl/GouraudGLTest.cpp gl/LightingTechniquesGLTest.cpp gl/GBufferLayoutGLTest.cpp gl/ContextGLTest.cpp
+  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/GlMain.cpp)
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_executable(illum_cli_tests cli/CliTest.cpp)
 target_link_libraries(illum_cli_tests PRIVATE illum_test_support GTest::gtest_main)
 add_dependencies(illum_cli_tests illum)
-gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -92,7 +92,8 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
       image.width = image.rgba.empty() ? 0 : src.width;
       image.height = image.rgba.empty() ? 0 : src.height;
     }
-    if (image.rgba.empty()) log::warn("texture {} ('{}') has no usable image; it is ignored", i, image.name);
+    // A texture that silently went missing would render a plausible, wrong image.
+    if (image.rgba.empty()) throw Error("texture " + std::to_string(i) + " ('" + image.name + "') has no usable image (missing or undecodable)");
     if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
       const auto& s = model.samplers[t.sampler];
       image.minFilter = s.minFilter > 0 ? s.minFilter : 0;

@@ -1,6 +1,7 @@
 // The `illum` program as a user runs it: exit codes (0 ok, 1 error, 2 usage), messages that name the
 // problem, outputs that exist only on success, and both headless contexts.
 #include "image/Image.hpp"
+#include "support/Hostile.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
 
@@ -97,6 +98,17 @@ TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
   r = illum("render " + kBox + " -o /nonexistent/dir/out.png --size 8x8");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("/nonexistent/dir/out.png"), std::string::npos) << r.output;
+}
+
+// Every generated bad file (HostileInputTest) through the program: exit 1, the file named, no image.
+TEST(CliTest, GeneratedBadFilesExitOneAndWriteNothing) {
+  for (const HostileCase& c : hostileGltfCases()) {
+    const auto png = out("hostile.png");
+    const Outcome r = illum("render " + quote(c.file.string()) + " -o " + png.string() + " --size 16x16");
+    EXPECT_EQ(r.status, 1) << c.name << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.file.filename().string()), std::string::npos) << c.name << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(png)) << c.name;
+  }
 }
 
 TEST(CliTest, RendersPngOfTheRequestedSize) {
