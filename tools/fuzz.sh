@@ -19,9 +19,12 @@ assets=../shared/assets
 seeds=(tests/fuzz/corpus/* tests/fuzz/regressions/* samples/*.gltf samples/*.scene.json)
 [ -d "$assets" ] && while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/broken" "$assets/gltf" \( -name '*.gltf' -o -name '*.glb' \) -size -64k)
 for f in "${seeds[@]}"; do [ -f "$f" ] && cp -n "$f" "$corpus/$(echo "$f" | tr '/ ' '__')"; done
-# Leaks of a rejected input are findings too; huge allocations are (rss and malloc limits).
+# Leaks of a rejected input are findings too, and so are huge allocations (rss and malloc limits). Fork
+# mode keeps fuzzing after a finding; its logs (fuzz-N.log) stay in build-fuzz/.
+cd build-fuzz
 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
-  build-fuzz/illum_fuzz_scene "$corpus" -max_total_time="$seconds" -jobs="$jobs" -workers="$jobs" \
-  -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -artifact_prefix=build-fuzz/findings/ \
-  -print_final_stats=1 2>&1 | tail -40
-echo "fuzz.sh: corpus $(ls "$corpus" | wc -l) inputs; findings: $(ls build-fuzz/findings | wc -l) in build-fuzz/findings/"
+  ./illum_fuzz_scene corpus -max_total_time="$seconds" -fork="$jobs" -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
+  -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -artifact_prefix=findings/ \
+  -print_final_stats=1 > fuzz.log 2>&1 || true
+tail -5 fuzz.log
+echo "fuzz.sh: ${seconds} s; corpus $(ls corpus | wc -l) inputs; findings: $(ls findings | wc -l) in build-fuzz/findings/"

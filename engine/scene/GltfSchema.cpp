@@ -3,6 +3,7 @@
 #include "util/Errors.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -90,6 +91,31 @@ void checkObject(const json& object, const Shape& shape, const std::string& wher
     if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
 }
 
+// An image's buffer view must lie inside its buffer: tinygltf hands it to the image decoder unchecked
+// (found by fuzzing: stb_image read past the GLB's buffer). Accessors' views are checked where they are
+// read (GltfAccessor.cpp).
+void checkImageBufferViews(const json& root) {
+  if (!root.contains("images") || !root.contains("bufferViews")) return;
+  const json empty = json::array();
+  const json& buffers = root.contains("buffers") ? root["buffers"] : empty;
+  const json& views = root["bufferViews"];
+  for (const json& image : root["images"]) {
+    if (!image.contains("bufferView")) continue;
+    const auto i = image["bufferView"].get<std::uint64_t>();
+    const std::string where = "bufferViews[" + std::to_string(i) + "]";
+    if (i >= views.size()) throw Error("an image refers to " + where + ", which does not exist");
+    const json& view = views[i];
+    if (!view.contains("buffer") || !view.contains("byteLength")) throw Error(where + " needs a buffer and a byteLength");
+    const auto b = view["buffer"].get<std::uint64_t>();
+    if (b >= buffers.size()) throw Error(where + ".buffer refers to buffer " + std::to_string(b) + ", which does not exist");
+    const std::uint64_t offset = view.value("byteOffset", std::uint64_t{0}), length = view["byteLength"].get<std::uint64_t>();
+    const std::uint64_t size = buffers[b].value("byteLength", std::uint64_t{0});
+    if (offset > size || length > size - offset)
+      throw Error(where + " (bytes " + std::to_string(offset) + " + " + std::to_string(length) + ") runs past buffer " +
+                  std::to_string(b) + " (byteLength " + std::to_string(size) + ")");
+  }
+}
+
 }  // namespace
 
 void checkGltfSchema(const std::string& text) {
@@ -113,6 +139,7 @@ void checkGltfSchema(const std::string& text) {
         checkObject(element["perspective"], kPerspective, where + ".perspective");
     }
   }
+  checkImageBufferViews(root);
 }
 
 }  // namespace illum

@@ -39,6 +39,11 @@ Outcome run(const std::string& command) {
 // stderr joins stdout first, so an argument list may still send it elsewhere.
 Outcome illum(const std::string& args) { return run(std::string(ILLUM_BINARY) + " 2>&1 " + args); }
 
+// For the EGL and GLX (window) contexts: Mesa loads its DRI driver with dlopen and unloads it at exit,
+// leaving allocations that LeakSanitizer cannot attribute to any module (so no suppression matches).
+// Leak checking stays on for every other run; elsewhere than a sanitizer build the variable is unused.
+const std::string kDriverLeaksIgnored = "ASAN_OPTIONS=detect_leaks=0 ";
+
 std::filesystem::path out(const std::string& name) {
   const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "cli";
   std::filesystem::create_directories(dir);
@@ -148,7 +153,7 @@ TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {
 TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
   const auto a = out("osmesa.png"), b = out("egl.png");
   ASSERT_EQ(illum("render " + kSample + " -o " + a.string() + " --size 96x64 --context osmesa").status, 0);
-  const Outcome r = illum("render " + kSample + " -o " + b.string() + " --size 96x64 --context egl");
+  const Outcome r = run(kDriverLeaksIgnored + ILLUM_BINARY + " 2>&1 render " + kSample + " -o " + b.string() + " --size 96x64 --context egl");
   ASSERT_EQ(r.status, 0) << r.output;
   const Difference d = compare(readPng(a), readPng(b), 1);
   EXPECT_LE(d.fractionOver, 0.001) << "max " << d.maxAbs;
@@ -181,7 +186,7 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
 TEST(CliTest, ViewerShowsWhatRenderWrites) {
   for (const std::string& args : {quote(sample("tp3.scene.json").string()), quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
     const auto shot = out("view.png"), rendered = out("render.png");
-    const Outcome v = run("xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
+    const Outcome v = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
                           " --size 160x120 --frames 3 --screenshot " + shot.string() + " 2>&1");
     ASSERT_EQ(v.status, 0) << v.output;
     ASSERT_EQ(illum("render " + args + " --size 160x120 -o " + rendered.string()).status, 0);

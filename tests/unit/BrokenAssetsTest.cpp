@@ -49,7 +49,7 @@ const Expectation kBroken[] = {
     {"glTF-Sample-Assets/Unicode❤♻Test/glTF-Binary/Unicode❤♻Test.glb", nullptr},
     {"tinygltf/models/BoundsChecking/invalid-primitive-indices.gltf", "indices accessor out of bounds"},
     {"tinygltf/models/BoundsChecking/invalid-buffer-view-index.gltf", "invalid bufferView"},
-    {"tinygltf/models/BoundsChecking/invalid-buffer-index.gltf", "buffer \"1\" not found"},
+    {"tinygltf/models/BoundsChecking/invalid-buffer-index.gltf", "refers to buffer 1, which does not exist"},
     {"tinygltf/models/BoundsChecking/integer-out-of-bounds.gltf", "byteLength must be a non-negative integer"},
     {"tinygltf/models/Cube-texture-ext/Cube-textransform.gltf", nullptr},
     {"tinygltf/models/CubeImageUriSpaces/CubeImageUriSpaces.gltf", nullptr},
