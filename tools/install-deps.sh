@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs illum's build and test dependencies from Debian 12 packages. Idempotent: packages already
-# present are skipped, so a second run costs one dpkg query.
+# Installs illum's build and test dependencies from Debian 12 packages (with --fuzz, also clang and its
+# libFuzzer runtime for tools/fuzz.sh). Idempotent: packages already present are skipped, so a second run
+# costs one dpkg query.
 set -euo pipefail
 
 packages=(
@@ -10,6 +11,7 @@ packages=(
   python3-glad libgtest-dev
   xvfb xauth python3-matplotlib
 )
+[ "${1:-}" = "--fuzz" ] && packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

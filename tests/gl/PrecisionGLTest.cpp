@@ -70,7 +70,8 @@ INSTANTIATE_TEST_SUITE_P(Offsets, FarFromOriginGLTest,
                          [](const auto& info) { return "At" + std::to_string(static_cast<long long>(info.param.distance)); });
 
 // znear 1e-4 with zfar 1e6 (a depth ratio of 1e10), and no far plane at all: the stored view-space
-// position does not go through the depth buffer, so the image still follows the reference.
+// position does not go through the depth buffer, so the image still follows the reference; a position
+// rebuilt from depth (--positions depth24|depth32) loses what the depth buffer loses.
 TEST_F(GLTest, ExtremeNearAndFarPlanesKeepTheReference) {
   for (const std::optional<float> zfar : {std::optional<float>(1e6f), std::optional<float>()}) {
     Scene scene = litPlane();
@@ -82,6 +83,17 @@ TEST_F(GLTest, ExtremeNearAndFarPlanesKeepTheReference) {
       s.lighting = lighting;
       const RelativeError e = relativeError(renderHdr(scene, s), ref, 1e-3);
       EXPECT_LE(e.worst, 2.5e-3) << (zfar ? "zfar 1e6 " : "infinite ") << toString(lighting) << " at " << e.x << "," << e.y;
+    }
+    for (const PositionEncoding positions : {PositionEncoding::Depth24, PositionEncoding::Depth32}) {
+      RenderSettings d = s;
+      d.positions = positions;
+      const HdrImage gl = renderHdr(scene, d);
+      ASSERT_TRUE(allFinite(gl));
+      const RelativeError e = relativeError(gl, ref, 1e-3);
+      // Rebuilt from depth, the position is as good as the depth buffer at 4 units with znear 1e-4:
+      // measured 1.3e-2 for both 24-bit and 32-bit float depth (non-reversed z spends its precision
+      // next to the near plane), against 6.7e-4 with the knob tests' znear 0.05.
+      EXPECT_LE(e.worst, 3e-2) << toString(positions);
     }
   }
 }
