@@ -142,6 +142,17 @@ TEST_F(GLTest, NonUniformScaleUsesTheNormalMatrix) {
   expectBothPathsMatch(scene, exactSettings(64, 48), {worldPoint, glm::normalize(modelNormal / scale)});
 }
 
+// Negative and non-uniform at once, single-sided: scale (-1, 2, 0.5) mirrors the winding (the front face
+// must flip or the plane is culled) and moves the plane to z = -2; its normal, through the inverse
+// transpose diag(-1, 1/2, 2), stays +z.
+TEST_F(GLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
+  Scene scene = facingPlane(testMaterial(), kDistance);
+  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)));
+  ASSERT_TRUE(scene.instances[0].mirrored());
+  expectBothPathsMatch(scene, exactSettings(64, 48), {glm::dvec3(0, 0, -2), glm::dvec3(0, 0, 1)});
+}
+
 // Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
 // 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
 TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
