@@ -1,7 +1,8 @@
 #include "gl/Framebuffer.hpp"
 
-#include <stdexcept>
-#include <string>
+#include "util/Errors.hpp"
+
+#include <fmt/format.h>
 
 namespace illum::gl {
 
@@ -25,7 +26,7 @@ Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colors, const Text
   glNamedFramebufferDrawBuffers(id, static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
   const GLenum status = glCheckNamedFramebufferStatus(id, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+    throw Error(fmt::format("framebuffer incomplete (status 0x{:04X})", status));
 }
 
 void Framebuffer::bind() const {

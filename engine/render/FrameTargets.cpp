@@ -1,5 +1,8 @@
 #include "render/FrameTargets.hpp"
 
+#include "util/Errors.hpp"
+
+#include <fmt/format.h>
 
 namespace illum {
 
@@ -22,10 +25,15 @@ FrameTargets::FrameTargets(int w, int h, GLenum hdrFormat, const GBufferLayout& 
   depth = gl::Texture2D::renderTarget(layout.depthFormat, w, h);
   hdr = gl::Texture2D::renderTarget(hdrFormat, w, h);
   ldr = gl::Texture2D::renderTarget(GL_RGBA8, w, h);
-  gbufferFbo = gl::Framebuffer(channels, &depth);
-  hdrFbo = gl::Framebuffer({&hdr}, &depth);
-  hdrColorFbo = gl::Framebuffer({&hdr}, nullptr);
-  ldrFbo = gl::Framebuffer({&ldr}, nullptr);
+  try {
+    gbufferFbo = gl::Framebuffer(channels, &depth);
+    hdrFbo = gl::Framebuffer({&hdr}, &depth);
+    hdrColorFbo = gl::Framebuffer({&hdr}, nullptr);
+    ldrFbo = gl::Framebuffer({&ldr}, nullptr);
+  } catch (const Error& e) {
+    // Most often the GL ran out of memory for the textures (GL_OUT_OF_MEMORY is logged just before).
+    throw Error(fmt::format("cannot make the {}x{} render targets ({:.0f} MiB): {}", w, h, static_cast<double>(bytes()) / (1 << 20), e.what()));
+  }
 }
 
 std::size_t FrameTargets::bytes() const {

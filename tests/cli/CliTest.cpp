@@ -116,6 +116,19 @@ TEST(CliTest, GeneratedBadFilesExitOneAndWriteNothing) {
   }
 }
 
+// Render targets the GL cannot allocate (here under a 6 GB address-space limit: 16384x16384 needs 14 GiB)
+// are an error that names the size, not a crash.
+TEST(CliTest, TargetsTooLargeForMemoryAreAnError) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit leaves";
+#endif
+  const auto png = out("huge.png");
+  const Outcome r = run("ulimit -v 6000000; " + std::string(ILLUM_BINARY) + " 2>&1 render " + kBox + " -o " + png.string() + " --size 16384x16384");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot make the 16384x16384 render targets"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(png));
+}
+
 TEST(CliTest, RendersPngOfTheRequestedSize) {
   const auto png = out("sample.png");
   const Outcome r = illum("render " + kSample + " -o " + png.string() + " --size 96x64");
