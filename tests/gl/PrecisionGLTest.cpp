@@ -15,11 +15,7 @@ namespace {
 constexpr float kDistance = 4.0f;
 
 Scene litPlane() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 24.0f;
-  Scene scene = facingPlane(m, kDistance);
+  Scene scene = facingPlane(shinyMaterial(), kDistance);
   PointLight p;
   p.position = {0.8f, 0.5f, -2.5f};
   p.intensity = 3.0f;

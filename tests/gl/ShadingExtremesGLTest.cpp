@@ -20,14 +20,6 @@ namespace {
 
 constexpr float kDistance = 4.0f;
 
-Material material() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 24.0f;
-  return m;
-}
-
 PointLight point(glm::vec3 position, float intensity, std::optional<float> range = std::nullopt) {
   PointLight p;
   p.position = position;
@@ -109,7 +101,7 @@ class ShadingExtremesGLTest : public GLTest {};
 TEST_F(ShadingExtremesGLTest, ShininessOneAndTenThousand) {
   for (const float s : {1.0f, 10000.0f})
     for (const ShadingModel model : {ShadingModel::Phong, ShadingModel::BlinnPhong}) {
-      Material m = material();
+      Material m = shinyMaterial();
       m.shininess = s;
       m.model = model;
       SCOPED_TRACE(testing::Message() << "shininess " << s << " " << toString(model));
@@ -120,11 +112,11 @@ TEST_F(ShadingExtremesGLTest, ShininessOneAndTenThousand) {
 }
 
 TEST_F(ShadingExtremesGLTest, ShininessZeroOrNegativeIsClampedToOne) {
-  Material one = material();
+  Material one = shinyMaterial();
   one.shininess = 1.0f;
   const Scene twin = plane(one, {{"p", point({0.3f, 0.2f, -2.0f}, 3.0f)}});
   for (const float s : {0.0f, -5.0f, -std::numeric_limits<float>::infinity()}) {
-    Material m = material();
+    Material m = shinyMaterial();
     m.shininess = s;
     SCOPED_TRACE(testing::Message() << "shininess " << s);
     expectSameAs(plane(m, twin.lights), twin, kSettings);
@@ -134,10 +126,10 @@ TEST_F(ShadingExtremesGLTest, ShininessZeroOrNegativeIsClampedToOne) {
 // n·l = 0 (light along the surface) and n·l < 0 (light from behind, where l = -e at the centre, so
 // l + e = 0 and h has no direction): no diffuse and no specular leak, only emission and ambient.
 TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
-  const Scene dark = plane(material(), {});
+  const Scene dark = plane(shinyMaterial(), {});
   for (const glm::vec3 direction : {glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)}) {
     for (const ShadingModel model : {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon}) {
-      Material m = material();
+      Material m = shinyMaterial();
       m.model = model;
       SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.z << " " << toString(model));
       Scene lit = plane(m, {{"d", directional(direction)}});
@@ -153,7 +145,7 @@ TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
 TEST_F(ShadingExtremesGLTest, LightOnTheShadedPoint) {
   for (const float height : {0.0f, 1e-3f}) {
     SCOPED_TRACE(testing::Message() << "height " << height);
-    const Scene scene = plane(material(), {{"p", point({0.0f, 0.0f, -kDistance + height}, 1.0f)}});
+    const Scene scene = plane(shinyMaterial(), {{"p", point({0.0f, 0.0f, -kDistance + height}, 1.0f)}});
     // n·l = height / d: the fp32 position's error (1e-7 x 4) over a 1e-3 height, measured 1.9e-4.
     expectMatchesReference(scene, kSettings, 1e-3);
   }
@@ -161,7 +153,7 @@ TEST_F(ShadingExtremesGLTest, LightOnTheShadedPoint) {
 
 // A light inside a closed, single-sided sphere lights none of its outward faces.
 TEST_F(ShadingExtremesGLTest, LightInsideGeometryLightsNothingOutside) {
-  Scene scene = shapeScene(makeSphere(16, 32, 0), material(), 4.0f);
+  Scene scene = shapeScene(makeSphere(16, 32, 0), shinyMaterial(), 4.0f);
   Scene twin = scene;
   scene.lights.push_back({"inside", point({0.0f, 0.2f, 0.0f}, 50.0f, 0.9f)});
   expectSameAs(scene, twin, kSettings);
@@ -174,7 +166,7 @@ TEST_F(ShadingExtremesGLTest, SpotCones) {
   for (const Cone c : {Cone{0.3f, 0.3f, 0.0f}, Cone{0.0f, 1.5707963f, 0.0f}, Cone{0.1f, 0.5f, 1000.0f}, Cone{0.1f, 0.5f, 1.0f}}) {
     SCOPED_TRACE(testing::Message() << "inner " << c.inner << " outer " << c.outer << " exponent " << c.exponent);
     // Conditioned by the cone scale (1000 at inner = outer; measured 1.5e-3) and the exponent (1.6e-4 at 1000).
-    expectMatchesReference(plane(material(), {{"s", spot(c.inner, c.outer, c.exponent)}}), kSettings,
+    expectMatchesReference(plane(shinyMaterial(), {{"s", spot(c.inner, c.outer, c.exponent)}}), kSettings,
                            c.inner == c.outer ? 5e-3 : c.exponent > 1.0f ? 1e-3 : 5e-5);
   }
 }
@@ -182,11 +174,11 @@ TEST_F(ShadingExtremesGLTest, SpotCones) {
 TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
   const glm::vec3 where(0.3f, 0.2f, -2.5f);
   // A range of 1e-6 reaches no surface; intensity 0 adds nothing: both equal the unlit plane.
-  expectSameAs(plane(material(), {{"tiny", point(where, 5.0f, 1e-6f)}}), plane(material(), {}), kSettings);
-  expectSameAs(plane(material(), {{"off", point(where, 0.0f)}}), plane(material(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"tiny", point(where, 5.0f, 1e-6f)}}), plane(shinyMaterial(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"off", point(where, 0.0f)}}), plane(shinyMaterial(), {}), kSettings);
   for (const auto& [range, intensity] : {std::pair{1e9f, 3.0f}, {6.0f, 1e9f}}) {
     SCOPED_TRACE(testing::Message() << "range " << range << " intensity " << intensity);
-    expectMatchesReference(plane(material(), {{"p", point(where, intensity, range)}}), kSettings);
+    expectMatchesReference(plane(shinyMaterial(), {{"p", point(where, intensity, range)}}), kSettings);
   }
 }
 
@@ -198,10 +190,10 @@ TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
 // adds nothing, so 4096 overlapping contributions come out low (measured: up to 62% low; the renderer
 // warns, Renderer::accuracyWarning, and the default lighting uses tiles at that light count).
 TEST_F(ShadingExtremesGLTest, HalfFloatTargetSaturatesInsteadOfOverflowing) {
-  Scene many = plane(material(), {});
+  Scene many = plane(shinyMaterial(), {});
   for (int i = 0; i < 4096; ++i)
     many.lights.push_back({"p", point({0.02f * static_cast<float>(i % 64) - 0.64f, 0.02f * static_cast<float>(i / 64) - 0.64f, -3.0f}, 40.0f, 3.0f)});
-  const Scene bright = plane(material(), {{"p", point({0.3f, 0.2f, -2.5f}, 1e9f, 6.0f)}});
+  const Scene bright = plane(shinyMaterial(), {{"p", point({0.3f, 0.2f, -2.5f}, 1e9f, 6.0f)}});
   for (const Scene* scene : std::array<const Scene*, 2>{&many, &bright}) {
     RenderSettings s = kSettings;
     const HdrImage ref = referenceImage(*scene, s, kDistance);

@@ -8,6 +8,14 @@ namespace illum::test {
 
 using glm::dvec3;
 
+Material shinyMaterial() {
+  Material m;
+  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
+  m.ks = glm::vec3(0.5f);
+  m.shininess = 24.0f;
+  return m;
+}
+
 Scene facingPlane(const Material& material, float distance, float halfSize) {
   Scene scene;
   scene.source = "(analytic plane)";
