@@ -10,7 +10,7 @@ void TiledLightingPass::execute(const FrameContext& frame) {
   frame.bindGBuffer();
   frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   std::vector<std::string> defines = frame.viewDefines();
-  defines.push_back(frame.hdrImageFormat());
+  defines.push_back(frame.hdrImageFormat().define);
   const auto& program = frame.shaders.compute("lighting_tiled.comp", defines);
   program.use();
   // The projection's diagonal gives the half-angle tangents of a symmetric frustum.

@@ -11,9 +11,10 @@ void ToneMapPass::execute(const FrameContext& frame) {
   gl::RenderState{}.apply();
   // The HDR target is read and, where a sum overflowed the format, written back saturated.
   glBindImageTexture(0, frame.targets.hdr.id(), 0, GL_FALSE, 0, GL_READ_WRITE, frame.targets.hdr.format());
-  const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", {frame.hdrImageFormat()});
+  const auto hdr = frame.hdrImageFormat();
+  const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", {hdr.define});
   program.use();
-  program.set("uHdrMax", frame.hdrMax());
+  program.set("uHdrMax", hdr.largest);
   program.set("uExposure", frame.settings.exposure);
   program.set("uOperator", static_cast<int>(frame.settings.tonemap));
   frame.drawFullscreen();

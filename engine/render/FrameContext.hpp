@@ -49,20 +49,17 @@ struct FrameContext {
     lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
     return {.depthTest = !targets.layout.positionFromDepth(), .depthFunc = GL_GREATER, .depthWrite = false, .depthClamp = true};
   }
-  // "HDR_IMAGE_FORMAT <layout qualifier>": the HDR target's format, for shaders that load or store it as an image.
-  std::string hdrImageFormat() const {
+  // The HDR target as shaders that load or store it as an image see it: the "HDR_IMAGE_FORMAT <layout
+  // qualifier>" define, and the largest finite value it holds (sums beyond it saturate there, ToneMapPass).
+  struct HdrImageFormat {
+    std::string define;
+    float largest;
+  };
+  HdrImageFormat hdrImageFormat() const {
     switch (targets.hdr.format()) {
-      case GL_RGBA32F: return "HDR_IMAGE_FORMAT rgba32f";
-      case GL_R11F_G11F_B10F: return "HDR_IMAGE_FORMAT r11f_g11f_b10f";
-      default: return "HDR_IMAGE_FORMAT rgba16f";
-    }
-  }
-  // The largest finite value the HDR target holds: sums beyond it saturate there (ToneMapPass).
-  float hdrMax() const {
-    switch (targets.hdr.format()) {
-      case GL_RGBA32F: return 3.4e38f;
-      case GL_R11F_G11F_B10F: return 64512.0f;  // the 10-bit blue channel's largest value (red, green: 65024)
-      default: return 65504.0f;
+      case GL_RGBA32F: return {"HDR_IMAGE_FORMAT rgba32f", 3.4e38f};
+      case GL_R11F_G11F_B10F: return {"HDR_IMAGE_FORMAT r11f_g11f_b10f", 64512.0f};  // blue's largest (red, green: 65024)
+      default: return {"HDR_IMAGE_FORMAT rgba16f", 65504.0f};
     }
   }
   // The shader variant of the current view: the light-count view counts instead of shading.

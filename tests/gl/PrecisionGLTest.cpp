@@ -62,7 +62,7 @@ TEST_P(FarFromOriginGLTest, MatchesTheSceneAtTheOrigin) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Offsets, FarFromOriginGLTest,
-                         ::testing::Values(Offset{1e4f, 1.5e-3}, Offset{1e5f, 2e-2}, Offset{1e7f, 0.6}),
+                         ::testing::Values(Offset{1e4f, 1e-3}, Offset{1e5f, 1.5e-2}, Offset{1e7f, 0.5}),
                          [](const auto& info) { return "At" + std::to_string(static_cast<long long>(info.param.distance)); });
 
 // znear 1e-4 with zfar 1e6 (a depth ratio of 1e10), and no far plane at all: the stored view-space

@@ -2,7 +2,6 @@
 
 #include "support/Models.hpp"
 
-#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
