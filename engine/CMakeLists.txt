@@ -1,9 +1,10 @@
 # illum_engine: everything but the command line, so tests and samples link the same code.
 add_library(illum_engine STATIC
-  util/Log.cpp
+  util/Log.cpp util/OutputFiles.cpp
   gl/Buffer.cpp gl/Texture.cpp gl/Framebuffer.cpp gl/Program.cpp gl/RenderState.cpp gl/Debug.cpp
   context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp context/GlfwWindow.cpp
   scene/Light.cpp scene/Material.cpp scene/Shapes.cpp scene/Sun.cpp scene/Animation.cpp scene/LightGenerator.cpp scene/JsonReader.cpp scene/SceneFile.cpp scene/Camera.cpp scene/Scene.cpp
+  scene/SceneLimits.cpp scene/StrictJson.cpp scene/InputFile.cpp
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
   render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
@@ -22,4 +23,4 @@ illum_embed_shaders(illum_engine ${ILLUM_SHADERS})
 target_include_directories(illum_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
 target_compile_options(illum_engine PRIVATE -Wall -Wextra)
 target_link_libraries(illum_engine PUBLIC glad glm::glm TinyGLTF::TinyGLTF fmt::fmt nlohmann_json::nlohmann_json
-  PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW)
+  PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW stb)

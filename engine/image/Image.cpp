@@ -1,7 +1,9 @@
 #include "image/Image.hpp"
 
 #include "util/Errors.hpp"
+#include "util/OutputFiles.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <cmath>
 
@@ -9,36 +11,34 @@ namespace illum {
 
 namespace {
 
+// Encodes in memory: OutputFiles alone creates files, so none is ever opened by name through a link.
 template <class T>
-void write(const Image<T>& image, const std::filesystem::path& file, OIIO::TypeDesc pixelType, OIIO::TypeDesc fileType) {
-  const std::filesystem::path temp = file.string() + ".partial" + file.extension().string();
-  auto out = OIIO::ImageOutput::create(file.string());
-  if (!out) throw Error("cannot write '" + file.string() + "': no image writer for " + file.extension().string());
+std::string encode(const Image<T>& image, const char* format, OIIO::TypeDesc pixelType, OIIO::TypeDesc fileType) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw Error(std::string("no image writer for ") + format);
+  out->set_ioproxy(&memory);
   OIIO::ImageSpec spec(image.width, image.height, 3, fileType);
-  if (!out->open(temp.string(), spec) || !out->write_image(pixelType, image.rgb.data()) || !out->close()) {
-    const std::string why = out->geterror();
-    std::error_code ec;
-    std::filesystem::remove(temp, ec);
-    throw Error("cannot write '" + file.string() + "': " + why);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw Error("cannot write '" + file.string() + "': " + ec.message());
-  }
+  if (!out->open(format, spec) || !out->write_image(pixelType, image.rgb.data()) || !out->close())
+    throw Error(std::string("cannot encode the image as ") + format + ": " + out->geterror());
+  return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace
 
-void writePng(const LdrImage& image, const std::filesystem::path& file) {
-  write(image, file, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8);
-}
+std::string encodePng(const LdrImage& image) { return encode(image, "png", OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8); }
 
-void writeExr(const HdrImage& image, const std::filesystem::path& file) {
+std::string encodeExr(const HdrImage& image) {
   HdrImage clean = image;
   for (float& v : clean.rgb) v = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 65504.0f);  // half's largest
-  write(clean, file, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::HALF);
+  return encode(clean, "exr", OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::HALF);
+}
+
+void writePng(const LdrImage& image, const std::filesystem::path& file) {
+  OutputFiles out;
+  out.write(file, encodePng(image));
+  out.commit();
 }
 
 LdrImage readPng(const std::filesystem::path& file) {

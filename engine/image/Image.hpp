@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace illum {
@@ -16,9 +17,11 @@ struct Image {
 using HdrImage = Image<float>;         // linear radiance
 using LdrImage = Image<std::uint8_t>;  // 8-bit sRGB
 
-// Writes through a temporary file renamed into place, so a failure leaves no partial output.
+// The bytes of a PNG (8-bit sRGB) or an OpenEXR file (half float, NaN and Inf removed), for OutputFiles.
+std::string encodePng(const LdrImage& image);
+std::string encodeExr(const HdrImage& image);
+// One PNG through OutputFiles: checked, written beside `file` and renamed into place.
 void writePng(const LdrImage& image, const std::filesystem::path& file);
-void writeExr(const HdrImage& image, const std::filesystem::path& file);  // half float, NaN/Inf removed
 LdrImage readPng(const std::filesystem::path& file);
 
 }  // namespace illum

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <glm/matrix.hpp>
 
@@ -58,6 +59,26 @@ Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights) {
   return boundedLights >= kTiledFromLights ? Lighting::Tiled : Lighting::Volumes;
 }
 
+std::vector<const char*> Renderer::framePasses(const RenderSettings& s, std::size_t boundedLights) {
+  std::vector<const char*> passes;
+  switch (s.path) {
+    case RenderPath::Deferred:
+      passes.push_back("GBufferPass");
+      switch (lightingFor(s.lighting, boundedLights)) {
+        case Lighting::Auto:
+        case Lighting::Volumes: passes.push_back("LightingPass"); break;
+        case Lighting::Fullscreen: passes.push_back("FullscreenLightingPass"); break;
+        case Lighting::Tiled: passes.push_back("TiledLightingPass"); break;
+      }
+      break;
+    case RenderPath::Forward: passes.push_back("ForwardPhongPass"); break;
+    case RenderPath::Gouraud:
+    case RenderPath::GouraudFlat: passes.push_back("ForwardGouraudPass"); break;
+  }
+  passes.push_back(s.gbufferView() ? "DebugViewPass" : "ToneMapPass");
+  return passes;
+}
+
 Lighting Renderer::lighting() const {
   return lightingFor(settings_.lighting, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
 }
@@ -72,10 +93,11 @@ const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t bound
 }
 
 void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
-  if (s.width < 1 || s.height < 1 || s.width > maxTextureSize || s.height > maxTextureSize)
-    throw UsageError("--size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                     " is outside 1x1 .. " + std::to_string(maxTextureSize) + "x" + std::to_string(maxTextureSize) +
-                     " (the context's largest texture)");
+  const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
+  if (s.width < 1 || s.height < 1) throw UsageError("--size " + size + " must be at least 1x1");
+  if (s.width > maxTextureSize || s.height > maxTextureSize)
+    throw UsageError("--size " + size + " is larger than the context's largest texture, " + std::to_string(maxTextureSize) +
+                     "x" + std::to_string(maxTextureSize));
   if (!(std::isfinite(s.exposure) && s.exposure >= 0.0f)) throw UsageError("--exposure must be a finite number >= 0");
   if (!(s.cutoff > 0.0f && s.cutoff <= 1.0f)) throw UsageError("--cutoff must be in (0, 1]");
   if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
@@ -152,8 +174,8 @@ void Renderer::render() {
                            projection, background, depthRange_, extent_, emptyVao_.id()};
 
   passTimes_.clear();
-  auto run = [&](const char* name, auto& pass) {
-    if (passClock_ == PassClock::Off) return pass->execute(frame);
+  auto run = [&](const char* name, const std::function<void()>& pass) {
+    if (passClock_ == PassClock::Off) return pass();
     if (passClock_ == PassClock::TimerQuery) {
       if (queries_.size() <= passTimes_.size()) {
         GLuint id = 0;
@@ -161,32 +183,29 @@ void Renderer::render() {
         queries_.emplace_back(id);
       }
       glBeginQuery(GL_TIME_ELAPSED, queries_[passTimes_.size()].id());
-      pass->execute(frame);
+      pass();
       glEndQuery(GL_TIME_ELAPSED);
       passTimes_.push_back({name, 0.0});  // read back after the frame, without stalling between passes
       return;
     }
     glFinish();
     const auto start = std::chrono::steady_clock::now();
-    pass->execute(frame);
+    pass();
     glFinish();
     passTimes_.push_back({name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
   };
-  switch (settings_.path) {
-    case RenderPath::Deferred:
-      run("GBufferPass", gbufferPass_);
-      switch (lighting()) {
-        case Lighting::Auto:
-        case Lighting::Volumes: run("LightingPass", lightingPass_); break;
-        case Lighting::Fullscreen: run("FullscreenLightingPass", fullscreenPass_); break;
-        case Lighting::Tiled: run("TiledLightingPass", tiledPass_); break;
-      }
-      break;
-    case RenderPath::Forward: run("ForwardPhongPass", forwardPass_); break;
-    case RenderPath::Gouraud:
-    case RenderPath::GouraudFlat: run("ForwardGouraudPass", gouraudPass_); break;
-  }
-  settings_.gbufferView() ? run("DebugViewPass", debugViewPass_) : run("ToneMapPass", toneMapPass_);
+  const std::pair<const char*, std::function<void()>> passes[] = {
+      {"GBufferPass", [&] { gbufferPass_->execute(frame); }},
+      {"LightingPass", [&] { lightingPass_->execute(frame); }},
+      {"FullscreenLightingPass", [&] { fullscreenPass_->execute(frame); }},
+      {"TiledLightingPass", [&] { tiledPass_->execute(frame); }},
+      {"ForwardPhongPass", [&] { forwardPass_->execute(frame); }},
+      {"ForwardGouraudPass", [&] { gouraudPass_->execute(frame); }},
+      {"ToneMapPass", [&] { toneMapPass_->execute(frame); }},
+      {"DebugViewPass", [&] { debugViewPass_->execute(frame); }}};
+  for (const char* name : framePasses(settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count)))
+    for (const auto& [passName, pass] : passes)
+      if (std::string_view(passName) == name) run(name, pass);
   if (passClock_ == PassClock::TimerQuery)
     for (std::size_t i = 0; i < passTimes_.size(); ++i) {
       GLuint64 ns = 0;

@@ -52,6 +52,8 @@ public:
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
   // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
   static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
+  // The passes a frame runs, in order (`illum info` lists them without a GL context).
+  static std::vector<const char*> framePasses(const RenderSettings& settings, std::size_t boundedLights);
   static constexpr std::size_t kTiledFromLights = 128;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
   // Why these settings may give a visibly wrong image with this many point and spot lights, or null:

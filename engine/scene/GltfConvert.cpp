@@ -5,6 +5,7 @@
 #include "util/Log.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <tiny_gltf.h>
 
@@ -110,8 +111,10 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   if (camera.type != "perspective") throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
   const auto& p = camera.perspective;
   if (!(p.yfov > 0.0 && p.yfov < std::numbers::pi)) throw Error(where + ": yfov must be in (0, pi)");
-  if (!(p.znear > 0.0) || !std::isfinite(p.znear)) throw Error(where + ": znear must be > 0");
-  if (p.zfar != 0.0 && !(p.zfar > p.znear)) throw Error(where + ": zfar must be greater than znear");
+  // The scene file's bounds: a nearer plane leaves no depth precision; a farther one beyond float range is
+  // the infinite projection it would become anyway.
+  if (!(p.znear >= 1e-6 && p.znear <= 1e6)) throw Error(where + ": znear must be in [1e-6, 1e6]");
+  if (p.zfar != 0.0 && !(p.zfar >= p.znear * 1.0001)) throw Error(where + ": zfar must be at least 1.0001 x znear");
   Camera c;
   // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's camera
   // sits under a 0.01 root) would otherwise scale every light distance. Keep position and orientation.
@@ -120,7 +123,7 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f), world[3]);
   c.yfov = static_cast<float>(p.yfov);
   c.znear = static_cast<float>(p.znear);
-  if (p.zfar != 0.0 && std::isfinite(p.zfar)) c.zfar = static_cast<float>(p.zfar);
+  if (p.zfar != 0.0 && p.zfar <= std::numeric_limits<float>::max()) c.zfar = static_cast<float>(p.zfar);
   return c;
 }
 

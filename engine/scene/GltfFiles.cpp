@@ -1,41 +1,59 @@
 #include "scene/GltfFiles.hpp"
 
-#include <cstdint>
+#include "scene/InputFile.hpp"
+
 #include <cstring>
 #include <fstream>
+#include <stb/stb_image.h>
 #include <tiny_gltf.h>
 
 namespace illum {
 
 namespace {
 
-constexpr std::uintmax_t kLargestFile = std::uintmax_t{1} << 31;
+namespace fs = std::filesystem;
+
+// tinygltf's decoding of a URI into a file name (its dlib::urldecode: %XX and '+').
+std::string decodeUri(const std::string& uri) {
+  std::string out;
+  auto hex = [](char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : 0; };
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '+') out += ' ';
+    else if (uri[i] == '%' && i + 2 < uri.size()) out += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2])), i += 2;
+    else out += uri[i];
+  }
+  return out;
+}
 
 bool fileExists(const std::string& path, void*) {
   std::error_code ec;
-  return std::filesystem::is_regular_file(path, ec);
+  return fs::exists(path, ec);
 }
 
 std::string expandPath(const std::string& path, void*) { return path; }
 
-bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    if (err) *err += "File not found : " + path + "\n";
-    return false;
-  }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > kLargestFile) {
-    if (err) *err += "File too large or unreadable : " + path + "\n";
-    return false;
+bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto& files = *static_cast<GltfFiles*>(user);
+  std::uint64_t size = 0;
+  std::string problem = files.problem(path, size);
+  if (problem.empty()) {
+    try {
+      files.budget().bytes(size, "'" + path + "'");
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
   }
   std::ifstream in(path, std::ios::binary);
-  out->resize(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-  if (!in) {
-    if (err) *err += "Could not read : " + path + "\n";
+  if (problem.empty()) {
+    out->resize(static_cast<std::size_t>(size));
+    in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+    if (!in) problem = "could not read it";
+  }
+  if (!problem.empty()) {
+    if (err) *err += problem + "\n";
     return false;
   }
+  files.inputs().push_back(canonicalPath(path));
   return true;
 }
 
@@ -44,15 +62,67 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
   return false;
 }
 
-}  // namespace
-
-void useSafeFileCallbacks(tinygltf::TinyGLTF& loader) {
-  loader.SetFsCallbacks({&fileExists, &expandPath, &readWholeFile, &refuseWrite, nullptr});
+// The image's size from its header, charged to the budget before tinygltf decodes it.
+bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width, int height,
+               const unsigned char* bytes, int size, void* user) {
+  auto& files = *static_cast<GltfFiles*>(user);
+  int w = 0, h = 0, components = 0;
+  const std::string what = "image " + std::to_string(index);
+  if (stbi_info_from_memory(bytes, size, &w, &h, &components)) {
+    if (static_cast<std::uint64_t>(w) > limits::kTextureSide || static_cast<std::uint64_t>(h) > limits::kTextureSide) {
+      if (err) *err += what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
+                       std::to_string(limits::kTextureSide) + " texels a side\n";
+      return false;
+    }
+    try {
+      files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), what + " texels");
+    } catch (const std::exception& e) {
+      if (err) *err += std::string(e.what()) + "\n";
+      return false;
+    }
+  }
+  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
 }
 
-std::string gltfJson(const std::filesystem::path& file, bool binary) {
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}  // namespace
+
+GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool confine, SceneBudget& budget,
+                     std::vector<fs::path>& inputs)
+    : folder_(canonicalPath(gltf).parent_path()), confine_(confine), budget_(budget), inputs_(inputs) {
+  if (!root.is_object() || !root.contains("buffers") || !root["buffers"].is_array()) return;
+  for (const auto& buffer : root["buffers"]) {
+    if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string() || !buffer.contains("byteLength") ||
+        !buffer["byteLength"].is_number_unsigned())
+      continue;
+    const std::string uri = buffer["uri"].get<std::string>();
+    if (uri.rfind("data:", 0) == 0) continue;
+    bufferBytes_[canonicalPath(gltf.parent_path() / decodeUri(uri))] = buffer["byteLength"].get<std::uint64_t>();
+  }
+}
+
+std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) const {
+  const fs::path file = canonicalPath(path);
+  if (confine_) {
+    const fs::path relative = file.lexically_relative(folder_);
+    if (relative.empty() || *relative.begin() == "..")
+      return "'" + path + "' is outside the glTF file's folder '" + folder_.string() +
+             "' (illum reads a glTF's buffers and images only from its folder; --unconfined lifts this)";
+  }
+  std::string why = inputFileProblem(file, limits::kFileBytes, size);
+  if (why.empty()) {
+    const auto it = bufferBytes_.find(file);
+    if (it != bufferBytes_.end() && it->second != size)
+      why = std::to_string(size) + " bytes, but its buffer's byteLength is " + std::to_string(it->second);
+  }
+  return why.empty() ? why : "cannot read '" + path + "': " + why;
+}
+
+void GltfFiles::install(tinygltf::TinyGLTF& loader) {
+  loader.SetFsCallbacks({&fileExists, &expandPath, &readFile, &refuseWrite, this});
+  loader.SetImageLoader(&loadImage, this);
+}
+
+std::string gltfJson(const std::string& bytes, bool binary) {
   if (!binary) return bytes;
   // GLB: 12-byte header, then chunk 0 = {uint32 length, uint32 type 'JSON', data}.
   if (bytes.size() < 20) return {};

@@ -1,6 +1,12 @@
 #pragma once
+#include "scene/SceneLimits.hpp"
+
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace tinygltf {
 class TinyGLTF;
@@ -8,12 +14,33 @@ class TinyGLTF;
 
 namespace illum {
 
-// tinygltf's own file callbacks expand paths with wordexp() and read a directory as a file of size
-// 2^63 (a URI that decodes to ""): these read only regular files, of a sane size, at the path given.
-void useSafeFileCallbacks(tinygltf::TinyGLTF& loader);
+// The files one glTF may read, and those it has read: tinygltf's file callbacks and image loader go
+// through this. tinygltf's own callbacks expand paths with wordexp(), read a directory as a file of size
+// 2^63 and read a file whole before comparing its size with the buffer's byteLength; these read only
+// regular files, whose size is checked first (against byteLength for a buffer, the file limit for an
+// image), confined to the glTF's folder unless `confine` is off, and decode an image only once its
+// header's size fits the texel budget.
+class GltfFiles {
+public:
+  GltfFiles(const std::filesystem::path& gltf, const nlohmann::json& root, bool confine, SceneBudget& budget,
+            std::vector<std::filesystem::path>& inputs);
+  void install(tinygltf::TinyGLTF& loader);
+
+  // Why `path` may not be read (empty if it may); sets `size`.
+  std::string problem(const std::string& path, std::uint64_t& size) const;
+  SceneBudget& budget() { return budget_; }
+  std::vector<std::filesystem::path>& inputs() { return inputs_; }
+
+private:
+  std::filesystem::path folder_;
+  bool confine_;
+  std::map<std::filesystem::path, std::uint64_t> bufferBytes_;  // canonical path -> its buffer's byteLength
+  SceneBudget& budget_;
+  std::vector<std::filesystem::path>& inputs_;
+};
 
 // The JSON text of a .gltf, or the JSON chunk of a .glb; empty when the container is malformed (tinygltf
 // then reports what is wrong with it).
-std::string gltfJson(const std::filesystem::path& file, bool binary);
+std::string gltfJson(const std::string& bytes, bool binary);
 
 }  // namespace illum

@@ -4,12 +4,12 @@
 #include "scene/GltfConvert.hpp"
 #include "scene/GltfFiles.hpp"
 #include "scene/GltfSchema.hpp"
+#include "scene/InputFile.hpp"
 #include "scene/PrimitiveBuilder.hpp"
+#include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
-#include <fstream>
-#include <functional>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
@@ -24,27 +24,30 @@ const char* modeName(int mode) {
 }
 
 // A GLB starts with "glTF" and a version; only version 2 (glTF 2.0) is read.
-bool isBinary(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  char header[8] = {};
-  in.read(header, 8);
-  if (in.gcount() < 4 || std::string(header, 4) != "glTF") return false;
-  if (in.gcount() == 8 && header[4] != 2)
-    throw Error("GLB version " + std::to_string(static_cast<unsigned char>(header[4])) + " is not supported (glTF 2.0 only)");
+bool isBinary(const std::string& bytes) {
+  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return false;
+  if (bytes.size() >= 8 && bytes[4] != 2)
+    throw Error("GLB version " + std::to_string(static_cast<unsigned char>(bytes[4])) + " is not supported (glTF 2.0 only)");
   return true;
 }
 
-tinygltf::Model parse(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw Error("cannot read '" + file.string() + "': no such file");
-  const bool binary = isBinary(file);
-  checkGltfSchema(gltfJson(file, binary));
+tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
+  const std::string bytes = readInputFile(file, limits::kFileBytes);
+  if (bytes.empty()) throw Error("the file is empty");
+  load.budget.bytes(bytes.size(), "'" + file.string() + "'");
+  load.inputs.push_back(canonicalPath(file));
+  const bool binary = isBinary(bytes);
+  const nlohmann::json root = parseStrictJson(gltfJson(bytes, binary));
+  if (!root.is_discarded()) checkGltfSchema(root);  // not JSON at all: tinygltf's parser says where
   tinygltf::TinyGLTF loader;
-  useSafeFileCallbacks(loader);
+  GltfFiles files(file, root, load.options.confine, load.budget, load.inputs);
+  files.install(loader);
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                                 : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  const std::string base = file.parent_path().string();
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), base)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
   if (!warn.empty()) log::warn("{}: {}", file.string(), warn.substr(0, warn.find_last_not_of("\n") + 1));
   if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : err.substr(0, err.find_last_not_of("\n") + 1));
   if (!model.asset.version.empty() && model.asset.version.rfind("2.", 0) != 0)
@@ -68,7 +71,18 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
   return glm::mat4(glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s));
 }
 
-Mesh convertMesh(const tinygltf::Model& model, int index) {
+// Vertices and triangles are charged from the accessors' counts before anything is read.
+void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions, SceneBudget& budget) {
+  const auto count = [&](int accessor) -> std::uint64_t {
+    if (accessor < 0 || accessor >= static_cast<int>(model.accessors.size())) return 0;  // reported where it is read
+    return model.accessors[accessor].count;
+  };
+  budget.vertices(count(positions), "vertices");
+  const std::uint64_t corners = prim.indices >= 0 ? count(prim.indices) : count(positions);
+  budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
+}
+
+Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
   const auto& src = model.meshes[index];
   Mesh mesh{src.name.empty() ? "mesh " + std::to_string(index) : src.name, {}};
   for (std::size_t p = 0; p < src.primitives.size(); ++p) {
@@ -83,6 +97,7 @@ Mesh convertMesh(const tinygltf::Model& model, int index) {
     if (attribute("POSITION") < 0) throw Error(where + ": no POSITION attribute");
     if (prim.material >= static_cast<int>(model.materials.size())) throw Error(where + ": material index out of range");
     try {
+      charge(model, prim, attribute("POSITION"), budget);
       PrimitiveInput in;
       in.mode = prim.mode;
       in.positions = readFloats(model, attribute("POSITION"), 3);
@@ -111,27 +126,28 @@ Mesh convertMesh(const tinygltf::Model& model, int index) {
   return mesh;
 }
 
+// Walks the node hierarchy depth first, without recursion (a hierarchy 10,000 deep is a valid file).
 struct Traversal {
   const tinygltf::Model& model;
   Scene& scene;
-  std::vector<int> meshSlot;  // glTF mesh -> Scene::meshes index, converted on first use
-  std::vector<bool> onPath;   // cycle detection
-  std::vector<bool> visited;
+  SceneBudget& budget;
+  std::vector<int> meshSlot = std::vector<int>(model.meshes.size(), -1);  // glTF mesh -> Scene::meshes, on first use
+  std::vector<int> parent = std::vector<int>(model.nodes.size(), -2);     // -2: not visited, -1: a root
 
-  void visit(int index, const glm::mat4& parent) {
-    if (index < 0 || index >= static_cast<int>(model.nodes.size()))
-      throw Error("a node refers to node " + std::to_string(index) + ", which does not exist");
-    if (onPath[index]) throw Error("node " + std::to_string(index) + " is its own ancestor (cycle in the node hierarchy)");
-    if (visited[index]) throw Error("node " + std::to_string(index) + " has more than one parent");
-    onPath[index] = visited[index] = true;
+  bool isAncestor(int node, int of) const {
+    for (int n = of; n >= 0; n = parent[n])
+      if (n == node) return true;
+    return false;
+  }
+
+  void enter(int index, const glm::mat4& world) {
     const auto& node = model.nodes[index];
-    const glm::mat4 world = parent * localTransform(node);
     if (node.mesh >= static_cast<int>(model.meshes.size()) || node.mesh < -1)
       throw Error("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
     if (node.mesh >= 0) {
       if (meshSlot[node.mesh] < 0) {
         meshSlot[node.mesh] = static_cast<int>(scene.meshes.size());
-        scene.meshes.push_back(convertMesh(model, node.mesh));
+        scene.meshes.push_back(convertMesh(model, node.mesh, budget));
       }
       scene.instances.push_back({meshSlot[node.mesh], world});
     }
@@ -139,16 +155,44 @@ struct Traversal {
       throw Error("node " + std::to_string(index) + " refers to a missing camera");
     if (node.camera >= 0 && !scene.camera) scene.camera = convertCamera(model.cameras[node.camera], world, node.camera);
     if (auto light = nodeLight(model, node, index, world)) scene.lights.push_back(std::move(*light));
-    for (int child : node.children) visit(child, world);
-    onPath[index] = false;
+  }
+
+  void walk(int root) {
+    struct Visit {
+      int node, parent;
+      glm::mat4 parentWorld;
+    };
+    std::vector<Visit> stack{{root, -1, glm::mat4(1.0f)}};
+    while (!stack.empty()) {
+      const Visit v = stack.back();
+      stack.pop_back();
+      if (v.node < 0 || v.node >= static_cast<int>(model.nodes.size()))
+        throw Error("a node refers to node " + std::to_string(v.node) + ", which does not exist");
+      if (parent[v.node] != -2)
+        throw Error("node " + std::to_string(v.node) +
+                    (isAncestor(v.node, v.parent) ? " is its own ancestor (cycle in the node hierarchy)" : " has more than one parent"));
+      parent[v.node] = v.parent;
+      const glm::mat4 world = v.parentWorld * localTransform(model.nodes[v.node]);
+      enter(v.node, world);
+      const auto& children = model.nodes[v.node].children;
+      for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, v.node, world});  // in file order
+    }
   }
 };
 
 }  // namespace
 
-Scene loadGltf(const std::filesystem::path& file) {
+Scene loadGltf(const std::filesystem::path& file, const LoadOptions& options) {
+  SceneLoad load{options, {}, {}};
+  Scene scene = loadGltf(file, load);
+  scene.inputs = std::move(load.inputs);
+  checkSceneCost(scene);
+  return scene;
+}
+
+Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
   try {
-    const tinygltf::Model model = parse(file);
+    const tinygltf::Model model = parse(file, load);
     Scene scene;
     scene.source = file.string();
     if (model.scenes.empty()) throw Error("the file has no scene");
@@ -161,9 +205,8 @@ Scene loadGltf(const std::filesystem::path& file) {
       if (m.alphaMode == AlphaMode::Blend) log::warn("material '{}': alphaMode BLEND is drawn opaque", m.name);
     const auto& gltfScene = model.scenes[sceneIndex];
     scene.ambient = sceneAmbient(gltfScene);
-    Traversal walk{model, scene, std::vector<int>(model.meshes.size(), -1), std::vector<bool>(model.nodes.size()),
-                   std::vector<bool>(model.nodes.size())};
-    for (int root : gltfScene.nodes) walk.visit(root, glm::mat4(1.0f));
+    Traversal traversal{model, scene, load.budget};
+    for (int root : gltfScene.nodes) traversal.walk(root);
     return scene;
   } catch (const Error& e) {
     throw Error(file.string() + ": " + e.what());

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace illum {
@@ -14,28 +14,31 @@ namespace {
 
 using nlohmann::json;
 
-enum class Kind { Index, Number, String, Bool, Object, Numbers, Indices, ObjectArray, TextureInfo };
+// Index: a reference or enumerant, held as an int by tinygltf (so 2^32 + 1 would wrap to 1); Size: a
+// byte count or offset, held as a size_t.
+enum class Kind { Index, Size, Number, String, Bool, Object, Numbers, Vec3, Vec4, Mat4, Indices, IndexMap, ObjectArray,
+                  TextureInfo };
 
 // Per top-level array: the properties of its elements that illum reads, and their kinds.
 using Shape = std::map<std::string, Kind>;
 const std::map<std::string, Shape>& shapes() {
   static const std::map<std::string, Shape> table = {
-      {"accessors", {{"bufferView", Kind::Index}, {"byteOffset", Kind::Index}, {"componentType", Kind::Index},
-                     {"normalized", Kind::Bool}, {"count", Kind::Index}, {"type", Kind::String},
+      {"accessors", {{"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index},
+                     {"normalized", Kind::Bool}, {"count", Kind::Size}, {"type", Kind::String},
                      {"max", Kind::Numbers}, {"min", Kind::Numbers}, {"sparse", Kind::Object}}},
-      {"bufferViews", {{"buffer", Kind::Index}, {"byteOffset", Kind::Index}, {"byteLength", Kind::Index},
-                       {"byteStride", Kind::Index}, {"target", Kind::Index}}},
-      {"buffers", {{"byteLength", Kind::Index}, {"uri", Kind::String}}},
+      {"bufferViews", {{"buffer", Kind::Index}, {"byteOffset", Kind::Size}, {"byteLength", Kind::Size},
+                       {"byteStride", Kind::Size}, {"target", Kind::Index}}},
+      {"buffers", {{"byteLength", Kind::Size}, {"uri", Kind::String}}},
       {"cameras", {{"type", Kind::String}, {"perspective", Kind::Object}}},
       {"images", {{"uri", Kind::String}, {"bufferView", Kind::Index}, {"mimeType", Kind::String}}},
-      {"materials", {{"pbrMetallicRoughness", Kind::Object}, {"emissiveFactor", Kind::Numbers},
+      {"materials", {{"pbrMetallicRoughness", Kind::Object}, {"emissiveFactor", Kind::Vec3},
                      {"emissiveTexture", Kind::TextureInfo}, {"normalTexture", Kind::TextureInfo},
                      {"occlusionTexture", Kind::TextureInfo}, {"alphaMode", Kind::String},
                      {"alphaCutoff", Kind::Number}, {"doubleSided", Kind::Bool}}},
       {"meshes", {{"primitives", Kind::ObjectArray}, {"weights", Kind::Numbers}}},
       {"nodes", {{"camera", Kind::Index}, {"mesh", Kind::Index}, {"skin", Kind::Index}, {"children", Kind::Indices},
-                 {"matrix", Kind::Numbers}, {"rotation", Kind::Numbers}, {"scale", Kind::Numbers},
-                 {"translation", Kind::Numbers}}},
+                 {"matrix", Kind::Mat4}, {"rotation", Kind::Vec4}, {"scale", Kind::Vec3},
+                 {"translation", Kind::Vec3}, {"extensions", Kind::Object}}},
       {"samplers", {{"magFilter", Kind::Index}, {"minFilter", Kind::Index}, {"wrapS", Kind::Index}, {"wrapT", Kind::Index}}},
       {"scenes", {{"nodes", Kind::Indices}}},
       {"textures", {{"sampler", Kind::Index}, {"source", Kind::Index}}},
@@ -45,23 +48,39 @@ const std::map<std::string, Shape>& shapes() {
   return table;
 }
 
-const Shape kPrimitive = {{"attributes", Kind::Object}, {"indices", Kind::Index}, {"material", Kind::Index},
+const Shape kPrimitive = {{"attributes", Kind::IndexMap}, {"indices", Kind::Index}, {"material", Kind::Index},
                           {"mode", Kind::Index}, {"targets", Kind::ObjectArray}};
-const Shape kPbr = {{"baseColorFactor", Kind::Numbers}, {"metallicFactor", Kind::Number}, {"roughnessFactor", Kind::Number},
+const Shape kPbr = {{"baseColorFactor", Kind::Vec4}, {"metallicFactor", Kind::Number}, {"roughnessFactor", Kind::Number},
                     {"baseColorTexture", Kind::TextureInfo}, {"metallicRoughnessTexture", Kind::TextureInfo}};
 const Shape kTextureInfo = {{"index", Kind::Index}, {"texCoord", Kind::Index}, {"scale", Kind::Number}, {"strength", Kind::Number}};
 const Shape kPerspective = {{"yfov", Kind::Number}, {"znear", Kind::Number}, {"zfar", Kind::Number}, {"aspectRatio", Kind::Number}};
+const Shape kSparse = {{"count", Kind::Size}, {"indices", Kind::Object}, {"values", Kind::Object}};
+const Shape kSparseView = {{"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
+// KHR_lights_punctual: the lights of the file, and a node's use of one.
+const Shape kLight = {{"type", Kind::String}, {"color", Kind::Vec3}, {"intensity", Kind::Number}, {"range", Kind::Number},
+                      {"spot", Kind::Object}};
+const Shape kSpot = {{"innerConeAngle", Kind::Number}, {"outerConeAngle", Kind::Number}};
+const Shape kNodeLight = {{"light", Kind::Index}};
 
-bool isIndex(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }
+bool isSize(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }
+bool isIndex(const json& v) { return isSize(v) && v.get<std::uint64_t>() <= std::numeric_limits<int>::max(); }
+bool isNumbers(const json& v, std::size_t n) {
+  return v.is_array() && (n == 0 || v.size() == n) && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
+}
 
 const char* expected(Kind k) {
   switch (k) {
-    case Kind::Index: return "a non-negative integer";
+    case Kind::Index: return "an integer in [0, 2147483647]";
+    case Kind::Size: return "a non-negative integer";
     case Kind::Number: return "a number";
     case Kind::String: return "a string";
     case Kind::Bool: return "a boolean";
     case Kind::Numbers: return "an array of numbers";
-    case Kind::Indices: return "an array of non-negative integers";
+    case Kind::Vec3: return "an array of 3 numbers";
+    case Kind::Vec4: return "an array of 4 numbers";
+    case Kind::Mat4: return "an array of 16 numbers";
+    case Kind::Indices: return "an array of integers in [0, 2147483647]";
+    case Kind::IndexMap: return "an object whose values are integers in [0, 2147483647]";
     case Kind::ObjectArray: return "an array of objects";
     default: return "an object";
   }
@@ -73,13 +92,18 @@ void checkValue(const json& v, Kind kind, const std::string& where) {
   bool ok = false;
   switch (kind) {
     case Kind::Index: ok = isIndex(v); break;
+    case Kind::Size: ok = isSize(v); break;
     case Kind::Number: ok = v.is_number(); break;
     case Kind::String: ok = v.is_string(); break;
     case Kind::Bool: ok = v.is_boolean(); break;
     case Kind::Object: ok = v.is_object(); break;
     case Kind::TextureInfo: ok = v.is_object(); if (ok) checkObject(v, kTextureInfo, where); break;
-    case Kind::Numbers: ok = v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }); break;
+    case Kind::Numbers: ok = isNumbers(v, 0); break;
+    case Kind::Vec3: ok = isNumbers(v, 3); break;
+    case Kind::Vec4: ok = isNumbers(v, 4); break;
+    case Kind::Mat4: ok = isNumbers(v, 16); break;
     case Kind::Indices: ok = v.is_array() && std::all_of(v.begin(), v.end(), isIndex); break;
+    case Kind::IndexMap: ok = v.is_object() && std::all_of(v.begin(), v.end(), isIndex); break;
     case Kind::ObjectArray: ok = v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_object(); }); break;
   }
   if (!ok) throw Error(where + " must be " + expected(kind));
@@ -89,6 +113,27 @@ void checkObject(const json& object, const Shape& shape, const std::string& wher
   if (object.contains("name") && !object["name"].is_string()) throw Error(where + ".name must be a string");
   for (const auto& [key, kind] : shape)
     if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
+}
+
+// `object[key]` checked as `shape` where it is present (and already known to be an object).
+void checkMember(const json& object, const char* key, const Shape& shape, const std::string& where) {
+  if (object.is_object() && object.contains(key)) checkObject(object[key], shape, where + "." + key);
+}
+
+void checkLightsExtension(const json& root) {
+  if (!root.contains("extensions")) return;
+  checkValue(root["extensions"], Kind::Object, "extensions");
+  const std::string where = "extensions.KHR_lights_punctual";
+  if (!root["extensions"].contains("KHR_lights_punctual")) return;
+  const json& ext = root["extensions"]["KHR_lights_punctual"];
+  checkValue(ext, Kind::Object, where);
+  if (!ext.contains("lights")) return;
+  checkValue(ext["lights"], Kind::ObjectArray, where + ".lights");
+  for (std::size_t i = 0; i < ext["lights"].size(); ++i) {
+    const std::string at = where + ".lights[" + std::to_string(i) + "]";
+    checkObject(ext["lights"][i], kLight, at);
+    checkMember(ext["lights"][i], "spot", kSpot, at);
+  }
 }
 
 // An image's buffer view must lie inside its buffer: tinygltf hands it to the image decoder unchecked
@@ -118,11 +163,10 @@ void checkImageBufferViews(const json& root) {
 
 }  // namespace
 
-void checkGltfSchema(const std::string& text) {
-  const json root = json::parse(text, nullptr, false);
-  if (root.is_discarded()) return;  // not JSON at all: tinygltf's parser reports where
+void checkGltfSchema(const json& root) {
   if (!root.is_object()) throw Error("the glTF JSON must be an object");
   if (root.contains("scene")) checkValue(root["scene"], Kind::Index, "scene");
+  checkLightsExtension(root);
   for (const auto& [key, shape] : shapes()) {
     if (!root.contains(key)) continue;
     checkValue(root[key], Kind::ObjectArray, key);
@@ -133,10 +177,15 @@ void checkGltfSchema(const std::string& text) {
       if (key == "meshes" && element.contains("primitives"))
         for (std::size_t p = 0; p < element["primitives"].size(); ++p)
           checkObject(element["primitives"][p], kPrimitive, where + ".primitives[" + std::to_string(p) + "]");
-      if (key == "materials" && element.contains("pbrMetallicRoughness"))
-        checkObject(element["pbrMetallicRoughness"], kPbr, where + ".pbrMetallicRoughness");
-      if (key == "cameras" && element.contains("perspective"))
-        checkObject(element["perspective"], kPerspective, where + ".perspective");
+      if (key == "materials") checkMember(element, "pbrMetallicRoughness", kPbr, where);
+      if (key == "cameras") checkMember(element, "perspective", kPerspective, where);
+      if (key == "accessors" && element.contains("sparse")) {
+        checkObject(element["sparse"], kSparse, where + ".sparse");
+        checkMember(element["sparse"], "indices", kSparseView, where + ".sparse");
+        checkMember(element["sparse"], "values", kSparseView, where + ".sparse");
+      }
+      if (key == "nodes" && element.contains("extensions"))
+        checkMember(element["extensions"], "KHR_lights_punctual", kNodeLight, where + ".extensions");
     }
   }
   checkImageBufferViews(root);

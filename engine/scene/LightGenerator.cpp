@@ -17,22 +17,31 @@ glm::vec3 hue(float h) {
   return glm::vec3(1.0f) - glm::clamp(glm::min(k, 4.0f - k), 0.0f, 1.0f);
 }
 
+int side(const LightGenerator& g, float countScale) {
+  return std::max(1, static_cast<int>(std::lround(g.count * std::sqrt(countScale))));
+}
+
 }  // namespace
+
+std::uint64_t LightGenerator::lightCount(float countScale) const {
+  if (!grid) return static_cast<std::uint64_t>(std::max(1L, std::lround(count * countScale)));
+  const auto n = static_cast<std::uint64_t>(side(*this, countScale));
+  return n * n;
+}
 
 void generateLights(Scene& scene, const LightGenerator& g, float countScale) {
   std::mt19937 rng(g.seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<glm::vec3> positions;
   if (g.grid) {
-    const int side = std::max(1, static_cast<int>(std::lround(g.count * std::sqrt(countScale))));
-    for (int i = 0; i < side; ++i)
-      for (int k = 0; k < side; ++k) {
-        const glm::vec3 t((i + 0.5f) / side, 0.5f, (k + 0.5f) / side);
+    const int n = side(g, countScale);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < n; ++k) {
+        const glm::vec3 t((i + 0.5f) / n, 0.5f, (k + 0.5f) / n);
         positions.push_back(glm::mix(g.min, g.max, t));
       }
   } else {
-    const int n = std::max(1, static_cast<int>(std::lround(g.count * countScale)));
-    for (int i = 0; i < n; ++i) positions.push_back(glm::mix(g.min, g.max, glm::vec3(u(rng), u(rng), u(rng))));
+    for (std::uint64_t i = 0; i < g.lightCount(countScale); ++i) positions.push_back(glm::mix(g.min, g.max, glm::vec3(u(rng), u(rng), u(rng))));
   }
   for (const glm::vec3& p : positions) {
     const glm::vec3 tint = glm::mix(g.color, hue(u(rng)) * glm::vec3(std::max({g.color.r, g.color.g, g.color.b})), g.colorSpread);

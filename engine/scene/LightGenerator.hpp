@@ -1,6 +1,7 @@
 #pragma once
 #include "scene/Light.hpp"
 
+#include <cstdint>
 #include <optional>
 
 namespace illum {
@@ -21,6 +22,9 @@ struct LightGenerator {
   float colorSpread = 0.0f;  // 0: all `color`; 1: fully random hues
   float spotOuter = 0.6f, spotInner = 0.4f;
   std::optional<float> orbitRadius, orbitPeriod;
+
+  // The lights it makes at `countScale`: count, or count x count on a grid (each side scaled by the root).
+  std::uint64_t lightCount(float countScale = 1.0f) const;
 };
 
 // Appends the generator's lights (and their orbits) to `scene`. `countScale` multiplies the number of

@@ -7,6 +7,7 @@
 #include "scene/Material.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
@@ -52,6 +53,7 @@ struct TextureImage {
 
 struct Scene {
   std::string source;  // the file it came from, for messages
+  std::vector<std::filesystem::path> inputs;  // every file it read (canonical): an output never replaces one
   std::vector<Mesh> meshes;
   std::vector<MeshInstance> instances;
   std::vector<Material> materials;

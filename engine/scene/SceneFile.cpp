@@ -1,11 +1,12 @@
 #include "scene/SceneFile.hpp"
 
 #include "scene/GltfLoader.hpp"
+#include "scene/InputFile.hpp"
 #include "scene/JsonReader.hpp"
 #include "scene/Shapes.hpp"
+#include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
 
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 
@@ -46,9 +47,14 @@ Material materialOf(const JsonObject& o, const std::string& name) {
   return m;
 }
 
-// Appends a loaded glTF scene under `transform`: meshes, materials, textures and lights (its camera is
-// the scene file's business).
-void merge(Scene& into, Scene part, const glm::mat4& transform) {
+// A glTF file's meshes, materials and textures, appended to the scene once however often it is placed;
+// what each placement adds: instances of those meshes and copies of its lights.
+struct GltfPart {
+  std::vector<MeshInstance> instances;
+  std::vector<Light> lights;
+};
+
+GltfPart append(Scene& into, Scene part) {
   const int meshes = static_cast<int>(into.meshes.size()), materials = static_cast<int>(into.materials.size()),
             textures = static_cast<int>(into.textures.size());
   for (auto& m : part.materials) {
@@ -57,21 +63,47 @@ void merge(Scene& into, Scene part, const glm::mat4& transform) {
   }
   for (auto& mesh : part.meshes)
     for (auto& p : mesh.primitives) p.material = p.material >= 0 ? p.material + materials : -1;
-  for (auto& i : part.instances) into.instances.push_back({i.mesh + meshes, transform * i.world});
-  for (auto& light : part.lights) {
+  for (auto& i : part.instances) i.mesh += meshes;
+  std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
+  std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
+  std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
+  return {std::move(part.instances), std::move(part.lights)};
+}
+
+void place(Scene& into, const GltfPart& part, const glm::mat4& transform) {
+  for (const auto& i : part.instances) into.instances.push_back({i.mesh, transform * i.world});
+  for (Light light : part.lights) {
     std::visit([&](auto& l) {
       if constexpr (requires { l.position; }) l.position = glm::vec3(transform * glm::vec4(l.position, 1.0f));
       if constexpr (requires { l.direction; }) l.direction = glm::normalize(glm::vec3(transform * glm::vec4(l.direction, 0.0f)));
     }, light.kind);
     into.lights.push_back(std::move(light));
   }
-  std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
-  std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
-  std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
 }
 
-void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials,
-               const std::filesystem::path& dir) {
+// What one scene file's load shares: its budget and inputs, and each glTF file it has loaded.
+struct SceneFileLoad {
+  SceneLoad load;
+  std::filesystem::path dir;
+  std::map<std::filesystem::path, GltfPart> gltfs;  // by canonical path
+};
+
+const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file, SceneFileLoad& state) {
+  const std::filesystem::path path = canonicalPath(state.dir / file);
+  if (state.load.options.confine) {
+    const auto relative = path.lexically_relative(canonicalPath(state.dir));
+    if (relative.empty() || *relative.begin() == "..")
+      o.fail("gltf", "'" + file + "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
+  }
+  if (auto it = state.gltfs.find(path); it != state.gltfs.end()) return it->second;
+  try {
+    return state.gltfs[path] = append(scene, loadGltf(state.dir / file, state.load));
+  } catch (const Error& e) {
+    o.fail("gltf", e.what());
+  }
+}
+
+void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials, SceneFileLoad& state) {
   // A shape's material: a name from "materials", or written inline.
   if (o.has("gltf") && o.has("material")) o.fail("material", "applies to shapes; a glTF file brings its own");
   int material = -1;
@@ -88,40 +120,42 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
   glm::ivec3 count(1);
   glm::vec3 spacing(0.0f);
   if (auto r = o.object("repeat")) {
-    count = glm::ivec3(r->scalarOrVec3("count", 1.0f, 1000.0f).value_or(glm::vec3(1.0f)));
+    const glm::vec3 c = r->scalarOrVec3("count", 1.0f, 1000.0f).value_or(glm::vec3(1.0f));
+    if (glm::any(glm::notEqual(c, glm::floor(c)))) r->fail("count", "expected whole numbers of copies");
+    count = glm::ivec3(c);
     spacing = r->vec3("spacing", -kBig, kBig).value_or(glm::vec3(1.0f));
     r->finish();
     if (count.x * count.y * count.z > 100000) o.fail("repeat", "more than 100000 copies");
   }
-  Scene part;
+  // A shape is one mesh; a glTF file's meshes are loaded once per file. Either is instanced per copy.
+  GltfPart shape;
+  const GltfPart* part = &shape;
   if (auto file = o.string("gltf")) {
-    try {
-      part = loadGltf(dir / *file);
-    } catch (const Error& e) {
-      o.fail("gltf", e.what());
-    }
+    part = &gltfPart(scene, o, *file, state);
   } else {
-    const auto shape = o.string("shape", {"sphere", "plane", "box"});
-    if (!shape) o.fail("shape", "each object needs \"gltf\": FILE or \"shape\": sphere|plane|box");
+    const auto kind = o.string("shape", {"sphere", "plane", "box"});
+    if (!kind) o.fail("shape", "each object needs \"gltf\": FILE or \"shape\": sphere|plane|box");
     const int rings = o.integer("rings", 2, 1024).value_or(32);
     const int divisions = o.integer("divisions", 1, 1024).value_or(1);
-    Primitive p = *shape == "sphere" ? makeSphere(rings, 2 * rings, material)
-                  : *shape == "plane" ? makePlane(divisions, material) : makeBox(material);
-    part.meshes.push_back({*shape, {std::move(p)}});
-    part.instances.push_back({0, glm::mat4(1.0f)});
+    const std::uint64_t r = rings, d = divisions;
+    state.load.budget.vertices(*kind == "sphere" ? (r + 1) * (2 * r + 1) : *kind == "plane" ? (d + 1) * (d + 1) : 24,
+                               o.path() + " vertices");
+    state.load.budget.triangles(*kind == "sphere" ? 4 * r * r : *kind == "plane" ? 2 * d * d : 12, o.path() + " triangles");
+    Primitive p = *kind == "sphere" ? makeSphere(rings, 2 * rings, material)
+                  : *kind == "plane" ? makePlane(divisions, material) : makeBox(material);
+    shape.instances.push_back({static_cast<int>(scene.meshes.size()), glm::mat4(1.0f)});
+    scene.meshes.push_back({*kind, {std::move(p)}});
   }
   o.finish();
-  // A shape is one mesh, instanced per copy, using the scene's own materials; a glTF part is merged per copy.
-  const bool shape = !o.has("gltf");
-  const int shapeMesh = static_cast<int>(scene.meshes.size());
-  if (shape) scene.meshes.push_back(part.meshes[0]);
+  std::uint64_t instances = scene.instances.size(), lights = scene.lights.size();
+  const auto copies = static_cast<std::uint64_t>(count.x) * count.y * count.z;
+  SceneBudget::charge(instances, copies * part->instances.size(), limits::kInstances, o.path() + " mesh instances");
+  SceneBudget::charge(lights, copies * part->lights.size(), limits::kLights, o.path() + " lights");
   for (int x = 0; x < count.x; ++x)
     for (int y = 0; y < count.y; ++y)
       for (int z = 0; z < count.z; ++z) {
         const glm::vec3 offset = spacing * (glm::vec3(x, y, z) - (glm::vec3(count) - 1.0f) * 0.5f);
-        const glm::mat4 at = glm::translate(glm::mat4(1.0f), offset) * transform;
-        if (shape) scene.instances.push_back({shapeMesh, at});
-        else merge(scene, part, at);
+        place(scene, *part, glm::translate(glm::mat4(1.0f), offset) * transform);
       }
 }
 
@@ -185,18 +219,22 @@ LightGenerator generatorOf(const JsonObject& o) {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) {
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.filename().string();
-  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file) : loadGltf(file);
+  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file, options) : loadGltf(file, options);
 }
 
-Scene loadSceneFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error("cannot read '" + file.string() + "': no such file");
-  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& options) {
+  nlohmann::json json;
+  try {
+    json = parseStrictJson(readInputFile(file, limits::kSceneFileBytes));
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    throw Error(what.rfind("cannot read", 0) == 0 ? what : file.string() + ": " + what);
+  }
   if (json.is_discarded()) throw Error(file.string() + ": not valid JSON");
   const JsonObject root(json, "", file.string());
-  const auto dir = file.parent_path();
+  SceneFileLoad state{{options, {}, {canonicalPath(file)}}, file.parent_path(), {}};
   Scene scene;
   scene.source = file.string();
   std::map<std::string, int> materials;
@@ -204,7 +242,8 @@ Scene loadSceneFile(const std::filesystem::path& file) {
     materials[name] = static_cast<int>(scene.materials.size());
     scene.materials.push_back(materialOf(m, name));
   }
-  for (const auto& o : root.objects("objects")) addObject(scene, o, materials, dir);
+  for (const auto& o : root.objects("objects")) addObject(scene, o, materials, state);
+  scene.inputs = std::move(state.load.inputs);
   for (const auto& l : root.objects("lights"))
     if (l.has("generate")) scene.generators.push_back(generatorOf(l));
     else scene.lights.push_back(lightOf(l));
@@ -212,8 +251,14 @@ Scene loadSceneFile(const std::filesystem::path& file) {
     Sun sun;
     sun.period = static_cast<float>(s->number("period", 0.01, 1e7).value_or(24.0));
     sun.intensity = static_cast<float>(s->number("intensity", 0.0, 1e6).value_or(3.0));
-    if (auto a = s->vec3("axis", -1.0f, 1.0f)) sun.axis = glm::normalize(*a);
-    if (auto r = s->vec3("sunrise", -1.0f, 1.0f)) sun.sunrise = glm::normalize(*r);
+    if (auto a = s->vec3("axis", -1.0f, 1.0f)) sun.axis = *a;
+    if (auto r = s->vec3("sunrise", -1.0f, 1.0f)) sun.sunrise = *r;
+    // The sun turns `sunrise` about `axis`: neither may be zero, nor may they be parallel.
+    if (glm::length(sun.axis) < 1e-3f) s->fail("axis", "must not be zero");
+    if (glm::length(sun.sunrise) < 1e-3f) s->fail("sunrise", "must not be zero");
+    sun.axis = glm::normalize(sun.axis);
+    sun.sunrise = glm::normalize(sun.sunrise);
+    if (std::abs(glm::dot(sun.axis, sun.sunrise)) > 0.999f) s->fail("sunrise", "must not be parallel to the axis");
     if (auto a = s->vec3("dayAmbient", 0.0f, 1e3f)) sun.dayAmbient = *a;
     if (auto a = s->vec3("nightAmbient", 0.0f, 1e3f)) sun.nightAmbient = *a;
     s->finish();
@@ -222,7 +267,7 @@ Scene loadSceneFile(const std::filesystem::path& file) {
     scene.lights.push_back({"sun", DirectionalLight{}});
   }
   scene.fixedLights = scene.lights.size();
-  for (const auto& g : scene.generators) generateLights(scene, g);
+  regenerateLights(scene, 1.0f);
   scene.ambient = root.vec3("ambient", 0.0f, 1e3f);
   scene.background = root.vec3("background", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
@@ -244,10 +289,13 @@ Scene loadSceneFile(const std::filesystem::path& file) {
   if (auto t = root.number("time", -1e9, 1e9)) animate(scene, static_cast<float>(*t));
   else animate(scene, 0.0f);
   root.finish();
+  checkSceneCost(scene);
   return scene;
 }
 
 void regenerateLights(Scene& scene, float countScale) {
+  std::uint64_t total = scene.fixedLights;
+  for (const auto& g : scene.generators) SceneBudget::charge(total, g.lightCount(countScale), limits::kLights, scene.source + ": generated lights");
   scene.lights.resize(scene.fixedLights);
   std::erase_if(scene.animation.orbits, [&](const LightOrbit& o) { return o.light >= static_cast<int>(scene.fixedLights); });
   for (const auto& g : scene.generators) generateLights(scene, g, countScale);

@@ -76,7 +76,9 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --lighting clustered", "--lighting must be auto|volumes|fullscreen|tiled"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
-      {"render BOX -o x.png --size 100000x100000", "largest texture"},
+      {"render BOX -o x.png --size 32768x32768", "largest texture"},
+      {"render BOX -o x.png --size 100000x100000", "--size width expects a whole number in [1, 65536]"},
+      {"render BOX -o x.png --size 0x0", "--size width expects a whole number in [1, 65536], got '0'"},
       {"info", "one SCENE"},
       {"info BOX --bogus", "unknown option"},
   };

@@ -72,7 +72,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const std::uint16_t far = 60000;
     return std::vector<HostileCase>{
-        raw("empty", ".gltf", "", "Empty file"),
+        raw("empty", ".gltf", "", "the file is empty"),
         raw("truncated-json", ".gltf", gltf.substr(0, gltf.size() / 2), "parse error"),
         raw("truncated-glb", ".glb", glb.substr(0, glb.size() * 3 / 5), "Invalid glTF binary"),
         raw("not-json", ".gltf", std::string("\x89PNG\r\n\x1a\n\0\0garbage", 18), "parse error"),
@@ -81,7 +81,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
         make("garbage-data-uri", "Failed to decode", [](json& j) { j["buffers"][0]["uri"] = "data:application/octet-stream;base64,!!!"; }),
         make("missing-image", "no usable image", [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
         make("accessor-past-its-view", "do not fit in bufferView", [](json& j) { j["accessors"][1]["count"] = 1000; }),
-        make("huge-count", "count 4294967295 is absurd", [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
+        make("huge-count", "more would pass the limit of 16777216", [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
         make("negative-count", "accessors[0].count", [](json& j) { j["accessors"][0]["count"] = -1; }),
         make("view-past-its-buffer", "bufferView", [](json& j) { j["bufferViews"][0]["byteOffset"] = 1000000000; }),
         make("float-indices", "indices", [](json& j) { j["accessors"][0]["componentType"] = 5126; }),

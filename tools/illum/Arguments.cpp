@@ -5,31 +5,40 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fmt/format.h>
 
 namespace illum::cli {
 
 namespace {
 
-float parseFloat(const std::string& text, const std::string& option) {
-  float v = 0.0f;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v))
-    throw UsageError(option + " expects a finite number, got '" + text + "'");
-  return v;
-}
-
-int parseInt(const std::string& text, const std::string& option) {
-  int v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end) throw UsageError(option + " expects WxH with whole numbers, got '" + text + "'");
-  return v;
-}
-
 bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
 }  // namespace
+
+float parseNumber(const std::string& text, const std::string& option, double min, double max) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v) || v < min || v > max)
+    throw UsageError(fmt::format("{} expects a number in [{}, {}], got '{}'", option, min, max, text));
+  return static_cast<float>(v);
+}
+
+int parseWhole(const std::string& text, const std::string& option, long long min, long long max) {
+  long long v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || v < min || v > max)
+    throw UsageError(fmt::format("{} expects a whole number in [{}, {}], got '{}'", option, min, max, text));
+  return static_cast<int>(v);
+}
+
+std::pair<int, int> parseSize(const std::string& text, const std::string& option) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw UsageError(option + " expects WxH, got '" + text + "'");
+  // The context's own largest texture is checked once it exists.
+  return {parseWhole(text.substr(0, x), option + " width", 1, 65536), parseWhole(text.substr(x + 1), option + " height", 1, 65536)};
+}
 
 Arguments::Arguments(const std::vector<std::string>& args, const std::vector<std::string>& valued,
                      const std::vector<std::string>& flags) {
@@ -54,27 +63,29 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
   return it == values_.end() ? std::nullopt : std::optional(it->second);
 }
 
-std::optional<float> Arguments::number(const std::string& name) const {
+std::optional<float> Arguments::number(const std::string& name, double min, double max) const {
   const auto v = value(name);
-  return v ? std::optional(parseFloat(*v, name)) : std::nullopt;
+  return v ? std::optional(parseNumber(*v, name, min, max)) : std::nullopt;
 }
 
-std::optional<glm::vec3> Arguments::triple(const std::string& name) const {
+std::optional<int> Arguments::whole(const std::string& name, long long min, long long max) const {
+  const auto v = value(name);
+  return v ? std::optional(parseWhole(*v, name, min, max)) : std::nullopt;
+}
+
+std::optional<glm::vec3> Arguments::triple(const std::string& name, double min, double max) const {
   const auto v = value(name);
   if (!v) return std::nullopt;
   const auto a = v->find(','), b = v->find(',', a == std::string::npos ? a : a + 1);
   if (a == std::string::npos || b == std::string::npos || v->find(',', b + 1) != std::string::npos)
     throw UsageError(name + " expects R,G,B, got '" + *v + "'");
-  return glm::vec3(parseFloat(v->substr(0, a), name), parseFloat(v->substr(a + 1, b - a - 1), name),
-                   parseFloat(v->substr(b + 1), name));
+  return glm::vec3(parseNumber(v->substr(0, a), name, min, max), parseNumber(v->substr(a + 1, b - a - 1), name, min, max),
+                   parseNumber(v->substr(b + 1), name, min, max));
 }
 
 std::optional<std::pair<int, int>> Arguments::size(const std::string& name) const {
   const auto v = value(name);
-  if (!v) return std::nullopt;
-  const auto x = v->find('x');
-  if (x == std::string::npos) throw UsageError(name + " expects WxH, got '" + *v + "'");
-  return std::pair(parseInt(v->substr(0, x), name), parseInt(v->substr(x + 1), name));
+  return v ? std::optional(parseSize(*v, name)) : std::nullopt;
 }
 
 }  // namespace illum::cli

@@ -1,15 +1,18 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
+#include "RenderOptions.hpp"
 #include "bench/Bench.hpp"
-#include "render/RenderSettings.hpp"
 #include "context/Context.hpp"
-#include "scene/SceneFile.hpp"
+#include "render/RenderSettings.hpp"
+#include "scene/SceneLimits.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/OutputFiles.hpp"
 
-#include <cstdlib>
-#include <fstream>
+#include <spawn.h>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace illum::cli {
 
@@ -26,75 +29,79 @@ template <class T, class F>
 std::vector<T> parsed(const std::optional<std::string>& text, std::vector<T> fallback, const char* option, F parse) {
   if (!text) return fallback;
   std::vector<T> out;
-  for (const auto& item : list(*text)) {
-    try {
-      out.push_back(parse(item));
-    } catch (const std::exception&) {
-      throw UsageError(std::string(option) + ": '" + item + "' is not valid");
-    }
-  }
+  for (const auto& item : list(*text)) out.push_back(parse(item));  // each parser names the option in its UsageError
   if (out.empty()) throw UsageError(std::string(option) + " needs at least one value");
   return out;
 }
 
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw Error("cannot write '" + file.string() + "'");
+// tools/plot_bench.py (Debian's python3-matplotlib) draws the plot from the JSON. Run without a shell:
+// the paths are arguments, never parsed.
+void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
+  const std::string python = "/usr/bin/python3", script = std::string(ILLUM_TOOLS_DIR) + "/plot_bench.py";
+  std::vector<std::string> args = {python, script, json.string(), png.string()};
+  std::vector<char*> argv;
+  for (auto& arg : args) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  int status = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 || waitpid(pid, &status, 0) != pid ||
+      !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw Error("plotting failed: " + script + " could not draw '" + png.string() + "'");
 }
 
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"}, {});
+  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"}, {"--unconfined"});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
   bench::Options o;
   o.techniques = parsed<std::string>(a.value("--techniques"), bench::techniqueNames(), "--techniques", [](const std::string& s) {
     const auto& names = bench::techniqueNames();
-    if (std::find(names.begin(), names.end(), s) == names.end()) throw UsageError("unknown technique");
+    if (std::find(names.begin(), names.end(), s) == names.end()) throw UsageError("--techniques: unknown technique '" + s + "'");
     return s;
   });
   o.lights = parsed<int>(a.value("--lights"), {}, "--lights", [](const std::string& s) {
-    const int n = std::stoi(s);
-    if (n < 1 || n > 1 << 20) throw UsageError("out of range");
-    return n;
+    return parseWhole(s, "--lights", 1, static_cast<long long>(limits::kLights));
   });
-  o.sizes = parsed<std::pair<int, int>>(a.value("--sizes"), {{1280, 720}}, "--sizes", [](const std::string& s) {
-    int w = 0, h = 0;
-    if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError("bad size");
-    return std::pair(w, h);
-  });
+  o.sizes = parsed<std::pair<int, int>>(a.value("--sizes"), {{1280, 720}}, "--sizes", [](const std::string& s) { return parseSize(s, "--sizes"); });
   o.cutoffs = parsed<float>(a.value("--cutoffs"), {1.0f / 256.0f}, "--cutoffs", [](const std::string& s) {
-    const float c = s.find('/') != std::string::npos ? std::stof(s.substr(0, s.find('/'))) / std::stof(s.substr(s.find('/') + 1)) : std::stof(s);
-    if (!(c > 0.0f && c <= 1.0f)) throw UsageError("out of range");
+    const auto slash = s.find('/');
+    const float c = slash == std::string::npos ? parseNumber(s, "--cutoffs", 0.0, 1.0)
+                                               : parseNumber(s.substr(0, slash), "--cutoffs", 0.0, 1e9) /
+                                                     parseNumber(s.substr(slash + 1), "--cutoffs", 1e-9, 1e9);
+    if (!(c > 0.0f && c <= 1.0f)) throw UsageError("--cutoffs: '" + s + "' is outside (0, 1]");
     return c;
   });
   o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs", [](const std::string& s) { return parseHdrFormat(s); });
   o.normals = parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Rgba16f}, "--normals", [](const std::string& s) { return parseNormalEncoding(s); });
   o.positions = parsed<PositionEncoding>(a.value("--positions"), {PositionEncoding::Rgba32f}, "--positions", [](const std::string& s) { return parsePositionEncoding(s); });
   o.fullLayouts = parsed<bool>(a.value("--layouts"), {false}, "--layouts", [](const std::string& s) {
-    if (s != "derived" && s != "full") throw UsageError("derived or full");
+    if (s != "derived" && s != "full") throw UsageError("--layouts must be derived or full, not '" + s + "'");
     return s == "full";
   });
   o.clock = a.value("--clock").value_or("auto");
   if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer") throw UsageError("--clock must be auto|finish|timer");
-  o.frames = static_cast<int>(a.number("--frames").value_or(10.0f));
-  o.warmup = static_cast<int>(a.number("--warmup").value_or(2.0f));
-  if (o.frames < 1 || o.frames > 10000 || o.warmup < 0 || o.warmup > 1000) throw UsageError("--frames must be 1..10000, --warmup 0..1000");
+  o.frames = a.whole("--frames", 1, 10000).value_or(10);
+  o.warmup = a.whole("--warmup", 0, 1000).value_or(2);
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
+  const auto md = a.value("--md"), png = a.value("--plot");
+  if (png && std::filesystem::path(*png).extension() != ".png") throw UsageError("--plot must name a .png file, not '" + *png + "'");
+  std::vector<std::filesystem::path> files = {*json};
+  if (md) files.push_back(*md);
+  if (png) files.push_back(*png);
+  for (const auto& file : files) OutputFiles().check(file);  // before the configurations run, which takes minutes
 
-  const Scene scene = loadScene(a.positional()[0]);
+  const Scene scene = loadScene(a);
+  OutputFiles outputs(scene.inputs);
+  for (const auto& file : files) outputs.check(file);
   const auto context = Context::create(backend);
   const nlohmann::json results = bench::run(scene, o, context->renderer());
-  writeText(*json, results.dump(2) + "\n");
-  if (auto md = a.value("--md")) writeText(*md, bench::markdown(results));
-  if (auto plot = a.value("--plot")) {
-    // The plot is drawn from the JSON by tools/plot_bench.py (Debian's python3-matplotlib).
-    const std::string command = "/usr/bin/python3 '" + std::string(ILLUM_TOOLS_DIR) + "/plot_bench.py' '" + *json + "' '" + *plot + "'";
-    if (std::system(command.c_str()) != 0) throw Error("plotting failed: " + command);
-  }
+  const auto jsonTemp = outputs.write(*json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (md) outputs.write(*md, bench::markdown(results));
+  if (png) plot(jsonTemp, outputs.reserve(*png));
+  outputs.commit();
   log::info("wrote {} configurations to {}", results["results"].size(), *json);
   return 0;
 }

@@ -1,9 +1,8 @@
-#include "Arguments.hpp"
 #include "Commands.hpp"
+#include "RenderOptions.hpp"
 #include "render/GBufferLayout.hpp"
 #include "render/LightList.hpp"
 #include "render/Renderer.hpp"
-#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 
 #include <cstdio>
@@ -15,7 +14,7 @@ namespace illum::cli {
 
 namespace {
 
-nlohmann::json describe(const Scene& scene) {
+nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
   using nlohmann::json;
   int types[3] = {0, 0, 0}, volumes[3] = {0, 0, 0};  // by LIGHT_* type, by LightList::Volume
   for (const auto& l : scene.lights) {
@@ -38,7 +37,6 @@ nlohmann::json describe(const Scene& scene) {
   if (scene.materials.empty()) models.insert("phong");
   const FrameNeeds needs = FrameNeeds::of(scene);
   const auto bounded = static_cast<std::size_t>(volumes[1] + volumes[2]);
-  const bool tiled = Renderer::lightingFor(Lighting::Auto, bounded) == Lighting::Tiled;
   const GBufferLayout layout = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, needs);
   const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all());
   json channels = json::array();
@@ -61,7 +59,8 @@ nlohmann::json describe(const Scene& scene) {
           {"camera", camera},
           {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}} : json()},
           {"frame",
-           {{"passes", {"GBufferPass", tiled ? "TiledLightingPass" : "LightingPass", "ToneMapPass"}},
+           {{"path", toString(settings.path)},
+            {"passes", Renderer::framePasses(settings, bounded)},
             {"shadingModels", models},
             {"gbuffer", channels},
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
@@ -83,7 +82,7 @@ void printText(const nlohmann::json& j) {
               j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>());
   std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
   const auto& f = j["frame"];
-  std::printf("  frame: %s\n", f["passes"].dump().c_str());
+  std::printf("  frame (%s): %s\n", f["path"].get<std::string>().c_str(), f["passes"].dump().c_str());
   std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
   std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n", f["lightDraws"]["fullscreen"].get<int>(),
               f["lightDraws"]["spheres"].get<int>(), f["lightDraws"]["cones"].get<int>());
@@ -98,10 +97,14 @@ void printText(const nlohmann::json& j) {
 }  // namespace
 
 int infoCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {}, {"--json"});
+  const Arguments a(args, {}, {"--json", "--unconfined"});
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
-  const auto j = describe(loadScene(a.positional()[0]));
-  if (a.flag("--json")) std::printf("%s\n", j.dump(2).c_str());
+  const Scene scene = loadScene(a);
+  RenderSettings settings;
+  applySceneDefaults(settings, scene, a);
+  const auto j = describe(scene, settings);
+  // File and material names need not be UTF-8: JSON gets U+FFFD for what is not.
+  if (a.flag("--json")) std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else printText(j);
   return 0;
 }

@@ -2,9 +2,9 @@
 #include "RenderOptions.hpp"
 #include "context/Context.hpp"
 #include "render/Renderer.hpp"
-#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/OutputFiles.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -36,33 +36,35 @@ int renderCommand(const std::vector<std::string>& args) {
   RenderSettings settings = frameSettings(a);
   if (exr && settings.gbufferView())
     throw UsageError("--view " + std::string(toString(settings.view)) + " is not radiance: write it to a .png");
-  const float time = a.number("--time").value_or(0.0f);
-  const float frames = a.number("--frames").value_or(1.0f), fps = a.number("--fps").value_or(24.0f);
-  if (frames < 1.0f || frames > 100000.0f || frames != static_cast<float>(static_cast<int>(frames)))
-    throw UsageError("--frames must be a whole number from 1 to 100000");
-  if (!(fps > 0.0f)) throw UsageError("--fps must be > 0");
+  const float time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
+  const int count = a.whole("--frames", 1, 100000).value_or(1);
+  const float fps = a.number("--fps", 1e-3, 1e4).value_or(24.0f);
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
+  std::vector<std::filesystem::path> files;
+  for (int f = 0; f < count; ++f) files.push_back(frameFile(output, f, count));
+  for (const auto& file : files) OutputFiles().check(file);  // before the work, which may be long
 
-  Scene scene = loadScene(a.positional()[0]);
+  Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
   if (scene.lights.empty()) log::warn("{}: the scene has no lights; only emissive and ambient light it", scene.source);
+  OutputFiles outputs(scene.inputs);
+  for (const auto& file : files) outputs.check(file);
   const auto context = Context::create(backend);
   Renderer renderer(scene, settings);
-  const int count = static_cast<int>(frames);
   for (int f = 0; f < count; ++f) {
     if (a.value("--time") || count > 1) animate(scene, time + static_cast<float>(f) / fps);
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const auto file = frameFile(output, f, count);
-    exr ? writeExr(renderer.readHdr(), file) : writePng(renderer.readLdr(), file);
+    outputs.write(files[f], exr ? encodeExr(renderer.readHdr()) : encodePng(renderer.readLdr()));
     if (f == 0)
       log::info("{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}",
                 scene.source, settings.width, settings.height, toString(settings.path), toString(settings.view), ms,
-                static_cast<double>(renderer.targets().bytes()) / (1 << 20), file.string());
+                static_cast<double>(renderer.targets().bytes()) / (1 << 20), files[f].string());
   }
-  if (count > 1) log::info("wrote {} frames, {} to {}", count, frameFile(output, 0, count).string(), frameFile(output, count - 1, count).string());
+  outputs.commit();
+  if (count > 1) log::info("wrote {} frames, {} to {}", count, files.front().string(), files.back().string());
   return 0;
 }
 

@@ -7,7 +7,9 @@ namespace illum::cli {
 
 const std::vector<std::string> kFrameOptions = {"--size", "--path", "--lighting", "--model", "--view", "--exposure", "--tonemap",
                                                 "--ambient", "--cutoff", "--hdr", "--normals", "--positions", "--context", "--time"};
-const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose"};
+const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose", "--unconfined"};
+
+Scene loadScene(const Arguments& a) { return illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")}); }
 
 RenderSettings frameSettings(const Arguments& a) {
   RenderSettings s;
@@ -19,10 +21,10 @@ RenderSettings frameSettings(const Arguments& a) {
     if (!s.model) throw UsageError("--model must be phong|blinn-phong|toon, not '" + *v + "'");
   }
   if (auto v = a.value("--view")) s.view = parseView(*v);
-  if (auto v = a.number("--exposure")) s.exposure = *v;
+  if (auto v = a.number("--exposure", 0.0, 1e6)) s.exposure = *v;
   if (auto v = a.value("--tonemap")) s.tonemap = parseToneMap(*v);
-  s.ambient = a.triple("--ambient");
-  if (auto v = a.number("--cutoff")) s.cutoff = *v;
+  s.ambient = a.triple("--ambient", 0.0, 1e3);
+  if (auto v = a.number("--cutoff", 0.0, 1.0)) s.cutoff = *v;
   if (auto v = a.value("--hdr")) s.hdrFormat = parseHdrFormat(*v);
   if (auto v = a.value("--normals")) s.normals = parseNormalEncoding(*v);
   if (auto v = a.value("--positions")) s.positions = parsePositionEncoding(*v);

@@ -1,7 +1,7 @@
 #pragma once
 #include "Arguments.hpp"
 #include "render/RenderSettings.hpp"
-#include "scene/Scene.hpp"
+#include "scene/SceneFile.hpp"
 
 #include <string>
 #include <vector>
@@ -13,6 +13,10 @@ extern const std::vector<std::string> kFrameOptions;  // take a value
 extern const std::vector<std::string> kFrameFlags;
 
 RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
+// --unconfined: a scene may read files outside its own folder.
+Scene loadScene(const Arguments& a);
+// The time of a frame (--time T, as a scene file's "time").
+inline constexpr double kLargestTime = 1e9;
 // A scene file's "path" and "model" apply where the command line gave none.
 void applySceneDefaults(RenderSettings& settings, const Scene& scene, const Arguments& a);
 

@@ -1,8 +1,8 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
-#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/OutputFiles.hpp"
 #include "viewer/Viewer.hpp"
 
 namespace illum::cli {
@@ -16,18 +16,21 @@ int viewCommand(const std::vector<std::string>& args) {
   if (a.value("--context")) throw UsageError("view always uses a window (GLFW); --context is for render");
   RenderSettings settings = frameSettings(a);
   viewer::ViewOptions options;
-  options.time = a.number("--time").value_or(0.0f);
-  if (auto frames = a.number("--frames")) {
-    if (*frames < 1 || *frames > 1e6 || *frames != static_cast<float>(static_cast<int>(*frames)))
-      throw UsageError("--frames must be a whole number from 1");
-    options.frames = static_cast<int>(*frames);
-  }
+  options.time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
+  options.frames = a.whole("--frames", 1, 1000000).value_or(0);
   if (auto shot = a.value("--screenshot")) {
     if (!options.frames) throw UsageError("--screenshot goes with --frames N (F12 takes screenshots interactively)");
-    options.screenshot = *shot;
+    const std::filesystem::path file(*shot);
+    if (file.extension() != ".png" && file.extension() != ".exr")
+      throw UsageError("--screenshot must name a .png or .exr file, not '" + *shot + "'");
+    if (file.extension() == ".exr" && settings.gbufferView())
+      throw UsageError("--view " + std::string(toString(settings.view)) + " is not radiance: write it to a .png");
+    OutputFiles().check(file);  // before the window opens
+    options.screenshot = file;
   }
-  Scene scene = loadScene(a.positional()[0]);
+  Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
+  if (options.screenshot) OutputFiles(scene.inputs).check(*options.screenshot);
   viewer::run(scene, settings, options);
   return 0;
 }

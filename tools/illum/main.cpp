@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,15 @@ constexpr const char* kUsage = R"(usage:
                [--lighting auto|volumes|fullscreen|tiled] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
-  illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot FILE]
-  illum info SCENE [--json]
+               [--unconfined]
+  illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot OUT.png|OUT.exr]
+  illum info SCENE [--json] [--unconfined]
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
-              [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N]
+              [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N] [--unconfined]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
-SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json). Exit status: 0 success, 1 error, 2 usage error.
+SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); it reads files only from its own folder
+unless --unconfined. Exit status: 0 success, 1 error, 2 usage error.
 )";
 
 }  // namespace
@@ -48,6 +51,9 @@ int main(int argc, char** argv) {
     illum::log::error("{}", e.what());
     std::fputs(kUsage, stderr);
     return 2;
+  } catch (const std::bad_alloc&) {
+    illum::log::error("out of memory running '{}' (the scene or the --size is too large for this machine)", command);
+    return 1;
   } catch (const std::exception& e) {
     illum::log::error("{}", e.what());
     return 1;

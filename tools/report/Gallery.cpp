@@ -7,14 +7,22 @@
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 
 namespace illum::report {
 
 Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
+  // The folders it makes go again if the report fails (only when empty: nothing else is ever removed).
+  for (auto dir = outDir_ / "report"; !dir.empty() && !std::filesystem::exists(dir); dir = dir.parent_path())
+    createdDirs_.push_back(dir);
   std::error_code ec;
   std::filesystem::create_directories(outDir_ / "report", ec);
   if (ec) throw Error("cannot create '" + (outDir_ / "report").string() + "': " + ec.message());
+}
+
+Gallery::~Gallery() {
+  if (saved_) return;
+  std::error_code ec;
+  for (const auto& dir : createdDirs_) std::filesystem::remove(dir, ec);
 }
 
 namespace {
@@ -30,7 +38,7 @@ Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene, const R
   Renderer renderer(scene, settings);
   renderer.render();
   Shot s{renderer.readHdr(), renderer.readLdr(), link(name)};
-  writePng(s.ldr, outDir_ / s.link);
+  outputs_.write(outDir_ / s.link, encodePng(s.ldr));
   written_.push_back(s.link);
   return s;
 }
@@ -40,7 +48,7 @@ std::string Gallery::difference(const std::string& name, const LdrImage& a, cons
   for (std::size_t i = 0; i < a.rgb.size(); ++i)
     d.rgb[i] = static_cast<std::uint8_t>(std::min(255, gain * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
   const std::string file = link(name);
-  writePng(d, outDir_ / file);
+  outputs_.write(outDir_ / file, encodePng(d));
   written_.push_back(file);
   return file;
 }
@@ -70,11 +78,10 @@ void Gallery::images(const std::vector<std::pair<std::string, std::string>>& cap
   text << header << "\n" << rule << "\n" << row << "\n\n";
 }
 
-void Gallery::save() const {
-  const auto file = outDir_ / "report.md";
-  std::ofstream out(file);
-  out << text.str();
-  if (!out) throw Error("cannot write '" + file.string() + "'");
+void Gallery::save() {
+  outputs_.write(outDir_ / "report.md", text.str());
+  outputs_.commit();
+  saved_ = true;
 }
 
 }  // namespace illum::report

@@ -2,6 +2,7 @@
 #include "image/Image.hpp"
 #include "render/RenderSettings.hpp"
 #include "scene/Scene.hpp"
+#include "util/OutputFiles.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -10,10 +11,12 @@
 
 namespace illum::report {
 
-// The report being written: its Markdown text and the images it renders into OUT_DIR/report/.
+// The report being written: its Markdown text and the images it renders into OUT_DIR/report/, all
+// written as one OutputFiles transaction that save() commits (a failure leaves no image and no folder).
 class Gallery {
 public:
   explicit Gallery(std::filesystem::path outDir);
+  ~Gallery();
 
   struct Shot {
     HdrImage hdr;
@@ -32,11 +35,14 @@ public:
   std::ostringstream text;
 
   const std::vector<std::string>& written() const { return written_; }
-  void save() const;  // writes report.md
+  void save();  // writes report.md and commits every file
 
 private:
   std::filesystem::path outDir_;
   std::vector<std::string> written_;
+  OutputFiles outputs_;
+  std::vector<std::filesystem::path> createdDirs_;  // deepest first
+  bool saved_ = false;
 };
 
 }  // namespace illum::report

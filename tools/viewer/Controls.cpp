@@ -1,6 +1,8 @@
 #include "Controls.hpp"
 
 #include "scene/SceneFile.hpp"
+#include "util/Errors.hpp"
+#include "util/Log.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -145,8 +147,13 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
     case Action::MoreLights:
     case Action::FewerLights:
       if (!scene.generators.empty()) {
-        state.lightScale = std::clamp(state.lightScale * (action == Action::MoreLights ? 2.0f : 0.5f), 1.0f / 64.0f, 64.0f);
-        regenerateLights(scene, state.lightScale);
+        const float scale = std::clamp(state.lightScale * (action == Action::MoreLights ? 2.0f : 0.5f), 1.0f / 64.0f, 64.0f);
+        try {
+          regenerateLights(scene, scale);
+          state.lightScale = scale;
+        } catch (const Error& e) {
+          log::warn("{}", e.what());  // past the light limit: the lights stay as they are
+        }
         state.light = std::min(state.light, scene.lights.empty() ? 0 : scene.lights.size() - 1);
       }
       break;

@@ -4,7 +4,9 @@
 #include "context/GlfwWindow.hpp"
 #include "gl/ReadPixels.hpp"
 #include "render/Renderer.hpp"
+#include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/OutputFiles.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -17,6 +19,24 @@ namespace {
 float sceneRadius(const Scene& scene) {
   const Bounds b = scene.bounds();
   return b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
+}
+
+// F12's next file: illum-screenshot-NNN.png in the working folder, never one that exists.
+std::filesystem::path nextScreenshot(int& taken) {
+  std::filesystem::path file;
+  std::error_code ec;
+  do file = fmt::format("illum-screenshot-{:03d}.png", taken++);
+  while (std::filesystem::exists(std::filesystem::symlink_status(file, ec)));
+  return file;
+}
+
+// The window's frame as shown (PNG), or the renderer's radiance (EXR), through OutputFiles.
+void screenshot(const Renderer& renderer, const Scene& scene, const RenderSettings& s, const std::filesystem::path& file) {
+  OutputFiles out(scene.inputs);
+  out.write(file, file.extension() == ".exr" ? encodeExr(renderer.readHdr())
+                                             : encodePng(gl::readPixels<std::uint8_t>(0, GL_BACK, s.width, s.height)));
+  out.commit();
+  log::info("screenshot -> {}", file.string());
 }
 
 }  // namespace
@@ -69,11 +89,13 @@ void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options
                            state.settings.width, state.settings.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
     const bool last = options.frames > 0 && frame + 1 >= options.frames;
-    if (state.screenshot || (last && options.screenshot)) {
-      const auto file = last && options.screenshot ? *options.screenshot
-                                                   : std::filesystem::path(fmt::format("illum-screenshot-{:03d}.png", screenshots++));
-      writePng(gl::readPixels<std::uint8_t>(0, GL_BACK, state.settings.width, state.settings.height), file);  // before the swap
-      log::info("screenshot -> {}", file.string());
+    if (state.screenshot || (last && options.screenshot)) {  // before the swap
+      try {
+        screenshot(renderer, scene, state.settings, last && options.screenshot ? *options.screenshot : nextScreenshot(screenshots));
+      } catch (const Error& e) {
+        if (!state.screenshot) throw;  // --screenshot failed: the command fails
+        log::error("{}", e.what());
+      }
       state.screenshot = false;
     }
     window.swapBuffers();

@@ -1,0 +1,97 @@
+#include "util/OutputFiles.hpp"
+
+#include "util/Errors.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace illum {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void refuse(const fs::path& target, const std::string& why) {
+  throw Error("cannot write '" + target.string() + "': " + why);
+}
+
+}  // namespace
+
+OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
+
+OutputFiles::~OutputFiles() {
+  for (const auto& [temp, target] : pending_) ::unlink(temp.c_str());
+}
+
+void OutputFiles::check(const fs::path& target) const {
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  struct stat s {};
+  if (::stat(folder.c_str(), &s) != 0 || !S_ISDIR(s.st_mode)) refuse(target, "no such folder '" + folder.string() + "'");
+  if (::lstat(target.c_str(), &s) != 0) return;  // a new file
+  if (S_ISLNK(s.st_mode)) refuse(target, "it is a symbolic link (illum does not write through links)");
+  if (S_ISDIR(s.st_mode)) refuse(target, "it is a directory");
+  if (!S_ISREG(s.st_mode)) refuse(target, "it is not a regular file");
+  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for everyone.
+  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) refuse(target, "permission denied (the file is read-only)");
+  for (const auto& input : inputs_) {
+    std::error_code ec;
+    if (fs::equivalent(target, input, ec)) refuse(target, "it is one of the scene's inputs ('" + input.string() + "')");
+  }
+}
+
+std::pair<int, fs::path> OutputFiles::create(const fs::path& target) {
+  check(target);
+  const std::string extension = target.extension().string();
+  std::string name = (target.parent_path() / ("." + target.stem().string() + ".illum-XXXXXX" + extension)).string();
+  const int fd = ::mkstemps(name.data(), static_cast<int>(extension.size()));
+  if (fd < 0) refuse(target, std::strerror(errno));
+  // mkstemp makes the file 0600; an output gets the usual mode for new files under the umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  pending_.emplace_back(name, target);
+  return {fd, name};
+}
+
+fs::path OutputFiles::write(const fs::path& target, std::string_view bytes) {
+  const auto [fd, temp] = create(target);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      refuse(target, why);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) refuse(target, std::strerror(errno));
+  return temp;
+}
+
+fs::path OutputFiles::reserve(const fs::path& target) {
+  const auto [fd, temp] = create(target);
+  ::close(fd);
+  return temp;
+}
+
+void OutputFiles::commit() {
+  std::size_t done = 0;
+  try {
+    for (; done < pending_.size(); ++done) {
+      const auto& [temp, target] = pending_[done];
+      check(target);  // again: the target may have changed while the work ran
+      if (::rename(temp.c_str(), target.c_str()) != 0) refuse(target, std::strerror(errno));
+    }
+  } catch (const Error&) {
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
+    throw;
+  }
+  pending_.clear();
+}
+
+}  // namespace illum
