@@ -1,6 +1,7 @@
 #include "scene/GltfFiles.hpp"
 
 #include "scene/InputFile.hpp"
+#include "util/Errors.hpp"
 
 #include <cstring>
 #include <fstream>
@@ -25,10 +26,9 @@ std::string decodeUri(const std::string& uri) {
   return out;
 }
 
-bool fileExists(const std::string& path, void*) {
-  std::error_code ec;
-  return fs::exists(path, ec);
-}
+// Every file "exists": readFile then says why one cannot be read (missing, outside the folder, too
+// large), and tinygltf never falls back to looking for it in the working folder.
+bool fileExists(const std::string&, void*) { return true; }
 
 std::string expandPath(const std::string& path, void*) { return path; }
 
@@ -51,6 +51,7 @@ bool readFile(std::vector<unsigned char>* out, std::string* err, const std::stri
   }
   if (!problem.empty()) {
     if (err) *err += problem + "\n";
+    files.refuse(problem);
     return false;
   }
   files.inputs().push_back(canonicalPath(path));
@@ -69,15 +70,18 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
   int w = 0, h = 0, components = 0;
   const std::string what = "image " + std::to_string(index);
   if (stbi_info_from_memory(bytes, size, &w, &h, &components)) {
-    if (static_cast<std::uint64_t>(w) > limits::kTextureSide || static_cast<std::uint64_t>(h) > limits::kTextureSide) {
-      if (err) *err += what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
-                       std::to_string(limits::kTextureSide) + " texels a side\n";
-      return false;
-    }
+    std::string why;
+    if (static_cast<std::uint64_t>(w) > limits::kTextureSide || static_cast<std::uint64_t>(h) > limits::kTextureSide)
+      why = what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
+            std::to_string(limits::kTextureSide) + " texels a side";
     try {
-      files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), what + " texels");
+      if (why.empty()) files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), what + " texels");
     } catch (const std::exception& e) {
-      if (err) *err += std::string(e.what()) + "\n";
+      why = e.what();
+    }
+    if (!why.empty()) {
+      if (err) *err += why + "\n";
+      files.refuse(why);
       return false;
     }
   }
@@ -89,7 +93,18 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
 GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool confine, SceneBudget& budget,
                      std::vector<fs::path>& inputs)
     : folder_(canonicalPath(gltf).parent_path()), confine_(confine), budget_(budget), inputs_(inputs) {
-  if (!root.is_object() || !root.contains("buffers") || !root["buffers"].is_array()) return;
+  if (!root.is_object()) return;
+  // A URI is relative to the glTF file (RFC 3986): tinygltf would join an absolute path or another scheme
+  // to the folder; say what it is instead.
+  for (const char* array : {"buffers", "images"})
+    if (root.contains(array) && root[array].is_array())
+      for (const auto& item : root[array]) {
+        const std::string uri = item.is_object() && item.contains("uri") && item["uri"].is_string() ? item["uri"].get<std::string>() : "";
+        const auto colon = uri.find(':'), slash = uri.find('/');
+        if (uri.rfind("data:", 0) != 0 && (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
+          throw Error(std::string(array) + " uri '" + uri + "' is not a path relative to the glTF file (illum reads only files in its folder)");
+      }
+  if (!root.contains("buffers") || !root["buffers"].is_array()) return;
   for (const auto& buffer : root["buffers"]) {
     if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string() || !buffer.contains("byteLength") ||
         !buffer["byteLength"].is_number_unsigned())
@@ -101,6 +116,7 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
 }
 
 std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) const {
+  if (path.find('\0') != std::string::npos) return "a URI decodes to a path holding a NUL byte ('" + path.substr(0, path.find('\0')) + "...')";
   const fs::path file = canonicalPath(path);
   if (confine_) {
     const fs::path relative = file.lexically_relative(folder_);
@@ -115,6 +131,10 @@ std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) con
       why = std::to_string(size) + " bytes, but its buffer's byteLength is " + std::to_string(it->second);
   }
   return why.empty() ? why : "cannot read '" + path + "': " + why;
+}
+
+void GltfFiles::refuse(const std::string& why) {
+  if (refusal_.empty()) refusal_ = why;
 }
 
 void GltfFiles::install(tinygltf::TinyGLTF& loader) {

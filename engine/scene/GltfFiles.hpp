@@ -28,6 +28,10 @@ public:
 
   // Why `path` may not be read (empty if it may); sets `size`.
   std::string problem(const std::string& path, std::uint64_t& size) const;
+  // The first file or image refused: tinygltf turns a refused image into a warning, and the loader
+  // reports it as the error it is.
+  void refuse(const std::string& why);
+  const std::string& refusal() const { return refusal_; }
   SceneBudget& budget() { return budget_; }
   std::vector<std::filesystem::path>& inputs() { return inputs_; }
 
@@ -37,6 +41,7 @@ private:
   std::map<std::filesystem::path, std::uint64_t> bufferBytes_;  // canonical path -> its buffer's byteLength
   SceneBudget& budget_;
   std::vector<std::filesystem::path>& inputs_;
+  std::string refusal_;
 };
 
 // The JSON text of a .gltf, or the JSON chunk of a .glb; empty when the container is malformed (tinygltf

@@ -48,6 +48,7 @@ tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), base)
                          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+  if (!files.refusal().empty()) throw Error(files.refusal());
   if (!warn.empty()) log::warn("{}: {}", file.string(), warn.substr(0, warn.find_last_not_of("\n") + 1));
   if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : err.substr(0, err.find_last_not_of("\n") + 1));
   if (!model.asset.version.empty() && model.asset.version.rfind("2.", 0) != 0)

@@ -115,6 +115,7 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
     if (it == materials.end()) o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
     material = it->second;
   }
+  const std::string at = o.file() + ": " + o.path();
   glm::mat4 transform = transformOf(o);
   // `repeat`: a grid of copies, count [x, y, z] with spacing [x, y, z], centred on the object's position.
   glm::ivec3 count(1);
@@ -138,9 +139,8 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
     const int rings = o.integer("rings", 2, 1024).value_or(32);
     const int divisions = o.integer("divisions", 1, 1024).value_or(1);
     const std::uint64_t r = rings, d = divisions;
-    state.load.budget.vertices(*kind == "sphere" ? (r + 1) * (2 * r + 1) : *kind == "plane" ? (d + 1) * (d + 1) : 24,
-                               o.path() + " vertices");
-    state.load.budget.triangles(*kind == "sphere" ? 4 * r * r : *kind == "plane" ? 2 * d * d : 12, o.path() + " triangles");
+    state.load.budget.vertices(*kind == "sphere" ? (r + 1) * (2 * r + 1) : *kind == "plane" ? (d + 1) * (d + 1) : 24, at + " vertices");
+    state.load.budget.triangles(*kind == "sphere" ? 4 * r * r : *kind == "plane" ? 2 * d * d : 12, at + " triangles");
     Primitive p = *kind == "sphere" ? makeSphere(rings, 2 * rings, material)
                   : *kind == "plane" ? makePlane(divisions, material) : makeBox(material);
     shape.instances.push_back({static_cast<int>(scene.meshes.size()), glm::mat4(1.0f)});
@@ -149,8 +149,8 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
   o.finish();
   std::uint64_t instances = scene.instances.size(), lights = scene.lights.size();
   const auto copies = static_cast<std::uint64_t>(count.x) * count.y * count.z;
-  SceneBudget::charge(instances, copies * part->instances.size(), limits::kInstances, o.path() + " mesh instances");
-  SceneBudget::charge(lights, copies * part->lights.size(), limits::kLights, o.path() + " lights");
+  SceneBudget::charge(instances, copies * part->instances.size(), limits::kInstances, at + " mesh instances");
+  SceneBudget::charge(lights, copies * part->lights.size(), limits::kLights, at + " lights");
   for (int x = 0; x < count.x; ++x)
     for (int y = 0; y < count.y; ++y)
       for (int z = 0; z < count.z; ++z) {

@@ -28,7 +28,21 @@ void fill(std::string& buffer, std::size_t offset, std::size_t length, const voi
   for (std::size_t at = offset; at + size <= offset + length; at += size) std::memcpy(buffer.data() + at, value, size);
 }
 
-constexpr std::size_t kPositions = 288;  // BoxTextured0.bin: 24 x vec3 normals, then 24 x vec3 positions
+// Stands for [[[...]]] 100,000 deep, written into the text by mutatedBox (serialising that deep a value
+// would overflow the test's own stack).
+const std::string kDeep = "@deep-array@";
+json nested() { return kDeep; }
+
+constexpr std::size_t kPositions = 288;
+
+// A PNG signature and IHDR chunk claiming width x height RGB8: all an image decoder reads for its size.
+std::string pngHeader(std::uint32_t width, std::uint32_t height) {
+  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
+  for (std::uint32_t v : {width, height})
+    for (int shift = 24; shift >= 0; shift -= 8) png += static_cast<char>((v >> shift) & 0xff);
+  png += std::string("\x08\x02\0\0\0\0\0\0\0", 9);  // 8 bits, RGB, deflate, no filter, no interlace, CRC
+  return png;
+}  // BoxTextured0.bin: 24 x vec3 normals, then 24 x vec3 positions
 
 }  // namespace
 
@@ -42,9 +56,30 @@ fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& e
   if (bytes) bytes(buffer);
   writeAll(dir / "BoxTextured0.bin", buffer);
   fs::copy_file(source / "CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+  writeAll(dir / "huge.png", pngHeader(20000, 100));
   const fs::path file = dir / (name + ".gltf");
-  writeAll(file, gltf.dump(1));
+  std::string text = gltf.dump(1);
+  if (const auto at = text.find("\"" + kDeep + "\""); at != std::string::npos)
+    text.replace(at, kDeep.size() + 2, std::string(100000, '[') + std::string(100000, ']'));
+  writeAll(file, text);
   return file;
+}
+
+namespace {
+
+
+void withLight(json& j, const json& light) {
+  j["extensionsUsed"] = {"KHR_lights_punctual"};
+  j["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+  j["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 0;
+}
+
+}  // namespace
+
+void withCamera(json& j, double znear, double zfar) {
+  j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", zfar}}}}};
+  j["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+  j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
 }
 
 namespace {
@@ -79,7 +114,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
         make("short-buffer", "buffer", {}, [](std::string& b) { b.resize(400); }),
         make("missing-buffer", "nowhere.bin", [](json& j) { j["buffers"][0]["uri"] = "nowhere.bin"; }),
         make("garbage-data-uri", "Failed to decode", [](json& j) { j["buffers"][0]["uri"] = "data:application/octet-stream;base64,!!!"; }),
-        make("missing-image", "no usable image", [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
+        make("missing-image", "nowhere.png': no such file", [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
         make("accessor-past-its-view", "do not fit in bufferView", [](json& j) { j["accessors"][1]["count"] = 1000; }),
         make("huge-count", "more would pass the limit of 16777216", [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
         make("negative-count", "accessors[0].count", [](json& j) { j["accessors"][0]["count"] = -1; }),
@@ -88,6 +123,48 @@ const std::vector<HostileCase>& hostileGltfCases() {
         make("indices-out-of-range", "out-of-range indices", {}, [&](std::string& b) { fill(b, 768, 72, &far, sizeof far); }),
         make("nan-positions", "non-finite positions", {}, [&](std::string& b) { fill(b, kPositions, 288, &nan, sizeof nan); }),
         make("bad-mesh-index", "mesh", [](json& j) { j["nodes"][1]["mesh"] = 7; }),
+        // Bombs: a few hundred bytes that ask for gigabytes, refused from the counts before allocating.
+        make("deep-extras", "nested deeper than 64", [](json& j) { j["asset"]["extras"] = nested(); }),
+        make("deep-material-extras", "nested deeper than 64", [](json& j) { j["materials"][0]["extras"] = nested(); }),
+        make("zero-filled-accessor", "limit of 16777216", [](json& j) {
+          j["accessors"][2].erase("bufferView");
+          j["accessors"][2]["count"] = 1u << 26;
+        }),
+        make("sparse-accessor", "limit of 16777216", [](json& j) {
+          j["accessors"][2].erase("bufferView");
+          j["accessors"][2]["count"] = 1u << 28;
+          j["accessors"][2]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}, {"values", {{"bufferView", 0}}}};
+        }),
+        make("huge-image", "over the limit of 16384 texels a side", [](json& j) { j["images"][0]["uri"] = "huge.png"; }),
+        // Files outside the model's folder.
+        make("absolute-uri", "buffers uri '/etc/passwd' is not a path relative to the glTF file", [](json& j) { j["buffers"][0]["uri"] = "/etc/passwd"; }),
+        make("file-scheme-uri", "images uri 'file:///etc/passwd' is not a path relative", [](json& j) { j["images"][0]["uri"] = "file:///etc/passwd"; }),
+        make("climbing-uri", "outside the glTF file's folder", [](json& j) { j["images"][0]["uri"] = "../original/CesiumLogoFlat.png"; }),
+        make("buffer-size-mismatch", "but its buffer's byteLength is 60", [](json& j) {
+          j["buffers"][0]["byteLength"] = 60;
+          j["bufferViews"] = json::array();  // no view may reach past the 60 bytes either
+        }),
+        // Indices past int range wrap in tinygltf (2^32 + 1 becomes 1).
+        make("wrapping-mesh-index", "nodes[1].mesh must be an integer in [0, 2147483647]", [](json& j) { j["nodes"][1]["mesh"] = 4294967297u; }),
+        make("wrapping-mode", "mode must be an integer", [](json& j) { j["meshes"][0]["primitives"][0]["mode"] = 4294967296u; }),
+        make("wrapping-material", "material must be an integer", [](json& j) { j["meshes"][0]["primitives"][0]["material"] = 4294967296u; }),
+        make("wrapping-accessor", "attributes must be an object whose values", [](json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 4294967298u; }),
+        make("wrapping-scene", "scene must be an integer", [](json& j) { j["scene"] = 4294967296u; }),
+        make("wrapping-light", "KHR_lights_punctual.light must be an integer", [](json& j) {
+          withLight(j, {{"type", "point"}});
+          j["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 4294967296u;
+        }),
+        // KHR_lights_punctual properties of the wrong type would become defaults.
+        make("light-intensity-string", "lights[0].intensity must be a number", [](json& j) { withLight(j, {{"type", "point"}, {"intensity", "20"}}); }),
+        make("light-colour-name", "lights[0].color must be an array of 3 numbers", [](json& j) { withLight(j, {{"type", "point"}, {"color", "red"}}); }),
+        make("light-colour-two", "lights[0].color must be an array of 3 numbers", [](json& j) { withLight(j, {{"type", "point"}, {"color", {1, 1}}}); }),
+        make("light-cone-string", "spot.outerConeAngle must be a number", [](json& j) {
+          withLight(j, {{"type", "spot"}, {"spot", {{"outerConeAngle", "0.5"}}}});
+        }),
+        make("light-type-number", "lights[0].type must be a string", [](json& j) { withLight(j, {{"type", 3}}); }),
+        make("translation-two", "nodes[1].translation must be an array of 3 numbers", [](json& j) { j["nodes"][1]["translation"] = {1, 2}; }),
+        // Cameras: a near plane with no depth precision left.
+        make("camera-znear", "znear must be in [1e-6, 1e6]", [](json& j) { withCamera(j, 1e-8, 100.0); }),
     };
   }();
   return cases;

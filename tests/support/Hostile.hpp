@@ -21,6 +21,9 @@ struct HostileCase {
 std::filesystem::path mutatedBox(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
                                  const std::function<void(std::string&)>& bytes = {});
 
+// Adds a perspective camera (on its own root node) to a glTF's JSON.
+void withCamera(nlohmann::json& gltf, double znear, double zfar);
+
 // Writes every case under the test output folder (once per process) and lists them.
 const std::vector<HostileCase>& hostileGltfCases();
 std::filesystem::path hostileBase();  // the unmutated copy

@@ -60,7 +60,7 @@ const Expectation kBroken[] = {
     {"tinygltf/models/box01.glb", nullptr},
     {"tinygltf/models/regression/unassigned-skeleton.gltf", nullptr},
     {"tinygltf/models/regression/zero-sized-bin-chunk-issue-440.glb", nullptr},
-    {"tinygltf/tests/issue-416.gltf", "no scene"},
+    {"tinygltf/tests/issue-416.gltf", "a URI decodes to a path holding a NUL byte"},
     {"tinygltf/tests/issue-492.glb", nullptr},
 };
 

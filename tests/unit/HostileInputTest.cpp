@@ -2,10 +2,13 @@
 // with an illum::Error that names the file and the fault (never a crash, a std::bad_alloc or a silent
 // empty scene). The same files through `illum render` are in CliTest.
 #include "scene/SceneFile.hpp"
+#include "scene/SceneLimits.hpp"
 #include "support/Models.hpp"
 #include "support/Hostile.hpp"
 #include "util/Errors.hpp"
 
+#include <chrono>
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace illum::test {
@@ -30,6 +33,82 @@ TEST(HostileInputTest, EveryGeneratedBadFileIsRefusedByName) {
 // The valid original loads: the failures above come from the mutations alone.
 TEST(HostileInputTest, TheUnmutatedModelLoads) {
   EXPECT_FALSE(loadScene(hostileBase()).meshes.empty());
+}
+
+std::string errorOf(const std::filesystem::path& file, const LoadOptions& options = {}) {
+  try {
+    loadScene(file, options);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+// A hierarchy 10,000 deep is valid glTF: walked without recursion, it loads (it overflowed the stack).
+TEST(HostileInputTest, ADeepNodeHierarchyLoads) {
+  const auto file = mutatedBox("deep-hierarchy", [](nlohmann::json& j) {
+    const int depth = 10000;
+    j["nodes"] = nlohmann::json::array();
+    for (int i = 0; i < depth; ++i)
+      j["nodes"].push_back(i + 1 < depth ? nlohmann::json{{"children", {i + 1}}, {"translation", {0.001, 0, 0}}} : nlohmann::json{{"mesh", 0}});
+  });
+  const Scene scene = loadScene(file);
+  ASSERT_EQ(scene.instances.size(), 1u);
+  EXPECT_NEAR(scene.instances[0].world[3].x, 9.999, 1e-3);  // every level's transform applied
+}
+
+// A far plane beyond float range is the infinite projection (it became +Inf, and a black image).
+TEST(HostileInputTest, AFarPlaneBeyondFloatRangeIsInfinite) {
+  const Scene scene = loadScene(mutatedBox("camera-zfar", [](nlohmann::json& j) { withCamera(j, 0.1, 1e39); }));
+  ASSERT_TRUE(scene.camera);
+  EXPECT_FALSE(scene.camera->zfar);
+  EXPECT_FLOAT_EQ(scene.camera->znear, 0.1f);
+}
+
+// Sizes are known before reading: a 3 GB (sparse) file as the glTF, or as a buffer whose byteLength is
+// 60, is refused in well under the time reading it would take (58 s measured before).
+TEST(HostileInputTest, LargeFilesAreRefusedBeforeTheyAreRead) {
+  const auto dir = hostileBase().parent_path().parent_path() / "large";
+  std::filesystem::create_directories(dir);
+  const auto big = dir / "big.gltf";
+  std::ofstream(big).close();
+  std::filesystem::resize_file(big, 3ull << 30);
+  const auto buffer = mutatedBox("large-buffer", [](nlohmann::json& j) {
+    j["buffers"][0]["byteLength"] = 60;
+    j["bufferViews"] = nlohmann::json::array();
+  });
+  std::filesystem::resize_file(buffer.parent_path() / "BoxTextured0.bin", 2ull << 30);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_NE(errorOf(big).find("3221225472 bytes, over the limit of 2147483648"), std::string::npos) << errorOf(big);
+  EXPECT_NE(errorOf(buffer).find("2147483648 bytes, but its buffer's byteLength is 60"), std::string::npos) << errorOf(buffer);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+  std::filesystem::remove(big);
+  std::filesystem::remove(buffer.parent_path() / "BoxTextured0.bin");
+}
+
+// Confinement is the default; --unconfined (LoadOptions::confine = false) reads a buffer elsewhere.
+TEST(HostileInputTest, FilesOutsideTheModelsFolderNeedUnconfined) {
+  const auto original = hostileBase();
+  const auto file = mutatedBox("outside-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "../original/BoxTextured0.bin"; });
+  EXPECT_NE(errorOf(file).find("outside the glTF file's folder"), std::string::npos) << errorOf(file);
+  EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(), loadScene(original).triangleCount());
+}
+
+// The texel, vertex, triangle and byte budgets are per scene: the last unit that fits, then one more.
+TEST(HostileInputTest, BudgetsHoldToTheirLimitAndRefuseOneMore) {
+  SceneBudget budget;
+  budget.texels(limits::kTexels - 1, "texels");
+  budget.texels(1, "texels");
+  EXPECT_THROW(budget.texels(1, "texels"), Error);
+  budget.vertices(limits::kVertices, "vertices");
+  EXPECT_THROW(budget.vertices(1, "vertices"), Error);
+  EXPECT_THROW(budget.triangles(limits::kTriangles + 1, "triangles"), Error);
+  try {
+    budget.bytes(~std::uint64_t{0}, "'x.bin'");
+    ADD_FAILURE() << "2^64 - 1 bytes passed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'x.bin': 18446744073709551615 more would pass the limit of 4294967296"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

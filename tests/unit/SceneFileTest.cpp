@@ -51,6 +51,26 @@ const BadCase kBad[] = {
     {"gltf", R"({"objects": [{"gltf": "missing.gltf"}]})", "missing.gltf': no such file"},
     {"notjson", R"({"objects": [)", "not valid JSON"},
     {"notobject", R"([1, 2])", "the scene must be an object"},
+    // Hostile input: silently wrong before, now refused.
+    {"twice", R"({"ambient": [0, 0, 0], "ambient": [1, 1, 1]})", "key \"ambient\" is given twice in one object"},
+    {"repeat", R"({"objects": [{"shape": "box", "repeat": {"count": 1.9}}]})", "objects[0].repeat.count: expected whole numbers"},
+    {"sunaxis", R"({"sun": {"axis": [0, 0, 0]}})", "sun.axis: must not be zero"},
+    {"sunrise", R"({"sun": {"sunrise": [0, 0, 0]}})", "sun.sunrise: must not be zero"},
+    {"sunparallel", R"({"sun": {"axis": [0, 0, 1], "sunrise": [0, 0, -1]}})", "sun.sunrise: must not be parallel to the axis"},
+    {"outside", R"({"objects": [{"gltf": "../elsewhere/x.gltf"}]})", "objects[0].gltf: '../elsewhere/x.gltf' is outside the scene file's folder"},
+    // Bombs: bounded from the counts, before generating or building anything.
+    {"grid", R"({"lights": [{"generate": "grid", "count": 1048576}]})", "generated lights: 1099511627776 more would pass the limit of 65536"},
+    {"generators", R"({"lights": [{"generate": "random", "count": 40000}, {"generate": "random", "count": 40000}]})",
+     "generated lights: 40000 more would pass the limit of 65536"},
+    {"triangles", R"({"objects": [{"shape": "sphere", "rings": 1024, "repeat": {"count": [1000, 1, 100]}}]})",
+     "triangles drawn a frame (all instances): 4190208 more would pass the limit of 67108864"},
+    {"instances", R"({"objects": [)" R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}]})",
+     "objects[10] mesh instances: 100000 more would pass the limit of 1048576"},
 };
 
 class SceneFileErrorTest : public ::testing::TestWithParam<BadCase> {};
