@@ -10,7 +10,7 @@ endif()
 add_test(NAME SharedAssetsPresent COMMAND ${CMAKE_COMMAND} -E cat "${ILLUM_ASSETS}/MANIFEST.tsv")
 set_tests_properties(SharedAssetsPresent PROPERTIES PASS_REGULAR_EXPRESSION "gltf/Box")
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC
@@ -35,7 +35,7 @@ add_executable(illum_gl_tests
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(illum_cli_tests cli/CliTest.cpp)
+add_executable(illum_cli_tests cli/CliTest.cpp cli/HostileCliTest.cpp)
 target_link_libraries(illum_cli_tests PRIVATE illum_test_support GTest::gtest_main)
 add_dependencies(illum_cli_tests illum)
 gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

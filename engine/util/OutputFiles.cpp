@@ -22,8 +22,11 @@ namespace {
 
 OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
 
-OutputFiles::~OutputFiles() {
+OutputFiles::~OutputFiles() { discard(); }
+
+void OutputFiles::discard() {
   for (const auto& [temp, target] : pending_) ::unlink(temp.c_str());
+  pending_.clear();
 }
 
 void OutputFiles::check(const fs::path& target) const {
@@ -34,12 +37,12 @@ void OutputFiles::check(const fs::path& target) const {
   if (S_ISLNK(s.st_mode)) refuse(target, "it is a symbolic link (illum does not write through links)");
   if (S_ISDIR(s.st_mode)) refuse(target, "it is a directory");
   if (!S_ISREG(s.st_mode)) refuse(target, "it is not a regular file");
-  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for everyone.
-  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) refuse(target, "permission denied (the file is read-only)");
   for (const auto& input : inputs_) {
     std::error_code ec;
     if (fs::equivalent(target, input, ec)) refuse(target, "it is one of the scene's inputs ('" + input.string() + "')");
   }
+  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for everyone.
+  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) refuse(target, "permission denied (the file is read-only)");
 }
 
 std::pair<int, fs::path> OutputFiles::create(const fs::path& target) {

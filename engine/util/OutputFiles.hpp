@@ -28,6 +28,8 @@ public:
   std::filesystem::path reserve(const std::filesystem::path& target);
   // Renames every temporary file over its target, in the order written.
   void commit();
+  // Removes every temporary file not yet committed (as the destructor does).
+  void discard();
 
 private:
   std::pair<int, std::filesystem::path> create(const std::filesystem::path& target);

@@ -1,6 +1,7 @@
 // The `illum` program as a user runs it: exit codes (0 ok, 1 error, 2 usage), messages that name the
 // problem, outputs that exist only on success, and both headless contexts.
 #include "image/Image.hpp"
+#include "support/Cli.hpp"
 #include "support/Hostile.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
@@ -14,42 +15,9 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 namespace illum::test {
 namespace {
-
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-Outcome run(const std::string& command) {
-  FILE* pipe = popen(command.c_str(), "r");
-  Outcome run{-1, ""};
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return run;
-}
-
-// stderr joins stdout first, so an argument list may still send it elsewhere.
-Outcome illum(const std::string& args) { return run(std::string(ILLUM_BINARY) + " 2>&1 " + args); }
-
-// For the EGL and GLX (window) contexts: Mesa loads its DRI driver with dlopen and unloads it at exit,
-// leaving allocations that LeakSanitizer cannot attribute to any module (so no suppression matches).
-// Leak checking stays on for every other run; elsewhere than a sanitizer build the variable is unused.
-const std::string kDriverLeaksIgnored = "ASAN_OPTIONS=detect_leaks=0 ";
-
-std::filesystem::path out(const std::string& name) {
-  const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "cli";
-  std::filesystem::create_directories(dir);
-  std::filesystem::remove(dir / name);
-  return dir / name;
-}
 
 const std::string kBox = quote(asset("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
@@ -140,7 +108,7 @@ TEST(CliTest, RendersPngOfTheRequestedSize) {
   EXPECT_EQ(image.height, 64);
   EXPECT_GT(*std::max_element(image.rgb.begin(), image.rgb.end()), 150);
   for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
-    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos) << entry.path();  // no temporary file left
 }
 
 TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {

@@ -21,6 +21,7 @@ Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
 
 Gallery::~Gallery() {
   if (saved_) return;
+  outputs_.discard();
   std::error_code ec;
   for (const auto& dir : createdDirs_) std::filesystem::remove(dir, ec);
 }
