@@ -1,29 +1,43 @@
 #!/usr/bin/env bash
-# Fuzzes scene loading (glTF, GLB, scene files) with libFuzzer + ASan + UBSan for a bounded time.
-#   tools/fuzz.sh [SECONDS (default 300)] [JOBS (default 1)]
-# Builds build-fuzz/ with clang, seeds a working corpus (build-fuzz/corpus) from tests/fuzz/corpus, the
-# samples and the small shared glTF files and broken files, and writes any crashing input to
-# build-fuzz/findings/. A finding becomes a test by copying it to tests/fuzz/regressions/ (FuzzRegressionTest
-# loads every file there and expects an illum::Error or a scene, never a crash).
+# Fuzzes what illum reads, with libFuzzer + ASan + UBSan, for a bounded time. Two targets, run side by side:
+#   scene      bytes as a .gltf, .glb or scene file through loadScene (tests/fuzz/FuzzSceneLoading.cpp)
+#   scenefile  a command-line value through every numeric parser, then a scene file (FuzzSceneFile.cpp)
+#   tools/fuzz.sh [SECONDS (default 300)] [TARGETS (default "scene scenefile")]
+# Builds build-fuzz/ with clang; seeds each target's working corpus (build-fuzz/corpus-TARGET) from the
+# repository (samples, fuzz regressions, tests/fuzz/corpus-TARGET) and, where present, the small shared
+# glTF and broken files; both use the dictionary tests/fuzz/json.dict. Crashing inputs go to
+# build-fuzz/findings-TARGET/; a finding becomes a test by copying it to tests/fuzz/regressions/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-300}
-jobs=${2:-1}
+targets=${2:-scene scenefile}
 bash tools/install-deps.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DILLUM_FUZZ=ON -DILLUM_BUILD_TESTS=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target illum_fuzz_scene
-corpus=build-fuzz/corpus
-mkdir -p "$corpus" build-fuzz/findings
+for t in $targets; do cmake --build build-fuzz -j"$(nproc)" --target "illum_fuzz_$t"; done
 assets=../shared/assets
-seeds=(tests/fuzz/corpus/* tests/fuzz/regressions/* samples/*.gltf samples/*.scene.json)
-[ -d "$assets" ] && while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/broken" "$assets/gltf" \( -name '*.gltf' -o -name '*.glb' \) -size -64k)
-for f in "${seeds[@]}"; do [ -f "$f" ] && cp -n "$f" "$corpus/$(echo "$f" | tr '/ ' '__')"; done
+for t in $targets; do
+  corpus=build-fuzz/corpus-$t
+  mkdir -p "$corpus" "build-fuzz/findings-$t"
+  if [ "$t" = scene ]; then
+    seeds=(tests/fuzz/regressions/*.gl* samples/*.gltf samples/*.scene.json)
+    [ -d "$assets" ] && while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/broken" "$assets/gltf" \( -name '*.gltf' -o -name '*.glb' \) -size -64k)
+  else
+    seeds=(tests/fuzz/corpus-scenefile/*)
+    for f in samples/*.scene.json; do printf '1x1\n' | cat - "$f" > "$corpus/sample-$(basename "$f")"; done
+  fi
+  for f in "${seeds[@]}"; do [ -f "$f" ] && cp -n "$f" "$corpus/$(echo "$f" | tr '/ ' '__')"; done
+done
 # Leaks of a rejected input are findings too, and so are huge allocations (rss and malloc limits). Fork
-# mode keeps fuzzing after a finding; its logs (fuzz-N.log) stay in build-fuzz/.
+# mode keeps fuzzing after a finding; its logs stay in build-fuzz/.
 cd build-fuzz
-ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
-  ./illum_fuzz_scene corpus -max_total_time="$seconds" -fork="$jobs" -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
-  -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -artifact_prefix=findings/ \
-  -print_final_stats=1 > fuzz.log 2>&1 || true
-tail -5 fuzz.log
-echo "fuzz.sh: ${seconds} s; corpus $(ls corpus | wc -l) inputs; findings: $(ls findings | wc -l) in build-fuzz/findings/"
+for t in $targets; do
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+    ./"illum_fuzz_$t" "corpus-$t" -dict=../tests/fuzz/json.dict -max_total_time="$seconds" -fork=1 -ignore_crashes=1 \
+    -ignore_ooms=1 -ignore_timeouts=1 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 \
+    -artifact_prefix="findings-$t/" -print_final_stats=1 > "fuzz-$t.log" 2>&1 &
+done
+wait
+for t in $targets; do
+  tail -3 "fuzz-$t.log"
+  echo "fuzz.sh: $t ${seconds} s; corpus $(ls "corpus-$t" | wc -l) inputs; findings: $(ls "findings-$t" | wc -l) in build-fuzz/findings-$t/"
+done

@@ -11,6 +11,7 @@ namespace limits {
 inline constexpr std::uint64_t kFileBytes = std::uint64_t{1} << 31;   // any one file read
 inline constexpr std::uint64_t kSceneBytes = std::uint64_t{1} << 32;  // all files one scene reads
 inline constexpr std::uint64_t kSceneFileBytes = 64u << 20;           // a .scene.json
+inline constexpr std::uint64_t kJsonBytes = 256u << 20;              // the JSON of a .gltf or .glb
 inline constexpr int kJsonDepth = 64;                                 // nesting of any JSON text
 inline constexpr std::uint64_t kVertices = 1u << 24;                  // vertices stored, all meshes
 inline constexpr std::uint64_t kTriangles = 1u << 24;                 // triangles stored, all meshes

@@ -33,6 +33,9 @@ void checkDepth(const std::string& text) {
 
 nlohmann::json parseStrictJson(const std::string& text) {
   using nlohmann::json;
+  // A parsed DOM takes several times its text, and a .gltf's binary data belongs in its buffers.
+  if (text.size() > limits::kJsonBytes)
+    throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(limits::kJsonBytes));
   checkDepth(text);
   std::vector<std::set<std::string>> keys;  // of each open object (and an empty set per open array)
   return json::parse(
