@@ -244,7 +244,10 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   }
   for (const auto& o : root.objects("objects")) addObject(scene, o, materials, state);
   scene.inputs = std::move(state.load.inputs);
-  for (const auto& l : root.objects("lights"))
+  const auto lights = root.objects("lights");
+  if (lights.size() > limits::kLights)
+    root.fail("lights", std::to_string(lights.size()) + " lights, over the limit of " + std::to_string(limits::kLights));
+  for (const auto& l : lights)
     if (l.has("generate")) scene.generators.push_back(generatorOf(l));
     else scene.lights.push_back(lightOf(l));
   if (auto s = root.object("sun")) {
