@@ -21,7 +21,7 @@ target_compile_definitions(illum_test_support PUBLIC
 add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
   unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp
-  unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp
+  unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp unit/OutputFilesTest.cpp
   ${CMAKE_SOURCE_DIR}/tools/illum/Arguments.cpp ${CMAKE_SOURCE_DIR}/tools/viewer/Controls.cpp
   ${CMAKE_SOURCE_DIR}/tools/viewer/OrbitCamera.cpp)
 target_include_directories(illum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/illum ${CMAKE_SOURCE_DIR}/tools)
