@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <set>
+#include <tuple>
 #include <tiny_gltf.h>
 
 namespace illum {
@@ -58,6 +60,9 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   m.emissive = toVec3(src.emissiveFactor, glm::vec3(0.0f));
   for (float v : {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
     if (!finiteNonNegative(v)) throw Error(where + ": colour and factor values must be finite and >= 0");
+  for (const int unused : {src.normalTexture.index, src.occlusionTexture.index, pbr.metallicRoughnessTexture.index})
+    if (unused >= static_cast<int>(model.textures.size()))
+      throw Error(where + ": texture " + std::to_string(unused) + " does not exist");  // not drawn yet, but a broken file
   m.baseColorTexture = textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
   m.emissiveTexture = textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
   m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
@@ -95,8 +100,16 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
     }
     // A texture that silently went missing would render a plausible, wrong image.
     if (image.rgba.empty()) throw Error("texture " + std::to_string(i) + " ('" + image.name + "') has no usable image (missing or undecodable)");
-    if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
+    if (t.sampler >= static_cast<int>(model.samplers.size()))
+      throw Error("texture " + std::to_string(i) + " refers to sampler " + std::to_string(t.sampler) + ", which does not exist");
+    if (t.sampler >= 0) {
       const auto& s = model.samplers[t.sampler];
+      const std::string where = "samplers[" + std::to_string(t.sampler) + "].";
+      // Only glTF's enumerants reach the GL (another is a GL error, and an undefined texture).
+      const std::set<int> mags = {-1, 9728, 9729}, mins = {-1, 9728, 9729, 9984, 9985, 9986, 9987}, wraps = {33071, 33648, 10497};
+      for (const auto& [key, value, allowed] : {std::tuple{"magFilter", s.magFilter, &mags}, std::tuple{"minFilter", s.minFilter, &mins},
+                                                std::tuple{"wrapS", s.wrapS, &wraps}, std::tuple{"wrapT", s.wrapT, &wraps}})
+        if (!allowed->count(value)) throw Error(where + key + ": " + std::to_string(value) + " is not a glTF sampler value");
       image.minFilter = s.minFilter > 0 ? s.minFilter : 0;
       image.magFilter = s.magFilter > 0 ? s.magFilter : 0;
       image.wrapS = s.wrapS, image.wrapT = s.wrapT;
@@ -110,11 +123,14 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   const std::string where = "camera " + std::to_string(index);
   if (camera.type != "perspective") throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
   const auto& p = camera.perspective;
-  if (!(p.yfov > 0.0 && p.yfov < std::numbers::pi)) throw Error(where + ": yfov must be in (0, pi)");
+  if (!(p.yfov >= 1e-4 && p.yfov <= 3.14)) throw Error(where + ": yfov must be in [1e-4, 3.14]");
   // The scene file's bounds: a nearer plane leaves no depth precision; a farther one beyond float range is
   // the infinite projection it would become anyway.
   if (!(p.znear >= 1e-6 && p.znear <= 1e6)) throw Error(where + ": znear must be in [1e-6, 1e6]");
   if (p.zfar != 0.0 && !(p.zfar >= p.znear * 1.0001)) throw Error(where + ": zfar must be at least 1.0001 x znear");
+  const glm::vec3 up(world[1]), back(world[2]);
+  if (!(glm::length(back) > 1e-12f && glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
+    throw Error(where + ": its node's transform is singular (a zero scale), so the camera has no direction");
   Camera c;
   // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's camera
   // sits under a 0.01 root) would otherwise scale every light distance. Keep position and orientation.

@@ -4,7 +4,6 @@
 #include "util/Errors.hpp"
 
 #include <cstring>
-#include <fstream>
 #include <stb/stb_image.h>
 #include <tiny_gltf.h>
 
@@ -32,22 +31,20 @@ bool fileExists(const std::string&, void*) { return true; }
 
 std::string expandPath(const std::string& path, void*) { return path; }
 
+// Reads the file the URI names, after problem() (and the byte budget) allowed it: the file checked, with
+// dot segments resolved as RFC 3986 resolves them, is the file opened.
 bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
   std::uint64_t size = 0;
   std::string problem = files.problem(path, size);
-  if (problem.empty()) {
-    try {
+  try {
+    if (problem.empty()) {
       files.budget().bytes(size, "'" + path + "'");
-    } catch (const std::exception& e) {
-      problem = e.what();
+      const std::string bytes = readInputFile(canonicalPath(path), size);
+      out->assign(bytes.begin(), bytes.end());
     }
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (problem.empty()) {
-    out->resize(static_cast<std::size_t>(size));
-    in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-    if (!in) problem = "could not read it";
+  } catch (const std::exception& e) {
+    problem = e.what();
   }
   if (!problem.empty()) {
     if (err) *err += problem + "\n";

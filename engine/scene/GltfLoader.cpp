@@ -10,7 +10,9 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/matrix.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
@@ -31,26 +33,34 @@ bool isBinary(const std::string& bytes) {
   return true;
 }
 
+// tinygltf's messages, one a line, as one line.
+std::string oneLine(std::string text) {
+  text.erase(text.find_last_not_of('\n') + 1);
+  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
+  return text;
+}
+
 tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   const std::string bytes = readInputFile(file, limits::kFileBytes);
   if (bytes.empty()) throw Error("the file is empty");
   load.budget.bytes(bytes.size(), "'" + file.string() + "'");
   load.inputs.push_back(canonicalPath(file));
   const bool binary = isBinary(bytes);
-  const nlohmann::json root = parseStrictJson(gltfJson(bytes, binary));
-  if (!root.is_discarded()) checkGltfSchema(root);  // not JSON at all: tinygltf's parser says where
+  const std::string text = gltfJson(bytes, binary);
+  const nlohmann::json root = text.empty() ? nlohmann::json() : parseStrictJson(text);  // a broken GLB: tinygltf says how
+  if (!text.empty()) checkGltfSchema(root);
   tinygltf::TinyGLTF loader;
   GltfFiles files(file, root, load.options.confine, load.budget, load.inputs);
   files.install(loader);
   tinygltf::Model model;
   std::string err, warn;
-  const std::string base = file.parent_path().string();
+  const std::string base = canonicalPath(file).parent_path().string();  // a linked file's URIs are the target's
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), base)
                          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
   if (!files.refusal().empty()) throw Error(files.refusal());
-  if (!warn.empty()) log::warn("{}: {}", file.string(), warn.substr(0, warn.find_last_not_of("\n") + 1));
-  if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : err.substr(0, err.find_last_not_of("\n") + 1));
+  if (!warn.empty()) log::warn("{}: {}", file.string(), oneLine(warn));
+  if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : oneLine(err));
   if (!model.asset.version.empty() && model.asset.version.rfind("2.", 0) != 0)
     throw Error("glTF version " + model.asset.version + " is not supported (2.x only)");
   for (const auto& ext : model.extensionsRequired)
@@ -72,12 +82,14 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
   return glm::mat4(glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s));
 }
 
+// An accessor's declared count (0 for a missing one, which is reported where it is read).
+std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
+  return accessor >= 0 && accessor < static_cast<int>(model.accessors.size()) ? model.accessors[accessor].count : 0;
+}
+
 // Vertices and triangles are charged from the accessors' counts before anything is read.
 void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions, SceneBudget& budget) {
-  const auto count = [&](int accessor) -> std::uint64_t {
-    if (accessor < 0 || accessor >= static_cast<int>(model.accessors.size())) return 0;  // reported where it is read
-    return model.accessors[accessor].count;
-  };
+  const auto count = [&](int accessor) { return countOf(model, accessor); };
   budget.vertices(count(positions), "vertices");
   const std::uint64_t corners = prim.indices >= 0 ? count(prim.indices) : count(positions);
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
@@ -102,13 +114,14 @@ Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
       PrimitiveInput in;
       in.mode = prim.mode;
       in.positions = readFloats(model, attribute("POSITION"), 3);
-      const std::size_t n = in.positions.size() / 3;
-      auto sized = [&](std::vector<float> v, int c, const char* name) {
-        if (v.size() != n * c) throw Error(std::string(name) + " has a different count than POSITION");
-        return v;
+      // Other attributes have POSITION's count (glTF 3.7.2.1), compared before they are read.
+      auto sized = [&](const char* name, int components) {
+        if (countOf(model, attribute(name)) != countOf(model, attribute("POSITION")))
+          throw Error(std::string(name) + " has a different count than POSITION");
+        return readFloats(model, attribute(name), components);
       };
-      if (attribute("NORMAL") >= 0) in.normals = sized(readFloats(model, attribute("NORMAL"), 3), 3, "NORMAL");
-      if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized(readFloats(model, attribute("TEXCOORD_0"), 2), 2, "TEXCOORD_0");
+      if (attribute("NORMAL") >= 0) in.normals = sized("NORMAL", 3);
+      if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized("TEXCOORD_0", 2);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);
       Primitive out;
       out.material = prim.material;
@@ -143,17 +156,24 @@ struct Traversal {
 
   void enter(int index, const glm::mat4& world) {
     const auto& node = model.nodes[index];
+    const std::string where = "node " + std::to_string(index);
+    // A transform that overflows single precision would put NaN into every pixel it touches.
+    for (int c = 0; c < 16; ++c)
+      if (!std::isfinite(world[c / 4][c % 4])) throw Error(where + ": its transform is not finite in single precision");
     if (node.mesh >= static_cast<int>(model.meshes.size()) || node.mesh < -1)
-      throw Error("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
-    if (node.mesh >= 0) {
+      throw Error(where + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+    if (node.skin >= static_cast<int>(model.skins.size())) throw Error(where + " refers to a missing skin");
+    // A zero scale hides a node (glTF animations use it); nearly singular, its normals would be NaN.
+    if (node.mesh >= 0 && std::abs(glm::determinant(glm::dmat3(world))) < 1e-30) {
+      log::warn("{}: its transform is singular (a zero scale); its mesh is not drawn", where);
+    } else if (node.mesh >= 0) {
       if (meshSlot[node.mesh] < 0) {
         meshSlot[node.mesh] = static_cast<int>(scene.meshes.size());
         scene.meshes.push_back(convertMesh(model, node.mesh, budget));
       }
       scene.instances.push_back({meshSlot[node.mesh], world});
     }
-    if (node.camera >= static_cast<int>(model.cameras.size()))
-      throw Error("node " + std::to_string(index) + " refers to a missing camera");
+    if (node.camera >= static_cast<int>(model.cameras.size())) throw Error(where + " refers to a missing camera");
     if (node.camera >= 0 && !scene.camera) scene.camera = convertCamera(model.cameras[node.camera], world, node.camera);
     if (auto light = nodeLight(model, node, index, world)) scene.lights.push_back(std::move(*light));
   }

@@ -61,6 +61,7 @@ const Shape kLight = {{"type", Kind::String}, {"color", Kind::Vec3}, {"intensity
                       {"spot", Kind::Object}};
 const Shape kSpot = {{"innerConeAngle", Kind::Number}, {"outerConeAngle", Kind::Number}};
 const Shape kNodeLight = {{"light", Kind::Index}};
+const Shape kAsset = {{"version", Kind::String}, {"minVersion", Kind::String}};
 
 bool isSize(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }
 bool isIndex(const json& v) { return isSize(v) && v.get<std::uint64_t>() <= std::numeric_limits<int>::max(); }
@@ -115,9 +116,12 @@ void checkObject(const json& object, const Shape& shape, const std::string& wher
     if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
 }
 
-// `object[key]` checked as `shape` where it is present (and already known to be an object).
+// `object[key]`, where it is present, as an object of `shape`.
 void checkMember(const json& object, const char* key, const Shape& shape, const std::string& where) {
-  if (object.is_object() && object.contains(key)) checkObject(object[key], shape, where + "." + key);
+  if (!object.is_object() || !object.contains(key)) return;
+  const std::string at = where.empty() ? std::string(key) : where + "." + key;
+  checkValue(object[key], Kind::Object, at);
+  checkObject(object[key], shape, at);
 }
 
 void checkLightsExtension(const json& root) {
@@ -166,6 +170,7 @@ void checkImageBufferViews(const json& root) {
 void checkGltfSchema(const json& root) {
   if (!root.is_object()) throw Error("the glTF JSON must be an object");
   if (root.contains("scene")) checkValue(root["scene"], Kind::Index, "scene");
+  checkMember(root, "asset", kAsset, "");
   checkLightsExtension(root);
   for (const auto& [key, shape] : shapes()) {
     if (!root.contains(key)) continue;

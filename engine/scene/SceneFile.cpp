@@ -20,7 +20,7 @@ glm::mat4 transformOf(const JsonObject& o) {
   const glm::vec3 position = o.vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f));
   const glm::vec3 degrees = o.vec3("rotation", -3600.0f, 3600.0f).value_or(glm::vec3(0.0f));
   const glm::vec3 scale = o.scalarOrVec3("scale", -1e6f, 1e6f).value_or(glm::vec3(1.0f));
-  if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) o.fail("scale", "must not be zero");
+  if (glm::any(glm::lessThan(glm::abs(scale), glm::vec3(1e-6f)))) o.fail("scale", "must not be zero (nor under 1e-6 in size)");
   // Rotations in degrees about x, then y, then z.
   glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
   m = glm::rotate(m, glm::radians(degrees.z), glm::vec3(0, 0, 1));
@@ -84,14 +84,14 @@ void place(Scene& into, const GltfPart& part, const glm::mat4& transform) {
 // What one scene file's load shares: its budget and inputs, and each glTF file it has loaded.
 struct SceneFileLoad {
   SceneLoad load;
-  std::filesystem::path dir;
+  std::filesystem::path dir;                         // canonical
   std::map<std::filesystem::path, GltfPart> gltfs;  // by canonical path
 };
 
 const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file, SceneFileLoad& state) {
   const std::filesystem::path path = canonicalPath(state.dir / file);
   if (state.load.options.confine) {
-    const auto relative = path.lexically_relative(canonicalPath(state.dir));
+    const auto relative = path.lexically_relative(state.dir);
     if (relative.empty() || *relative.begin() == "..")
       o.fail("gltf", "'" + file + "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
   }
@@ -232,9 +232,9 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
     const std::string what = e.what();
     throw Error(what.rfind("cannot read", 0) == 0 ? what : file.string() + ": " + what);
   }
-  if (json.is_discarded()) throw Error(file.string() + ": not valid JSON");
   const JsonObject root(json, "", file.string());
-  SceneFileLoad state{{options, {}, {canonicalPath(file)}}, file.parent_path(), {}};
+  // Paths are relative to the scene file's own folder (a linked file's: its target's).
+  SceneFileLoad state{{options, {}, {canonicalPath(file)}}, canonicalPath(file).parent_path(), {}};
   Scene scene;
   scene.source = file.string();
   std::map<std::string, int> materials;

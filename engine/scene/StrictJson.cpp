@@ -38,7 +38,8 @@ nlohmann::json parseStrictJson(const std::string& text) {
     throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(limits::kJsonBytes));
   checkDepth(text);
   std::vector<std::set<std::string>> keys;  // of each open object (and an empty set per open array)
-  return json::parse(
+  try {
+    return json::parse(
       text,
       [&](int, json::parse_event_t event, json& parsed) {
         switch (event) {
@@ -53,8 +54,11 @@ nlohmann::json parseStrictJson(const std::string& text) {
           case json::parse_event_t::value: break;
         }
         return true;
-      },
-      false);
+      });
+  } catch (const json::exception& e) {
+    const std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, ..."
+    throw Error("not valid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
+  }
 }
 
 }  // namespace illum

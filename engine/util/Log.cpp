@@ -1,5 +1,7 @@
 #include "util/Log.hpp"
 
+#include "util/Printable.hpp"
+
 #include <atomic>
 #include <cstdio>
 
@@ -22,7 +24,8 @@ void setLevel(Level level) { g_level = level; }
 
 void write(Level level, std::string_view message) {
   if (level < g_level.load()) return;
-  std::fprintf(stderr, "illum: %s%.*s\n", prefix(level), static_cast<int>(message.size()), message.data());
+  const std::string text = printable(message);  // names from files and the command line are data
+  std::fprintf(stderr, "illum: %s%s\n", prefix(level), text.c_str());
 }
 
 }  // namespace illum::log

@@ -18,6 +18,14 @@ namespace {
   throw Error("cannot write '" + target.string() + "': " + why);
 }
 
+constexpr std::size_t kLongestName = 255;  // NAME_MAX of Linux file systems
+
+fs::path resolved(const fs::path& target) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(target, ec), ec);
+  return ec ? target.lexically_normal() : p;
+}
+
 }  // namespace
 
 OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
@@ -33,6 +41,7 @@ void OutputFiles::check(const fs::path& target) const {
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   struct stat s {};
   if (::stat(folder.c_str(), &s) != 0 || !S_ISDIR(s.st_mode)) refuse(target, "no such folder '" + folder.string() + "'");
+  if (target.filename().native().size() > kLongestName) refuse(target, "its name is longer than 255 bytes");
   if (::lstat(target.c_str(), &s) != 0) return;  // a new file
   if (S_ISLNK(s.st_mode)) refuse(target, "it is a symbolic link (illum does not write through links)");
   if (S_ISDIR(s.st_mode)) refuse(target, "it is a directory");
@@ -45,10 +54,26 @@ void OutputFiles::check(const fs::path& target) const {
   if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) refuse(target, "permission denied (the file is read-only)");
 }
 
+void OutputFiles::plan(const fs::path& target) {
+  check(target);
+  for (const auto& other : planned_)
+    if (resolved(other) == resolved(target)) refuse(target, "it is named twice (as '" + other.string() + "')");
+  planned_.push_back(target);
+}
+
+void OutputFiles::protect(const std::vector<fs::path>& inputs) {
+  inputs_.insert(inputs_.end(), inputs.begin(), inputs.end());
+  for (const auto& target : planned_) check(target);
+}
+
 std::pair<int, fs::path> OutputFiles::create(const fs::path& target) {
   check(target);
-  const std::string extension = target.extension().string();
-  std::string name = (target.parent_path() / ("." + target.stem().string() + ".illum-XXXXXX" + extension)).string();
+  for (const auto& [temp, other] : pending_)
+    if (resolved(other) == resolved(target)) refuse(target, "it is written twice");
+  // .STEM.illum-XXXXXX.EXT, the stem shortened if the name would pass the longest a folder allows.
+  const std::string extension = target.extension().string(), suffix = ".illum-XXXXXX" + extension;
+  const std::string stem = target.stem().string().substr(0, kLongestName - 1 - suffix.size());
+  std::string name = (target.parent_path() / ("." + stem + suffix)).string();
   const int fd = ::mkstemps(name.data(), static_cast<int>(extension.size()));
   if (fd < 0) refuse(target, std::strerror(errno));
   // mkstemp makes the file 0600; an output gets the usual mode for new files under the umask.

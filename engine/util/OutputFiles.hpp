@@ -17,9 +17,16 @@ public:
   OutputFiles(const OutputFiles&) = delete;
   OutputFiles& operator=(const OutputFiles&) = delete;
 
-  // Throws an Error naming `target` when it may not be written: its folder does not exist, or it is a
-  // directory, a symbolic link, another kind of non-regular file, read-only, or one of the inputs.
+  // Throws an Error naming `target` when it may not be written: its folder does not exist, its name is
+  // too long, or it is a directory, a symbolic link, another kind of non-regular file, read-only, or one
+  // of the inputs.
   void check(const std::filesystem::path& target) const;
+  // check() before the work starts, and keeps the target: naming the same file twice (under any
+  // spelling) is an Error, since one output would silently replace the other.
+  void plan(const std::filesystem::path& target);
+  // More files no output may replace (a scene's inputs, known once it is loaded); the planned targets
+  // are checked again against them.
+  void protect(const std::vector<std::filesystem::path>& inputs);
   // check(), then `bytes` into a new temporary file for `target`; returns that file (for a program that
   // reads it before the commit).
   std::filesystem::path write(const std::filesystem::path& target, std::string_view bytes);
@@ -33,7 +40,7 @@ public:
 
 private:
   std::pair<int, std::filesystem::path> create(const std::filesystem::path& target);
-  std::vector<std::filesystem::path> inputs_;
+  std::vector<std::filesystem::path> inputs_, planned_;
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;  // temporary, target
 };
 

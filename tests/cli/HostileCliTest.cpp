@@ -239,5 +239,41 @@ TEST(HostileCliTest, UnconfinedLetsAModelReadOutsideItsFolder) {
   EXPECT_TRUE(fs::exists(png));
 }
 
+// A scene file named without a folder ("tp3.scene.json" from samples/) found none of its glTF files.
+TEST(HostileCliTest, ASceneFileNamedWithoutAFolderLoads) {
+  const Outcome r = run("cd " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples") + " && " + ILLUM_BINARY + " 2>&1 info tp3.scene.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(says(r, "tp3.scene.json")) << r.output;
+}
+
+// Two outputs naming one file: one silently replaced the other.
+TEST(HostileCliTest, OneFileNamedAsTwoOutputsIsRefused) {
+  const auto dir = scratch("twice");
+  const std::string json = quote((dir / "b.json").string());
+  Outcome r = illum("bench " + kSample + " --json " + json + " --md " + quote((dir / "." / "b.json").string()) + kTinyBench);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "it is named twice")) << r.output;
+  EXPECT_TRUE(listing(dir).empty());
+}
+
+// Long names (a valid 254-byte name failed after the render: the temporary name was longer), and names
+// with control characters, which reach the log escaped.
+TEST(HostileCliTest, LongAndOddOutputNamesAreWrittenAndLoggedSafely) {
+  const auto dir = scratch("names-out");
+  const auto longest = dir / (std::string(251, 'x') + ".png");
+  Outcome r = illum("render " + kBox + " --size 8x8 -o " + quote(longest.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(longest));
+  r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / (std::string(252, 'x') + ".png")).string()));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "its name is longer than 255 bytes")) << r.output;
+  r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "new\nline\x1b[31m.png").string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(says(r, "new\\x0aline\\x1b[31m.png")) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "new\nline\x1b[31m.png"));
+  EXPECT_EQ(illum("report ''").status, 2);
+  EXPECT_EQ(illum("bench " + kBox + " --json x.json --lights 2,").status, 2);
+}
+
 }  // namespace
 }  // namespace illum::test

@@ -115,7 +115,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
         make("missing-buffer", "nowhere.bin", [](json& j) { j["buffers"][0]["uri"] = "nowhere.bin"; }),
         make("garbage-data-uri", "Failed to decode", [](json& j) { j["buffers"][0]["uri"] = "data:application/octet-stream;base64,!!!"; }),
         make("missing-image", "nowhere.png': no such file", [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
-        make("accessor-past-its-view", "do not fit in bufferView", [](json& j) { j["accessors"][1]["count"] = 1000; }),
+        make("accessor-past-its-view", "do not fit in bufferView", [](json& j) { j["accessors"][0]["count"] = 1000; }),
         make("huge-count", "more would pass the limit of 16777216", [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
         make("negative-count", "accessors[0].count", [](json& j) { j["accessors"][0]["count"] = -1; }),
         make("view-past-its-buffer", "bufferView", [](json& j) { j["bufferViews"][0]["byteOffset"] = 1000000000; }),
@@ -163,8 +163,37 @@ const std::vector<HostileCase>& hostileGltfCases() {
         }),
         make("light-type-number", "lights[0].type must be a string", [](json& j) { withLight(j, {{"type", 3}}); }),
         make("translation-two", "nodes[1].translation must be an array of 3 numbers", [](json& j) { j["nodes"][1]["translation"] = {1, 2}; }),
-        // Cameras: a near plane with no depth precision left.
+        // Cameras: a near plane with no depth precision left; values finite in double, degenerate in float.
         make("camera-znear", "znear must be in [1e-6, 1e6]", [](json& j) { withCamera(j, 1e-8, 100.0); }),
+        make("camera-yfov", "yfov must be in [1e-4, 3.14]", [](json& j) {
+          withCamera(j, 0.1, 100.0);
+          j["cameras"][0]["perspective"]["yfov"] = 1e-50;
+        }),
+        make("camera-zero-scale", "the camera has no direction", [](json& j) {
+          withCamera(j, 0.1, 100.0);
+          j["nodes"].back()["scale"] = {0, 0, 0};
+        }),
+        make("matrix-overflow", "node 0: its transform is not finite in single precision", [](json& j) { j["nodes"][0]["matrix"][0] = 1e308; }),
+        // Counts and references checked before anything is read or reaches the GL.
+        make("normal-count-bomb", "NORMAL has a different count than POSITION", [](json& j) {
+          j["accessors"][1].erase("bufferView");
+          j["accessors"][1]["count"] = 1u << 28;
+        }),
+        make("texcoord-count-bomb", "TEXCOORD_0 has a different count than POSITION", [](json& j) {
+          j["accessors"][3].erase("bufferView");
+          j["accessors"][3]["count"] = 1u << 28;
+        }),
+        make("sampler-wrap", "samplers[0].wrapS: 12345 is not a glTF sampler value", [](json& j) { j["samplers"][0]["wrapS"] = 12345; }),
+        make("sampler-filter", "samplers[0].magFilter: 9984 is not a glTF sampler value", [](json& j) { j["samplers"][0]["magFilter"] = 9984; }),
+        make("missing-sampler", "refers to sampler 5, which does not exist", [](json& j) { j["textures"][0]["sampler"] = 5; }),
+        make("missing-normal-texture", "texture 7 does not exist", [](json& j) { j["materials"][0]["normalTexture"] = {{"index", 7}}; }),
+        make("missing-skin", "node 1 refers to a missing skin", [](json& j) { j["nodes"][1]["skin"] = 0; }),
+        make("node-light-not-object", "nodes[1].extensions.KHR_lights_punctual must be an object", [](json& j) {
+          withLight(j, {{"type", "point"}});
+          j["nodes"][1]["extensions"]["KHR_lights_punctual"] = "x";
+        }),
+        make("asset-version-number", "asset.version must be a string", [](json& j) { j["asset"]["version"] = 2; }),
+        raw("number-overflow", ".gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [1e309]}]})", "not valid JSON: number overflow"),
     };
   }();
   return cases;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 namespace illum::test {
 namespace {
@@ -92,6 +93,35 @@ TEST(HostileInputTest, FilesOutsideTheModelsFolderNeedUnconfined) {
   const auto file = mutatedBox("outside-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "../original/BoxTextured0.bin"; });
   EXPECT_NE(errorOf(file).find("outside the glTF file's folder"), std::string::npos) << errorOf(file);
   EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(), loadScene(original).triangleCount());
+}
+
+// A FIFO named by a URI blocked forever: inside the folder it is refused as not a file, outside it as
+// outside; neither is ever opened.
+TEST(HostileInputTest, UrisNamingFifosAreRefusedWithoutOpeningThem) {
+  const auto inside = mutatedBox("fifo-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "fifo.bin"; });
+  std::filesystem::remove(inside.parent_path() / "fifo.bin");
+  ASSERT_EQ(::mkfifo((inside.parent_path() / "fifo.bin").c_str(), 0600), 0);
+  EXPECT_NE(errorOf(inside).find("fifo.bin': not a regular file"), std::string::npos) << errorOf(inside);
+  const auto outside = mutatedBox("fifo-image", [](nlohmann::json& j) { j["images"][0]["uri"] = "../fifo-buffer/fifo.bin"; });
+  EXPECT_NE(errorOf(outside).find("is outside the glTF file's folder"), std::string::npos) << errorOf(outside);
+}
+
+// URIs resolve as RFC 3986 says (dot segments removed, so "sub/../x" needs no "sub"), against the folder
+// of the file itself when the glTF is reached through a symbolic link.
+TEST(HostileInputTest, UrisResolveLikeUrisAndAgainstALinkedFilesTarget) {
+  const auto dotted = mutatedBox("dot-segments", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "missing/../BoxTextured0.bin"; });
+  EXPECT_EQ(loadScene(dotted).triangleCount(), 12u);
+  const auto dir = hostileBase().parent_path().parent_path() / "linked";
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / "box.gltf");
+  std::filesystem::create_symlink(hostileBase(), dir / "box.gltf");
+  EXPECT_EQ(loadScene(dir / "box.gltf").triangleCount(), 12u);
+}
+
+// A zero (or denormal) scale hides a node, as glTF animations use it; its normals would have been NaN.
+TEST(HostileInputTest, ANodeWithASingularTransformIsNotDrawn) {
+  const Scene scene = loadScene(mutatedBox("zero-scale", [](nlohmann::json& j) { j["nodes"][1]["scale"] = {1, 1e-39, 1}; }));
+  EXPECT_TRUE(scene.instances.empty());
 }
 
 // The texel, vertex, triangle and byte budgets are per scene: the last unit that fits, then one more.

@@ -58,6 +58,9 @@ const BadCase kBad[] = {
     {"sunrise", R"({"sun": {"sunrise": [0, 0, 0]}})", "sun.sunrise: must not be zero"},
     {"sunparallel", R"({"sun": {"axis": [0, 0, 1], "sunrise": [0, 0, -1]}})", "sun.sunrise: must not be parallel to the axis"},
     {"outside", R"({"objects": [{"gltf": "../elsewhere/x.gltf"}]})", "objects[0].gltf: '../elsewhere/x.gltf' is outside the scene file's folder"},
+    {"nulkey", "{\"a\\u0000b\": 1}", "a\\x00b: unknown key"},  // the NUL no longer cuts the message short
+    {"nulpath", R"({"objects": [{"gltf": "x.gltf\u0000y"}]})", "the path holds a NUL byte"},
+    {"overflow", R"({"time": 1e309})", "not valid JSON: number overflow"},
     // Bombs: bounded from the counts, before generating or building anything.
     {"grid", R"({"lights": [{"generate": "grid", "count": 1048576}]})", "generated lights: 1099511627776 more would pass the limit of 65536"},
     {"generators", R"({"lights": [{"generate": "random", "count": 40000}, {"generate": "random", "count": 40000}]})",

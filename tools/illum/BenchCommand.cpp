@@ -10,7 +10,6 @@
 #include "util/OutputFiles.hpp"
 
 #include <spawn.h>
-#include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,11 +17,15 @@ namespace illum::cli {
 
 namespace {
 
+// "a,b,c" -> {a, b, c}; an empty item ("2," or "2,,3") stays, and is refused by its parser.
 std::vector<std::string> list(const std::string& text) {
   std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
-  return out;
+  for (std::size_t start = 0;; ) {
+    const auto comma = text.find(',', start);
+    out.push_back(text.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
 }
 
 template <class T, class F>
@@ -91,11 +94,11 @@ int benchCommand(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> files = {*json};
   if (md) files.push_back(*md);
   if (png) files.push_back(*png);
-  for (const auto& file : files) OutputFiles().check(file);  // before the configurations run, which takes minutes
+  OutputFiles outputs;
+  for (const auto& file : files) outputs.plan(file);  // before the configurations run, which takes minutes
 
   const Scene scene = loadScene(a);
-  OutputFiles outputs(scene.inputs);
-  for (const auto& file : files) outputs.check(file);
+  outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   const nlohmann::json results = bench::run(scene, o, context->renderer());
   const auto jsonTemp = outputs.write(*json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -42,13 +42,13 @@ int renderCommand(const std::vector<std::string>& args) {
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
   std::vector<std::filesystem::path> files;
   for (int f = 0; f < count; ++f) files.push_back(frameFile(output, f, count));
-  for (const auto& file : files) OutputFiles().check(file);  // before the work, which may be long
+  OutputFiles outputs;
+  for (const auto& file : files) outputs.plan(file);  // before the work, which may be long
 
   Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
   if (scene.lights.empty()) log::warn("{}: the scene has no lights; only emissive and ambient light it", scene.source);
-  OutputFiles outputs(scene.inputs);
-  for (const auto& file : files) outputs.check(file);
+  outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   Renderer renderer(scene, settings);
   for (int f = 0; f < count; ++f) {

@@ -12,7 +12,7 @@ namespace illum::cli {
 
 int reportCommand(const std::vector<std::string>& args) {
   const Arguments a(args, {"--samples", "--context"}, {});
-  if (a.positional().size() != 1) throw UsageError("report takes one OUT_DIR");
+  if (a.positional().size() != 1 || a.positional()[0].empty()) throw UsageError("report takes one OUT_DIR");
   const std::filesystem::path samples = a.value("--samples").value_or("samples");
   const auto model = samples / "models/Duck/glTF/Duck.gltf", sun = samples / "sun.scene.json";
   for (const auto& file : {model, sun})

@@ -25,12 +25,13 @@ int viewCommand(const std::vector<std::string>& args) {
       throw UsageError("--screenshot must name a .png or .exr file, not '" + *shot + "'");
     if (file.extension() == ".exr" && settings.gbufferView())
       throw UsageError("--view " + std::string(toString(settings.view)) + " is not radiance: write it to a .png");
-    OutputFiles().check(file);  // before the window opens
     options.screenshot = file;
   }
+  OutputFiles planned;
+  if (options.screenshot) planned.plan(*options.screenshot);  // before the window opens
   Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
-  if (options.screenshot) OutputFiles(scene.inputs).check(*options.screenshot);
+  planned.protect(scene.inputs);
   viewer::run(scene, settings, options);
   return 0;
 }

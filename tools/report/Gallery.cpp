@@ -14,14 +14,24 @@ Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
   // The folders it makes go again if the report fails (only when empty: nothing else is ever removed).
   for (auto dir = outDir_ / "report"; !dir.empty() && !std::filesystem::exists(dir); dir = dir.parent_path())
     createdDirs_.push_back(dir);
-  std::error_code ec;
-  std::filesystem::create_directories(outDir_ / "report", ec);
-  if (ec) throw Error("cannot create '" + (outDir_ / "report").string() + "': " + ec.message());
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(outDir_ / "report", ec);
+    if (ec) throw Error("cannot create '" + (outDir_ / "report").string() + "': " + ec.message());
+    outputs_.plan(outDir_ / "report.md");  // before the images, which take a while
+  } catch (const Error&) {
+    removeCreatedDirs();
+    throw;
+  }
 }
 
 Gallery::~Gallery() {
   if (saved_) return;
   outputs_.discard();
+  removeCreatedDirs();
+}
+
+void Gallery::removeCreatedDirs() const {
   std::error_code ec;
   for (const auto& dir : createdDirs_) std::filesystem::remove(dir, ec);
 }

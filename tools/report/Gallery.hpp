@@ -38,6 +38,7 @@ public:
   void save();  // writes report.md and commits every file
 
 private:
+  void removeCreatedDirs() const;
   std::filesystem::path outDir_;
   std::vector<std::string> written_;
   OutputFiles outputs_;
