@@ -108,7 +108,7 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
       continue;
     const std::string uri = buffer["uri"].get<std::string>();
     if (uri.rfind("data:", 0) == 0) continue;
-    bufferBytes_[canonicalPath(gltf.parent_path() / decodeUri(uri))] = buffer["byteLength"].get<std::uint64_t>();
+    bufferBytes_[canonicalPath(folder_ / decodeUri(uri))] = buffer["byteLength"].get<std::uint64_t>();
   }
 }
 
