@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace illum::test {
 
@@ -22,7 +23,13 @@ std::string readAll(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void writeAll(const fs::path& file, const std::string& bytes) { std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }
+// Written beside and renamed into place: ctest runs test processes side by side, and one must never read
+// a file another is rewriting.
+void writeAll(const fs::path& file, const std::string& bytes) {
+  const fs::path temp = file.string() + ".tmp" + std::to_string(::getpid());
+  std::ofstream(temp, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  fs::rename(temp, file);
+}
 
 void fill(std::string& buffer, std::size_t offset, std::size_t length, const void* value, std::size_t size) {
   for (std::size_t at = offset; at + size <= offset + length; at += size) std::memcpy(buffer.data() + at, value, size);
@@ -55,7 +62,7 @@ fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& e
   std::string buffer = readAll(source / "BoxTextured0.bin");
   if (bytes) bytes(buffer);
   writeAll(dir / "BoxTextured0.bin", buffer);
-  fs::copy_file(source / "CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+  writeAll(dir / "CesiumLogoFlat.png", readAll(source / "CesiumLogoFlat.png"));
   writeAll(dir / "huge.png", pngHeader(20000, 100));
   const fs::path file = dir / (name + ".gltf");
   std::string text = gltf.dump(1);
