@@ -275,5 +275,20 @@ TEST(HostileCliTest, LongAndOddOutputNamesAreWrittenAndLoggedSafely) {
   EXPECT_EQ(illum("bench " + kBox + " --json x.json --lights 2,").status, 2);
 }
 
+// std::bad_alloc reached the user bare. A scene within every bound (four 1024-ring spheres, 745 MB here)
+// under an 800 MB address-space limit (the libraries take about 600 MB of it) runs out of memory.
+TEST(HostileCliTest, RunningOutOfMemoryIsAnErrorNotACrash) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit leaves";
+#endif
+  const auto dir = scratch("memory");
+  std::string objects;
+  for (int i = 0; i < 4; ++i) objects += std::string(i ? ", " : "") + R"({"shape": "sphere", "rings": 1024})";
+  write(dir / "big.scene.json", R"({"objects": [)" + objects + "]}");
+  const Outcome r = run("ulimit -v 800000; " + std::string(ILLUM_BINARY) + " 2>&1 info " + quote((dir / "big.scene.json").string()));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(says(r, "out of memory running 'info'")) << r.output;
+}
+
 }  // namespace
 }  // namespace illum::test
