@@ -38,23 +38,22 @@ nlohmann::json parseStrictJson(const std::string& text) {
     throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(limits::kJsonBytes));
   checkDepth(text);
   std::vector<std::set<std::string>> keys;  // of each open object (and an empty set per open array)
+  const json::parser_callback_t noKeyTwice = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: keys.emplace_back(); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: keys.pop_back(); break;
+      case json::parse_event_t::key:
+        if (!keys.back().insert(parsed.get<std::string>()).second)
+          throw Error("key \"" + parsed.get<std::string>() + "\" is given twice in one object");
+        break;
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  };
   try {
-    return json::parse(
-      text,
-      [&](int, json::parse_event_t event, json& parsed) {
-        switch (event) {
-          case json::parse_event_t::object_start:
-          case json::parse_event_t::array_start: keys.emplace_back(); break;
-          case json::parse_event_t::object_end:
-          case json::parse_event_t::array_end: keys.pop_back(); break;
-          case json::parse_event_t::key:
-            if (!keys.back().insert(parsed.get<std::string>()).second)
-              throw Error("key \"" + parsed.get<std::string>() + "\" is given twice in one object");
-            break;
-          case json::parse_event_t::value: break;
-        }
-        return true;
-      });
+    return json::parse(text, noKeyTwice);
   } catch (const json::exception& e) {
     const std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, ..."
     throw Error("not valid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
