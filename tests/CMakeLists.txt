@@ -10,7 +10,7 @@ endif()
 add_test(NAME SharedAssetsPresent COMMAND ${CMAKE_COMMAND} -E cat "${ILLUM_ASSETS}/MANIFEST.tsv")
 set_tests_properties(SharedAssetsPresent PROPERTIES PASS_REGULAR_EXPRESSION "gltf/Box")
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC

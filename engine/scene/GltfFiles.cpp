@@ -46,11 +46,7 @@ bool readFile(std::vector<unsigned char>* out, std::string* err, const std::stri
   } catch (const std::exception& e) {
     problem = e.what();
   }
-  if (!problem.empty()) {
-    if (err) *err += problem + "\n";
-    files.refuse(problem);
-    return false;
-  }
+  if (!problem.empty()) return files.refuse(problem, err);
   files.inputs().push_back(canonicalPath(path));
   return true;
 }
@@ -76,11 +72,7 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
     } catch (const std::exception& e) {
       why = e.what();
     }
-    if (!why.empty()) {
-      if (err) *err += why + "\n";
-      files.refuse(why);
-      return false;
-    }
+    if (!why.empty()) return files.refuse(why, err);
   }
   return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
 }
@@ -130,8 +122,10 @@ std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) con
   return why.empty() ? why : "cannot read '" + path + "': " + why;
 }
 
-void GltfFiles::refuse(const std::string& why) {
+bool GltfFiles::refuse(const std::string& why, std::string* err) {
+  if (err) *err += why + "\n";
   if (refusal_.empty()) refusal_ = why;
+  return false;
 }
 
 void GltfFiles::install(tinygltf::TinyGLTF& loader) {

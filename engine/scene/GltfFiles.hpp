@@ -28,9 +28,10 @@ public:
 
   // Why `path` may not be read (empty if it may); sets `size`.
   std::string problem(const std::string& path, std::uint64_t& size) const;
-  // The first file or image refused: tinygltf turns a refused image into a warning, and the loader
-  // reports it as the error it is.
-  void refuse(const std::string& why);
+  // Adds `why` to tinygltf's message and returns false (a callback's answer). The first file or image
+  // refused is kept: tinygltf turns a refused image into a warning, and the loader reports it as the
+  // error it is.
+  bool refuse(const std::string& why, std::string* err);
   const std::string& refusal() const { return refusal_; }
   SceneBudget& budget() { return budget_; }
   std::vector<std::filesystem::path>& inputs() { return inputs_; }

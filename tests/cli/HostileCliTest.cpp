@@ -3,6 +3,7 @@
 // half way, absurd numbers, and names and files of every kind.
 #include "image/Image.hpp"
 #include "support/Cli.hpp"
+#include "support/Files.hpp"
 #include "support/Hostile.hpp"
 #include "support/Models.hpp"
 
@@ -22,18 +23,7 @@ const std::string kBox = quote(asset("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
 const std::string kTinyBench = " --techniques forward --lights 2 --sizes 16x16 --frames 1 --warmup 0";
 
-// A fresh folder for one test.
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::path(ILLUM_TEST_OUTPUT) / "hostile-cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+fs::path scratch(const std::string& name) { return freshFolder(fs::path("hostile-cli") / name); }
 
 void write(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
 

@@ -1,5 +1,6 @@
 #include "support/Hostile.hpp"
 
+#include "support/Files.hpp"
 #include "support/Models.hpp"
 
 #include <cstring>
@@ -18,10 +19,7 @@ namespace {
 
 const fs::path kDir = fs::path(ILLUM_TEST_OUTPUT) / "hostile";
 
-std::string readAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+std::string readAll(const fs::path& file) { return contents(file); }
 
 // Written beside and renamed into place: ctest runs test processes side by side, and one must never read
 // a file another is rewriting.
@@ -74,6 +72,14 @@ fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& e
 
 namespace {
 
+
+// Accessor `index` asks for `count` zeros (no bufferView: zero-filled, glTF 3.6.2.3).
+std::function<void(json&)> zeroFilled(int index, std::uint64_t count) {
+  return [=](json& j) {
+    j["accessors"][index].erase("bufferView");
+    j["accessors"][index]["count"] = count;
+  };
+}
 
 void withLight(json& j, const json& light) {
   j["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -133,13 +139,9 @@ const std::vector<HostileCase>& hostileGltfCases() {
         // Bombs: a few hundred bytes that ask for gigabytes, refused from the counts before allocating.
         make("deep-extras", "nested deeper than 64", [](json& j) { j["asset"]["extras"] = nested(); }),
         make("deep-material-extras", "nested deeper than 64", [](json& j) { j["materials"][0]["extras"] = nested(); }),
-        make("zero-filled-accessor", "limit of 16777216", [](json& j) {
-          j["accessors"][2].erase("bufferView");
-          j["accessors"][2]["count"] = 1u << 26;
-        }),
+        make("zero-filled-accessor", "limit of 16777216", zeroFilled(2, 1u << 26)),
         make("sparse-accessor", "limit of 16777216", [](json& j) {
-          j["accessors"][2].erase("bufferView");
-          j["accessors"][2]["count"] = 1u << 28;
+          zeroFilled(2, 1u << 28)(j);
           j["accessors"][2]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}, {"values", {{"bufferView", 0}}}};
         }),
         make("huge-image", "over the limit of 16384 texels a side", [](json& j) { j["images"][0]["uri"] = "huge.png"; }),
@@ -182,14 +184,8 @@ const std::vector<HostileCase>& hostileGltfCases() {
         }),
         make("matrix-overflow", "node 0: its transform is not finite in single precision", [](json& j) { j["nodes"][0]["matrix"][0] = 1e308; }),
         // Counts and references checked before anything is read or reaches the GL.
-        make("normal-count-bomb", "NORMAL has a different count than POSITION", [](json& j) {
-          j["accessors"][1].erase("bufferView");
-          j["accessors"][1]["count"] = 1u << 28;
-        }),
-        make("texcoord-count-bomb", "TEXCOORD_0 has a different count than POSITION", [](json& j) {
-          j["accessors"][3].erase("bufferView");
-          j["accessors"][3]["count"] = 1u << 28;
-        }),
+        make("normal-count-bomb", "NORMAL has a different count than POSITION", zeroFilled(1, 1u << 28)),
+        make("texcoord-count-bomb", "TEXCOORD_0 has a different count than POSITION", zeroFilled(3, 1u << 28)),
         make("sampler-wrap", "samplers[0].wrapS: 12345 is not a glTF sampler value", [](json& j) { j["samplers"][0]["wrapS"] = 12345; }),
         make("sampler-filter", "samplers[0].magFilter: 9984 is not a glTF sampler value", [](json& j) { j["samplers"][0]["magFilter"] = 9984; }),
         make("missing-sampler", "refers to sampler 5, which does not exist", [](json& j) { j["textures"][0]["sampler"] = 5; }),

@@ -1,5 +1,6 @@
 // OutputFiles, the one way illum writes a file: checked targets, exclusive temporary files beside them,
 // and a commit that renames them all, or nothing left at all.
+#include "support/Files.hpp"
 #include "util/Errors.hpp"
 #include "util/OutputFiles.hpp"
 
@@ -12,17 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path folder(const std::string& name) {
-  const auto dir = fs::path(ILLUM_TEST_OUTPUT) / "output-files" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test::contents;
 
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+fs::path folder(const std::string& name) { return test::freshFolder(fs::path("output-files") / name); }
 
 std::size_t entries(const fs::path& dir) { return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {})); }
 
