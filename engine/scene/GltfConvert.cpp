@@ -6,9 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <algorithm>
 #include <numbers>
-#include <set>
-#include <tuple>
 #include <tiny_gltf.h>
 
 namespace illum {
@@ -106,10 +105,14 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
       const auto& s = model.samplers[t.sampler];
       const std::string where = "samplers[" + std::to_string(t.sampler) + "].";
       // Only glTF's enumerants reach the GL (another is a GL error, and an undefined texture).
-      const std::set<int> mags = {-1, 9728, 9729}, mins = {-1, 9728, 9729, 9984, 9985, 9986, 9987}, wraps = {33071, 33648, 10497};
-      for (const auto& [key, value, allowed] : {std::tuple{"magFilter", s.magFilter, &mags}, std::tuple{"minFilter", s.minFilter, &mins},
-                                                std::tuple{"wrapS", s.wrapS, &wraps}, std::tuple{"wrapT", s.wrapT, &wraps}})
-        if (!allowed->count(value)) throw Error(where + key + ": " + std::to_string(value) + " is not a glTF sampler value");
+      auto check = [&](const char* key, int value, std::initializer_list<int> allowed) {
+        if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
+          throw Error(where + key + ": " + std::to_string(value) + " is not a glTF sampler value");
+      };
+      check("magFilter", s.magFilter, {-1, 9728, 9729});  // -1: not given
+      check("minFilter", s.minFilter, {-1, 9728, 9729, 9984, 9985, 9986, 9987});
+      check("wrapS", s.wrapS, {33071, 33648, 10497});
+      check("wrapT", s.wrapT, {33071, 33648, 10497});
       image.minFilter = s.minFilter > 0 ? s.minFilter : 0;
       image.magFilter = s.magFilter > 0 ? s.magFilter : 0;
       image.wrapS = s.wrapS, image.wrapT = s.wrapT;

@@ -1,6 +1,7 @@
 #include "scene/GltfFiles.hpp"
 
 #include "scene/InputFile.hpp"
+#include "util/Paths.hpp"
 #include "util/Errors.hpp"
 
 #include <cstring>
@@ -107,12 +108,9 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
 std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) const {
   if (path.find('\0') != std::string::npos) return "a URI decodes to a path holding a NUL byte ('" + path.substr(0, path.find('\0')) + "...')";
   const fs::path file = canonicalPath(path);
-  if (confine_) {
-    const fs::path relative = file.lexically_relative(folder_);
-    if (relative.empty() || *relative.begin() == "..")
-      return "'" + path + "' is outside the glTF file's folder '" + folder_.string() +
+  if (confine_ && !isInside(file, folder_))
+    return "'" + path + "' is outside the glTF file's folder '" + folder_.string() +
              "' (illum reads a glTF's buffers and images only from its folder; --unconfined lifts this)";
-  }
   std::string why = inputFileProblem(file, limits::kFileBytes, size);
   if (why.empty()) {
     const auto it = bufferBytes_.find(file);

@@ -8,6 +8,7 @@
 #include "scene/PrimitiveBuilder.hpp"
 #include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
+#include "util/Paths.hpp"
 #include "util/Log.hpp"
 
 #include <cmath>
@@ -89,9 +90,8 @@ std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
 
 // Vertices and triangles are charged from the accessors' counts before anything is read.
 void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions, SceneBudget& budget) {
-  const auto count = [&](int accessor) { return countOf(model, accessor); };
-  budget.vertices(count(positions), "vertices");
-  const std::uint64_t corners = prim.indices >= 0 ? count(prim.indices) : count(positions);
+  budget.vertices(countOf(model, positions), "vertices");
+  const std::uint64_t corners = countOf(model, prim.indices >= 0 ? prim.indices : positions);
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
 }
 

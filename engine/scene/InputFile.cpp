@@ -31,10 +31,4 @@ std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBy
   return bytes;
 }
 
-std::filesystem::path canonicalPath(const std::filesystem::path& file) {
-  std::error_code ec;
-  const std::filesystem::path c = std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
-  return ec ? file.lexically_normal() : c;
-}
-
 }  // namespace illum

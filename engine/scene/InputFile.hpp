@@ -13,7 +13,4 @@ std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBy
 // Why `file` cannot be read as an input (as above), or empty when it can; `size` gets its size.
 std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t maxBytes, std::uint64_t& size);
 
-// `file` absolute, with symbolic links and dot segments resolved as far as it exists.
-std::filesystem::path canonicalPath(const std::filesystem::path& file);
-
 }  // namespace illum

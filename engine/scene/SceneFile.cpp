@@ -6,6 +6,7 @@
 #include "scene/Shapes.hpp"
 #include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
+#include "util/Paths.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
@@ -90,11 +91,8 @@ struct SceneFileLoad {
 
 const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file, SceneFileLoad& state) {
   const std::filesystem::path path = canonicalPath(state.dir / file);
-  if (state.load.options.confine) {
-    const auto relative = path.lexically_relative(state.dir);
-    if (relative.empty() || *relative.begin() == "..")
-      o.fail("gltf", "'" + file + "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
-  }
+  if (state.load.options.confine && !isInside(path, state.dir))
+    o.fail("gltf", "'" + file + "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
   if (auto it = state.gltfs.find(path); it != state.gltfs.end()) return it->second;
   try {
     return state.gltfs[path] = append(scene, loadGltf(state.dir / file, state.load));

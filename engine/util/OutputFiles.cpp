@@ -1,6 +1,7 @@
 #include "util/OutputFiles.hpp"
 
 #include "util/Errors.hpp"
+#include "util/Paths.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -20,11 +21,7 @@ namespace {
 
 constexpr std::size_t kLongestName = 255;  // NAME_MAX of Linux file systems
 
-fs::path resolved(const fs::path& target) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(target, ec), ec);
-  return ec ? target.lexically_normal() : p;
-}
+
 
 }  // namespace
 
@@ -56,20 +53,17 @@ void OutputFiles::check(const fs::path& target) const {
 
 void OutputFiles::plan(const fs::path& target) {
   check(target);
-  for (const auto& other : planned_)
-    if (resolved(other) == resolved(target)) refuse(target, "it is named twice (as '" + other.string() + "')");
-  planned_.push_back(target);
+  if (!planned_.insert(canonicalPath(target)).second) refuse(target, "it is named twice");
 }
 
 void OutputFiles::protect(const std::vector<fs::path>& inputs) {
   inputs_.insert(inputs_.end(), inputs.begin(), inputs.end());
-  for (const auto& target : planned_) check(target);
+  for (const auto& target : planned_) check(target);  // canonical: the same files
 }
 
 std::pair<int, fs::path> OutputFiles::create(const fs::path& target) {
   check(target);
-  for (const auto& [temp, other] : pending_)
-    if (resolved(other) == resolved(target)) refuse(target, "it is written twice");
+  if (!written_.insert(canonicalPath(target)).second) refuse(target, "it is written twice");
   // .STEM.illum-XXXXXX.EXT, the stem shortened if the name would pass the longest a folder allows.
   const std::string extension = target.extension().string(), suffix = ".illum-XXXXXX" + extension;
   const std::string stem = target.stem().string().substr(0, kLongestName - 1 - suffix.size());

@@ -1,5 +1,6 @@
 #pragma once
 #include <filesystem>
+#include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -40,7 +41,8 @@ public:
 
 private:
   std::pair<int, std::filesystem::path> create(const std::filesystem::path& target);
-  std::vector<std::filesystem::path> inputs_, planned_;
+  std::vector<std::filesystem::path> inputs_;
+  std::set<std::filesystem::path> planned_, written_;  // canonical
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;  // temporary, target
 };
 

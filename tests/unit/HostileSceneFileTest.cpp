@@ -1,6 +1,7 @@
 // Scene files as an attacker writes them, beyond the table of bad keys in SceneFileTest: JSON too deep
 // to parse safely, files that are not files, a glTF repeated to fill the memory.
 #include "scene/SceneFile.hpp"
+#include "scene/StrictJson.hpp"
 #include "support/Hostile.hpp"
 #include "util/Errors.hpp"
 
@@ -45,9 +46,18 @@ TEST(HostileSceneFileTest, JsonNestedTooDeepIsRefusedBeforeParsing) {
   const std::string what = failure(including);
   EXPECT_NE(what.find("including.scene.json: objects[0].gltf:"), std::string::npos) << what;
   EXPECT_NE(what.find("deep-asset.gltf: JSON nested deeper than 64 levels"), std::string::npos) << what;
-  // 64 levels are fine.
-  const auto ok = write(folder() / "nested64.scene.json", R"({"objects": [], "ambient": [0, 0, 0]})");
-  EXPECT_EQ(failure(ok), "(loaded)");
+}
+
+// The bound is exact: 64 levels parse, 65 do not (brackets inside strings do not count).
+TEST(HostileSceneFileTest, SixtyFourLevelsOfJsonParse) {
+  const auto nested = [](int depth) { return std::string(depth, '[') + "\"[[{{\"" + std::string(depth, ']'); };
+  EXPECT_EQ(parseStrictJson(nested(64))[0].size(), 1u);
+  try {
+    parseStrictJson(nested(65));
+    ADD_FAILURE() << "65 levels parsed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos) << e.what();
+  }
 }
 
 // A FIFO blocked forever, a directory gave "basic_filebuf::underflow"; a huge file was read whole.

@@ -1,0 +1,20 @@
+#pragma once
+#include <filesystem>
+
+namespace illum {
+
+// `file` absolute, with symbolic links and dot segments resolved as far as it exists (the rest lexically,
+// as RFC 3986 removes dot segments).
+inline std::filesystem::path canonicalPath(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::path c = std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
+  return ec ? file.lexically_normal() : c;
+}
+
+// Whether canonical `file` lies in canonical `folder` or below it.
+inline bool isInside(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  const std::filesystem::path relative = file.lexically_relative(folder);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+}  // namespace illum
