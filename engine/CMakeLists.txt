@@ -6,12 +6,14 @@ add_library(illum_engine STATIC
   scene/Light.cpp scene/Material.cpp scene/Shapes.cpp scene/Sun.cpp scene/Animation.cpp scene/LightGenerator.cpp scene/JsonReader.cpp scene/SceneFile.cpp scene/Camera.cpp scene/Scene.cpp
   scene/SceneLimits.cpp scene/StrictJson.cpp scene/InputFile.cpp
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
-  render/GBufferLayout.cpp render/RenderSettings.cpp render/ShaderLibrary.cpp render/FrameTargets.cpp
-  render/GpuScene.cpp render/LightList.cpp render/VolumeMeshes.cpp render/Renderer.cpp
+  gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
+  frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
+  render/FramePaths.cpp render/Renderer.cpp
   image/Image.cpp image/ImageMetrics.cpp
-  ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/SceneDraw.cpp ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/DeferredLighting.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/FullscreenLightingPass.cpp ${CMAKE_SOURCE_DIR}/passes/TiledLightingPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp
+  ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/ForwardGouraudPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
   ${CMAKE_SOURCE_DIR}/passes/DebugViewPass.cpp)
 

@@ -1,32 +1,36 @@
 #include "passes/DebugViewPass.hpp"
 
-#include "gl/Debug.hpp"
-#include "gl/RenderState.hpp"
+#include "shared/bindings.h"
 
 #include <algorithm>
 
 namespace illum {
 
 namespace {
-// VIEW_* in debug_view.frag.
 int shaderView(View v) {
   switch (v) {
-    case View::Albedo: return 0;
-    case View::Normal: return 1;
-    case View::Depth: return 2;
-    case View::Position: return 3;
-    case View::Material: return 4;
-    default: return 5;  // light count
+    case View::Albedo: return DEBUG_VIEW_ALBEDO;
+    case View::Normal: return DEBUG_VIEW_NORMAL;
+    case View::Depth: return DEBUG_VIEW_DEPTH;
+    case View::Position: return DEBUG_VIEW_POSITION;
+    case View::Material: return DEBUG_VIEW_MATERIAL;
+    default: return DEBUG_VIEW_LIGHT_COUNT;
   }
 }
 }  // namespace
 
+void DebugViewPass::declare(const FrameSetup& setup, PassBuilder& io) const {
+  for (const auto& c : setup.layout.channels) io.read(resource::gbuffer(c.name));
+  io.read(resource::kDepth);
+  if (setup.settings.view == View::LightCount) io.read(resource::kHdr);
+  io.createTexture(resource::kLdr, GL_RGBA8);
+}
+
 void DebugViewPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("DebugViewPass");
-  frame.targets.ldrFbo.bind();
+  frame.target({resource::kLdr}).bind();
   gl::RenderState{}.apply();
   frame.bindGBuffer();
-  frame.targets.hdr.bind(8);
+  if (frame.settings.view == View::LightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
   const auto& program = frame.shaders.program("fullscreen.vert", "debug_view.frag");
   program.use();
   program.set("uView", shaderView(frame.settings.view));

@@ -1,12 +1,15 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// gbuffer | hdr -> ldr: one G-buffer channel as colours, or the lights-per-pixel heat map.
-class DebugViewPass {
+// gbuffer (| hdr) -> ldr: one G-buffer channel as colours, or, in the light-count view, the HDR target's
+// count of lights per pixel as a heat map.
+class DebugViewPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "DebugViewPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

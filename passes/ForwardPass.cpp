@@ -1,17 +1,26 @@
 #include "passes/ForwardPass.hpp"
 
-#include "gl/RenderState.hpp"
+#include "passes/SceneDraw.hpp"
 
 namespace illum {
 
+void declareForward(const FrameSetup& setup, PassBuilder& io) {
+  io.read(resource::kScene);
+  io.read(resource::kLights);
+  io.createTexture(resource::kHdr, setup.settings.hdrFormat);
+  io.createTexture(resource::kDepth, setup.layout.depthFormat);
+  io.read(resource::kDepth);  // its own depth test
+}
+
 void drawForward(const FrameContext& frame, const gl::Program& program) {
-  frame.targets.hdrFbo.bind();
+  const gl::Framebuffer& target = frame.target({resource::kHdr}, resource::kDepth);
+  target.bind();
   gl::RenderState{.depthTest = true, .depthFunc = GL_LESS, .depthWrite = true}.apply();
-  glClearNamedFramebufferfv(frame.targets.hdrFbo.id(), GL_COLOR, 0, &frame.background.r);
-  glClearNamedFramebufferfi(frame.targets.hdrFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  frame.lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
+  glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &frame.background.r);
+  glClearNamedFramebufferfi(target.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  frame.bindLights();
   program.set("uLightCount", frame.lights.size());
-  frame.scene.draw(program, frame.view, frame.settings.modelViewNormals);
+  drawScene(frame, program);
 }
 
 }  // namespace illum

@@ -1,13 +1,11 @@
 #include "passes/ForwardPhongPass.hpp"
 
-#include "gl/Debug.hpp"
 #include "passes/ForwardPass.hpp"
 
 namespace illum {
 
-void ForwardPhongPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("ForwardPhongPass");
-  drawForward(frame, frame.shaders.program("mesh.vert", "forward_phong.frag"));
-}
+void ForwardPhongPass::declare(const FrameSetup& setup, PassBuilder& io) const { declareForward(setup, io); }
+
+void ForwardPhongPass::execute(const FrameContext& frame) { drawForward(frame, frame.shaders.program("mesh.vert", "forward_phong.frag")); }
 
 }  // namespace illum

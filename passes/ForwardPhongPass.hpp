@@ -1,13 +1,15 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// scene -> hdr: per-pixel shading of the same formulas, every light in one loop per fragment.
+// scene + lights -> hdr: per-pixel shading of the same formulas, every light in one loop per fragment.
 // The reference that proves the deferred image right (and what a beginner would write).
-class ForwardPhongPass {
+class ForwardPhongPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "ForwardPhongPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

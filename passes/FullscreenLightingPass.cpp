@@ -1,12 +1,13 @@
 #include "passes/FullscreenLightingPass.hpp"
 
-#include "gl/Debug.hpp"
+#include "passes/DeferredLighting.hpp"
 
 namespace illum {
 
+void FullscreenLightingPass::declare(const FrameSetup& setup, PassBuilder& io) const { declareDeferredLighting(setup, io); }
+
 void FullscreenLightingPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("FullscreenLightingPass");
-  frame.beginLighting().apply();
+  beginDeferredLighting(frame).apply();
   const auto& program = frame.shaders.program("fullscreen.vert", "lighting_all.frag", frame.viewDefines());
   program.set("uLightCount", frame.lights.size());
   program.use();

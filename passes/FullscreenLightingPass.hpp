@@ -1,12 +1,14 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// gbuffer -> hdr with --lighting fullscreen: one fullscreen pass, every light at every pixel.
-class FullscreenLightingPass {
+// gbuffer + lights -> hdr with --lighting fullscreen: one fullscreen pass, every light at every pixel.
+class FullscreenLightingPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "FullscreenLightingPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

@@ -1,19 +1,26 @@
 #include "passes/GBufferPass.hpp"
 
-#include "gl/Debug.hpp"
-#include "gl/RenderState.hpp"
+#include "passes/SceneDraw.hpp"
 
 namespace illum {
 
+void GBufferPass::declare(const FrameSetup& setup, PassBuilder& io) const {
+  io.read(resource::kScene);
+  for (const auto& c : setup.layout.channels) io.createTexture(resource::gbuffer(c.name), c.format);
+  io.createTexture(resource::kDepth, setup.layout.depthFormat);
+  io.read(resource::kDepth);  // its own depth test
+}
+
 void GBufferPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("GBufferPass");
-  frame.targets.gbufferFbo.bind();
+  std::vector<std::string> channels;
+  for (const auto& c : frame.layout.channels) channels.push_back(resource::gbuffer(c.name));
+  const gl::Framebuffer& target = frame.target(channels, resource::kDepth);
+  target.bind();
   gl::RenderState{.depthTest = true, .depthFunc = GL_LESS, .depthWrite = true}.apply();
   const float zero[4] = {0, 0, 0, 0};
-  for (std::size_t i = 0; i < frame.targets.gbuffer.size(); ++i)
-    glClearNamedFramebufferfv(frame.targets.gbufferFbo.id(), GL_COLOR, static_cast<GLint>(i), zero);
-  glClearNamedFramebufferfi(frame.targets.gbufferFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  frame.scene.draw(frame.shaders.program("mesh.vert", "gbuffer.frag"), frame.view, frame.settings.modelViewNormals);
+  for (std::size_t i = 0; i < channels.size(); ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, static_cast<GLint>(i), zero);
+  glClearNamedFramebufferfi(target.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  drawScene(frame, frame.shaders.program("mesh.vert", "gbuffer.frag"));
 }
 
 }  // namespace illum

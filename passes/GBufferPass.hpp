@@ -1,12 +1,14 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// Scene geometry -> gbuffer.{albedo, normal, specular, ambient, emissive, position} + depth.
-class GBufferPass {
+// scene -> gbuffer.{albedo, normal, specular, ambient, emissive, position} (the layout's channels) + depth.
+class GBufferPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "GBufferPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

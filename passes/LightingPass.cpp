@@ -1,19 +1,18 @@
 #include "passes/LightingPass.hpp"
 
-#include "gl/Debug.hpp"
-#include "gl/RenderState.hpp"
+#include "passes/DeferredLighting.hpp"
+#include "shared/bindings.h"
 
 namespace illum {
 
-namespace {
-constexpr int kFullscreen = 0, kSphere = 1, kCone = 2;  // VOLUME_* in light_volume.vert
-}
-
-LightingPass::LightingPass() : sphere_(unitSphereVolume(kLightSphereSubdivisions)), cone_(unitConeVolume(kLightConeSegments)) {}
+void LightingPass::declare(const FrameSetup& setup, PassBuilder& io) const { declareDeferredLighting(setup, io); }
 
 void LightingPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("LightingPass");
-  gl::RenderState state = frame.beginLighting();
+  if (!sphere_) {
+    sphere_.emplace(unitSphereVolume(kLightSphereSubdivisions));
+    cone_.emplace(unitConeVolume(kLightConeSegments));
+  }
+  gl::RenderState state = beginDeferredLighting(frame);
   if (frame.settings.view != View::LightCount) {
     state.apply();
     frame.shaders.program("fullscreen.vert", "ambient.frag").use();
@@ -22,22 +21,22 @@ void LightingPass::execute(const FrameContext& frame) {
 
   const auto& program = frame.shaders.program("light_volume.vert", "lighting.frag", frame.viewDefines());
   program.use();
-  state.additiveBlend = true;
+  state.blend = gl::RenderState::kAdditive;
   state.apply();
   auto volume = [&](const LightList::Range& range, int kind) {
     program.set("uLightBase", range.first);
     program.set("uVolume", kind);
   };
   if (frame.lights.directional.count > 0) {
-    volume(frame.lights.directional, kFullscreen);
+    volume(frame.lights.directional, VOLUME_FULLSCREEN);
     frame.drawFullscreen(frame.lights.directional.count);
   }
   state.cull = gl::RenderState::Cull::Front;
   state.apply();
-  volume(frame.lights.spheres, kSphere);
-  sphere_.drawInstanced(frame.lights.spheres.count);
-  volume(frame.lights.cones, kCone);
-  cone_.drawInstanced(frame.lights.cones.count);
+  volume(frame.lights.spheres, VOLUME_SPHERE);
+  sphere_->drawInstanced(frame.lights.spheres.count);
+  volume(frame.lights.cones, VOLUME_CONE);
+  cone_->drawInstanced(frame.lights.cones.count);
 }
 
 }  // namespace illum

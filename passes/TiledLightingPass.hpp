@@ -1,13 +1,15 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// gbuffer -> hdr with --lighting tiled: a compute shader culls the lights per 16x16 tile (against the
-// tile's depth bounds) and shades each pixel once from its tile's list.
-class TiledLightingPass {
+// gbuffer + lights -> hdr with --lighting tiled: a compute shader culls the lights per screen tile
+// (TILE_SIZE pixels square, against the tile's depth bounds) and shades each pixel once from its list.
+class TiledLightingPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "TiledLightingPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

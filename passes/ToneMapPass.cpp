@@ -1,16 +1,19 @@
 #include "passes/ToneMapPass.hpp"
 
-#include "gl/Debug.hpp"
-#include "gl/RenderState.hpp"
+#include "shared/bindings.h"
 
 namespace illum {
 
+void ToneMapPass::declare(const FrameSetup&, PassBuilder& io) const {
+  io.read(resource::kHdr);
+  io.write(resource::kHdr);
+  io.createTexture(resource::kLdr, GL_RGBA8);
+}
+
 void ToneMapPass::execute(const FrameContext& frame) {
-  gl::DebugGroup group("ToneMapPass");
-  frame.targets.ldrFbo.bind();
+  frame.target({resource::kLdr}).bind();
   gl::RenderState{}.apply();
-  // The HDR target is read and, where a sum overflowed the format, written back saturated.
-  glBindImageTexture(0, frame.targets.hdr.id(), 0, GL_FALSE, 0, GL_READ_WRITE, frame.targets.hdr.format());
+  frame.bindImage(IMAGE_HDR, resource::kHdr, GL_READ_WRITE);
   const auto hdr = frame.hdrImageFormat();
   const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", {hdr.define});
   program.use();

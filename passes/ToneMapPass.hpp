@@ -1,12 +1,15 @@
 #pragma once
-#include "render/FrameContext.hpp"
+#include "frame/FrameContext.hpp"
 
 namespace illum {
 
-// hdr -> ldr: exposure, tone map (clamp, reinhard, aces), sRGB; NaN and Inf never pass.
-class ToneMapPass {
+// hdr -> ldr: exposure, tone map (clamp, reinhard, aces), sRGB; NaN and Inf never pass. It also writes
+// back into the HDR target the values it saturated, so what `-o x.exr` saves is finite.
+class ToneMapPass : public Pass {
 public:
-  void execute(const FrameContext& frame);
+  const char* name() const override { return "ToneMapPass"; }
+  void declare(const FrameSetup& setup, PassBuilder& io) const override;
+  void execute(const FrameContext& frame) override;
 };
 
 }  // namespace illum

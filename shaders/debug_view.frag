@@ -2,14 +2,7 @@
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
 
-#define VIEW_ALBEDO 0
-#define VIEW_NORMAL 1
-#define VIEW_DEPTH 2
-#define VIEW_POSITION 3
-#define VIEW_MATERIAL 4
-#define VIEW_LIGHT_COUNT 5
-
-layout(binding = 8) uniform sampler2D uLightCount;
+layout(binding = UNIT_HDR) uniform sampler2D uLightCount;
 
 uniform int uView;
 uniform vec2 uDepthRange;   // nearest and farthest view distance of the scene, for the depth ramp
@@ -30,15 +23,15 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   bool geometry = hasGeometry(pixel);
   vec3 c = vec3(0.0);
-  if (uView == VIEW_LIGHT_COUNT) {
+  if (uView == DEBUG_VIEW_LIGHT_COUNT) {
     float n = texelFetch(uLightCount, pixel, 0).r;
     c = n > 0.0 ? heat(log2(1.0 + n) / log2(1.0 + uMaxCount)) : vec3(0.0);
   } else if (geometry) {
     Surface s = readGBuffer(pixel);
-    if (uView == VIEW_ALBEDO) c = pow(clamp(s.kd, 0.0, 1.0), vec3(1.0 / 2.2));
-    else if (uView == VIEW_NORMAL) c = s.n * 0.5 + 0.5;
-    else if (uView == VIEW_DEPTH) c = vec3(1.0 - clamp((-s.p.z - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0));
-    else if (uView == VIEW_POSITION) c = clamp(s.p / uExtent * 0.5 + 0.5, 0.0, 1.0);
+    if (uView == DEBUG_VIEW_ALBEDO) c = pow(clamp(s.kd, 0.0, 1.0), vec3(1.0 / 2.2));
+    else if (uView == DEBUG_VIEW_NORMAL) c = s.n * 0.5 + 0.5;
+    else if (uView == DEBUG_VIEW_DEPTH) c = vec3(1.0 - clamp((-s.p.z - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0));
+    else if (uView == DEBUG_VIEW_POSITION) c = clamp(s.p / uExtent * 0.5 + 0.5, 0.0, 1.0);
     else c = vec3(log(s.shininess) / log(10000.0), float(s.model) / 2.0, s.toonBands / 8.0);
   }
   outColor = vec4(c, 1.0);

@@ -3,10 +3,6 @@
 #include "common/frame.glsl"
 #include "common/fullscreen.glsl"
 
-#define VOLUME_FULLSCREEN 0
-#define VOLUME_SPHERE 1
-#define VOLUME_CONE 2
-
 layout(location = 0) in vec3 aPosition;  // unit sphere, or unit cone (apex at 0, axis +z, base at z = 1)
 
 uniform int uLightBase;

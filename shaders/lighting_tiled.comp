@@ -4,11 +4,10 @@
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
 
-#define TILE 16
 #define MAX_TILE_LIGHTS 1024
 
-layout(local_size_x = TILE, local_size_y = TILE) in;
-layout(HDR_IMAGE_FORMAT, binding = 0) uniform writeonly image2D uHdr;
+layout(local_size_x = TILE_SIZE, local_size_y = TILE_SIZE) in;
+layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
 uniform int uLightCount;
 uniform vec2 uTanHalfFov;  // tan(fov / 2) horizontally and vertically: view rays from pixel positions
@@ -54,14 +53,14 @@ void main() {
   float near = uintBitsToFloat(sNear), far = uintBitsToFloat(sFar);
   if (far > 0.0) {
     // The box around the tile's slice of the view frustum between its nearest and farthest surface.
-    vec2 lo = vec2(gl_WorkGroupID.xy * uint(TILE)), hi = lo + vec2(TILE);
+    vec2 lo = vec2(gl_WorkGroupID.xy * uint(TILE_SIZE)), hi = lo + vec2(TILE_SIZE);
     vec3 boxMin = vec3(3.0e38), boxMax = vec3(-3.0e38);
     for (int k = 0; k < 4; ++k) {
       vec3 ray = viewRay(vec2(k % 2 == 0 ? lo.x : hi.x, k < 2 ? lo.y : hi.y));
       boxMin = min(boxMin, min(ray * near, ray * far));
       boxMax = max(boxMax, max(ray * near, ray * far));
     }
-    for (uint i = gl_LocalInvocationIndex; i < uint(uLightCount); i += uint(TILE * TILE)) {
+    for (uint i = gl_LocalInvocationIndex; i < uint(uLightCount); i += uint(TILE_SIZE * TILE_SIZE)) {
       if (!touches(lights[i], boxMin, boxMax)) continue;
       uint slot = atomicAdd(sCount, 1u);
       if (slot < uint(MAX_TILE_LIGHTS)) sLights[slot] = i;

@@ -2,7 +2,9 @@
 // leaves the HDR target finite (what `-o x.exr` saves): a sum of lights beyond the format's largest value
 // overflows to +Inf in a half-float target, and is saturated to that value here. NaN cannot arise from
 // the shaders (every normalize and pow is guarded); should one appear, it becomes 0.
-layout(HDR_IMAGE_FORMAT, binding = 0) uniform image2D uHdr;
+#include "shared/bindings.h"
+
+layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform image2D uHdr;
 
 uniform float uHdrMax;
 uniform float uExposure;

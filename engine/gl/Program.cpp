@@ -1,5 +1,6 @@
 #include "gl/Program.hpp"
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <regex>
 #include <stdexcept>
@@ -33,6 +34,14 @@ std::string infoLog(GLuint object, bool program) {
   return log.c_str();
 }
 
+// The names of the plain uniforms a stage declares ("uniform <type> <name>;" or "[n];"), blocks excluded.
+// Declarations inside #if blocks of other variants count too: declared, only inactive here.
+void declaredUniforms(const std::string& source, std::vector<std::pair<std::string, GLint>>& out) {
+  static const std::regex declaration(R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*[;\[])");
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration); it != std::sregex_iterator(); ++it)
+    out.emplace_back((*it)[1].str(), -1);
+}
+
 }  // namespace
 
 Program::Program(const std::vector<ShaderStage>& stages) {
@@ -53,12 +62,23 @@ Program::Program(const std::vector<ShaderStage>& stages) {
     }
     glAttachShader(handle_.id(), shader);
     shaders.push_back(shader);
+    declaredUniforms(stage.source, uniforms_);
+    if (!stage.files.empty()) files_ += (files_.empty() ? "" : " + ") + stage.files.front();
   }
   glLinkProgram(handle_.id());
   for (GLuint s : shaders) glDeleteShader(s);
   GLint ok = GL_FALSE;
   glGetProgramiv(handle_.id(), GL_LINK_STATUS, &ok);
   if (!ok) throw std::runtime_error("shader link failed:\n" + infoLog(handle_.id(), true));
+  std::sort(uniforms_.begin(), uniforms_.end());
+  uniforms_.erase(std::unique(uniforms_.begin(), uniforms_.end()), uniforms_.end());
+  for (auto& [name, location] : uniforms_) location = glGetUniformLocation(handle_.id(), name.c_str());
+}
+
+GLint Program::location(const char* name) const {
+  for (const auto& [declared, location] : uniforms_)
+    if (declared == name) return location;
+  throw std::logic_error("the program " + files_ + " declares no uniform '" + name + "'");
 }
 
 void Program::set(const char* name, int v) const { glProgramUniform1i(id(), location(name), v); }

@@ -1,21 +1,15 @@
 #include "render/Renderer.hpp"
 
-#include "passes/DebugViewPass.hpp"
-#include "passes/ForwardGouraudPass.hpp"
-#include "passes/ForwardPhongPass.hpp"
-#include "passes/FullscreenLightingPass.hpp"
-#include "passes/GBufferPass.hpp"
-#include "passes/LightingPass.hpp"
-#include "passes/TiledLightingPass.hpp"
-#include "passes/ToneMapPass.hpp"
+#include "frame/FrameContext.hpp"
+#include "gl/Debug.hpp"
 #include "gl/ReadPixels.hpp"
-#include "render/GBufferLayout.hpp"
+#include "gl/RenderState.hpp"
+#include "shared/bindings.h"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
 #include <glm/matrix.hpp>
 
@@ -38,11 +32,6 @@ GLuint makeEmptyVao() {
   return vao;
 }
 
-GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
-  const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
-  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
-}
-
 RenderSettings checked(const RenderSettings& settings) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -52,36 +41,14 @@ RenderSettings checked(const RenderSettings& settings) {
 
 }  // namespace
 
-// Measured on many_lights at 1280x720 (docs/bench): volumes beat tiles at 64 lights (86 against 104 ms)
-// and lose from 256 (170 against 130), where the tiles' fixed cost (depth bounds, culling) is repaid.
+// The crossover is measured by `illum bench --lights` (docs/benchmarks.md): volumes win with a few
+// lights, tiles once their fixed cost (depth bounds, culling) is repaid.
 Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights) {
   if (requested != Lighting::Auto) return requested;
   return boundedLights >= kTiledFromLights ? Lighting::Tiled : Lighting::Volumes;
 }
 
-std::vector<const char*> Renderer::framePasses(const RenderSettings& s, std::size_t boundedLights) {
-  std::vector<const char*> passes;
-  switch (s.path) {
-    case RenderPath::Deferred:
-      passes.push_back("GBufferPass");
-      switch (lightingFor(s.lighting, boundedLights)) {
-        case Lighting::Auto:
-        case Lighting::Volumes: passes.push_back("LightingPass"); break;
-        case Lighting::Fullscreen: passes.push_back("FullscreenLightingPass"); break;
-        case Lighting::Tiled: passes.push_back("TiledLightingPass"); break;
-      }
-      break;
-    case RenderPath::Forward: passes.push_back("ForwardPhongPass"); break;
-    case RenderPath::Gouraud:
-    case RenderPath::GouraudFlat: passes.push_back("ForwardGouraudPass"); break;
-  }
-  passes.push_back(s.gbufferView() ? "DebugViewPass" : "ToneMapPass");
-  return passes;
-}
-
-Lighting Renderer::lighting() const {
-  return lightingFor(settings_.lighting, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
-}
+Lighting Renderer::lighting() const { return frame_.lighting; }
 
 const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t boundedLights) {
   const bool volumes = s.path == RenderPath::Deferred && lightingFor(s.lighting, boundedLights) == Lighting::Volumes;
@@ -108,21 +75,8 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
 }
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
-    : scene_(scene),
-      settings_(checked(settings)),
-      layout_(layoutFor(scene, settings_)),
-      shaders_(layout_.defines()),
-      gpuScene_(scene),
-      targets_(settings.width, settings.height, settings.hdrFormat, layout_),
-      emptyVao_(makeEmptyVao()),
-      gbufferPass_(std::make_unique<GBufferPass>()),
-      lightingPass_(std::make_unique<LightingPass>()),
-      fullscreenPass_(std::make_unique<FullscreenLightingPass>()),
-      tiledPass_(std::make_unique<TiledLightingPass>()),
-      forwardPass_(std::make_unique<ForwardPhongPass>()),
-      gouraudPass_(std::make_unique<ForwardGouraudPass>()),
-      toneMapPass_(std::make_unique<ToneMapPass>()),
-      debugViewPass_(std::make_unique<DebugViewPass>()) {
+    : scene_(scene), settings_(checked(settings)), shaders_(""), gpuScene_(scene), emptyVao_(makeEmptyVao()) {
+  rebuildFrame();
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Bounds bounds = scene.bounds();
   camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
@@ -135,28 +89,28 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const RenderSettings& settings) {
-  const bool relayout = settings.normals != settings_.normals || settings.positions != settings_.positions ||
-                        settings.fullGBuffer != settings_.fullGBuffer || settings.model != settings_.model;
-  const bool resize = relayout || settings.width != settings_.width || settings.height != settings_.height ||
-                      settings.hdrFormat != settings_.hdrFormat;
   settings_ = checked(settings);
-  if (relayout) rebuildLayout();
-  else if (resize) targets_ = FrameTargets(settings.width, settings.height, settings.hdrFormat, layout_);
+  rebuildFrame();
 }
 
-void Renderer::rebuildLayout() {
-  layout_ = layoutFor(scene_, settings_);
-  shaders_ = ShaderLibrary(layout_.defines());
-  targets_ = FrameTargets(settings_.width, settings_.height, settings_.hdrFormat, layout_);
+void Renderer::rebuildFrame() {
+  frame_ = buildFrame(scene_, settings_);
+  const std::string defines = frame_.layout.defines();
+  if (defines != shaderDefines_) {  // new variants: the programs built so far are for another layout
+    shaders_ = ShaderLibrary(defines);
+    shaderDefines_ = defines;
+  }
+  resources_.allocate(frame_.plan, settings_.width, settings_.height);
 }
 
 glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
 
 void Renderer::render() {
-  // Lights may have been added since the shaders were built: a light type they lack means new variants.
+  // Lights may have been added since the frame was built: a light type its shaders lack, or a count
+  // that changes what Auto picks, means a new frame.
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
-  if (types & ~layout_.lightTypes) rebuildLayout();
+  if ((types & ~frame_.layout.lightTypes) || lightingFor(settings_.lighting, boundedLights(scene_)) != frame_.lighting) rebuildFrame();
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
@@ -165,47 +119,44 @@ void Renderer::render() {
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff);
+  gpuScene_.sort(view);
   const char* warning = accuracyWarning(settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
   if (warning && warning != warned_) log::warn("{}: {}", scene_.source, warning);
   warned_ = warning;
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f), 0.0f);
-  const FrameContext frame{settings_, gpuScene_, lights_,   targets_, shaders_,        view,
-                           projection, background, depthRange_, extent_, emptyVao_.id()};
+  FrameContext frame{settings_,  frame_.layout, gpuScene_,   lights_, resources_,    shaders_,
+                     view,       projection,    background, depthRange_, extent_, emptyVao_.id()};
 
   passTimes_.clear();
-  auto run = [&](const char* name, const std::function<void()>& pass) {
-    if (passClock_ == PassClock::Off) return pass();
-    if (passClock_ == PassClock::TimerQuery) {
+  for (const auto& step : frame_.plan.steps()) {
+    frame.io = &step.io;
+    const auto execute = [&] {
+      gl::DebugGroup group(step.pass->name());
+      gl::RenderState{}.apply();  // each pass starts from the default state and applies its own
+      step.pass->execute(frame);
+    };
+    const char* name = step.pass->name();
+    if (passClock_ == PassClock::Off) {
+      execute();
+    } else if (passClock_ == PassClock::TimerQuery) {
       if (queries_.size() <= passTimes_.size()) {
         GLuint id = 0;
         glCreateQueries(GL_TIME_ELAPSED, 1, &id);
         queries_.emplace_back(id);
       }
       glBeginQuery(GL_TIME_ELAPSED, queries_[passTimes_.size()].id());
-      pass();
+      execute();
       glEndQuery(GL_TIME_ELAPSED);
       passTimes_.push_back({name, 0.0});  // read back after the frame, without stalling between passes
-      return;
+    } else {
+      glFinish();
+      const auto start = std::chrono::steady_clock::now();
+      execute();
+      glFinish();
+      passTimes_.push_back({name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
     }
-    glFinish();
-    const auto start = std::chrono::steady_clock::now();
-    pass();
-    glFinish();
-    passTimes_.push_back({name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
-  };
-  const std::pair<const char*, std::function<void()>> passes[] = {
-      {"GBufferPass", [&] { gbufferPass_->execute(frame); }},
-      {"LightingPass", [&] { lightingPass_->execute(frame); }},
-      {"FullscreenLightingPass", [&] { fullscreenPass_->execute(frame); }},
-      {"TiledLightingPass", [&] { tiledPass_->execute(frame); }},
-      {"ForwardPhongPass", [&] { forwardPass_->execute(frame); }},
-      {"ForwardGouraudPass", [&] { gouraudPass_->execute(frame); }},
-      {"ToneMapPass", [&] { toneMapPass_->execute(frame); }},
-      {"DebugViewPass", [&] { debugViewPass_->execute(frame); }}};
-  for (const char* name : framePasses(settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count)))
-    for (const auto& [passName, pass] : passes)
-      if (std::string_view(passName) == name) run(name, pass);
+  }
   if (passClock_ == PassClock::TimerQuery)
     for (std::size_t i = 0; i < passTimes_.size(); ++i) {
       GLuint64 ns = 0;
@@ -216,10 +167,13 @@ void Renderer::render() {
 }
 
 HdrImage Renderer::readHdr() const {
-  return gl::readPixels<float>(targets_.hdrFbo.id(), GL_COLOR_ATTACHMENT0, targets_.width, targets_.height);
+  if (!resources_.has(resource::kHdr))
+    throw Error(std::string("the ") + toString(settings_.view) + " view shows a G-buffer channel and has no HDR image: save it as .png");
+  return gl::readPixels<float>(resources_.framebuffer({resource::kHdr}).id(), GL_COLOR_ATTACHMENT0, resources_.width(), resources_.height());
 }
 LdrImage Renderer::readLdr() const {
-  return gl::readPixels<std::uint8_t>(targets_.ldrFbo.id(), GL_COLOR_ATTACHMENT0, targets_.width, targets_.height);
+  return gl::readPixels<std::uint8_t>(ldrFramebuffer().id(), GL_COLOR_ATTACHMENT0, resources_.width(), resources_.height());
 }
+const gl::Framebuffer& Renderer::ldrFramebuffer() const { return resources_.framebuffer({resource::kLdr}); }
 
 }  // namespace illum

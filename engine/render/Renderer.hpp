@@ -1,28 +1,19 @@
 #pragma once
+#include "frame/FrameResources.hpp"
+#include "frame/RenderSettings.hpp"
 #include "gl/Handle.hpp"
+#include "gpu/GpuScene.hpp"
+#include "gpu/LightList.hpp"
+#include "gpu/ShaderLibrary.hpp"
 #include "image/Image.hpp"
-#include "render/FrameTargets.hpp"
-#include "render/GpuScene.hpp"
-#include "render/LightList.hpp"
-#include "render/RenderSettings.hpp"
-#include "render/ShaderLibrary.hpp"
+#include "render/FramePaths.hpp"
 #include "scene/Scene.hpp"
-
-#include <memory>
 
 namespace illum {
 
-class GBufferPass;
-class LightingPass;
-class FullscreenLightingPass;
-class TiledLightingPass;
-class ForwardPhongPass;
-class ForwardGouraudPass;
-class ToneMapPass;
-class DebugViewPass;
-
-// Owns one frame of one scene: its GPU resources, targets and passes, in the order the path needs.
-// Needs a current GL context (see Context). The scene must outlive the renderer.
+// Runs the frame of one scene: owns its GPU scene, light list, shaders, the frame (passes and plan,
+// render/FramePaths) and the frame's resources. Needs a current GL context (see Context). The scene
+// must outlive the renderer.
 class Renderer {
 public:
   Renderer(const Scene& scene, const RenderSettings& settings);
@@ -40,20 +31,21 @@ public:
   void setPassTiming(PassClock clock) { passClock_ = clock; }
   const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
-  void setSettings(const RenderSettings& settings);  // new targets only when the size or format changes
+  void setSettings(const RenderSettings& settings);  // new resources only where the plan's size or formats change
   const RenderSettings& settings() const { return settings_; }
   const Camera& camera() const { return camera_; }
-  HdrImage readHdr() const;  // linear radiance of the last frame
+  HdrImage readHdr() const;  // linear radiance of the last frame (throws for a G-buffer channel view)
   LdrImage readLdr() const;  // what a PNG holds
+  const gl::Framebuffer& ldrFramebuffer() const;
 
-  const FrameTargets& targets() const { return targets_; }
+  const FramePlan& plan() const { return frame_.plan; }
+  const GBufferLayout& layout() const { return frame_.layout; }
+  const FrameResources& resources() const { return resources_; }
   glm::vec3 ambient() const;  // La as LIGHTING.md resolves it
 
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
   // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
   static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
-  // The passes a frame runs, in order (`illum info` lists them without a GL context).
-  static std::vector<const char*> framePasses(const RenderSettings& settings, std::size_t boundedLights);
   static constexpr std::size_t kTiledFromLights = 128;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
   // Why these settings may give a visibly wrong image with this many point and spot lights, or null:
@@ -62,31 +54,24 @@ public:
   static constexpr std::size_t kHalfFloatVolumesLimit = 1024;
 
 private:
-  void rebuildLayout();  // G-buffer layout, shader variants and targets, from the scene and settings
+  void rebuildFrame();  // passes, plan, shader variants and resources, from the scene and settings
   const Scene& scene_;
   RenderSettings settings_;
   Camera camera_;
   glm::vec2 depthRange_{0.0f};  // debug views: nearest and farthest view distance of the scene
   float extent_ = 1.0f;         // debug views: scene radius
-  GBufferLayout layout_;
+  Frame frame_;
+  std::string shaderDefines_;
   ShaderLibrary shaders_;
   GpuScene gpuScene_;
   LightList lights_;
-  FrameTargets targets_;
+  FrameResources resources_;
   gl::Buffer frameData_;
   gl::VertexArrayHandle emptyVao_;
   PassClock passClock_ = PassClock::Off;
   std::vector<PassTime> passTimes_;
   const char* warned_ = nullptr;  // the accuracy warning last logged, so a viewer logs it once
   std::vector<gl::QueryHandle> queries_;  // one per pass timed with PassClock::TimerQuery
-  std::unique_ptr<GBufferPass> gbufferPass_;
-  std::unique_ptr<LightingPass> lightingPass_;
-  std::unique_ptr<FullscreenLightingPass> fullscreenPass_;
-  std::unique_ptr<TiledLightingPass> tiledPass_;
-  std::unique_ptr<ForwardPhongPass> forwardPass_;
-  std::unique_ptr<ForwardGouraudPass> gouraudPass_;
-  std::unique_ptr<ToneMapPass> toneMapPass_;
-  std::unique_ptr<DebugViewPass> debugViewPass_;
 };
 
 }  // namespace illum

@@ -1,3 +1,4 @@
+#include "shared/bindings.h"
 #include "shared/light_data.h"
 
 layout(std140, binding = BINDING_FRAME) uniform Frame { FrameData frame; };

@@ -4,22 +4,21 @@
 #include "common/gbuffer_encoding.glsl"
 #include "common/lighting.glsl"
 
-#define GBUFFER_DEPTH_UNIT 7
-layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;  // kd.rgb, model + 4 x toon bands
-layout(binding = GBUFFER_NORMAL) uniform sampler2D gNormal;
+layout(binding = UNIT_GBUFFER + GBUFFER_ALBEDO) uniform sampler2D gAlbedo;  // kd.rgb, model + 4 x toon bands
+layout(binding = UNIT_GBUFFER + GBUFFER_NORMAL) uniform sampler2D gNormal;
 #ifdef GBUFFER_SPECULAR
-layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;  // ks.rgb, shininess
+layout(binding = UNIT_GBUFFER + GBUFFER_SPECULAR) uniform sampler2D gSpecular;  // ks.rgb, shininess
 #endif
 #ifdef GBUFFER_AMBIENT
-layout(binding = GBUFFER_AMBIENT) uniform sampler2D gAmbient;  // ka.rgb
+layout(binding = UNIT_GBUFFER + GBUFFER_AMBIENT) uniform sampler2D gAmbient;  // ka.rgb
 #endif
 #ifdef GBUFFER_EMISSIVE
-layout(binding = GBUFFER_EMISSIVE) uniform sampler2D gEmissive;  // emissive.rgb
+layout(binding = UNIT_GBUFFER + GBUFFER_EMISSIVE) uniform sampler2D gEmissive;  // emissive.rgb
 #endif
 #ifdef GBUFFER_POSITION
-layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;  // view-space p.xyz
+layout(binding = UNIT_GBUFFER + GBUFFER_POSITION) uniform sampler2D gPosition;  // view-space p.xyz
 #endif
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D gDepth;
+layout(binding = UNIT_DEPTH) uniform sampler2D gDepth;
 
 bool hasGeometry(ivec2 pixel) { return texelFetch(gDepth, pixel, 0).r < 1.0; }
 

@@ -14,8 +14,8 @@ uniform int uTextures;         // bit 0: base colour, bit 1: emissive (only with
 uniform float uAlphaCutoff;    // < 0: no alpha test
 uniform int uDoubleSided;
 
-layout(binding = 0) uniform sampler2D uBaseColorTexture;
-layout(binding = 1) uniform sampler2D uEmissiveTexture;
+layout(binding = UNIT_BASE_COLOR) uniform sampler2D uBaseColorTexture;
+layout(binding = UNIT_EMISSIVE) uniform sampler2D uEmissiveTexture;
 
 // The material's shading model, unless the command line overrides it for the whole scene.
 int shadingModel() { return frame.options.x >= 0 ? frame.options.x : uModel; }

@@ -18,9 +18,6 @@ using glm::vec4;
 #define MODEL_BLINN_PHONG 1
 #define MODEL_TOON 2
 
-#define BINDING_FRAME 0
-#define BINDING_LIGHTS 0
-
 // One punctual light in view space (storage buffer, std430).
 struct GpuLight {
   vec4 positionRange;  // xyz: position; w: range (attenuation window and light-volume radius)

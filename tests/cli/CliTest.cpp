@@ -95,7 +95,7 @@ TEST(CliTest, TargetsTooLargeForMemoryAreAnError) {
   const auto png = out("huge.png");
   const Outcome r = run("ulimit -v 6000000; " + std::string(ILLUM_BINARY) + " 2>&1 render " + kBox + " -o " + png.string() + " --size 16384x16384");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("cannot make the 16384x16384 render targets"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot make the 16384x16384 frame resources"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(png));
 }
 
@@ -252,11 +252,45 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   r = illum("info " + quote(sample("many_lights.scene.json").string()) + " --json");
   const auto many = nlohmann::json::parse(r.output);
   EXPECT_EQ(many["lights"]["point"], 400);
-  EXPECT_EQ(many["frame"]["passes"][1], "TiledLightingPass");  // the default for hundreds of lights
-  EXPECT_EQ(j["frame"]["passes"][1], "LightingPass");
+  EXPECT_EQ(many["frame"]["graph"]["passes"][1]["name"], "TiledLightingPass");  // the default for hundreds of lights
+  EXPECT_EQ(j["frame"]["graph"]["passes"][1]["name"], "LightingPass");
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
+}
+
+// The frame graph at the output size: every resource's bytes, who makes and reads it, and what is not run.
+TEST(CliTest, InfoPrintsTheFrameGraphWithItsBytes) {
+  Outcome r = illum("info " + kBox + " --size 100x50 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto graph = nlohmann::json::parse(r.output)["frame"]["graph"];
+  std::map<std::string, nlohmann::json> resources;
+  std::size_t frameBytes = 0;
+  for (const auto& res : graph["resources"]) {
+    resources[res["name"]] = res;
+    if (res["kind"] != "imported") frameBytes += res["bytes"].get<std::size_t>();
+  }
+  EXPECT_EQ(resources["gbuffer.albedo"]["bytes"], 100 * 50 * 8);  // rgba16f
+  EXPECT_EQ(resources["depth"]["bytes"], 100 * 50 * 4);
+  EXPECT_EQ(resources["ldr"]["bytes"], 100 * 50 * 4);
+  EXPECT_EQ(resources["hdr"]["createdBy"], "LightingPass");
+  EXPECT_EQ(resources["hdr"]["readBy"], nlohmann::json({"ToneMapPass"}));
+  EXPECT_EQ(resources["lights"]["createdBy"], "imported");
+  EXPECT_EQ(graph["frameBytes"], frameBytes);
+  EXPECT_TRUE(graph["dropped"].empty());
+
+  // A G-buffer view reads no radiance: the lighting pass is not run and no HDR target is made.
+  r = illum("info " + kBox + " --view albedo --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto albedo = nlohmann::json::parse(r.output)["frame"]["graph"];
+  EXPECT_EQ(albedo["dropped"], nlohmann::json({"LightingPass"}));
+  for (const auto& res : albedo["resources"]) EXPECT_NE(res["name"], "hdr");
+  ASSERT_EQ(albedo["passes"].size(), 2u);
+  EXPECT_EQ(albedo["passes"][1]["name"], "DebugViewPass");
+
+  r = illum("info " + kBox + " --size 100x50");
+  EXPECT_NE(r.output.find("hdr              rgba16f"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("LightingPass -> ToneMapPass"), std::string::npos) << r.output;
 }
 
 }  // namespace

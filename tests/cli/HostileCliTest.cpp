@@ -188,7 +188,10 @@ TEST(HostileCliTest, InfoListsThePassesOfTheScenesOwnPath) {
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["frame"]["path"], "gouraud");
-  EXPECT_EQ(j["frame"]["passes"], nlohmann::json({"ForwardGouraudPass", "ToneMapPass"}));
+  const auto& passes = j["frame"]["graph"]["passes"];
+  ASSERT_EQ(passes.size(), 2u);
+  EXPECT_EQ(passes[0]["name"], "ForwardGouraudPass");
+  EXPECT_EQ(passes[1]["name"], "ToneMapPass");
 }
 
 // A file name that is not UTF-8 made `info --json` die with a raw nlohmann exception.

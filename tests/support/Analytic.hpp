@@ -1,6 +1,6 @@
 #pragma once
 #include "image/Image.hpp"
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 #include "scene/Scene.hpp"
 #include "shading/Shading.hpp"
 

@@ -1,4 +1,4 @@
-#include "render/GBufferLayout.hpp"
+#include "frame/GBufferLayout.hpp"
 #include "render/Renderer.hpp"
 #include "scene/Shapes.hpp"
 

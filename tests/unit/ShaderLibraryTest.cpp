@@ -1,4 +1,4 @@
-#include "render/ShaderLibrary.hpp"
+#include "gpu/ShaderLibrary.hpp"
 
 #include <algorithm>
 #include <gtest/gtest.h>

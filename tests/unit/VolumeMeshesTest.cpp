@@ -1,5 +1,5 @@
 // Light volumes must enclose what the light reaches, or light is cut off at the volume's faces.
-#include "render/VolumeMeshes.hpp"
+#include "gpu/VolumeMeshes.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>

@@ -155,18 +155,20 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
               {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
               {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
               {"passes_ms", passes},
-              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.targets().layout.bytesPerPixel() : 0},
-              {"target_bytes", r.targets().bytes()},
+              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
+              {"target_bytes", r.resources().bytes()},
               {"pixel_light_pairs", pairs},
               {"error", {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
                          {"ldr", errorJson(compareImages(ldr, refLdr))},
                          {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
           if (!pairs.is_null() && pairs.get<double>() > 0) {
             entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
-            // The pass that shades the pairs alone, without the fixed cost of the G-buffer and tone map.
-            for (const auto& p : r.passTimes())
-              if (std::string(p.pass).find("Lighting") != std::string::npos || std::string(p.pass).find("Forward") != std::string::npos)
-                entry["lighting_ns_per_pair"] = p.ms * 1e6 / pairs.get<double>();
+            // The passes that shade the pairs (those that read the lights) alone, without the fixed cost
+            // of the G-buffer and tone map; passTimes() follows the plan's steps.
+            double shading = 0.0;
+            for (std::size_t i = 0; i < r.passTimes().size(); ++i)
+              if (r.plan().steps()[i].io.uses(resource::kLights)) shading += r.passTimes()[i].ms;
+            entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
           }
           log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height, scene.lights.size(), cutoff, median);
           results.push_back(entry);

@@ -3,7 +3,7 @@
 #include "RenderOptions.hpp"
 #include "bench/Bench.hpp"
 #include "context/Context.hpp"
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 #include "scene/SceneLimits.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"

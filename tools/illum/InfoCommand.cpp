@@ -1,11 +1,13 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
-#include "render/GBufferLayout.hpp"
-#include "render/LightList.hpp"
+#include "frame/GBufferLayout.hpp"
+#include "gpu/LightList.hpp"
+#include "render/FramePaths.hpp"
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
 
 #include <cstdio>
+#include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -35,10 +37,11 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
                          {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
   }
   if (scene.materials.empty()) models.insert("phong");
-  const FrameNeeds needs = FrameNeeds::of(scene);
-  const auto bounded = static_cast<std::size_t>(volumes[1] + volumes[2]);
-  const GBufferLayout layout = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, needs);
-  const GBufferLayout full = GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all());
+  const auto model = settings.model ? std::optional<int>(static_cast<int>(*settings.model)) : std::nullopt;
+  const FrameNeeds needs = settings.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model);
+  const Frame frame = buildFrame(scene, settings);
+  const GBufferLayout& layout = frame.layout;
+  const GBufferLayout full = GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
   json channels = json::array();
   for (const auto& c : layout.channels)
     channels.push_back({{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
@@ -60,13 +63,44 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
           {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}} : json()},
           {"frame",
            {{"path", toString(settings.path)},
-            {"passes", Renderer::framePasses(settings, bounded)},
+            {"lighting", settings.path == RenderPath::Deferred ? toString(frame.lighting) : "-"},
+            {"view", toString(settings.view)},
+            {"graph", frame.plan.describe(settings.width, settings.height)},
             {"shadingModels", models},
             {"gbuffer", channels},
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
             {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
             {"gbufferWhy", needs.reasons},
             {"lightDraws", {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
+}
+
+std::string mib(std::size_t bytes) { return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20)); }
+
+std::string joined(const nlohmann::json& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
+  return out.empty() ? "-" : out;
+}
+
+// The frame graph: the passes in order with what each reads, writes and creates, then every resource
+// with its format, its bytes at the output size, its creator and its readers.
+void printGraph(const nlohmann::json& f) {
+  const auto& g = f["graph"];
+  std::printf("  frame: %s path, %s lighting, %s view, %dx%d, %s of frame resources\n", f["path"].get<std::string>().c_str(),
+              f["lighting"].get<std::string>().c_str(), f["view"].get<std::string>().c_str(), g["size"][0].get<int>(),
+              g["size"][1].get<int>(), mib(g["frameBytes"].get<std::size_t>()).c_str());
+  for (const auto& p : g["passes"]) {
+    std::printf("    %-22s reads %s\n", p["name"].get<std::string>().c_str(), joined(p["reads"]).c_str());
+    if (!p["writes"].empty()) std::printf("    %-22s writes %s\n", "", joined(p["writes"]).c_str());
+    std::printf("    %-22s creates %s\n", "", joined(p["creates"]).c_str());
+  }
+  if (!g["dropped"].empty()) std::printf("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
+  std::printf("  resources:\n");
+  for (const auto& r : g["resources"])
+    std::printf("    %-16s %-10s %10s  %s -> %s%s\n", r["name"].get<std::string>().c_str(),
+                r.contains("format") ? r["format"].get<std::string>().c_str() : r["kind"].get<std::string>().c_str(),
+                mib(r["bytes"].get<std::size_t>()).c_str(), r["createdBy"].get<std::string>().c_str(), joined(r["readBy"]).c_str(),
+                r["output"].get<bool>() ? " (output)" : "");
 }
 
 void printText(const nlohmann::json& j) {
@@ -82,7 +116,7 @@ void printText(const nlohmann::json& j) {
               j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>());
   std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
   const auto& f = j["frame"];
-  std::printf("  frame (%s): %s\n", f["path"].get<std::string>().c_str(), f["passes"].dump().c_str());
+  printGraph(f);
   std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
   std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n", f["lightDraws"]["fullscreen"].get<int>(),
               f["lightDraws"]["spheres"].get<int>(), f["lightDraws"]["cones"].get<int>());
@@ -97,10 +131,12 @@ void printText(const nlohmann::json& j) {
 }  // namespace
 
 int infoCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {}, {"--json", "--unconfined"});
+  std::vector<std::string> flags = kFrameFlags;
+  flags.push_back("--json");
+  const Arguments a(args, kFrameOptions, flags);
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
+  RenderSettings settings = frameSettings(a);
   const Scene scene = loadScene(a);
-  RenderSettings settings;
   applySceneDefaults(settings, scene, a);
   const auto j = describe(scene, settings);
   // File and material names need not be UTF-8: JSON gets U+FFFD for what is not.

@@ -61,7 +61,7 @@ int renderCommand(const std::vector<std::string>& args) {
     if (f == 0)
       log::info("{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}",
                 scene.source, settings.width, settings.height, toString(settings.path), toString(settings.view), ms,
-                static_cast<double>(renderer.targets().bytes()) / (1 << 20), files[f].string());
+                static_cast<double>(renderer.resources().bytes()) / (1 << 20), files[f].string());
   }
   outputs.commit();
   if (count > 1) log::info("wrote {} frames, {} to {}", count, files.front().string(), files.back().string());

@@ -1,6 +1,6 @@
 #pragma once
 #include "Arguments.hpp"
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 #include "scene/SceneFile.hpp"
 
 #include <string>

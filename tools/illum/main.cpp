@@ -21,7 +21,7 @@ constexpr const char* kUsage = R"(usage:
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
                [--unconfined]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot OUT.png|OUT.exr]
-  illum info SCENE [--json] [--unconfined]
+  illum info SCENE [the frame options of render] [--json]: the scene, and the frame graph with its bytes
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
               [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N] [--unconfined]

@@ -1,6 +1,6 @@
 #pragma once
 #include "OrbitCamera.hpp"
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 #include "scene/Scene.hpp"
 
 #include <optional>

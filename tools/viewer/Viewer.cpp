@@ -85,7 +85,7 @@ void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options
     renderer.setSettings(state.settings);
     renderer.setCamera(camera.camera());
     renderer.render();
-    glBlitNamedFramebuffer(renderer.targets().ldrFbo.id(), 0, 0, 0, state.settings.width, state.settings.height, 0, 0,
+    glBlitNamedFramebuffer(renderer.ldrFramebuffer().id(), 0, 0, 0, state.settings.width, state.settings.height, 0, 0,
                            state.settings.width, state.settings.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
     const bool last = options.frames > 0 && frame + 1 >= options.frames;

@@ -1,5 +1,5 @@
 #pragma once
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 #include "scene/Scene.hpp"
 
 #include <filesystem>

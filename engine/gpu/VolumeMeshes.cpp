@@ -1,4 +1,4 @@
-#include "render/VolumeMeshes.hpp"
+#include "gpu/VolumeMeshes.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,10 @@
-#include "render/GpuScene.hpp"
+#include "gpu/GpuScene.hpp"
 
-
+#include "scene/Bounds.hpp"
+#include "shared/bindings.h"
 #include "util/Log.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <glm/matrix.hpp>
 
@@ -51,14 +53,42 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       out.push_back(std::move(g));
     }
   }
+  // One draw per instance and primitive, in the queue of its material's alpha mode.
+  std::vector<std::vector<glm::vec3>> centers;  // per mesh, per primitive
+  for (const auto& mesh : scene.meshes) {
+    auto& out = centers.emplace_back();
+    for (const auto& p : mesh.primitives) {
+      Bounds bounds;
+      for (const auto& v : p.vertices) bounds.add(v.position);
+      out.push_back(bounds.valid() ? bounds.center() : glm::vec3(0.0f));
+    }
+  }
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const auto mesh = static_cast<std::size_t>(scene.instances[i].mesh);
+    for (std::size_t p = 0; p < centers[mesh].size(); ++p) {
+      const auto queue = static_cast<std::size_t>(scene.material(scene.meshes[mesh].primitives[p].material).alphaMode);
+      queues_[queue].push_back({static_cast<int>(i), static_cast<int>(mesh), static_cast<int>(p), centers[mesh][p]});
+    }
+  }
+}
+
+void GpuScene::sort(const glm::dmat4& view) {
+  for (auto& queue : queues_) {
+    for (auto& d : queue)
+      d.distance = -(view * glm::dmat4(scene_.instances[static_cast<std::size_t>(d.instance)].world) * glm::dvec4(glm::dvec3(d.center), 1.0)).z;
+  }
+  const auto nearFirst = [](const Draw& a, const Draw& b) { return a.distance < b.distance; };
+  std::stable_sort(queues_[0].begin(), queues_[0].end(), nearFirst);
+  std::stable_sort(queues_[1].begin(), queues_[1].end(), nearFirst);
+  std::stable_sort(queues_[2].begin(), queues_[2].end(), [](const Draw& a, const Draw& b) { return a.distance > b.distance; });
 }
 
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
   auto usable = [&](int t) { return primitive.hasTexcoords && t >= 0 && textures_[t].id() != 0; };
   int textures = 0;
-  if (usable(m.baseColorTexture)) textures |= 1, textures_[m.baseColorTexture].bind(0);
-  if (usable(m.emissiveTexture)) textures |= 2, textures_[m.emissiveTexture].bind(1);
+  if (usable(m.baseColorTexture)) textures |= 1, textures_[m.baseColorTexture].bind(UNIT_BASE_COLOR);
+  if (usable(m.emissiveTexture)) textures |= 2, textures_[m.emissiveTexture].bind(UNIT_EMISSIVE);
   program.set("uBaseColor", glm::vec4(m.diffuseFactor(), m.baseColor.a));
   program.set("uEmissive", m.emissive);
   program.set("uMetallic", m.metallic);
@@ -73,22 +103,25 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   program.set("uDoubleSided", m.doubleSided ? 1 : 0);
 }
 
-void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, bool modelViewNormals) const {
+void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue, bool modelViewNormals) const {
   program.use();
-  for (const auto& instance : scene_.instances) {
-    const glm::mat4 modelView(view * glm::dmat4(instance.world));  // in double: see Light.cpp
-    program.set("uModelView", modelView);
-    program.set("uNormalMatrix", modelViewNormals ? glm::mat3(modelView) : glm::transpose(glm::inverse(glm::mat3(modelView))));
-    for (const auto& primitive : meshes_[instance.mesh]) {
-      const bool doubleSided = scene_.material(primitive.material).doubleSided;
-      // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is front.
-      glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
-      doubleSided ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
-      setMaterial(program, primitive);
-      glBindVertexArray(primitive.vao.id());
-      glDrawElements(GL_TRIANGLES, primitive.indexCount, GL_UNSIGNED_INT, nullptr);
+  int current = -1;
+  for (const Draw& d : queues_[static_cast<int>(queue)]) {
+    const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
+    if (d.instance != current) {
+      current = d.instance;
+      const glm::mat4 modelView(view * glm::dmat4(instance.world));  // in double: see Light.cpp
+      program.set("uModelView", modelView);
+      program.set("uNormalMatrix", modelViewNormals ? glm::mat3(modelView) : glm::transpose(glm::inverse(glm::mat3(modelView))));
     }
+    const GpuPrimitive& primitive = meshes_[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+    // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is front.
+    glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
+    scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    setMaterial(program, primitive);
+    glBindVertexArray(primitive.vao.id());
+    glDrawElements(GL_TRIANGLES, primitive.indexCount, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
 }

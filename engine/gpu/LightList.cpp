@@ -1,4 +1,4 @@
-#include "render/LightList.hpp"
+#include "gpu/LightList.hpp"
 
 namespace illum {
 

@@ -1,4 +1,4 @@
-#include "render/GBufferLayout.hpp"
+#include "frame/GBufferLayout.hpp"
 
 #include "scene/Scene.hpp"
 #include "util/EnumNames.hpp"

@@ -1,6 +1,6 @@
-#include "render/ShaderLibrary.hpp"
+#include "gpu/ShaderLibrary.hpp"
 
-#include "render/ShaderSources.hpp"
+#include "gpu/ShaderSources.hpp"
 
 #include <set>
 #include <sstream>

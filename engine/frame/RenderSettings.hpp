@@ -1,6 +1,6 @@
 #pragma once
 #include "gl/Gl.hpp"
-#include "render/GBufferLayout.hpp"
+#include "frame/GBufferLayout.hpp"
 #include "scene/Material.hpp"
 
 #include <glm/vec3.hpp>

@@ -1,6 +1,7 @@
 #pragma once
 #include "gl/Buffer.hpp"
 #include "scene/Light.hpp"
+#include "shared/bindings.h"
 
 #include <vector>
 
@@ -14,7 +15,7 @@ public:
     int first = 0, count = 0;
   };
 
-  enum class Volume { Fullscreen = 0, Sphere = 1, Cone = 2 };  // also the order of the groups
+  enum class Volume { Fullscreen = VOLUME_FULLSCREEN, Sphere = VOLUME_SPHERE, Cone = VOLUME_CONE };  // also the group order
   static Volume volumeOf(const Light& light);
 
   void update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff);

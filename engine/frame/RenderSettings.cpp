@@ -1,4 +1,4 @@
-#include "render/RenderSettings.hpp"
+#include "frame/RenderSettings.hpp"
 
 #include "util/EnumNames.hpp"
 

@@ -1,0 +1,57 @@
+#include "frame/FrameContext.hpp"
+
+#include "shared/bindings.h"
+
+#include <stdexcept>
+
+namespace illum {
+
+void FrameContext::check(const std::string& name) const {
+  if (io && !io->uses(name)) throw std::logic_error("a pass used the frame resource '" + name + "' without declaring it");
+}
+
+const gl::Texture2D& FrameContext::texture(const std::string& name) const {
+  check(name);
+  return resources.texture(name);
+}
+
+const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors, const std::string& depth) const {
+  for (const auto& c : colors) check(c);
+  if (!depth.empty()) check(depth);
+  return resources.framebuffer(colors, depth);
+}
+
+void FrameContext::drawFullscreen(int instances) const {
+  glBindVertexArray(emptyVao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, instances);
+}
+
+void FrameContext::bindGBuffer() const {
+  for (std::size_t i = 0; i < layout.channels.size(); ++i)
+    texture(resource::gbuffer(layout.channels[i].name)).bind(UNIT_GBUFFER + static_cast<GLuint>(i));
+  texture(resource::kDepth).bind(UNIT_DEPTH);
+}
+
+void FrameContext::bindLights() const {
+  check(resource::kLights);
+  lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
+}
+
+void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access) const {
+  const gl::Texture2D& t = texture(name);
+  glBindImageTexture(unit, t.id(), 0, GL_FALSE, 0, access, t.format());
+}
+
+FrameContext::HdrImageFormat FrameContext::hdrImageFormat() const {
+  switch (texture(resource::kHdr).format()) {
+    case GL_RGBA32F: return {"HDR_IMAGE_FORMAT rgba32f", 3.4e38f};
+    case GL_R11F_G11F_B10F: return {"HDR_IMAGE_FORMAT r11f_g11f_b10f", 64512.0f};  // blue's largest (red, green: 65024)
+    default: return {"HDR_IMAGE_FORMAT rgba16f", 65504.0f};
+  }
+}
+
+std::vector<std::string> FrameContext::viewDefines() const {
+  return settings.view == View::LightCount ? std::vector<std::string>{"LIGHT_COUNT"} : std::vector<std::string>{};
+}
+
+}  // namespace illum

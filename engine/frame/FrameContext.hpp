@@ -1,0 +1,55 @@
+#pragma once
+#include "frame/FrameResources.hpp"
+#include "frame/Pass.hpp"
+#include "gl/Handle.hpp"
+#include "gl/RenderState.hpp"
+#include "gpu/GpuScene.hpp"
+#include "gpu/LightList.hpp"
+#include "gpu/ShaderLibrary.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+namespace illum {
+
+// What a pass sees while it executes: built by the frame runner, which sets `io` to the executing
+// pass's declaration. Frame resources are reached through it, and only those the pass declared.
+struct FrameContext {
+  const RenderSettings& settings;
+  const GBufferLayout& layout;
+  const GpuScene& scene;
+  const LightList& lights;
+  const FrameResources& resources;
+  ShaderLibrary& shaders;
+  glm::dmat4 view;
+  glm::mat4 projection;
+  glm::vec4 background;  // the HDR clear colour: the scene's sky in the final view, else 0
+  glm::vec2 depthRange;  // nearest and farthest view distance of the scene bounds (debug views)
+  float extent;          // scene radius (debug views)
+  GLuint emptyVao;       // core profile needs a VAO bound even for attribute-less draws
+  const PassBuilder* io = nullptr;
+
+  int width() const { return resources.width(); }
+  int height() const { return resources.height(); }
+  const gl::Texture2D& texture(const std::string& name) const;     // throws if the pass did not declare it
+  const gl::Framebuffer& target(const std::vector<std::string>& colors, const std::string& depth = {}) const;
+  void drawFullscreen(int instances = 1) const;
+  void bindGBuffer() const;  // every channel at UNIT_GBUFFER + its index, the depth at UNIT_DEPTH
+  void bindLights() const;   // the light list at BINDING_LIGHTS
+  void bindImage(GLuint unit, const std::string& name, GLenum access) const;
+  // The HDR target as shaders that load or store it as an image see it: the "HDR_IMAGE_FORMAT <layout
+  // qualifier>" define, and the largest finite value it holds (sums beyond it saturate there, ToneMapPass).
+  struct HdrImageFormat {
+    std::string define;
+    float largest;
+  };
+  HdrImageFormat hdrImageFormat() const;
+  // The shader variant of the current view: the light-count view counts instead of shading.
+  std::vector<std::string> viewDefines() const;
+
+private:
+  void check(const std::string& name) const;
+};
+
+}  // namespace illum

@@ -1,0 +1,48 @@
+#pragma once
+#include "frame/GBufferLayout.hpp"
+#include "frame/RenderSettings.hpp"
+#include "frame/Resource.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace illum {
+
+struct FrameContext;
+
+// What a pass's declaration may depend on: known before any GL object exists (`illum info` plans frames
+// without a context).
+struct FrameSetup {
+  const RenderSettings& settings;
+  const GBufferLayout& layout;
+  std::size_t boundedLights;  // point and spot lights
+};
+
+// The resources one pass reads, writes and creates, recorded by Pass::declare (Filament's
+// FrameGraph::Builder, reduced to what this engine needs).
+struct PassBuilder {
+  void read(const std::string& name) { reads.push_back(name); }
+  void write(const std::string& name) { writes.push_back(name); }  // changes what an earlier pass made
+  void createTexture(const std::string& name, GLenum format) { creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0}}); }
+  void createBuffer(const std::string& name, std::size_t bytes) { creates.push_back({name, {ResourceDesc::Kind::Buffer, 0, bytes}}); }
+
+  bool uses(const std::string& name) const;  // reads, writes or creates it
+
+  std::vector<std::string> reads, writes;
+  std::vector<std::pair<std::string, ResourceDesc>> creates;
+};
+
+// One step of a frame. A pass names itself, declares its resources, then executes against the frame
+// context, where it may touch only what it declared. The frame runner gives each pass a debug group
+// with its name and the default render state; the pass applies the whole state it needs.
+// Constructors make no GL objects: a pass that needs some makes them on its first execute.
+class Pass {
+public:
+  virtual ~Pass() = default;
+  virtual const char* name() const = 0;  // shown by debug groups, `illum info`, bench JSON and the docs
+  virtual void declare(const FrameSetup& setup, PassBuilder& io) const = 0;
+  virtual void execute(const FrameContext& frame) = 0;
+};
+
+}  // namespace illum

@@ -1,0 +1,78 @@
+#include "render/FramePaths.hpp"
+
+#include "gpu/LightList.hpp"
+#include "passes/DebugViewPass.hpp"
+#include "passes/ForwardGouraudPass.hpp"
+#include "passes/ForwardPhongPass.hpp"
+#include "passes/FullscreenLightingPass.hpp"
+#include "passes/GBufferPass.hpp"
+#include "passes/LightingPass.hpp"
+#include "passes/TiledLightingPass.hpp"
+#include "passes/ToneMapPass.hpp"
+#include "render/Renderer.hpp"
+
+namespace illum {
+
+namespace {
+
+using Passes = std::vector<std::unique_ptr<Pass>>;
+
+template <class... P>
+void append(Passes& frame) {
+  (frame.push_back(std::make_unique<P>()), ...);
+}
+
+// The frame of every path, in execution order: the one place a pass joins a frame.
+Passes passesOf(const RenderSettings& s, Lighting lighting) {
+  Passes frame;
+  switch (s.path) {
+    case RenderPath::Deferred:
+      if (lighting == Lighting::Tiled) append<GBufferPass, TiledLightingPass>(frame);
+      else if (lighting == Lighting::Fullscreen) append<GBufferPass, FullscreenLightingPass>(frame);
+      else append<GBufferPass, LightingPass>(frame);
+      break;
+    case RenderPath::Forward: append<ForwardPhongPass>(frame); break;
+    case RenderPath::Gouraud:
+    case RenderPath::GouraudFlat: append<ForwardGouraudPass>(frame); break;
+  }
+  if (s.gbufferView()) append<DebugViewPass>(frame);
+  else append<ToneMapPass>(frame);
+  return frame;
+}
+
+GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
+  const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
+  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
+}
+
+std::size_t sceneBytes(const Scene& scene) {
+  std::size_t bytes = 0;
+  for (const auto& m : scene.meshes)
+    for (const auto& p : m.primitives) bytes += p.vertices.size() * sizeof(Vertex) + p.indices.size() * sizeof(std::uint32_t);
+  for (const auto& t : scene.textures) bytes += t.rgba.size() * 4 / 3;  // with the mipmaps
+  return bytes;
+}
+
+}  // namespace
+
+std::size_t boundedLights(const Scene& scene) {
+  std::size_t n = 0;
+  for (const auto& l : scene.lights) n += LightList::volumeOf(l) != LightList::Volume::Fullscreen;
+  return n;
+}
+
+Frame buildFrame(const Scene& scene, const RenderSettings& settings) {
+  Frame f{layoutFor(scene, settings), Renderer::lightingFor(settings.lighting, boundedLights(scene)), {}, {}};
+  f.passes = passesOf(settings, f.lighting);
+  // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows them.
+  const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
+  std::vector<std::string> outputs{resource::kLdr};
+  if (!channelView) outputs.push_back(resource::kHdr);
+  const std::vector<std::pair<std::string, ResourceDesc>> imports{
+      {resource::kScene, {ResourceDesc::Kind::Imported, 0, sceneBytes(scene)}},
+      {resource::kLights, {ResourceDesc::Kind::Imported, 0, scene.lights.size() * sizeof(gpu::GpuLight)}}};
+  f.plan = FramePlan(f.passes, FrameSetup{settings, f.layout, boundedLights(scene)}, imports, outputs);
+  return f;
+}
+
+}  // namespace illum

@@ -1,0 +1,79 @@
+// The frame's contract with its passes: whole render states, declared uniforms, sorted draw queues.
+#include "gl/RenderState.hpp"
+#include "gpu/GpuScene.hpp"
+#include "gpu/ShaderLibrary.hpp"
+#include "render/Renderer.hpp"
+#include "scene/SceneFile.hpp"
+#include "scene/Shapes.hpp"
+#include "support/GlEnvironment.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace illum::test {
+namespace {
+
+class FrameGLTest : public GLTest {};
+
+// A typo in a uniform's name used to set location -1, which GL ignores: every test passed.
+TEST_F(FrameGLTest, SettingAUniformTheProgramDoesNotDeclareThrows) {
+  ShaderLibrary shaders(GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all()).defines());
+  const gl::Program& program = shaders.program("fullscreen.vert", "tonemap.frag", {"HDR_IMAGE_FORMAT rgba16f"});
+  EXPECT_NO_THROW(program.set("uExposure", 1.0f));
+  try {
+    program.set("uExposre", 1.0f);
+    ADD_FAILURE() << "no error for an undeclared uniform";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'uExposre'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tonemap.frag"), std::string::npos) << e.what();
+  }
+}
+
+// Whatever state the GL was left in (by a viewer's overlay, a test, the previous pass), the frame
+// applies its own: the image is the same.
+TEST_F(FrameGLTest, NoStateLeaksIntoAFrame) {
+  const Scene scene = loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    RenderSettings s;
+    s.width = 64, s.height = 48, s.path = path;
+    Renderer renderer(scene, s);
+    renderer.render();
+    const LdrImage clean = renderer.readLdr();
+    gl::RenderState hostile{.depthTest = true, .depthFunc = GL_NEVER, .depthWrite = false, .depthClamp = true,
+                            .depthBiasSlope = 4.0f, .depthBiasConstant = 100.0f, .cull = gl::RenderState::Cull::Front,
+                            .frontFaceClockwise = true, .blend = {true, GL_ZERO, GL_ONE, GL_FUNC_REVERSE_SUBTRACT},
+                            .colorWrite = {false, true, false, false}};
+    hostile.apply();
+    renderer.render();
+    EXPECT_EQ(renderer.readLdr().rgb, clean.rgb) << toString(path);
+  }
+}
+
+// Opaque draws come nearest first (early depth rejection), blended ones farthest first (compositing).
+TEST_F(FrameGLTest, DrawQueuesAreSortedByDistance) {
+  Scene scene = shapeScene(makeBox(0), Material{}, 10.0f);
+  Material blended;
+  blended.alphaMode = AlphaMode::Blend;
+  scene.materials.push_back(blended);
+  Primitive glass = makeBox(1);
+  scene.meshes.push_back({"glass", {glass}});
+  scene.instances.clear();
+  const float depths[] = {-3.0f, -9.0f, -5.0f};  // view space = world space: the camera is the identity
+  for (const float z : depths) {
+    scene.instances.push_back({0, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});
+    scene.instances.push_back({1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});
+  }
+  GpuScene gpu(scene);
+  gpu.sort(glm::dmat4(1.0));
+  const auto order = [&](DrawQueue q) {
+    std::vector<double> d;
+    for (const auto& draw : gpu.queue(q)) d.push_back(draw.distance);
+    return d;
+  };
+  EXPECT_EQ(order(DrawQueue::Opaque), (std::vector<double>{3.0, 5.0, 9.0}));
+  EXPECT_EQ(order(DrawQueue::Blend), (std::vector<double>{9.0, 5.0, 3.0}));
+  EXPECT_TRUE(gpu.queue(DrawQueue::Mask).empty());
+  for (const auto& draw : gpu.queue(DrawQueue::Blend)) EXPECT_EQ(draw.mesh, 1);
+}
+
+}  // namespace
+}  // namespace illum::test
