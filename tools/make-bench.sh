@@ -2,6 +2,7 @@
 # Regenerates docs/bench/ with the current build: the techniques against the light count on the
 # many-lights sample at 1280x720, then each knob alone on deferred-volumes at 512 lights (about 15 minutes
 # on 2 cores: forward at 4096 lights takes a minute a frame).
+# docs/benchmarks.md quotes docs/bench/many_lights.md and the knob tables by hand: update it after a run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 illum=build/tools/illum

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders the README's pictures into docs/images/ with the current build (tools/build.sh first).
+# Renders the pictures of README.md and docs/usage.md into docs/images/ with the current build (tools/build.sh first).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 illum=build/tools/illum
