@@ -1,4 +1,4 @@
-// Gouraud shading: LIGHTING.md's model evaluated per vertex for every light and interpolated. The vertex
+// Gouraud shading: the model of docs/lighting.md evaluated per vertex for every light and interpolated. The vertex
 // sums each light's diffuse and specular factors (Lk·k and Lk·S); gouraud.frag multiplies them by the
 // material's colours, which for an untextured material is the per-vertex colour exactly.
 #include "common/frame.glsl"

@@ -12,7 +12,7 @@ struct VolumeMesh {
 };
 
 // The tessellation the lighting pass uses. Coarser volumes shade a few more pixels, finer ones cost more
-// triangles per light; on llvmpipe at 512 lights, 80 faces beat 320 by 10% (spot_and_sun, 1280x720).
+// triangles per light: time a change with `illum bench` on hundreds of lights.
 inline constexpr int kLightSphereSubdivisions = 1;  // 80 faces, circumradius 1.07
 inline constexpr int kLightConeSegments = 16;
 

@@ -41,7 +41,7 @@ public:
   const FramePlan& plan() const { return frame_.plan; }
   const GBufferLayout& layout() const { return frame_.layout; }
   const FrameResources& resources() const { return resources_; }
-  glm::vec3 ambient() const;  // La as LIGHTING.md resolves it
+  glm::vec3 ambient() const;  // La as docs/lighting.md resolves it
 
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
   // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.

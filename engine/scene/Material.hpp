@@ -12,7 +12,7 @@ enum class AlphaMode { Opaque, Mask, Blend };
 const char* toString(ShadingModel);
 std::optional<ShadingModel> parseShadingModel(const std::string& name);  // "phong" | "blinn-phong" | "toon"
 
-// A glTF material with the `extras.illum` overrides, mapped as LIGHTING.md says.
+// A glTF material with the `extras.illum` overrides, mapped as docs/lighting.md says.
 struct Material {
   std::string name;
   glm::vec4 baseColor{1.0f};
@@ -31,7 +31,7 @@ struct Material {
   std::optional<float> shininess;
   int toonBands = 4;
 
-  // Derived as LIGHTING.md says; the shaders apply the same rule per pixel once textures are sampled.
+  // Derived as docs/lighting.md says; the shaders apply the same rule per pixel once textures are sampled.
   glm::vec3 diffuseFactor() const { return kd ? *kd : glm::vec3(baseColor); }
   float specularExponent() const;  // given or from roughness, clamped to [1, 10000]
   ShadingModel shadingModel() const { return model.value_or(ShadingModel::Phong); }

@@ -6,7 +6,7 @@
 
 namespace illum {
 
-// Loads a scene: a glTF file (.gltf, .glb) or a scene file (.scene.json, documented in the README) that
+// Loads a scene: a glTF file (.gltf, .glb) or a scene file (.scene.json, documented in docs/scene-files.md) that
 // composes glTF files, shapes, lights, light generators, the sun, the ambient and the camera.
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& options = {});

@@ -5,7 +5,7 @@
 namespace illum {
 
 // What one scene may cost, checked before anything is allocated, so a hostile file of a few hundred
-// bytes fails in milliseconds instead of taking the machine's memory or time. The README's Limits
+// bytes fails in milliseconds instead of taking the machine's memory or time. docs/usage.md's Limits
 // table lists each bound; messages name the bound that was crossed.
 namespace limits {
 inline constexpr std::uint64_t kFileBytes = std::uint64_t{1} << 31;   // any one file read

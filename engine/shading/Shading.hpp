@@ -1,5 +1,5 @@
 #pragma once
-// The formulas of LIGHTING.md in double precision: the CPU reference that GL output is tested against.
+// The formulas of docs/lighting.md in double precision: the CPU reference that GL output is tested against.
 // shaders/common/lighting.glsl is the same code in GLSL; change both or neither.
 #include <algorithm>
 #include <cmath>

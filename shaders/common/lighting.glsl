@@ -1,4 +1,4 @@
-// LIGHTING.md in GLSL. engine/shading/Shading.hpp is the same code in C++ (double), the reference the
+// The formulas of docs/lighting.md in GLSL. engine/shading/Shading.hpp is the same code in C++ (double), the reference the
 // tests compare against: change both or neither.
 #include "shared/light_data.h"
 

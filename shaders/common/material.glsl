@@ -12,7 +12,7 @@ bool materialSurface(vec3 p, vec3 normal, vec2 uv, out Surface s) {
   s.n = safeNormalize(normal);
   if (uDoubleSided != 0 && !gl_FrontFacing) s.n = -s.n;
   s.kd = base.rgb;
-  // Defaults are derived from the final rho_d, after texturing (LIGHTING.md).
+  // Defaults are derived from the final rho_d, after texturing (docs/lighting.md).
   s.ka = (uGiven & 1) != 0 ? uKa : s.kd;
   s.ks = (uGiven & 2) != 0 ? uKs : mix(vec3(0.04), s.kd, uMetallic);
   s.emissive = uEmissive;

@@ -25,7 +25,7 @@ struct Options {
 const std::vector<std::string>& techniqueNames();
 
 // Runs every configuration in one process (a current GL context is needed) and returns the results in
-// the documented schema (README, "Benchmarks"): "illum-bench/1".
+// the documented schema (docs/benchmarks.md): "illum-bench/1".
 nlohmann::json run(const Scene& scene, const Options& options, const std::string& renderer);
 
 // The Markdown table of a run's results.

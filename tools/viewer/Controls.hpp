@@ -36,7 +36,7 @@ struct ViewerState {
 
 void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera);
 
-// The key reference (printed by H, and in the README).
+// The key reference (printed by H, and in docs/usage.md).
 const char* keyHelp();
 // What the title bar shows after the frame time.
 std::string describe(const ViewerState& state, const Scene& scene);
