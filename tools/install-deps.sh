@@ -9,7 +9,7 @@ packages=(
   libglfw3-dev libglm-dev libopenimageio-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libfmt-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri
   python3-glad libgtest-dev
-  xvfb xauth python3-matplotlib
+  xvfb xauth python3-matplotlib clang-format-14
 )
 [ "${1:-}" = "--fuzz" ] && packages+=(clang libclang-rt-14-dev)
 
