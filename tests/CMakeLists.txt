@@ -1,20 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Real glTF models and broken files live in ../shared/assets (see its README); tests read them in place.
-set(ILLUM_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "shared glTF test assets")
-if(NOT EXISTS "${ILLUM_ASSETS}/gltf/Box")
-  message(WARNING "illum tests need the shared assets at ${ILLUM_ASSETS} (set ILLUM_ASSETS); the tests that read them will fail")
+# The real glTF models and broken files the tests read are in the repository (tests/data, see its README).
+# The sweeps over a whole corpus (every model renders, every broken file is listed) are optional: they read
+# ILLUM_ASSETS, a folder with gltf/ and broken/ like the project's shared assets, by default
+# ../shared/assets where it exists beside the checkout. Without one, those tests skip and say so.
+set(ILLUM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(_illum_assets_default "")
+if(IS_DIRECTORY "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
+  get_filename_component(_illum_assets_default "${CMAKE_SOURCE_DIR}/../shared/assets" ABSOLUTE)
 endif()
-# Fails loudly, rather than letting the tests that read the assets fail one by one, when they are absent.
-add_test(NAME SharedAssetsPresent COMMAND ${CMAKE_COMMAND} -E cat "${ILLUM_ASSETS}/MANIFEST.tsv")
-set_tests_properties(SharedAssetsPresent PROPERTIES PASS_REGULAR_EXPRESSION "gltf/Box")
+set(ILLUM_ASSETS "${_illum_assets_default}" CACHE PATH "optional glTF corpus for the sweeps (a folder with gltf/ and broken/); empty: the sweeps are skipped")
+if(ILLUM_ASSETS)
+  if(NOT IS_DIRECTORY "${ILLUM_ASSETS}/gltf" OR NOT IS_DIRECTORY "${ILLUM_ASSETS}/broken")
+    message(FATAL_ERROR "ILLUM_ASSETS=${ILLUM_ASSETS} has no gltf/ and broken/ folders (empty it to skip the corpus sweeps)")
+  endif()
+  message(STATUS "illum tests: corpus sweeps over ${ILLUM_ASSETS}")
+else()
+  message(STATUS "illum tests: no glTF corpus (no ../shared/assets, ILLUM_ASSETS empty): the corpus sweeps are skipped; "
+                 "-DILLUM_ASSETS=/path/to/assets runs them")
+endif()
 
 add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC
-  ILLUM_ASSETS="${ILLUM_ASSETS}" ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ILLUM_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+  ILLUM_ASSETS="${ILLUM_ASSETS}" ILLUM_TEST_DATA="${ILLUM_TEST_DATA}" ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ILLUM_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
   ILLUM_BINARY="$<TARGET_FILE:illum>")
 
 # *Test: no GL context. *GLTest: an OSMesa context per process (GL errors fail the test).

@@ -19,7 +19,7 @@
 namespace illum::test {
 namespace {
 
-const std::string kBox = quote(asset("gltf/Box/glTF/Box.gltf").string());
+const std::string kBox = quote(testData("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
 
 TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
@@ -64,7 +64,7 @@ TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
   Outcome r = illum("render /nonexistent/scene.gltf -o " + png.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("/nonexistent/scene.gltf"), std::string::npos) << r.output;
-  const auto broken = quote(asset("broken/assimp/wrongTypes/badArray.gltf").string());
+  const auto broken = quote(testData("broken/assimp/wrongTypes/badArray.gltf").string());
   r = illum("render " + broken + " -o " + png.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("badArray.gltf: meshes[0].primitives"), std::string::npos) << r.output;
@@ -245,7 +245,7 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   EXPECT_EQ(j["frame"]["gbuffer"].size(), 4u);
   EXPECT_EQ(j["frame"]["fullGbufferBytesPerPixel"], 60);
   EXPECT_EQ(j["frame"]["gbufferBytesPerPixel"], 44);
-  r = illum("info " + quote(asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) + " --json 2>/dev/null");
+  r = illum("info " + quote(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) + " --json 2>/dev/null");
   const auto lamp = nlohmann::json::parse(r.output);
   EXPECT_EQ(lamp["lights"]["point"], 5);
   EXPECT_EQ(lamp["frame"]["lightDraws"]["spheres"], 5);

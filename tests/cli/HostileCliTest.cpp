@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBox = quote(asset("gltf/Box/glTF/Box.gltf").string());
+const std::string kBox = quote(testData("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
 const std::string kTinyBench = " --techniques forward --lights 2 --sizes 16x16 --frames 1 --warmup 0";
 
@@ -194,7 +194,7 @@ TEST(HostileCliTest, InfoListsThePassesOfTheScenesOwnPath) {
 // A file name that is not UTF-8 made `info --json` die with a raw nlohmann exception.
 TEST(HostileCliTest, NamesThatAreNotUtf8StayValidJson) {
   const auto dir = scratch("names");
-  const fs::path box = asset("gltf/Box/glTF");
+  const fs::path box = testData("gltf/Box/glTF");
   fs::copy_file(box / "Box0.bin", dir / "Box0.bin");
   fs::copy_file(box / "Box.gltf", dir / "bo\xff\xfex.gltf");
   const Outcome r = illum("info " + quote((dir / "bo\xff\xfex.gltf").string()) + " --json");

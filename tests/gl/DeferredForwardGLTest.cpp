@@ -9,12 +9,24 @@
 namespace illum::test {
 namespace {
 
+enum class From { TestData, Samples, Corpus };  // Corpus: only with -DILLUM_ASSETS (too large for tests/data)
+
 struct Case {
   const char* name;
+  From from;
   const char* file;
   bool ownLights;
   float exposure;
 };
+
+std::filesystem::path pathOf(const Case& c) {
+  switch (c.from) {
+    case From::TestData: return testData(c.file);
+    case From::Samples: return sample(c.file);
+    case From::Corpus: break;
+  }
+  return corpus() / c.file;
+}
 
 class DeferredForwardGLTest : public GLTest, public ::testing::WithParamInterface<Case> {};
 
@@ -30,8 +42,8 @@ LdrImage renderWith(const Scene& scene, RenderPath path, float exposure) {
 
 TEST_P(DeferredForwardGLTest, ImagesAgree) {
   const Case c = GetParam();
-  const std::string file(c.file);
-  Scene scene = loadGltf(file.rfind("samples/", 0) == 0 ? sample(file.substr(8)) : asset(file));
+  if (c.from == From::Corpus && corpus().empty()) GTEST_SKIP() << kNoCorpus;
+  Scene scene = loadGltf(pathOf(c));
   if (!c.ownLights) addTestLights(scene);
   const LdrImage deferred = renderWith(scene, RenderPath::Deferred, c.exposure);
   const LdrImage forward = renderWith(scene, RenderPath::Forward, c.exposure);
@@ -51,13 +63,13 @@ TEST_P(DeferredForwardGLTest, ImagesAgree) {
 
 INSTANTIATE_TEST_SUITE_P(
     RealModels, DeferredForwardGLTest,
-    ::testing::Values(Case{"Box", "gltf/Box/glTF/Box.gltf", false, 1.0f},
-                      Case{"Duck", "gltf/Duck/glTF/Duck.gltf", false, 1.0f},
-                      Case{"Suzanne", "gltf/Suzanne/glTF/Suzanne.gltf", false, 1.0f},
-                      Case{"LightsPunctualLamp", "gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", true, 0.03f},
-                      Case{"NegativeScaleTest", "gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf", false, 1.0f},
-                      Case{"IridescenceSuzanne", "gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf", true, 1.0f},
-                      Case{"SpotAndSun", "samples/spot_and_sun.gltf", true, 1.0f}),
+    ::testing::Values(Case{"Box", From::TestData, "gltf/Box/glTF/Box.gltf", false, 1.0f},
+                      Case{"Duck", From::TestData, "gltf/Duck/glTF/Duck.gltf", false, 1.0f},
+                      Case{"Suzanne", From::Corpus, "gltf/Suzanne/glTF/Suzanne.gltf", false, 1.0f},
+                      Case{"LightsPunctualLamp", From::TestData, "gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", true, 0.03f},
+                      Case{"NegativeScaleTest", From::TestData, "gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf", false, 1.0f},
+                      Case{"IridescenceSuzanne", From::TestData, "gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf", true, 1.0f},
+                      Case{"SpotAndSun", From::Samples, "spot_and_sun.gltf", true, 1.0f}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -34,8 +34,8 @@ std::vector<Golden> goldens() {
   heat.view = View::LightCount;
   return {{"spot_and_sun", sample("spot_and_sun.gltf"), sized(192, 128)},
           {"spot_and_sun_toon", sample("spot_and_sun.gltf"), toon},
-          {"lamp_aces", asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"), lamp},
-          {"lamp_light_count", asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"), [] {
+          {"lamp_aces", testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"), lamp},
+          {"lamp_light_count", testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"), [] {
              RenderSettings s = sized(128, 128);
              s.view = View::LightCount;
              return s;

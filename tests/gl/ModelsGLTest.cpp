@@ -1,4 +1,5 @@
-// Every model in shared/assets/gltf loads and renders on both paths without a GL error or a non-finite pixel.
+// The sweep over the optional corpus (-DILLUM_ASSETS): every model in its gltf/ loads and renders on both
+// paths without a GL error or a non-finite pixel. Without a corpus, one case skips and says so.
 #include "scene/GltfLoader.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -10,7 +11,15 @@ namespace {
 
 class ModelsGLTest : public GLTest, public ::testing::WithParamInterface<std::filesystem::path> {};
 
+// One empty path stands for the missing corpus, so the suite has a case to skip with the reason.
+std::vector<std::filesystem::path> corpusModels() {
+  std::vector<std::filesystem::path> models = allModels();
+  if (models.empty()) models.emplace_back();
+  return models;
+}
+
 TEST_P(ModelsGLTest, RendersFinite) {
+  if (GetParam().empty()) GTEST_SKIP() << kNoCorpus;
   Scene scene = loadGltf(GetParam());
   if (scene.lights.empty()) addTestLights(scene);
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
@@ -25,7 +34,8 @@ TEST_P(ModelsGLTest, RendersFinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedAssets, ModelsGLTest, ::testing::ValuesIn(allModels()), [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(Corpus, ModelsGLTest, ::testing::ValuesIn(corpusModels()), [](const auto& info) {
+  if (info.param.empty()) return std::string("NoCorpus");
   std::string name = info.param.parent_path().parent_path().filename().string() + "_" + info.param.parent_path().filename().string();
   for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;

@@ -52,7 +52,7 @@ std::string pngHeader(std::uint32_t width, std::uint32_t height) {
 }  // namespace
 
 fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& edit, const std::function<void(std::string&)>& bytes) {
-  const fs::path source = asset("gltf/BoxTextured/glTF");
+  const fs::path source = testData("gltf/BoxTextured/glTF");
   const fs::path dir = kDir / name;
   fs::create_directories(dir);
   json gltf = json::parse(readAll(source / "BoxTextured.gltf"));
@@ -115,8 +115,8 @@ fs::path hostileBase() { return mutatedBox("original", {}); }
 
 const std::vector<HostileCase>& hostileGltfCases() {
   static const std::vector<HostileCase> cases = [] {
-    const std::string gltf = readAll(asset("gltf/BoxTextured/glTF/BoxTextured.gltf"));
-    const std::string glb = readAll(asset("gltf/Box/glTF-Binary/Box.glb"));
+    const std::string gltf = readAll(testData("gltf/BoxTextured/glTF/BoxTextured.gltf"));
+    const std::string glb = readAll(testData("gltf/Box/glTF-Binary/Box.glb"));
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const std::uint16_t far = 60000;
     return std::vector<HostileCase>{

@@ -5,16 +5,21 @@
 
 namespace illum::test {
 
-std::filesystem::path asset(const std::string& relative) { return std::filesystem::path(ILLUM_ASSETS) / relative; }
+std::filesystem::path testData(const std::string& relative) { return std::filesystem::path(ILLUM_TEST_DATA) / relative; }
 std::filesystem::path sample(const std::string& name) { return std::filesystem::path(ILLUM_SOURCE_DIR) / "samples" / name; }
+std::filesystem::path corpus() { return std::filesystem::path(ILLUM_ASSETS); }
+
+const char* const kNoCorpus =
+    "no glTF corpus: this sweep runs over a folder of models and broken files (gltf/, broken/) given to the "
+    "build as -DILLUM_ASSETS=/path/to/assets (by default ../shared/assets, where it exists)";
 
 std::vector<std::filesystem::path> allModels() {
   std::vector<std::filesystem::path> out;
-  // Called while tests are registered (and listed at build time): without the assets, list none rather
-  // than abort, and let SharedAssetsPresent fail with the reason.
+  // Called while tests are registered (and listed at build time): without a corpus, list none rather
+  // than abort; the sweep then skips with kNoCorpus.
   std::error_code ec;
-  if (!std::filesystem::is_directory(asset("gltf"), ec)) return out;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(asset("gltf"))) {
+  if (corpus().empty() || !std::filesystem::is_directory(corpus() / "gltf", ec)) return out;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(corpus() / "gltf")) {
     const auto ext = entry.path().extension();
     if (ext == ".gltf" || ext == ".glb") out.push_back(entry.path());
   }

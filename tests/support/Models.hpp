@@ -7,10 +7,16 @@
 
 namespace illum::test {
 
-std::filesystem::path asset(const std::string& relative);  // under ../shared/assets
-std::filesystem::path sample(const std::string& name);     // under samples/
+std::filesystem::path testData(const std::string& relative);  // under tests/data (see its README)
+std::filesystem::path sample(const std::string& name);        // under samples/
 
-// Every .gltf and .glb under shared/assets/gltf, sorted.
+// The optional glTF corpus of the sweeps (-DILLUM_ASSETS, a folder with gltf/ and broken/): empty when
+// the build has none. A test that needs it skips with kNoCorpus:
+//   if (corpus().empty()) GTEST_SKIP() << kNoCorpus;
+std::filesystem::path corpus();
+extern const char* const kNoCorpus;
+
+// Every .gltf and .glb under the corpus's gltf/, sorted; none without a corpus.
 std::vector<std::filesystem::path> allModels();
 
 // Adds a point light (above and in front, range from the cutoff) and a dim directional light scaled to

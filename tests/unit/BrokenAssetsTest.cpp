@@ -1,10 +1,12 @@
-// Every file in shared/assets/broken either loads (where its README says it is valid or tolerable) or
-// fails with an Error that names the file and the fault; nothing crashes.
+// Every broken file (tests/data/broken, copied from the shared assets) either loads (where the shared
+// assets' README says it is valid or tolerable) or fails with an Error that names the file and the
+// fault; nothing crashes.
 #include "scene/GltfLoader.hpp"
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
 
 #include <gtest/gtest.h>
+#include <set>
 
 namespace illum::test {
 namespace {
@@ -68,7 +70,7 @@ class BrokenAssetsTest : public ::testing::TestWithParam<Expectation> {};
 
 TEST_P(BrokenAssetsTest, LoadsOrFailsClearly) {
   const Expectation e = GetParam();
-  const auto file = asset(std::string("broken/") + e.file);
+  const auto file = testData(std::string("broken/") + e.file);
   ASSERT_TRUE(std::filesystem::exists(file)) << file;
   if (!e.fault) {
     EXPECT_NO_THROW(loadGltf(file));
@@ -84,14 +86,33 @@ TEST_P(BrokenAssetsTest, LoadsOrFailsClearly) {
   }
 }
 
-TEST(BrokenAssetsCoverageTest, EveryBrokenFileIsListed) {
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(asset("broken")))
-    files += entry.path().extension() == ".gltf" || entry.path().extension() == ".glb";
-  EXPECT_EQ(files, std::size(kBroken));
+// The .gltf and .glb files under `root`, relative to it.
+std::set<std::string> modelFiles(const std::filesystem::path& root) {
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
+    if (entry.path().extension() == ".gltf" || entry.path().extension() == ".glb")
+      files.insert(entry.path().lexically_relative(root).generic_string());
+  return files;
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedBroken, BrokenAssetsTest, ::testing::ValuesIn(kBroken), [](const auto& info) {
+std::set<std::string> listed() {
+  std::set<std::string> files;
+  for (const Expectation& e : kBroken) files.insert(e.file);
+  return files;
+}
+
+TEST(BrokenAssetsCoverageTest, EveryBrokenFileInTheTestDataIsListed) {
+  EXPECT_EQ(modelFiles(testData("broken")), listed());
+}
+
+// The sweep: every broken file of the full corpus has its expectation here (a file added there is
+// copied to tests/data/broken and listed).
+TEST(BrokenAssetsCoverageTest, EveryBrokenFileInTheCorpusIsListed) {
+  if (corpus().empty()) GTEST_SKIP() << kNoCorpus;
+  EXPECT_EQ(modelFiles(corpus() / "broken"), listed());
+}
+
+INSTANTIATE_TEST_SUITE_P(TestData, BrokenAssetsTest, ::testing::ValuesIn(kBroken), [](const auto& info) {
   std::string name = info.param.file;
   for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name + "_" + std::to_string(info.index);

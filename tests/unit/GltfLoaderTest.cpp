@@ -11,7 +11,7 @@ namespace illum::test {
 namespace {
 
 TEST(GltfLoaderTest, BoxHasTwelveTrianglesUnderARotatedRoot) {
-  const Scene s = loadGltf(asset("gltf/Box/glTF/Box.gltf"));
+  const Scene s = loadGltf(testData("gltf/Box/glTF/Box.gltf"));
   EXPECT_EQ(s.triangleCount(), 12u);
   ASSERT_EQ(s.instances.size(), 1u);
   // The root's matrix rotates +y to +z (a -90 degree turn about x): the child inherits it.
@@ -21,18 +21,18 @@ TEST(GltfLoaderTest, BoxHasTwelveTrianglesUnderARotatedRoot) {
 }
 
 TEST(GltfLoaderTest, AllFormsOfAModelLoadTheSame) {
-  const std::size_t gltf = loadGltf(asset("gltf/Box/glTF/Box.gltf")).triangleCount();
-  EXPECT_EQ(loadGltf(asset("gltf/Box/glTF-Binary/Box.glb")).triangleCount(), gltf);
-  EXPECT_EQ(loadGltf(asset("gltf/Box/glTF-Embedded/Box.gltf")).triangleCount(), gltf);
+  const std::size_t gltf = loadGltf(testData("gltf/Box/glTF/Box.gltf")).triangleCount();
+  EXPECT_EQ(loadGltf(testData("gltf/Box/glTF-Binary/Box.glb")).triangleCount(), gltf);
+  EXPECT_EQ(loadGltf(testData("gltf/Box/glTF-Embedded/Box.gltf")).triangleCount(), gltf);
   // Interleaved attributes (byteStride) give the same vertices as the plain file.
-  const Scene a = loadGltf(asset("gltf/Box/glTF/Box.gltf")), b = loadGltf(asset("gltf/BoxInterleaved/glTF/BoxInterleaved.gltf"));
+  const Scene a = loadGltf(testData("gltf/Box/glTF/Box.gltf")), b = loadGltf(testData("gltf/BoxInterleaved/glTF/BoxInterleaved.gltf"));
   ASSERT_EQ(a.meshes[0].primitives[0].vertices.size(), b.meshes[0].primitives[0].vertices.size());
   EXPECT_EQ(a.meshes[0].primitives[0].vertices[5].normal, b.meshes[0].primitives[0].vertices[5].normal);
 }
 
 TEST(GltfLoaderTest, NoNormalsGivesFlatFrontFacingNormals) {
   for (const char* file : {"gltf/Triangle/glTF/Triangle.gltf", "gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf"}) {
-    const Scene s = loadGltf(asset(file));
+    const Scene s = loadGltf(testData(file));
     const Primitive& p = s.meshes.at(0).primitives.at(0);
     ASSERT_EQ(p.triangleCount(), 1u);
     for (const auto& v : p.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1)) << file;  // CCW in the xy plane
@@ -41,7 +41,7 @@ TEST(GltfLoaderTest, NoNormalsGivesFlatFrontFacingNormals) {
 
 TEST(GltfLoaderTest, CameraUnderAScaledNodeKeepsARigidView) {
   // The Duck's camera hangs under a root scaled by 0.01: the view must not scale light distances by 100.
-  const Scene s = loadGltf(asset("gltf/Duck/glTF/Duck.gltf"));
+  const Scene s = loadGltf(testData("gltf/Duck/glTF/Duck.gltf"));
   ASSERT_TRUE(s.camera);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(glm::length(glm::vec3(s.camera->world[i])), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::dot(glm::vec3(s.camera->world[0]), glm::vec3(s.camera->world[1])), 0.0f, 1e-5f);
@@ -49,21 +49,21 @@ TEST(GltfLoaderTest, CameraUnderAScaledNodeKeepsARigidView) {
 }
 
 TEST(GltfLoaderTest, MeshSharedByTwoNodesIsLoadedOnce) {
-  const Scene s = loadGltf(asset("gltf/SimpleMeshes/glTF/SimpleMeshes.gltf"));
+  const Scene s = loadGltf(testData("gltf/SimpleMeshes/glTF/SimpleMeshes.gltf"));
   EXPECT_EQ(s.meshes.size(), 1u);
   EXPECT_EQ(s.instances.size(), 2u);
   EXPECT_EQ(s.triangleCount(), 2u);
 }
 
 TEST(GltfLoaderTest, StripsAndFansAreTriangulatedLinesAndPointsSkipped) {
-  const Scene s = loadGltf(asset("gltf/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"));
-  // TRIANGLES (2), TRIANGLE_STRIP and TRIANGLE_FAN over the same quad-ring data: 16 in all (assets README).
+  const Scene s = loadGltf(testData("gltf/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"));
+  // TRIANGLES (2), TRIANGLE_STRIP and TRIANGLE_FAN over the same quad-ring data: 16 in all (the shared assets' README).
   EXPECT_EQ(s.triangleCount(), 16u);
   EXPECT_EQ(s.meshes.size(), 7u);
 }
 
 TEST(GltfLoaderTest, NegativeScaleNodesAreMirrored) {
-  const Scene s = loadGltf(asset("gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf"));
+  const Scene s = loadGltf(testData("gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf"));
   int mirrored = 0;
   for (const auto& i : s.instances) mirrored += i.mirrored();
   EXPECT_GT(mirrored, 0);
@@ -71,13 +71,13 @@ TEST(GltfLoaderTest, NegativeScaleNodesAreMirrored) {
 }
 
 TEST(GltfLoaderTest, PunctualLightsComeFromTheirNodes) {
-  const Scene lamp = loadGltf(asset("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"));
+  const Scene lamp = loadGltf(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"));
   ASSERT_EQ(lamp.lights.size(), 5u);
   for (const auto& l : lamp.lights) EXPECT_EQ(l.type(), LIGHT_POINT);
   const auto& first = std::get<PointLight>(lamp.lights[0].kind);
   EXPECT_FLOAT_EQ(first.intensity, 15.0f);
   EXPECT_FALSE(first.range);  // absent: the cutoff decides
-  const Scene suzanne = loadGltf(asset("gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf"));
+  const Scene suzanne = loadGltf(testData("gltf/IridescenceSuzanne/glTF/IridescenceSuzanne.gltf"));
   ASSERT_EQ(suzanne.lights.size(), 1u);
   const auto& sun = std::get<DirectionalLight>(suzanne.lights[0].kind);
   EXPECT_NEAR(glm::length(sun.direction), 1.0f, 1e-5f);
