@@ -84,13 +84,33 @@ TEST(ShadingTest, ToonQuantisesDiffuseIntoBandsAndStepsSpecular) {
   EXPECT_EQ(shade(s, {dvec3(0, 0, 1), dvec3(1.0)}).specular.x, 0.0);
 }
 
+bool finite(const Terms& t) {
+  for (int c = 0; c < 3; ++c)
+    if (!std::isfinite(t.diffuse[c]) || !std::isfinite(t.specular[c])) return false;
+  return true;
+}
+
+// h = normalize(l + e) is zero only for a light exactly behind the point as the eye sees it (l = -e), and
+// shade() computes h only when n·l > 0, so the normal must face away from the eye (n·e < 0): an
+// interpolated normal just past a smooth mesh's silhouette. There l + e is exactly zero, and only the
+// guard in safeNormalize keeps 0/0 out of n·h (Blinn-Phong's specular would be NaN without it).
 TEST(ShadingTest, HalfVectorOfZeroLengthGivesNoNaN) {
-  Surface s = facing(Model::BlinnPhong);
-  s.p = dvec3(0, 0, -1);
-  s.n = safeNormalize(dvec3(0, 1e-3, 1));
-  // l = -e: the half vector is zero; the guarded normalize keeps everything finite.
-  const Terms t = shade(s, {dvec3(0, 0, -1) * -1.0 * -1.0, dvec3(1.0)});
-  EXPECT_TRUE(std::isfinite(t.specular.x));
+  for (Model m : {Model::Phong, Model::BlinnPhong, Model::Toon}) {
+    Surface s = facing(m);  // p = (0, 0, -2): e = (0, 0, 1)
+    s.n = dvec3(0, 0, -1);  // facing away from the eye, toward the light behind p
+    const Incident behind{dvec3(0, 0, -1), dvec3(1.0)};
+    ASSERT_EQ(behind.l + safeNormalize(-s.p), dvec3(0.0));  // the half vector's input is exactly zero
+    ASSERT_GT(glm::dot(s.n, behind.l), 0.0);                 // and shade() gets as far as computing it
+    const Terms t = shade(s, behind);
+    EXPECT_TRUE(finite(t)) << static_cast<int>(m);
+    EXPECT_EQ(t.diffuse, s.kd);             // n·l = 1 (toon: ceil(4)/4 = 1)
+    EXPECT_EQ(t.specular, dvec3(0.0)) << static_cast<int>(m);  // no half vector, no reflection toward the eye
+    // A hair off l = -e, |l + e| = 1e-9 is under the guard's floor (1e-6): still finite, still no highlight.
+    const Incident nearly{glm::normalize(dvec3(1e-9, 0, -1)), dvec3(1.0)};
+    const Terms u = shade(s, nearly);
+    EXPECT_TRUE(finite(u)) << static_cast<int>(m);
+    EXPECT_NEAR(u.specular.x, 0.0, 1e-12) << static_cast<int>(m);
+  }
   EXPECT_EQ(safeNormalize(dvec3(0.0)), dvec3(0.0));
 }
 
