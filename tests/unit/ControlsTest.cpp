@@ -1,11 +1,16 @@
-// The viewer's keys, as data: each key of the README maps to its action, and each action changes the
-// state, the scene or the camera as the README says. No window needed.
+// The viewer's keys, as data: each key of the documented key table (kKeyDoc, section kKeySection) maps
+// to the action the docs give it and no undocumented key does anything, and each action changes the
+// state, the scene or the camera as the docs say. No window needed.
 #include "scene/SceneFile.hpp"
+#include "support/Files.hpp"
 #include "support/Models.hpp"
 #include "viewer/Controls.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <map>
+#include <regex>
+#include <sstream>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -13,28 +18,194 @@
 namespace illum::viewer {
 namespace {
 
-TEST(ControlsTest, EveryDocumentedKeyHasItsAction) {
-  const struct {
-    int key, mods;
-    Action action;
-  } keys[] = {
-      {GLFW_KEY_1, 0, Action::Gouraud}, {GLFW_KEY_2, 0, Action::GouraudFlat}, {GLFW_KEY_3, 0, Action::Phong},
-      {GLFW_KEY_4, 0, Action::BlinnPhong}, {GLFW_KEY_5, 0, Action::Toon}, {GLFW_KEY_5, GLFW_MOD_SHIFT, Action::ToggleToonSpecular},
-      {GLFW_KEY_G, 0, Action::NextView}, {GLFW_KEY_G, GLFW_MOD_SHIFT, Action::PreviousView}, {GLFW_KEY_TAB, 0, Action::NextLight},
-      {GLFW_KEY_LEFT, 0, Action::LightLeft}, {GLFW_KEY_RIGHT, 0, Action::LightRight}, {GLFW_KEY_UP, 0, Action::LightForward},
-      {GLFW_KEY_DOWN, 0, Action::LightBack}, {GLFW_KEY_PAGE_UP, 0, Action::LightUp}, {GLFW_KEY_PAGE_DOWN, 0, Action::LightDown},
-      {GLFW_KEY_EQUAL, GLFW_MOD_SHIFT, Action::Brighter}, {GLFW_KEY_KP_ADD, 0, Action::Brighter}, {GLFW_KEY_MINUS, 0, Action::Dimmer},
-      {GLFW_KEY_LEFT_BRACKET, 0, Action::NarrowerSpot}, {GLFW_KEY_RIGHT_BRACKET, 0, Action::WiderSpot},
-      {GLFW_KEY_SEMICOLON, 0, Action::LowerExponent}, {GLFW_KEY_APOSTROPHE, 0, Action::HigherExponent},
-      {GLFW_KEY_COMMA, 0, Action::LessShiny}, {GLFW_KEY_PERIOD, 0, Action::MoreShiny}, {GLFW_KEY_L, 0, Action::MoreLights},
-      {GLFW_KEY_L, GLFW_MOD_SHIFT, Action::FewerLights}, {GLFW_KEY_P, 0, Action::PauseSun}, {GLFW_KEY_O, 0, Action::FasterSun},
-      {GLFW_KEY_O, GLFW_MOD_SHIFT, Action::SlowerSun}, {GLFW_KEY_T, 0, Action::NextToneMap}, {GLFW_KEY_F12, 0, Action::Screenshot},
-      {GLFW_KEY_H, 0, Action::Help}, {GLFW_KEY_R, 0, Action::ResetCamera}, {GLFW_KEY_W, 0, Action::FlyForward},
-      {GLFW_KEY_S, 0, Action::FlyBack}, {GLFW_KEY_A, 0, Action::FlyLeft}, {GLFW_KEY_D, 0, Action::FlyRight},
-      {GLFW_KEY_E, 0, Action::FlyUp}, {GLFW_KEY_Q, 0, Action::FlyDown}, {GLFW_KEY_ESCAPE, 0, Action::Quit},
-  };
-  for (const auto& k : keys) EXPECT_EQ(actionFor(k.key, k.mods), k.action) << "key " << k.key << " mods " << k.mods;
-  EXPECT_FALSE(actionFor(GLFW_KEY_Z, 0));
+// Where the key table is documented: the file (under the source tree) and its section's heading.
+constexpr const char* kKeyDoc = "README.md";
+constexpr const char* kKeySection = "The viewer";
+
+// What the docs say each key does. `token` is the key as the docs spell it between backticks ("arrows"
+// is a plain word); `phrase` is what the same line says it does (keys and their phrases in the same
+// order, as in "`,` / `.` | shininess ÷2 / x2"); one action for each key the token names.
+struct Documented {
+  const char* token;
+  const char* phrase;
+  std::vector<Action> actions;
+};
+const Documented kDocumented[] = {
+    {"1", "Gouraud", {Action::Gouraud}},
+    {"2", "Gouraud flat", {Action::GouraudFlat}},
+    {"3", "Phong", {Action::Phong}},
+    {"4", "Blinn-Phong", {Action::BlinnPhong}},
+    {"5", "toon", {Action::Toon}},
+    {"Shift+5", "toon specular on/off", {Action::ToggleToonSpecular}},
+    {"G", "next", {Action::NextView}},
+    {"Shift+G", "previous view", {Action::PreviousView}},
+    {"T", "next tone map", {Action::NextToneMap}},
+    {"Tab", "select the next light", {Action::NextLight}},
+    {"arrows", "move it in x, z", {Action::LightLeft, Action::LightRight, Action::LightForward, Action::LightBack}},
+    {"PageUp", "and y", {Action::LightUp}},
+    {"PageDown", "and y", {Action::LightDown}},
+    {"+", "its intensity x1.25", {Action::Brighter}},
+    {"-", "÷1.25", {Action::Dimmer}},
+    {"[", "cone narrower", {Action::NarrowerSpot}},
+    {"]", "wider", {Action::WiderSpot}},
+    {";", "exponent -1", {Action::LowerExponent}},
+    {"'", "+1", {Action::HigherExponent}},
+    {",", "shininess ÷2", {Action::LessShiny}},
+    {".", "x2", {Action::MoreShiny}},
+    {"L", "double", {Action::MoreLights}},
+    {"Shift+L", "halve the generated lights", {Action::FewerLights}},
+    {"P", "pause the clock", {Action::PauseSun}},
+    {"O", "twice as fast", {Action::FasterSun}},
+    {"Shift+O", "slow", {Action::SlowerSun}},
+    {"W A S D Q E", "fly",
+     {Action::FlyForward, Action::FlyLeft, Action::FlyBack, Action::FlyRight, Action::FlyDown, Action::FlyUp}},
+    {"R", "back to the scene's camera", {Action::ResetCamera}},
+    {"F12", "screenshot", {Action::Screenshot}},
+    {"Esc", "quit", {Action::Quit}},
+    {"H", "prints the keys", {Action::Help}},  // in the text above the table
+};
+
+using Binding = std::pair<int, int>;            // GLFW key, modifier bits
+using Keys = std::vector<std::vector<Binding>>;  // each key a token names, with the bindings that press it
+
+std::optional<int> namedKey(const std::string& name) {
+  if (name.size() == 1) {
+    const char c = name[0];
+    if (c >= 'A' && c <= 'Z') return GLFW_KEY_A + (c - 'A');
+    if (c >= '0' && c <= '9') return GLFW_KEY_0 + (c - '0');
+    static const std::map<char, int> punctuation = {
+        {'[', GLFW_KEY_LEFT_BRACKET}, {']', GLFW_KEY_RIGHT_BRACKET}, {';', GLFW_KEY_SEMICOLON}, {'\'', GLFW_KEY_APOSTROPHE},
+        {',', GLFW_KEY_COMMA},        {'.', GLFW_KEY_PERIOD},         {'=', GLFW_KEY_EQUAL},     {'/', GLFW_KEY_SLASH},
+        {'\\', GLFW_KEY_BACKSLASH}, {'`', GLFW_KEY_GRAVE_ACCENT}};
+    if (const auto it = punctuation.find(c); it != punctuation.end()) return it->second;
+  }
+  if (std::regex_match(name, std::regex("F([1-9]|1[0-9]|2[0-5])"))) return GLFW_KEY_F1 + std::stoi(name.substr(1)) - 1;
+  static const std::map<std::string, int> named = {
+      {"Tab", GLFW_KEY_TAB},        {"Esc", GLFW_KEY_ESCAPE},          {"Enter", GLFW_KEY_ENTER}, {"Space", GLFW_KEY_SPACE},
+      {"Backspace", GLFW_KEY_BACKSPACE}, {"PageUp", GLFW_KEY_PAGE_UP}, {"PageDown", GLFW_KEY_PAGE_DOWN},
+      {"Home", GLFW_KEY_HOME},      {"End", GLFW_KEY_END}};
+  if (const auto it = named.find(name); it != named.end()) return it->second;
+  return std::nullopt;
+}
+
+// The keys a documented token names; nullopt for backticked text that is no key (a file name, say).
+std::optional<Keys> keysOf(std::string token) {
+  if (token == "arrows")
+    return Keys{{{GLFW_KEY_LEFT, 0}}, {{GLFW_KEY_RIGHT, 0}}, {{GLFW_KEY_UP, 0}}, {{GLFW_KEY_DOWN, 0}}};
+  if (token == "+") return Keys{{{GLFW_KEY_EQUAL, GLFW_MOD_SHIFT}, {GLFW_KEY_KP_ADD, 0}}};  // Shift+= (US layout) or the keypad's
+  if (token == "-") return Keys{{{GLFW_KEY_MINUS, 0}, {GLFW_KEY_KP_SUBTRACT, 0}}};
+  int mods = 0;
+  if (token.rfind("Shift+", 0) == 0) {
+    mods = GLFW_MOD_SHIFT;
+    token = token.substr(6);
+  }
+  Keys keys;
+  std::istringstream words(token);
+  for (std::string word; words >> word;) {
+    const auto key = namedKey(word);
+    if (!key) return std::nullopt;
+    keys.push_back({{*key, mods}});
+  }
+  if (keys.empty()) return std::nullopt;
+  return keys;
+}
+
+// The documented section's lines, and the key tokens of its table (both columns).
+struct KeyDoc {
+  std::vector<std::string> lines;
+  std::vector<std::string> tableKeys;
+  int rows = 0;
+};
+
+KeyDoc readKeyDoc() {
+  KeyDoc doc;
+  std::istringstream text(test::contents(std::filesystem::path(ILLUM_SOURCE_DIR) / kKeyDoc));
+  bool inside = false;
+  const std::regex heading("#+ +(.*)"), backticked("`([^`]+)`");
+  for (std::string line; std::getline(text, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, heading)) {
+      if (inside) break;
+      inside = m[1] == kKeySection;
+      continue;
+    }
+    if (!inside) continue;
+    doc.lines.push_back(line);
+    if (line.rfind("| ", 0) != 0 || line.find("---") != std::string::npos || line == "| keys | action |") continue;
+    ++doc.rows;
+    const std::string keysCell = line.substr(2, line.find(" | ") - 2);
+    if (keysCell.find("arrows") != std::string::npos) doc.tableKeys.push_back("arrows");
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), backticked); it != std::sregex_iterator(); ++it) {
+      const std::string token = (*it)[1];
+      if (keysOf(token)) {
+        doc.tableKeys.push_back(token);
+      } else {
+        // Backticked text in the keys column must be a key this test can read.
+        EXPECT_EQ(keysCell.find("`" + token + "`"), std::string::npos) << "the key table names `" << token << "`, no key";
+      }
+    }
+  }
+  return doc;
+}
+
+// Where the docs say what `d` does: the line, and where on it its token and (after the keys column of a
+// table row) its phrase stand.
+struct Mention {
+  std::size_t line, token, phrase;
+};
+
+std::optional<Mention> mentionOf(const KeyDoc& doc, const Documented& d) {
+  const std::string token = std::string(d.token) == "arrows" ? "arrows" : "`" + std::string(d.token) + "`";
+  for (std::size_t i = 0; i < doc.lines.size(); ++i) {
+    const std::string& line = doc.lines[i];
+    const std::size_t actions = line.rfind("| ", 0) == 0 ? line.find(" | ") : 0;
+    if (actions == std::string::npos) continue;
+    const std::size_t t = line.find(token), p = line.find(d.phrase, actions);
+    if (t != std::string::npos && p != std::string::npos) return Mention{i, t, p};
+  }
+  return std::nullopt;
+}
+
+TEST(ControlsTest, TheDocumentedKeyTableIsWhatTheKeysDo) {
+  const KeyDoc doc = readKeyDoc();
+  ASSERT_GE(doc.rows, 10) << "no key table under a '" << kKeySection << "' heading in " << kKeyDoc;
+  // The docs say what this test expects, keys in the order of what they do, and name no key it does
+  // not expect.
+  std::vector<std::optional<Mention>> mentions;
+  for (const Documented& d : kDocumented) {
+    mentions.push_back(mentionOf(doc, d));
+    EXPECT_TRUE(mentions.back()) << kKeyDoc << " no longer says that `" << d.token << "` does '" << d.phrase << "'";
+  }
+  for (std::size_t a = 0; a < mentions.size(); ++a)
+    for (std::size_t b = a + 1; b < mentions.size(); ++b)
+      if (mentions[a] && mentions[b] && mentions[a]->line == mentions[b]->line && mentions[a]->phrase != mentions[b]->phrase)
+        EXPECT_EQ(mentions[a]->token < mentions[b]->token, mentions[a]->phrase < mentions[b]->phrase)
+            << "`" << kDocumented[a].token << "` and `" << kDocumented[b].token << "` are documented the other way round";
+  for (const std::string& token : doc.tableKeys)
+    EXPECT_TRUE(std::any_of(std::begin(kDocumented), std::end(kDocumented), [&](const Documented& d) { return token == d.token; }))
+        << kKeyDoc << " documents `" << token << "`, which this test does not know";
+  // Each documented key does what the docs say.
+  std::map<Binding, Action> documented;
+  for (const Documented& d : kDocumented) {
+    const Keys keys = *keysOf(d.token);
+    ASSERT_EQ(keys.size(), d.actions.size()) << d.token;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      for (const Binding& b : keys[i]) {
+        documented[b] = d.actions[i];
+        EXPECT_EQ(actionFor(b.first, b.second), d.actions[i]) << "`" << d.token << "` (GLFW key " << b.first << ", mods " << b.second << ")";
+      }
+  }
+  // No undocumented key does anything. Shift is ignored where the docs give only one of a key's two
+  // states (Shift+1 is 1; = is the + key unshifted).
+  for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key)
+    for (const int mods : {0, GLFW_MOD_SHIFT}) {
+      const auto action = actionFor(key, mods);
+      if (!action) continue;
+      const auto same = documented.find({key, mods}), other = documented.find({key, mods ^ GLFW_MOD_SHIFT});
+      const bool covered = same != documented.end() ? same->second == *action : other != documented.end() && other->second == *action;
+      EXPECT_TRUE(covered) << "GLFW key " << key << " with mods " << mods << " does action " << static_cast<int>(*action)
+                           << ", which " << kKeyDoc << " does not document";
+    }
 }
 
 struct Fixture : ::testing::Test {
