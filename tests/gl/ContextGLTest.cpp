@@ -15,6 +15,8 @@ TEST_F(GLTest, OsmesaGivesOpenGL45Core) {
   EXPECT_FALSE(context().renderer().empty());
 }
 
+// Not in the GLTest fixture, the one GL test that is not: it makes a GL error on purpose, to show that
+// the fixture's check would see one.
 TEST(DebugOutputGLTest, AGlErrorIsCounted) {
   gl::resetErrorCount();
   glEnable(0xFFFF);  // invalid enum: KHR_debug must report it

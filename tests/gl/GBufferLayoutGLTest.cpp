@@ -43,8 +43,9 @@ Scene litPlane() {
   return scene;
 }
 
-TEST(GBufferPrecisionGLTest, EachEncodingWithinItsBound) {
-  gl::resetErrorCount();
+class GBufferPrecisionGLTest : public GLTest {};
+
+TEST_F(GBufferPrecisionGLTest, EachEncodingWithinItsBound) {
   const Scene scene = litPlane();
   struct Case {
     NormalEncoding normals;
@@ -74,7 +75,6 @@ TEST(GBufferPrecisionGLTest, EachEncodingWithinItsBound) {
                                   << " at " << e.x << "," << e.y;
     }
   }
-  EXPECT_EQ(gl::errorCount(), 0) << gl::lastError();
 }
 
 }  // namespace

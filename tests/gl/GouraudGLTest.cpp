@@ -87,8 +87,9 @@ HdrImage renderPath(const Scene& scene, RenderPath path, View view = View::Final
   return renderHdr(scene, s);
 }
 
-TEST(GouraudConvergenceGLTest, ErrorFallsAsTessellationRises) {
-  gl::resetErrorCount();
+class GouraudConvergenceGLTest : public GLTest {};
+
+TEST_F(GouraudConvergenceGLTest, ErrorFallsAsTessellationRises) {
   double previous = 1e30, first = 0.0, last = 0.0;
   for (const int rings : {6, 12, 24, 48, 96}) {
     const Scene s = sphere(rings, shiny());
@@ -99,10 +100,9 @@ TEST(GouraudConvergenceGLTest, ErrorFallsAsTessellationRises) {
     last = error;
   }
   EXPECT_LT(last, first / 8.0);
-  EXPECT_EQ(gl::errorCount(), 0);
 }
 
-TEST(GouraudConvergenceGLTest, CoarseSphereMissesTheHighlightBetweenVertices) {
+TEST_F(GouraudConvergenceGLTest, CoarseSphereMissesTheHighlightBetweenVertices) {
   const Scene coarse = sphere(6, shiny(64.0f));
   const HdrImage gouraud = renderPath(coarse, RenderPath::Gouraud, View::Specular);
   const HdrImage pixel = renderPath(coarse, RenderPath::Forward, View::Specular);
@@ -117,7 +117,9 @@ TEST(GouraudConvergenceGLTest, CoarseSphereMissesTheHighlightBetweenVertices) {
 
 // Exercise 3: at the same exponent Blinn-Phong's highlight is broader than Phong's; n·h's angle is about
 // half r·e's, so the exponent must grow about 4x to match. Measured as the area above half the peak.
-TEST(BlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBetter) {
+class BlinnPhongGLTest : public GLTest {};
+
+TEST_F(BlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBetter) {
   auto area = [](ShadingModel model, float s) {
     Scene scene = sphere(96, shiny(s));
     RenderSettings settings = exactSettings(160, 160, View::Specular);
