@@ -106,10 +106,12 @@ INSTANTIATE_TEST_SUITE_P(AllLightsModelsPaths, AnalyticGLTest,
                          name);
 
 
+class AnalyticPlaneGLTest : public GLTest {};
+
 // A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the front face
 // so the single-sided plane is still drawn, and the normal matrix keeps its normal at +z: the image is
 // the unmirrored plane's, which the reference gives.
-TEST_F(GLTest, MirroredNodeKeepsFrontFacesAndNormals) {
+TEST_F(AnalyticPlaneGLTest, MirroredNodeKeepsFrontFacesAndNormals) {
   Scene scene = facingPlane(testMaterial(), kDistance);
   scene.lights.push_back(lightOfType(LIGHT_POINT));
   scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
@@ -120,7 +122,7 @@ TEST_F(GLTest, MirroredNodeKeepsFrontFacesAndNormals) {
 
 // A tilted plane under a non-uniform node scale: its normal must go through the normal matrix
 // (inverse transpose), not the model-view matrix, or the lighting tilts the wrong way.
-TEST_F(GLTest, NonUniformScaleUsesTheNormalMatrix) {
+TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   const glm::dvec3 modelNormal = glm::normalize(glm::dvec3(1.0, 0.0, 1.0));
   const glm::dvec3 scale(1.0, 1.0, 0.25);
   const glm::dvec3 worldPoint(0.0, 0.0, -4.0);
@@ -145,7 +147,7 @@ TEST_F(GLTest, NonUniformScaleUsesTheNormalMatrix) {
 // Negative and non-uniform at once, single-sided: scale (-1, 2, 0.5) mirrors the winding (the front face
 // must flip or the plane is culled) and moves the plane to z = -2; its normal, through the inverse
 // transpose diag(-1, 1/2, 2), stays +z.
-TEST_F(GLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
+TEST_F(AnalyticPlaneGLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
   Scene scene = facingPlane(testMaterial(), kDistance);
   scene.lights.push_back(lightOfType(LIGHT_POINT));
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)));
@@ -155,7 +157,7 @@ TEST_F(GLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
 
 // Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
 // 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
-TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
+TEST_F(AnalyticPlaneGLTest, ThousandsOfLightsAddUpLikeOne) {
   Scene one = facingPlane(testMaterial(), kDistance), many = one;
   DirectionalLight d;
   d.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
@@ -174,7 +176,7 @@ TEST_F(GLTest, ThousandsOfLightsAddUpLikeOne) {
 // mantissa allows (RGBA32F: the G-buffer's 2.5e-3 dominates; RGBA16F: + 2^-11; R11G11B10F: blue keeps
 // 5 mantissa bits, and the ambient write and the light's blend each round by up to 2^-6: 5e-2 with the
 // dim pixels near the floor, measured 4.1%).
-TEST_F(GLTest, HdrFormatsKeepTheirPrecision) {
+TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
   Scene scene = facingPlane(testMaterial(), kDistance);
   scene.lights.push_back(lightOfType(LIGHT_POINT));
   for (const auto& [format, tolerance] : {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
@@ -188,7 +190,7 @@ TEST_F(GLTest, HdrFormatsKeepTheirPrecision) {
 }
 
 // Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
-TEST_F(GLTest, TexturesAreDecodedFromSrgb) {
+TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   Material m;
   m.baseColorTexture = 0;
   m.emissiveTexture = 0;

@@ -5,7 +5,9 @@
 namespace illum::test {
 namespace {
 
-TEST_F(GLTest, OsmesaGivesOpenGL45Core) {
+class ContextGLTest : public GLTest {};
+
+TEST_F(ContextGLTest, OsmesaGivesOpenGL45Core) {
   GLint major = 0, minor = 0, profile = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -17,7 +19,7 @@ TEST_F(GLTest, OsmesaGivesOpenGL45Core) {
 
 // Not in the GLTest fixture, the one GL test that is not: it makes a GL error on purpose, to show that
 // the fixture's check would see one.
-TEST(DebugOutputGLTest, AGlErrorIsCounted) {
+TEST(ContextDebugOutputGLTest, AGlErrorIsCounted) {
   gl::resetErrorCount();
   glEnable(0xFFFF);  // invalid enum: KHR_debug must report it
   EXPECT_GE(gl::errorCount(), 1);

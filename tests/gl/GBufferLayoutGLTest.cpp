@@ -43,9 +43,9 @@ Scene litPlane() {
   return scene;
 }
 
-class GBufferPrecisionGLTest : public GLTest {};
+class GBufferLayoutPrecisionGLTest : public GLTest {};
 
-TEST_F(GBufferPrecisionGLTest, EachEncodingWithinItsBound) {
+TEST_F(GBufferLayoutPrecisionGLTest, EachEncodingWithinItsBound) {
   const Scene scene = litPlane();
   struct Case {
     NormalEncoding normals;

@@ -117,9 +117,9 @@ TEST_F(GouraudConvergenceGLTest, CoarseSphereMissesTheHighlightBetweenVertices) 
 
 // Exercise 3: at the same exponent Blinn-Phong's highlight is broader than Phong's; n·h's angle is about
 // half r·e's, so the exponent must grow about 4x to match. Measured as the area above half the peak.
-class BlinnPhongGLTest : public GLTest {};
+class GouraudBlinnPhongGLTest : public GLTest {};
 
-TEST_F(BlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBetter) {
+TEST_F(GouraudBlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBetter) {
   auto area = [](ShadingModel model, float s) {
     Scene scene = sphere(96, shiny(s));
     RenderSettings settings = exactSettings(160, 160, View::Specular);

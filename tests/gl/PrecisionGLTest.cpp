@@ -45,9 +45,9 @@ struct Offset {
   double tolerance;  // worst relative error allowed, floor 1e-3
 };
 
-class FarFromOriginGLTest : public GLTest, public ::testing::WithParamInterface<Offset> {};
+class PrecisionFarFromOriginGLTest : public GLTest, public ::testing::WithParamInterface<Offset> {};
 
-TEST_P(FarFromOriginGLTest, MatchesTheSceneAtTheOrigin) {
+TEST_P(PrecisionFarFromOriginGLTest, MatchesTheSceneAtTheOrigin) {
   const Offset o = GetParam();
   const Scene origin = litPlane(), far = translated(origin, glm::vec3(o.distance, 0.5f * o.distance, -0.25f * o.distance));
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
@@ -61,14 +61,16 @@ TEST_P(FarFromOriginGLTest, MatchesTheSceneAtTheOrigin) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Offsets, FarFromOriginGLTest,
+INSTANTIATE_TEST_SUITE_P(Offsets, PrecisionFarFromOriginGLTest,
                          ::testing::Values(Offset{1e4f, 1e-3}, Offset{1e5f, 1.5e-2}, Offset{1e7f, 0.5}),
                          [](const auto& info) { return "At" + std::to_string(static_cast<long long>(info.param.distance)); });
+
+class PrecisionGLTest : public GLTest {};
 
 // znear 1e-4 with zfar 1e6 (a depth ratio of 1e10), and no far plane at all: the stored view-space
 // position does not go through the depth buffer, so the image still follows the reference; a position
 // rebuilt from depth (--positions depth24|depth32) loses what the depth buffer loses.
-TEST_F(GLTest, ExtremeNearAndFarPlanesKeepTheReference) {
+TEST_F(PrecisionGLTest, ExtremeNearAndFarPlanesKeepTheReference) {
   for (const std::optional<float> zfar : {std::optional<float>(1e6f), std::optional<float>()}) {
     Scene scene = litPlane();
     scene.camera->znear = 1e-4f;
@@ -96,7 +98,7 @@ TEST_F(GLTest, ExtremeNearAndFarPlanesKeepTheReference) {
 
 // A camera inside a closed single-sided sphere sees through it (its faces all point away) to the plane
 // beyond, exactly as without the sphere.
-TEST_F(GLTest, CameraInsideAnObjectSeesOut) {
+TEST_F(PrecisionGLTest, CameraInsideAnObjectSeesOut) {
   const Scene open = litPlane();
   Scene enclosed = open;
   Primitive ball = makeSphere(12, 24, 0);
@@ -112,7 +114,7 @@ TEST_F(GLTest, CameraInsideAnObjectSeesOut) {
 
 // 1x1 renders the centre pixel; the largest texture the context allows renders in one dimension; one
 // pixel more is refused with a message that says the limit.
-TEST_F(GLTest, SmallestAndLargestOutputSizes) {
+TEST_F(PrecisionGLTest, SmallestAndLargestOutputSizes) {
   const Scene scene = litPlane();
   RenderSettings one = exactSettings(1, 1);
   const RelativeError e = relativeError(renderHdr(scene, one), referenceImage(scene, one, kDistance), 1e-3);

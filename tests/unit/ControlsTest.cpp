@@ -282,7 +282,7 @@ TEST_F(ControlsActionTest, SunClockAndCamera) {
   EXPECT_TRUE(state.resetCamera && state.screenshot && state.quit);
 }
 
-TEST(OrbitCameraTest, TakesOverTheScenesCameraUnchanged) {
+TEST(ControlsOrbitCameraTest, TakesOverTheScenesCameraUnchanged) {
   const Scene scene = loadScene(test::sample("spots.scene.json"));
   const Camera original = *scene.camera;
   const Camera again = OrbitCamera::from(original, 7.0f).camera();
