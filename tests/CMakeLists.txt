@@ -21,7 +21,7 @@ else()
                  "-DILLUM_ASSETS=/path/to/assets runs them")
 endif()
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Scenes.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC

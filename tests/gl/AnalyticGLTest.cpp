@@ -4,6 +4,7 @@
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
+#include "support/Scenes.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,42 +12,6 @@
 
 namespace illum::test {
 namespace {
-
-constexpr float kDistance = 4.0f;
-
-Light lightOfType(int type) {
-  if (type == LIGHT_POINT) {
-    PointLight p;
-    p.position = {0.8f, 0.5f, -2.5f};
-    p.color = {1.0f, 0.9f, 0.8f};
-    p.intensity = 3.0f;
-    return {"point", p};
-  }
-  if (type == LIGHT_SPOT) {
-    SpotLight s;
-    s.position = {0.0f, 0.0f, -1.0f};
-    s.direction = glm::normalize(glm::vec3(0.3f, 0.2f, -3.0f));
-    s.innerCone = 0.2f;
-    s.outerCone = 0.45f;
-    s.exponent = 2.0f;
-    s.intensity = 8.0f;
-    s.range = 6.0f;
-    return {"spot", s};
-  }
-  DirectionalLight d;
-  d.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
-  d.intensity = 1.2f;
-  return {"directional", d};
-}
-
-Material testMaterial() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 24.0f;
-  m.emissive = {0.01f, 0.0f, 0.02f};
-  return m;
-}
 
 // Deferred and forward images of `scene` both match the reference of `plane` (2.5e-3: see below).
 void expectBothPathsMatch(const Scene& scene, RenderSettings settings, const PlaneGeometry& plane) {
@@ -57,7 +22,7 @@ void expectBothPathsMatch(const Scene& scene, RenderSettings settings, const Pla
   }
 }
 
-const PlaneGeometry kFacing{glm::dvec3(0, 0, -kDistance), glm::dvec3(0, 0, 1)};
+const PlaneGeometry kFacing{glm::dvec3(0, 0, -kPlaneDistance), glm::dvec3(0, 0, 1)};
 
 using Param = std::tuple<int, ShadingModel, RenderPath>;
 
@@ -65,13 +30,13 @@ class AnalyticGLTest : public GLTest, public ::testing::WithParamInterface<Param
 
 TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
   const auto [type, model, path] = GetParam();
-  Scene scene = facingPlane(testMaterial(), kDistance);
-  scene.lights.push_back(lightOfType(type));
+  Scene scene = facingPlane(glowingMaterial(), kPlaneDistance);
+  scene.lights.push_back(standardLight(type));
   RenderSettings settings = exactSettings(96, 64);
   settings.model = model;
   settings.path = path;
   const HdrImage gl = renderHdr(scene, settings);
-  const HdrImage ref = referenceImage(scene, settings, kDistance);
+  const HdrImage ref = referenceImage(scene, settings, kPlaneDistance);
   ASSERT_TRUE(allFinite(gl));
   // Forward shades in fp32 from fp32 inputs: a few ulps through pow() and the attenuation (measured:
   // 1.4e-5 worst, at the spot cone edge). Deferred
@@ -112,8 +77,7 @@ class AnalyticPlaneGLTest : public GLTest {};
 // so the single-sided plane is still drawn, and the normal matrix keeps its normal at +z: the image is
 // the unmirrored plane's, which the reference gives.
 TEST_F(AnalyticPlaneGLTest, MirroredNodeKeepsFrontFacesAndNormals) {
-  Scene scene = facingPlane(testMaterial(), kDistance);
-  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  Scene scene = litPlane(glowingMaterial());
   scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   ASSERT_TRUE(scene.instances[0].mirrored());
   expectBothPathsMatch(scene, exactSettings(64, 48), kFacing);
@@ -127,7 +91,7 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   const glm::dvec3 scale(1.0, 1.0, 0.25);
   const glm::dvec3 worldPoint(0.0, 0.0, -4.0);
   // Model-space plane through worldPoint / scale with normal modelNormal; world normal = M^-T n.
-  Scene scene = facingPlane(testMaterial(), kDistance);
+  Scene scene = facingPlane(glowingMaterial(), kPlaneDistance);
   Primitive& prim = scene.meshes[0].primitives[0];
   const glm::dvec3 centre = worldPoint / scale;
   const glm::dvec3 u = glm::normalize(glm::cross(modelNormal, glm::dvec3(0, 1, 0))), v = glm::cross(modelNormal, u);
@@ -140,7 +104,7 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   for (const auto& vert : prim.vertices) prim.bounds.add(vert.position);
   scene.materials[0].doubleSided = true;  // which winding faces the camera is not what this test is about
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), scale));
-  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  scene.lights.push_back(standardLight(LIGHT_POINT));
   expectBothPathsMatch(scene, exactSettings(64, 48), {worldPoint, glm::normalize(modelNormal / scale)});
 }
 
@@ -148,8 +112,7 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
 // must flip or the plane is culled) and moves the plane to z = -2; its normal, through the inverse
 // transpose diag(-1, 1/2, 2), stays +z.
 TEST_F(AnalyticPlaneGLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
-  Scene scene = facingPlane(testMaterial(), kDistance);
-  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  Scene scene = litPlane(glowingMaterial());
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)));
   ASSERT_TRUE(scene.instances[0].mirrored());
   expectBothPathsMatch(scene, exactSettings(64, 48), {glm::dvec3(0, 0, -2), glm::dvec3(0, 0, 1)});
@@ -158,7 +121,7 @@ TEST_F(AnalyticPlaneGLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
 // Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
 // 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
 TEST_F(AnalyticPlaneGLTest, ThousandsOfLightsAddUpLikeOne) {
-  Scene one = facingPlane(testMaterial(), kDistance), many = one;
+  Scene one = facingPlane(glowingMaterial(), kPlaneDistance), many = one;
   DirectionalLight d;
   d.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
   one.lights.push_back({"one", d});
@@ -177,14 +140,13 @@ TEST_F(AnalyticPlaneGLTest, ThousandsOfLightsAddUpLikeOne) {
 // 5 mantissa bits, and the ambient write and the light's blend each round by up to 2^-6: 5e-2 with the
 // dim pixels near the floor, measured 4.1%).
 TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
-  Scene scene = facingPlane(testMaterial(), kDistance);
-  scene.lights.push_back(lightOfType(LIGHT_POINT));
+  Scene scene = litPlane(glowingMaterial());
   for (const auto& [format, tolerance] : {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
     for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled}) {
       RenderSettings settings = exactSettings(64, 48);
       settings.hdrFormat = format;
       settings.lighting = lighting;
-      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, kDistance), 1e-3);
+      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, kPlaneDistance), 1e-3);
       EXPECT_LE(e.worst, tolerance) << hdrFormatName(format) << " " << toString(lighting) << " at " << e.x << "," << e.y;
     }
 }
@@ -196,7 +158,7 @@ TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   m.emissiveTexture = 0;
   m.emissive = glm::vec3(1.0f);
   m.ks = glm::vec3(0.0f);
-  Scene scene = facingPlane(m, kDistance);
+  Scene scene = facingPlane(m, kPlaneDistance);
   scene.meshes[0].primitives[0].hasTexcoords = true;
   scene.textures.push_back({"grey", 4, 4, std::vector<std::uint8_t>(4 * 4 * 4, 188), 0, 0, 0, 0});
   RenderSettings settings = exactSettings(32, 24);

@@ -4,51 +4,37 @@
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
+#include "support/Scenes.hpp"
 
 #include <cmath>
 
 namespace illum::test {
 namespace {
 
-constexpr float kDistance = 4.0f;
-
-Scene litPlane() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.3f, 0.1f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 20.0f;
-  m.emissive = glm::vec3(0.05f, 0.0f, 0.0f);
-  Scene scene = facingPlane(m, kDistance);
-  PointLight p;
-  p.position = {0.5f, 0.3f, -2.8f};
-  p.intensity = 2.0f;
-  scene.lights.push_back({"point", p});
-  return scene;
-}
+const Material kMaterial = glowingMaterial();  // kd (0.6, 0.5, 0.4), emissive (0.01, 0, 0.02)
 
 class DebugViewGLTest : public GLTest {};
 
 TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
-  const Scene scene = litPlane();
+  const Scene scene = litPlane(kMaterial);
   auto hdr = [&](View v) { return renderHdr(scene, exactSettings(64, 48, v)); };
   const HdrImage final = hdr(View::Final), ambient = hdr(View::Ambient), diffuse = hdr(View::Diffuse), specular = hdr(View::Specular);
   HdrImage sum = ambient;
   double specularEnergy = 0.0;
   for (std::size_t i = 0; i < sum.rgb.size(); ++i) {
-    const float emissive = i % 3 == 0 ? 0.05f : 0.0f;
-    sum.rgb[i] += diffuse.rgb[i] + specular.rgb[i] + emissive;
+    sum.rgb[i] += diffuse.rgb[i] + specular.rgb[i] + kMaterial.emissive[static_cast<int>(i % 3)];
     specularEnergy += specular.rgb[i];
   }
   EXPECT_GT(specularEnergy, 1.0);  // each view holds its own term, not nothing
-  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.05 -> 0.04999).
+  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.02 -> 0.019997).
   EXPECT_LE(compare(final, sum, 1e-4).maxAbs, 1e-4);
   // The ambient view is rho_a · La alone: kd (rho_a defaults to it) times the default 0.03 grey.
   EXPECT_NEAR(ambient.at(10, 10)[0], 0.6f * 0.03f, 1e-4);
-  EXPECT_NEAR(ambient.at(10, 10)[1], 0.3f * 0.03f, 1e-4);
+  EXPECT_NEAR(ambient.at(10, 10)[1], 0.5f * 0.03f, 1e-4);
 }
 
 TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
-  const Scene scene = litPlane();
+  const Scene scene = litPlane(kMaterial);
   auto ldr = [&](View v) { return renderLdr(scene, exactSettings(64, 48, v)); };
   // Normal (0, 0, 1) shown as n * 0.5 + 0.5.
   const auto normal = ldr(View::Normal);
@@ -58,7 +44,7 @@ TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
   // Albedo shown with a 2.2 display gamma.
   const auto albedo = ldr(View::Albedo);
   EXPECT_NEAR(albedo.at(5, 5)[0], 255.0 * std::pow(0.6, 1 / 2.2), 1.5);
-  EXPECT_NEAR(albedo.at(5, 5)[2], 255.0 * std::pow(0.1, 1 / 2.2), 1.5);
+  EXPECT_NEAR(albedo.at(5, 5)[2], 255.0 * std::pow(0.4, 1 / 2.2), 1.5);
   // Every other view renders something without a GL error.
   for (View v : {View::Depth, View::Position, View::Material}) {
     const auto image = ldr(v);
@@ -67,16 +53,9 @@ TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
 }
 
 TEST_F(DebugViewGLTest, LightCountCountsOverlappingLights) {
-  Scene scene = litPlane();
-  scene.lights.clear();
-  for (int i = 0; i < 3; ++i) {
-    PointLight p;
-    p.position = {0.0f, 0.0f, -3.0f};
-    p.range = 100.0f;  // each covers the whole plane
-    scene.lights.push_back({"p", p});
-  }
-  DirectionalLight d;
-  scene.lights.push_back({"d", d});
+  Scene scene = facingPlane(kMaterial, kPlaneDistance);
+  for (int i = 0; i < 3; ++i) scene.lights.push_back({"p", pointLight({0.0f, 0.0f, -3.0f}, 1.0f, 100.0f)});  // each covers the whole plane
+  scene.lights.push_back({"d", DirectionalLight{}});
   const HdrImage counts = renderHdr(scene, exactSettings(64, 48, View::LightCount));
   EXPECT_FLOAT_EQ(counts.at(32, 24)[0], 4.0f);
   const LdrImage heat = renderLdr(scene, exactSettings(64, 48, View::LightCount));

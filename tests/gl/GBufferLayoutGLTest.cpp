@@ -5,6 +5,7 @@
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
+#include "support/Scenes.hpp"
 
 namespace illum::test {
 namespace {
@@ -29,19 +30,6 @@ INSTANTIATE_TEST_SUITE_P(Samples, GBufferLayoutGLTest, ::testing::Values("spot_a
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
                          });
-
-Scene litPlane() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 24.0f;
-  Scene scene = facingPlane(m, 4.0f);
-  PointLight p;
-  p.position = {0.8f, 0.5f, -2.5f};
-  p.intensity = 3.0f;
-  scene.lights.push_back({"point", p});
-  return scene;
-}
 
 class GBufferLayoutPrecisionGLTest : public GLTest {};
 
@@ -70,7 +58,7 @@ TEST_F(GBufferLayoutPrecisionGLTest, EachEncodingWithinItsBound) {
     settings.positions = c.positions;
     for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled, Lighting::Fullscreen}) {
       settings.lighting = lighting;
-      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, 4.0f), 1e-3);
+      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, kPlaneDistance), 1e-3);
       EXPECT_LE(e.worst, c.bound) << toString(c.normals) << " " << toString(c.positions) << " " << toString(lighting)
                                   << " at " << e.x << "," << e.y;
     }

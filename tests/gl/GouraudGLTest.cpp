@@ -4,27 +4,21 @@
 #include "scene/Shapes.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
+#include "support/Scenes.hpp"
 
 #include <glm/geometric.hpp>
 
 namespace illum::test {
 namespace {
 
-constexpr float kDistance = 4.0f, kHalf = 3.5f;  // the quad just covers the view
+constexpr float kHalf = 3.5f;  // the quad at kPlaneDistance just covers the view
 
+// shinyMaterial(), a little shinier for the highlights these tests measure.
 Material shiny(float shininess = 32.0f) {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
+  Material m = shinyMaterial();
   m.ks = glm::vec3(0.6f);
   m.shininess = shininess;
   return m;
-}
-
-Light point(glm::vec3 position, float intensity) {
-  PointLight p;
-  p.position = position;
-  p.intensity = intensity;
-  return {"point", p};
 }
 
 // Barycentric coordinates of q in triangle (a, b, c), in the plane's 2D coordinates.
@@ -43,22 +37,22 @@ class GouraudGLTest : public GLTest, public ::testing::WithParamInterface<Render
 // provoking vertex). Pixels within a pixel of the shared diagonal are skipped.
 TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
   const bool flat = GetParam() == RenderPath::GouraudFlat;
-  Scene scene = facingPlane(shiny(), kDistance, kHalf);
-  scene.lights.push_back(point({0.8f, 0.5f, -2.5f}, 3.0f));
+  Scene scene = facingPlane(shiny(), kPlaneDistance, kHalf);
+  scene.lights.push_back(standardLight(LIGHT_POINT));
   RenderSettings settings = exactSettings(96, 64);
   settings.path = GetParam();
   const HdrImage gl = renderHdr(scene, settings);
   const glm::dvec2 corner[4] = {{-kHalf, -kHalf}, {kHalf, -kHalf}, {kHalf, kHalf}, {-kHalf, kHalf}};
   glm::dvec3 atCorner[4];
   for (int i = 0; i < 4; ++i)
-    atCorner[i] = referenceRadiance(scene, settings, glm::dvec3(corner[i], -kDistance), glm::dvec3(0, 0, 1));
+    atCorner[i] = referenceRadiance(scene, settings, glm::dvec3(corner[i], -kPlaneDistance), glm::dvec3(0, 0, 1));
   const double t = std::tan(0.45), aspect = 96.0 / 64.0;
   double worst = 0.0;
   int checked = 0;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 96; ++x) {
-      const glm::dvec2 q = glm::dvec2(((x + 0.5) / 96 * 2 - 1) * t * aspect, (1 - (y + 0.5) / 64 * 2) * t) * double(kDistance);
-      if (std::abs(q.x - q.y) < 2.0 * kDistance * t / 64) continue;
+      const glm::dvec2 q = glm::dvec2(((x + 0.5) / 96 * 2 - 1) * t * aspect, (1 - (y + 0.5) / 64 * 2) * t) * double(kPlaneDistance);
+      if (std::abs(q.x - q.y) < 2.0 * kPlaneDistance * t / 64) continue;
       const bool first = q.y < q.x;  // below the diagonal v0 -> v2: triangle (0, 1, 2)
       const int a = 0, b = first ? 1 : 2, c = first ? 2 : 3;
       const glm::dvec3 w = barycentric(q, corner[a], corner[b], corner[c]);
@@ -77,7 +71,7 @@ INSTANTIATE_TEST_SUITE_P(SmoothAndFlat, GouraudGLTest, ::testing::Values(RenderP
 
 Scene sphere(int rings, const Material& m) {
   Scene scene = shapeScene(makeSphere(rings, 2 * rings, 0), m, 3.0f);
-  scene.lights.push_back(point({1.5f, 1.5f, 2.5f}, 6.0f));
+  scene.lights.push_back({"point", pointLight({1.5f, 1.5f, 2.5f}, 6.0f)});
   return scene;
 }
 

@@ -4,13 +4,10 @@
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
-
-#include <glm/geometric.hpp>
+#include "support/Scenes.hpp"
 
 namespace illum::test {
 namespace {
-
-constexpr float kDistance = 4.0f;
 
 RenderSettings small() { return exactSettings(128, 96); }
 
@@ -33,8 +30,8 @@ Coverage coverage(const Scene& scene, RenderSettings settings) {
   const HdrImage counts = renderHdr(scene, settings);
   Scene unlit = scene;
   unlit.lights.clear();
-  const HdrImage withLight = referenceImage(scene, settings, kDistance);
-  const HdrImage ambientOnly = referenceImage(unlit, settings, kDistance);
+  const HdrImage withLight = referenceImage(scene, settings, kPlaneDistance);
+  const HdrImage ambientOnly = referenceImage(unlit, settings, kPlaneDistance);
   Coverage c;
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
@@ -50,12 +47,8 @@ Coverage coverage(const Scene& scene, RenderSettings settings) {
 class LightVolumeGLTest : public GLTest {};
 
 TEST_F(LightVolumeGLTest, PointVolumeCoversItsLightAndLittleElse) {
-  Scene scene = facingPlane(plain(), kDistance);
-  PointLight p;
-  p.position = {0.4f, -0.2f, -3.6f};
-  p.intensity = 1.0f;
-  p.range = 0.9f;
-  scene.lights.push_back({"small point", p});
+  Scene scene = facingPlane(plain(), kPlaneDistance);
+  scene.lights.push_back({"small point", pointLight({0.4f, -0.2f, -3.6f}, 1.0f, 0.9f)});
   const Coverage c = coverage(scene, small());
   EXPECT_GT(c.lit, 100);
   EXPECT_EQ(c.missed, 0);
@@ -64,15 +57,8 @@ TEST_F(LightVolumeGLTest, PointVolumeCoversItsLightAndLittleElse) {
 }
 
 TEST_F(LightVolumeGLTest, SpotConeCoversItsLightAndLittleElse) {
-  Scene scene = facingPlane(plain(), kDistance);
-  SpotLight s;
-  s.position = {0.0f, 0.0f, -1.0f};
-  s.direction = glm::normalize(glm::vec3(0.2f, 0.1f, -1.0f));
-  s.innerCone = 0.05f;
-  s.outerCone = 0.15f;
-  s.intensity = 5.0f;
-  s.range = 4.0f;
-  scene.lights.push_back({"narrow spot", s});
+  Scene scene = facingPlane(plain(), kPlaneDistance);
+  scene.lights.push_back({"narrow spot", spotLight(0.05f, 0.15f, 0.0f, 5.0f, 4.0f)});
   const Coverage c = coverage(scene, small());
   EXPECT_GT(c.lit, 50);
   EXPECT_EQ(c.missed, 0);
@@ -80,22 +66,16 @@ TEST_F(LightVolumeGLTest, SpotConeCoversItsLightAndLittleElse) {
 }
 
 TEST_F(LightVolumeGLTest, CameraInsideAVolumeIsStillLitCorrectly) {
-  Scene scene = facingPlane(plain(), kDistance);
-  PointLight p;
-  p.position = {0.0f, 0.0f, -0.5f};  // the camera (at the origin) is well inside the range
-  p.intensity = 6.0f;
-  p.range = 30.0f;
-  scene.lights.push_back({"surrounding point", p});
-  const RelativeError e = relativeError(renderHdr(scene, small()), referenceImage(scene, small(), kDistance), 1e-3);
+  Scene scene = facingPlane(plain(), kPlaneDistance);
+  // The camera (at the origin) is well inside the range.
+  scene.lights.push_back({"surrounding point", pointLight({0.0f, 0.0f, -0.5f}, 6.0f, 30.0f)});
+  const RelativeError e = relativeError(renderHdr(scene, small()), referenceImage(scene, small(), kPlaneDistance), 1e-3);
   EXPECT_LE(e.worst, 2.5e-3) << "at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
 }
 
 TEST_F(LightVolumeGLTest, SmallerCutoffGrowsTheVolume) {
-  Scene scene = facingPlane(plain(), kDistance);
-  PointLight p;
-  p.position = {0.0f, 0.0f, -3.5f};
-  p.intensity = 0.02f;  // no range: the cutoff decides it
-  scene.lights.push_back({"unbounded point", p});
+  Scene scene = facingPlane(plain(), kPlaneDistance);
+  scene.lights.push_back({"unbounded point", pointLight({0.0f, 0.0f, -3.5f}, 0.02f)});  // no range: the cutoff decides it
   RenderSettings coarse = small(), fine = small();
   coarse.cutoff = 1.0f / 16.0f;
   fine.cutoff = 1.0f / 4096.0f;

@@ -7,6 +7,7 @@
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/Models.hpp"
+#include "support/Scenes.hpp"
 
 #include <algorithm>
 
@@ -84,13 +85,9 @@ TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
                         {k - 1, 1, 0, Lighting::Tiled, "TiledLightingPass"},
                         {k, 0, 0, Lighting::Tiled, "TiledLightingPass"}};
   for (const Case& c : cases) {
-    Scene scene = facingPlane(shinyMaterial(), 4.0f);
-    for (std::size_t i = 0; i < c.points; ++i) {
-      PointLight p;
-      p.position = {0.01f * static_cast<float>(i) - 0.5f, 0.3f, -3.0f};
-      p.intensity = 0.01f;
-      scene.lights.push_back({"point", p});
-    }
+    Scene scene = facingPlane(shinyMaterial(), kPlaneDistance);
+    for (std::size_t i = 0; i < c.points; ++i)
+      scene.lights.push_back({"point", pointLight({0.01f * static_cast<float>(i) - 0.5f, 0.3f, -3.0f}, 0.01f)});
     for (std::size_t i = 0; i < c.spots; ++i) {
       SpotLight s;
       s.position = {0.0f, 0.0f, -1.0f};

@@ -5,23 +5,13 @@
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
+#include "support/Scenes.hpp"
 #include "util/Errors.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace illum::test {
 namespace {
-
-constexpr float kDistance = 4.0f;
-
-Scene litPlane() {
-  Scene scene = facingPlane(shinyMaterial(), kDistance);
-  PointLight p;
-  p.position = {0.8f, 0.5f, -2.5f};
-  p.intensity = 3.0f;
-  scene.lights.push_back({"point", p});
-  return scene;
-}
 
 // The scene, its lights and its camera moved by `offset`: the view is unchanged.
 Scene translated(Scene scene, const glm::vec3& offset) {
@@ -76,7 +66,7 @@ TEST_F(PrecisionGLTest, ExtremeNearAndFarPlanesKeepTheReference) {
     scene.camera->znear = 1e-4f;
     scene.camera->zfar = zfar;
     RenderSettings s = exactSettings(64, 48);
-    const HdrImage ref = referenceImage(scene, s, kDistance);
+    const HdrImage ref = referenceImage(scene, s, kPlaneDistance);
     for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled}) {
       s.lighting = lighting;
       const RelativeError e = relativeError(renderHdr(scene, s), ref, 1e-3);
@@ -117,7 +107,7 @@ TEST_F(PrecisionGLTest, CameraInsideAnObjectSeesOut) {
 TEST_F(PrecisionGLTest, SmallestAndLargestOutputSizes) {
   const Scene scene = litPlane();
   RenderSettings one = exactSettings(1, 1);
-  const RelativeError e = relativeError(renderHdr(scene, one), referenceImage(scene, one, kDistance), 1e-3);
+  const RelativeError e = relativeError(renderHdr(scene, one), referenceImage(scene, one, kPlaneDistance), 1e-3);
   EXPECT_LE(e.worst, 2.5e-3);
   GLint max = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);

@@ -9,6 +9,7 @@
 #include "support/Hostile.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
+#include "support/Scenes.hpp"
 
 #include <array>
 #include <cstring>
@@ -17,33 +18,6 @@
 
 namespace illum::test {
 namespace {
-
-constexpr float kDistance = 4.0f;
-
-PointLight point(glm::vec3 position, float intensity, std::optional<float> range = std::nullopt) {
-  PointLight p;
-  p.position = position;
-  p.intensity = intensity;
-  p.range = range;
-  return p;
-}
-
-SpotLight spot(float inner, float outer, float exponent) {
-  SpotLight s;
-  s.position = {0.0f, 0.0f, -1.0f};
-  s.direction = glm::normalize(glm::vec3(0.2f, 0.1f, -1.0f));
-  s.innerCone = inner, s.outerCone = outer, s.exponent = exponent;
-  s.intensity = 6.0f;
-  s.range = 8.0f;
-  return s;
-}
-
-DirectionalLight directional(glm::vec3 direction) {
-  DirectionalLight d;
-  d.direction = direction;
-  d.intensity = 2.0f;
-  return d;
-}
 
 struct Path {
   const char* name;
@@ -67,7 +41,7 @@ RenderSettings on(const Path& p, RenderSettings s) {
 // cos by 1/max(1e-3, 0) = 1000, a light grazing the surface divides by a small n·l.
 void expectMatchesReference(const Scene& scene, const RenderSettings& settings, double forwardTolerance = 5e-5) {
   constexpr double floor = 1e-3;  // the radiance under which errors count as absolute
-  const HdrImage ref = referenceImage(scene, settings, kDistance);
+  const HdrImage ref = referenceImage(scene, settings, kPlaneDistance);
   ASSERT_TRUE(allFinite(ref));
   for (const Path& p : kPaths) {
     const HdrImage gl = renderHdr(scene, on(p, settings));
@@ -89,7 +63,7 @@ void expectSameAs(const Scene& scene, const Scene& twin, const RenderSettings& s
 }
 
 Scene plane(const Material& m, std::vector<Light> lights) {
-  Scene scene = facingPlane(m, kDistance);
+  Scene scene = facingPlane(m, kPlaneDistance);
   scene.lights = std::move(lights);
   return scene;
 }
@@ -107,14 +81,14 @@ TEST_F(ShadingExtremesGLTest, ShininessOneAndTenThousand) {
       SCOPED_TRACE(testing::Message() << "shininess " << s << " " << toString(model));
       // A light near the mirror direction, so that s = 10000 still leaves a visible highlight; fp32 pow
       // at s = 10000: measured 3.1e-4.
-      expectMatchesReference(plane(m, {{"p", point({0.05f, 0.0f, -2.0f}, 3.0f)}}), kSettings, s > 1.0f ? 1e-3 : 5e-5);
+      expectMatchesReference(plane(m, {{"p", pointLight({0.05f, 0.0f, -2.0f}, 3.0f)}}), kSettings, s > 1.0f ? 1e-3 : 5e-5);
     }
 }
 
 TEST_F(ShadingExtremesGLTest, ShininessZeroOrNegativeIsClampedToOne) {
   Material one = shinyMaterial();
   one.shininess = 1.0f;
-  const Scene twin = plane(one, {{"p", point({0.3f, 0.2f, -2.0f}, 3.0f)}});
+  const Scene twin = plane(one, {{"p", pointLight({0.3f, 0.2f, -2.0f}, 3.0f)}});
   for (const float s : {0.0f, -5.0f, -std::numeric_limits<float>::infinity()}) {
     Material m = shinyMaterial();
     m.shininess = s;
@@ -132,7 +106,7 @@ TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
       Material m = shinyMaterial();
       m.model = model;
       SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.z << " " << toString(model));
-      Scene lit = plane(m, {{"d", directional(direction)}});
+      Scene lit = plane(m, {{"d", directionalLight(direction, 2.0f)}});
       Scene twin = dark;
       twin.materials[0] = m;
       expectSameAs(lit, twin, kSettings);
@@ -145,7 +119,7 @@ TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
 TEST_F(ShadingExtremesGLTest, LightOnTheShadedPoint) {
   for (const float height : {0.0f, 1e-3f}) {
     SCOPED_TRACE(testing::Message() << "height " << height);
-    const Scene scene = plane(shinyMaterial(), {{"p", point({0.0f, 0.0f, -kDistance + height}, 1.0f)}});
+    const Scene scene = plane(shinyMaterial(), {{"p", pointLight({0.0f, 0.0f, -kPlaneDistance + height}, 1.0f)}});
     // n·l = height / d: the fp32 position's error (1e-7 x 4) over a 1e-3 height, measured 1.9e-4.
     expectMatchesReference(scene, kSettings, 1e-3);
   }
@@ -155,7 +129,7 @@ TEST_F(ShadingExtremesGLTest, LightOnTheShadedPoint) {
 TEST_F(ShadingExtremesGLTest, LightInsideGeometryLightsNothingOutside) {
   Scene scene = shapeScene(makeSphere(16, 32, 0), shinyMaterial(), 4.0f);
   Scene twin = scene;
-  scene.lights.push_back({"inside", point({0.0f, 0.2f, 0.0f}, 50.0f, 0.9f)});
+  scene.lights.push_back({"inside", pointLight({0.0f, 0.2f, 0.0f}, 50.0f, 0.9f)});
   expectSameAs(scene, twin, kSettings);
 }
 
@@ -166,7 +140,7 @@ TEST_F(ShadingExtremesGLTest, SpotCones) {
   for (const Cone c : {Cone{0.3f, 0.3f, 0.0f}, Cone{0.0f, 1.5707963f, 0.0f}, Cone{0.1f, 0.5f, 1000.0f}, Cone{0.1f, 0.5f, 1.0f}}) {
     SCOPED_TRACE(testing::Message() << "inner " << c.inner << " outer " << c.outer << " exponent " << c.exponent);
     // Conditioned by the cone scale (1000 at inner = outer; measured 1.5e-3) and the exponent (1.6e-4 at 1000).
-    expectMatchesReference(plane(shinyMaterial(), {{"s", spot(c.inner, c.outer, c.exponent)}}), kSettings,
+    expectMatchesReference(plane(shinyMaterial(), {{"s", spotLight(c.inner, c.outer, c.exponent, 6.0f, 8.0f)}}), kSettings,
                            c.inner == c.outer ? 5e-3 : c.exponent > 1.0f ? 1e-3 : 5e-5);
   }
 }
@@ -174,11 +148,11 @@ TEST_F(ShadingExtremesGLTest, SpotCones) {
 TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
   const glm::vec3 where(0.3f, 0.2f, -2.5f);
   // A range of 1e-6 reaches no surface; intensity 0 adds nothing: both equal the unlit plane.
-  expectSameAs(plane(shinyMaterial(), {{"tiny", point(where, 5.0f, 1e-6f)}}), plane(shinyMaterial(), {}), kSettings);
-  expectSameAs(plane(shinyMaterial(), {{"off", point(where, 0.0f)}}), plane(shinyMaterial(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"tiny", pointLight(where, 5.0f, 1e-6f)}}), plane(shinyMaterial(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"off", pointLight(where, 0.0f)}}), plane(shinyMaterial(), {}), kSettings);
   for (const auto& [range, intensity] : {std::pair{1e9f, 3.0f}, {6.0f, 1e9f}}) {
     SCOPED_TRACE(testing::Message() << "range " << range << " intensity " << intensity);
-    expectMatchesReference(plane(shinyMaterial(), {{"p", point(where, intensity, range)}}), kSettings);
+    expectMatchesReference(plane(shinyMaterial(), {{"p", pointLight(where, intensity, range)}}), kSettings);
   }
 }
 
@@ -192,11 +166,11 @@ TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
 TEST_F(ShadingExtremesGLTest, HalfFloatTargetSaturatesInsteadOfOverflowing) {
   Scene many = plane(shinyMaterial(), {});
   for (int i = 0; i < 4096; ++i)
-    many.lights.push_back({"p", point({0.02f * static_cast<float>(i % 64) - 0.64f, 0.02f * static_cast<float>(i / 64) - 0.64f, -3.0f}, 40.0f, 3.0f)});
-  const Scene bright = plane(shinyMaterial(), {{"p", point({0.3f, 0.2f, -2.5f}, 1e9f, 6.0f)}});
+    many.lights.push_back({"p", pointLight({0.02f * static_cast<float>(i % 64) - 0.64f, 0.02f * static_cast<float>(i / 64) - 0.64f, -3.0f}, 40.0f, 3.0f)});
+  const Scene bright = plane(shinyMaterial(), {{"p", pointLight({0.3f, 0.2f, -2.5f}, 1e9f, 6.0f)}});
   for (const Scene* scene : std::array<const Scene*, 2>{&many, &bright}) {
     RenderSettings s = kSettings;
-    const HdrImage ref = referenceImage(*scene, s, kDistance);
+    const HdrImage ref = referenceImage(*scene, s, kPlaneDistance);
     s.hdrFormat = GL_RGBA16F;
     for (const Path& p : kPaths) {
       SCOPED_TRACE(p.name);

@@ -8,36 +8,6 @@ namespace illum::test {
 
 using glm::dvec3;
 
-Material shinyMaterial() {
-  Material m;
-  m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
-  m.ks = glm::vec3(0.5f);
-  m.shininess = 24.0f;
-  return m;
-}
-
-Scene facingPlane(const Material& material, float distance, float halfSize) {
-  Scene scene;
-  scene.source = "(analytic plane)";
-  const float h = halfSize > 0.0f ? halfSize : 50.0f * distance;
-  Primitive p;
-  const glm::vec3 n(0, 0, 1);
-  p.vertices = {{{-h, -h, -distance}, n, {0, 0}}, {{h, -h, -distance}, n, {1, 0}},
-                {{h, h, -distance}, n, {1, 1}}, {{-h, h, -distance}, n, {0, 1}}};
-  p.indices = {0, 1, 2, 0, 2, 3};
-  p.material = 0;
-  for (const auto& v : p.vertices) p.bounds.add(v.position);
-  scene.meshes.push_back({"plane", {p}});
-  scene.instances.push_back({0, glm::mat4(1.0f)});
-  scene.materials.push_back(material);
-  Camera camera;
-  camera.yfov = 0.9f;
-  camera.znear = 0.05f;
-  camera.zfar = 100.0f * distance;
-  scene.camera = camera;
-  return scene;
-}
-
 reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const dvec3& p, const dvec3& n) {
   reference::Surface s;
   s.p = p;

@@ -3,15 +3,9 @@
 #include "render/RenderSettings.hpp"
 #include "scene/Scene.hpp"
 #include "shading/Shading.hpp"
+#include "support/Scenes.hpp"
 
 namespace illum::test {
-
-// A diffuse and specular Phong material (kd 0.6, 0.5, 0.4; ks 0.5; shininess 24), no emission.
-Material shinyMaterial();
-
-// A square plane at z = -distance facing +z (toward the camera at the origin, which looks down -z with
-// an identity transform, so view space = world space). Large enough to fill the view.
-Scene facingPlane(const Material& material, float distance, float halfSize = 0.0f);  // 0: 50 x distance
 
 // A plane through `point` with unit normal `normal` (world = view space), as the reference sees it.
 struct PlaneGeometry {

@@ -1,5 +1,7 @@
 #include "support/Models.hpp"
 
+#include "support/Scenes.hpp"
+
 #include <algorithm>
 #include <glm/geometric.hpp>
 
@@ -31,15 +33,10 @@ void addTestLights(Scene& scene) {
   const Bounds b = scene.bounds();
   const glm::vec3 c = b.valid() ? b.center() : glm::vec3(0.0f);
   const float r = b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
-  PointLight p;
-  p.position = c + r * glm::vec3(0.6f, 0.9f, 1.2f);
+  PointLight p = pointLight(c + r * glm::vec3(0.6f, 0.9f, 1.2f), 3.0f * r * r);
   p.color = {1.0f, 0.95f, 0.85f};
-  p.intensity = 3.0f * r * r;
   scene.lights.push_back({"test point", p});
-  DirectionalLight d;
-  d.direction = glm::normalize(glm::vec3(-0.4f, -0.7f, -0.5f));
-  d.intensity = 0.4f;
-  scene.lights.push_back({"test directional", d});
+  scene.lights.push_back({"test directional", directionalLight(glm::normalize(glm::vec3(-0.4f, -0.7f, -0.5f)), 0.4f)});
 }
 
 }  // namespace illum::test
