@@ -19,6 +19,9 @@ struct Case {
   float exposure;
 };
 
+// Test listings (and so ctest's names and its list of skipped tests) show the file, not the struct's bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+
 std::filesystem::path pathOf(const Case& c) {
   switch (c.from) {
     case From::TestData: return testData(c.file);
