@@ -26,7 +26,7 @@ TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
     specularEnergy += specular.rgb[i];
   }
   EXPECT_GT(specularEnergy, 1.0);  // each view holds its own term, not nothing
-  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.02 -> 0.019997).
+  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.02 -> 0.020004).
   EXPECT_LE(compare(final, sum, 1e-4).maxAbs, 1e-4);
   // The ambient view is rho_a · La alone: kd (rho_a defaults to it) times the default 0.03 grey.
   EXPECT_NEAR(ambient.at(10, 10)[0], 0.6f * 0.03f, 1e-4);
@@ -54,7 +54,8 @@ TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
 
 TEST_F(DebugViewGLTest, LightCountCountsOverlappingLights) {
   Scene scene = facingPlane(kMaterial, kPlaneDistance);
-  for (int i = 0; i < 3; ++i) scene.lights.push_back({"p", pointLight({0.0f, 0.0f, -3.0f}, 1.0f, 100.0f)});  // each covers the whole plane
+  // Three point lights that each cover the whole plane, and a directional light.
+  for (int i = 0; i < 3; ++i) scene.lights.push_back({"p", pointLight({0.0f, 0.0f, -3.0f}, 1.0f, 100.0f)});
   scene.lights.push_back({"d", DirectionalLight{}});
   const HdrImage counts = renderHdr(scene, exactSettings(64, 48, View::LightCount));
   EXPECT_FLOAT_EQ(counts.at(32, 24)[0], 4.0f);
