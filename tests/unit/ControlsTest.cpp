@@ -19,7 +19,7 @@ namespace illum::viewer {
 namespace {
 
 // Where the key table is documented: the file (under the source tree) and its section's heading.
-constexpr const char* kKeyDoc = "README.md";
+constexpr const char* kKeyDoc = "docs/usage.md";
 constexpr const char* kKeySection = "The viewer";
 
 // What the docs say each key does. `token` is the key as the docs spell it between backticks ("arrows"
