@@ -14,7 +14,7 @@ targets=${2:-scene scenefile}
 bash tools/install-deps.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DILLUM_FUZZ=ON -DILLUM_BUILD_TESTS=OFF >/dev/null
 for t in $targets; do cmake --build build-fuzz -j"$(nproc)" --target "illum_fuzz_$t"; done
-assets=../shared/assets
+assets=tests/data  # the broken files and small models the tests read
 for t in $targets; do
   corpus=build-fuzz/corpus-$t
   mkdir -p "$corpus" "build-fuzz/findings-$t"

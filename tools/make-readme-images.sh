@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 illum=build/tools/illum
 out=docs/images
-lamp=../shared/assets/gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf
+lamp=tests/data/gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf
 mkdir -p "$out"
 $illum render samples/spot_and_sun.gltf -o "$out/spot_and_sun.png" --size 768x512
 $illum render "$lamp" -o "$out/lamp.png" --size 512x512 --exposure 0.03 --tonemap aces
