@@ -1,4 +1,4 @@
-// GL output against the double-precision reference of LIGHTING.md, pixel by pixel, on a plane facing the
+// GL output against the double-precision reference of docs/lighting.md, pixel by pixel, on a plane facing the
 // camera lit by one light of each type, for each shading model, on both per-pixel paths.
 #include "render/Renderer.hpp"
 #include "support/Analytic.hpp"

@@ -1,6 +1,6 @@
 // Shading parameters at their extremes, each on every per-pixel path (forward, and deferred with volumes,
 // tiles and the fullscreen loop): the HDR image stays finite and matches the double-precision reference
-// of LIGHTING.md, or, where the light cannot reach, equals the scene without that light.
+// of docs/lighting.md, or, where the light cannot reach, equals the scene without that light.
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "scene/Shapes.hpp"

@@ -12,7 +12,7 @@ struct PlaneGeometry {
   glm::dvec3 point, normal;
 };
 
-// The scene's plane shaded by the double-precision reference of LIGHTING.md at every pixel centre (row 0
+// The scene's plane shaded by the double-precision reference of docs/lighting.md at every pixel centre (row 0
 // at the top), with the settings' size, model override, ambient and cutoff; 0 where a ray misses it.
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane);
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance);
@@ -30,8 +30,8 @@ struct RelativeError {
 };
 RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor);
 
-// The reference's Surface for a material at a point (the per-pixel rule of LIGHTING.md, no texture).
-// LIGHTING.md's radiance at one point of the scene's material (emissive, ambient and every light).
+// The reference's Surface for a material at a point (the per-pixel rule of docs/lighting.md, no texture).
+// docs/lighting.md's radiance at one point of the scene's material (emissive, ambient and every light).
 glm::dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
 
 reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);

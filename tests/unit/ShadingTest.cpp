@@ -1,4 +1,4 @@
-// The double-precision reference itself follows LIGHTING.md: the GL tests are only as good as it is.
+// The double-precision reference itself follows docs/lighting.md: the GL tests are only as good as it is.
 #include "shading/Shading.hpp"
 
 #include <gtest/gtest.h>
