@@ -3,8 +3,8 @@
 
 namespace illum {
 
-// gbuffer (| hdr) -> ldr: one G-buffer channel as colours, or, in the light-count view, the HDR target's
-// count of lights per pixel as a heat map.
+// gbuffer (| hdr) -> ldr: one G-buffer channel as colours, or, in the light-count view, the HDR
+// target's count of lights per pixel as a heat map.
 class DebugViewPass : public Pass {
 public:
   const char* name() const override { return "DebugViewPass"; }

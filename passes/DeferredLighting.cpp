@@ -11,7 +11,8 @@ void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io) {
 
 gl::RenderState beginDeferredLighting(const FrameContext& frame) {
   const bool depthTest = !frame.layout.positionFromDepth();
-  const gl::Framebuffer& target = frame.target({resource::kHdr}, depthTest ? resource::kDepth : std::string());
+  const gl::Framebuffer& target =
+      frame.target({resource::kHdr}, depthTest ? resource::kDepth : std::string());
   target.bind();
   glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &frame.background.r);
   frame.bindGBuffer();

@@ -3,14 +3,14 @@
 
 namespace illum {
 
-// What every deferred lighting pass shares.
-// Reads the G-buffer (every channel of the layout and the depth) and the lights, creates the HDR target.
+// What every deferred lighting pass shares. Reads the G-buffer (every channel of the layout and the
+// depth) and the lights, creates the HDR target.
 void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io);
 // Starts a lighting pass that draws: binds the HDR target (with the depth attached for the GREATER
 // test, unless the layout reads the depth as a texture), clears it to the background, binds the
-// G-buffer and the lights, and returns the render state. Depth GREATER against the G-buffer depth (a
-// far-plane triangle, or a volume's back faces) reaches exactly the pixels with geometry inside the
-// volume's depth span; without it the shaders skip the background themselves.
+// G-buffer and the lights, and returns the render state. Depth GREATER against the G-buffer depth
+// (a far-plane triangle, or a volume's back faces) reaches exactly the pixels with geometry inside
+// the volume's depth span; without it the shaders skip the background themselves.
 gl::RenderState beginDeferredLighting(const FrameContext& frame);
 
 }  // namespace illum

@@ -4,7 +4,8 @@
 namespace illum {
 
 // scene + lights -> hdr: the same model per vertex, all lights in one loop, the result interpolated
-// (smooth) or taken from the provoking vertex (flat). The comparison path of the course's first exercise.
+// (smooth) or taken from the provoking vertex (flat). The comparison path of the course's first
+// exercise.
 class ForwardGouraudPass : public Pass {
 public:
   const char* name() const override { return "ForwardGouraudPass"; }

@@ -3,8 +3,8 @@
 
 namespace illum {
 
-// scene + lights -> hdr: per-pixel shading of the same formulas, every light in one loop per fragment.
-// The reference that proves the deferred image right (and what a beginner would write).
+// scene + lights -> hdr: per-pixel shading of the same formulas, every light in one loop per
+// fragment. The reference that proves the deferred image right (and what a beginner would write).
 class ForwardPhongPass : public Pass {
 public:
   const char* name() const override { return "ForwardPhongPass"; }

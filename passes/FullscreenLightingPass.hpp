@@ -3,7 +3,8 @@
 
 namespace illum {
 
-// gbuffer + lights -> hdr with --lighting fullscreen: one fullscreen pass, every light at every pixel.
+// gbuffer + lights -> hdr with --lighting fullscreen: one fullscreen pass, every light at every
+// pixel.
 class FullscreenLightingPass : public Pass {
 public:
   const char* name() const override { return "FullscreenLightingPass"; }

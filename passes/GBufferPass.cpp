@@ -18,7 +18,8 @@ void GBufferPass::execute(const FrameContext& frame) {
   target.bind();
   gl::RenderState{.depthTest = true, .depthFunc = GL_LESS, .depthWrite = true}.apply();
   const float zero[4] = {0, 0, 0, 0};
-  for (std::size_t i = 0; i < channels.size(); ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, static_cast<GLint>(i), zero);
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    glClearNamedFramebufferfv(target.id(), GL_COLOR, static_cast<GLint>(i), zero);
   glClearNamedFramebufferfi(target.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
   drawScene(frame, frame.shaders.program("mesh.vert", "gbuffer.frag"));
 }

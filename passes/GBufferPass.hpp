@@ -3,7 +3,8 @@
 
 namespace illum {
 
-// scene -> gbuffer.{albedo, normal, specular, ambient, emissive, position} (the layout's channels) + depth.
+// scene -> gbuffer.{albedo, normal, specular, ambient, emissive, position} (the layout's channels)
+// + depth.
 class GBufferPass : public Pass {
 public:
   const char* name() const override { return "GBufferPass"; }

@@ -5,7 +5,9 @@
 
 namespace illum {
 
-void LightingPass::declare(const FrameSetup& setup, PassBuilder& io) const { declareDeferredLighting(setup, io); }
+void LightingPass::declare(const FrameSetup& setup, PassBuilder& io) const {
+  declareDeferredLighting(setup, io);
+}
 
 void LightingPass::execute(const FrameContext& frame) {
   if (!sphere_) {
@@ -19,7 +21,8 @@ void LightingPass::execute(const FrameContext& frame) {
     frame.drawFullscreen();
   }
 
-  const auto& program = frame.shaders.program("light_volume.vert", "lighting.frag", frame.viewDefines());
+  const auto& program =
+      frame.shaders.program("light_volume.vert", "lighting.frag", frame.viewDefines());
   program.use();
   state.blend = gl::RenderState::kAdditive;
   state.apply();

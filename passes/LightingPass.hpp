@@ -6,11 +6,11 @@
 
 namespace illum {
 
-// gbuffer + lights -> hdr: emissive + ambient once, then one additive draw per light, bounded by its
-// volume: a fullscreen triangle per directional light, instanced spheres (point) and cones (spot).
-// Volumes are drawn by their back faces with the depth test GREATER against the G-buffer depth (writes
-// off, depth clamp on): a pixel is shaded when its surface lies in front of the volume's far side, which
-// stays right with the camera inside a volume, and skips the background.
+// gbuffer + lights -> hdr: emissive + ambient once, then one additive draw per light, bounded by
+// its volume: a fullscreen triangle per directional light, instanced spheres (point) and cones
+// (spot). Volumes are drawn by their back faces with the depth test GREATER against the G-buffer
+// depth (writes off, depth clamp on): a pixel is shaded when its surface lies in front of the
+// volume's far side, which stays right with the camera inside a volume, and skips the background.
 class LightingPass : public Pass {
 public:
   const char* name() const override { return "LightingPass"; }

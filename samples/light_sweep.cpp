@@ -1,7 +1,7 @@
-// Embedding illum in a program of your own: load a scene, add lights in C++, render, time the frames.
-// Scatters N coloured point lights over a scene and reports the frame time for each N (glFinish and a
-// steady clock: llvmpipe's timer queries under-read). A benchmark, not a test; `illum bench` will grow
-// out of it.
+// Embedding illum in a program of your own: load a scene, add lights in C++, render, time the
+// frames. Scatters N coloured point lights over a scene and reports the frame time for each N
+// (glFinish and a steady clock: llvmpipe's timer queries under-read). A benchmark, not a test;
+// `illum bench` will grow out of it.
 //
 //   illum_light_sweep SCENE [WxH] [N,N,...] [frames] [PATH] [volumes|fullscreen|tiled]
 //   e.g. illum_light_sweep samples/spot_and_sun.gltf 1280x720 1,64,512 10
@@ -18,7 +18,9 @@ using namespace illum;
 
 int main(int argc, char** argv) try {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENE [WxH] [N,N,...] [frames] [PATH] [volumes|fullscreen|tiled]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s SCENE [WxH] [N,N,...] [frames] [PATH] [volumes|fullscreen|tiled]\n",
+                 argv[0]);
     return 2;
   }
   const Scene base = loadGltf(argv[1]);
@@ -35,9 +37,11 @@ int main(int argc, char** argv) try {
   if (argc > 6) settings.lighting = parseLighting(argv[6]);
 
   const auto context = Context::create(Context::Backend::OSMesa);
-  std::printf("# %s, %dx%d, %s path (%s lighting), %s, median of %d frames after one warm-up\n", argv[1], settings.width,
-              settings.height, toString(settings.path), toString(settings.lighting), context->renderer().c_str(), frames);
-  std::printf("%8s %12s %12s %14s %12s\n", "lights", "median ms", "min ms", "pixel-lights", "ns/extra pair");
+  std::printf("# %s, %dx%d, %s path (%s lighting), %s, median of %d frames after one warm-up\n",
+              argv[1], settings.width, settings.height, toString(settings.path),
+              toString(settings.lighting), context->renderer().c_str(), frames);
+  std::printf("%8s %12s %12s %14s %12s\n", "lights", "median ms", "min ms", "pixel-lights",
+              "ns/extra pair");
   const Bounds bounds = base.bounds();
   std::vector<double> first;  // median ms and pairs of the first row
   for (const int n : counts) {
@@ -58,12 +62,16 @@ int main(int argc, char** argv) try {
       const auto start = std::chrono::steady_clock::now();
       renderer.render();
       glFinish();
-      if (f > 0) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      if (f > 0)
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
     }
     std::sort(ms.begin(), ms.end());
     // The light-count view counts the pixel-light pairs the volumes make the lighting pass shade.
     RenderSettings counting = settings;
-    counting.path = RenderPath::Deferred;  // what the volumes cover; forward shades every pixel-light pair
+    counting.path =
+        RenderPath::Deferred;  // what the volumes cover; forward shades every pixel-light pair
     counting.lighting = Lighting::Volumes;
     counting.view = View::LightCount;
     Renderer counter(scene, counting);
@@ -71,7 +79,8 @@ int main(int argc, char** argv) try {
     double pairs = 0.0;
     const HdrImage counts = counter.readHdr();
     for (std::size_t i = 0; i < counts.rgb.size(); i += 3) pairs += counts.rgb[i];
-    // What each pair beyond the first row's costs: the fixed passes (G-buffer, tone map) cancel out.
+    // What each pair beyond the first row's costs: the fixed passes (G-buffer, tone map) cancel
+    // out.
     const double median = ms[ms.size() / 2];
     if (first.empty()) first = {median, pairs};
     const double perPair = pairs > first[1] ? (median - first[0]) * 1e6 / (pairs - first[1]) : 0.0;

@@ -27,7 +27,8 @@ void initialiseGl(void* (*getProcAddress)(const char*), std::string_view backend
   if (version == 0) throw Error(std::string(backendName) + ": could not load OpenGL entry points");
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45)
     throw Error(std::string(backendName) + ": OpenGL 4.5 core is required, the context offers " +
-                std::to_string(GLAD_VERSION_MAJOR(version)) + "." + std::to_string(GLAD_VERSION_MINOR(version)));
+                std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+                std::to_string(GLAD_VERSION_MINOR(version)));
   gl::installDebugOutput();
   log::debug("{}: {} / {}", backendName, reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
              reinterpret_cast<const char*>(glGetString(GL_VERSION)));

@@ -23,7 +23,8 @@ public:
 std::unique_ptr<Context> createOsmesaContext();
 std::unique_ptr<Context> createEglContext();
 
-// Loads GL through `getProcAddress`, checks for 4.5 and hooks up KHR_debug (shared by all backends).
+// Loads GL through `getProcAddress`, checks for 4.5 and hooks up KHR_debug (shared by all
+// backends).
 void initialiseGl(void* (*getProcAddress)(const char*), std::string_view backendName);
 
 }  // namespace illum

@@ -18,7 +18,8 @@ F extension(const char* name) {
   return reinterpret_cast<F>(eglGetProcAddress(name));
 }
 
-// A GPU when one is there (the device platform, as on a headless NVIDIA server), else Mesa surfaceless.
+// A GPU when one is there (the device platform, as on a headless NVIDIA server), else Mesa
+// surfaceless.
 EGLDisplay openDisplay() {
   auto getPlatformDisplay = extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   auto queryDevices = extension<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
@@ -37,7 +38,8 @@ EGLDisplay openDisplay() {
       if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
     }
   }
-  EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  EGLDisplay display =
+      getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr))
     throw Error("egl: no device and no surfaceless platform could be initialised");
   return display;
@@ -48,21 +50,27 @@ public:
   EglContext() {
     display_ = openDisplay();
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-    const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                       EGL_NONE};
+    const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint configs = 0;
     if (!eglChooseConfig(display_, configAttributes, &config, 1, &configs) || configs == 0) {
       // Surfaceless displays may expose configs without pbuffer support; any GL config will do.
       const EGLint anyGl[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-      if (!eglChooseConfig(display_, anyGl, &config, 1, &configs) || configs == 0) fail("no OpenGL config");
+      if (!eglChooseConfig(display_, anyGl, &config, 1, &configs) || configs == 0)
+        fail("no OpenGL config");
     }
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        4,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        5,
+                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                         EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttributes);
     if (context_ == EGL_NO_CONTEXT) fail("could not create an OpenGL 4.5 core context");
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("eglMakeCurrent (surfaceless)");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      fail("eglMakeCurrent (surfaceless)");
     initialiseGl(reinterpret_cast<void* (*)(const char*)>(&eglGetProcAddress), "egl");
   }
   ~EglContext() override {

@@ -14,8 +14,9 @@ GlfwWindow& self(GLFWwindow* w) { return *static_cast<GlfwWindow*>(glfwGetWindow
 }  // namespace
 
 GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
-  if (!glfwInit()) throw Error("glfw: cannot initialise (is there a display? DISPLAY=" +
-                               std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") + ")");
+  if (!glfwInit())
+    throw Error("glfw: cannot initialise (is there a display? DISPLAY=" +
+                std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") + ")");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -23,7 +24,8 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     glfwTerminate();
-    throw Error("glfw: cannot open a " + std::to_string(width) + "x" + std::to_string(height) + " OpenGL 4.5 core window");
+    throw Error("glfw: cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
+                " OpenGL 4.5 core window");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);  // frame times measure the frame, not the display

@@ -13,7 +13,7 @@ namespace illum {
 class GlfwWindow final : public Context {
 public:
   struct Callbacks {
-    std::function<void(int key, int mods)> key;             // press and repeat
+    std::function<void(int key, int mods)> key;  // press and repeat
     std::function<void(double dx, double dy, bool dragging)> cursor;
     std::function<void(double dy)> scroll;
   };

@@ -7,7 +7,8 @@
 namespace illum {
 
 void FrameContext::check(const std::string& name) const {
-  if (io && !io->uses(name)) throw std::logic_error("a pass used the frame resource '" + name + "' without declaring it");
+  if (io && !io->uses(name))
+    throw std::logic_error("a pass used the frame resource '" + name + "' without declaring it");
 }
 
 const gl::Texture2D& FrameContext::texture(const std::string& name) const {
@@ -15,7 +16,8 @@ const gl::Texture2D& FrameContext::texture(const std::string& name) const {
   return resources.texture(name);
 }
 
-const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors, const std::string& depth) const {
+const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors,
+                                            const std::string& depth) const {
   for (const auto& c : colors) check(c);
   if (!depth.empty()) check(depth);
   return resources.framebuffer(colors, depth);
@@ -45,13 +47,15 @@ void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access
 FrameContext::HdrImageFormat FrameContext::hdrImageFormat() const {
   switch (texture(resource::kHdr).format()) {
     case GL_RGBA32F: return {"HDR_IMAGE_FORMAT rgba32f", 3.4e38f};
-    case GL_R11F_G11F_B10F: return {"HDR_IMAGE_FORMAT r11f_g11f_b10f", 64512.0f};  // blue's largest (red, green: 65024)
+    case GL_R11F_G11F_B10F:
+      return {"HDR_IMAGE_FORMAT r11f_g11f_b10f", 64512.0f};  // blue's largest (red, green: 65024)
     default: return {"HDR_IMAGE_FORMAT rgba16f", 65504.0f};
   }
 }
 
 std::vector<std::string> FrameContext::viewDefines() const {
-  return settings.view == View::LightCount ? std::vector<std::string>{"LIGHT_COUNT"} : std::vector<std::string>{};
+  return settings.view == View::LightCount ? std::vector<std::string>{"LIGHT_COUNT"}
+                                           : std::vector<std::string>{};
 }
 
 }  // namespace illum

@@ -32,14 +32,17 @@ struct FrameContext {
 
   int width() const { return resources.width(); }
   int height() const { return resources.height(); }
-  const gl::Texture2D& texture(const std::string& name) const;     // throws if the pass did not declare it
-  const gl::Framebuffer& target(const std::vector<std::string>& colors, const std::string& depth = {}) const;
+  const gl::Texture2D& texture(
+      const std::string& name) const;  // throws if the pass did not declare it
+  const gl::Framebuffer& target(const std::vector<std::string>& colors,
+                                const std::string& depth = {}) const;
   void drawFullscreen(int instances = 1) const;
   void bindGBuffer() const;  // every channel at UNIT_GBUFFER + its index, the depth at UNIT_DEPTH
   void bindLights() const;   // the light list at BINDING_LIGHTS
   void bindImage(GLuint unit, const std::string& name, GLenum access) const;
-  // The HDR target as shaders that load or store it as an image see it: the "HDR_IMAGE_FORMAT <layout
-  // qualifier>" define, and the largest finite value it holds (sums beyond it saturate there, ToneMapPass).
+  // The HDR target as shaders that load or store it as an image see it: the "HDR_IMAGE_FORMAT
+  // <layout qualifier>" define, and the largest finite value it holds (sums beyond it saturate
+  // there, ToneMapPass).
   struct HdrImageFormat {
     std::string define;
     float largest;

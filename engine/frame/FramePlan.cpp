@@ -8,8 +8,12 @@
 namespace illum {
 
 bool PassBuilder::uses(const std::string& name) const {
-  const auto has = [&](const std::vector<std::string>& names) { return std::find(names.begin(), names.end(), name) != names.end(); };
-  return has(reads) || has(writes) || std::any_of(creates.begin(), creates.end(), [&](const auto& c) { return c.first == name; });
+  const auto has = [&](const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  return has(reads) || has(writes) ||
+         std::any_of(creates.begin(), creates.end(),
+                     [&](const auto& c) { return c.first == name; });
 }
 
 std::string formatName(GLenum format) {
@@ -26,57 +30,71 @@ std::string formatName(GLenum format) {
 }
 
 namespace {
-[[noreturn]] void broken(const char* pass, const std::string& what) { throw std::logic_error(std::string("frame plan: ") + pass + " " + what); }
+[[noreturn]] void broken(const char* pass, const std::string& what) {
+  throw std::logic_error(std::string("frame plan: ") + pass + " " + what);
+}
 }  // namespace
 
 FramePlan::FramePlan(const std::vector<std::unique_ptr<Pass>>& passes, const FrameSetup& setup,
-                     const std::vector<std::pair<std::string, ResourceDesc>>& imports, const std::vector<std::string>& outputs) {
+                     const std::vector<std::pair<std::string, ResourceDesc>>& imports,
+                     const std::vector<std::string>& outputs) {
   std::vector<Step> all;
   std::set<std::string> made;
   for (const auto& [name, desc] : imports) made.insert(name);
-  // Existence, in pass order: a pass's own creations count for its own reads (a depth it tests against).
+  // Existence, in pass order: a pass's own creations count for its own reads (a depth it tests
+  // against).
   for (const auto& pass : passes) {
     Step step{pass.get(), {}};
     pass->declare(setup, step.io);
     for (const auto& [name, desc] : step.io.creates)
-      if (!made.insert(name).second) broken(pass->name(), "creates '" + name + "', which an earlier pass or import already made");
+      if (!made.insert(name).second)
+        broken(pass->name(),
+               "creates '" + name + "', which an earlier pass or import already made");
     for (const auto* names : {&step.io.reads, &step.io.writes})
       for (const auto& name : *names)
-        if (!made.count(name)) broken(pass->name(), "uses '" + name + "', which no earlier pass creates");
+        if (!made.count(name))
+          broken(pass->name(), "uses '" + name + "', which no earlier pass creates");
     all.push_back(std::move(step));
   }
   for (const auto& name : outputs)
-    if (!made.count(name)) throw std::logic_error("frame plan: no pass creates the output '" + name + "'");
+    if (!made.count(name))
+      throw std::logic_error("frame plan: no pass creates the output '" + name + "'");
 
-  // Culling, from the outputs back: a pass is kept when something still needed is written or created by
-  // it; then what it reads, and the earlier state of what it changes, is needed in turn.
+  // Culling, from the outputs back: a pass is kept when something still needed is written or
+  // created by it; then what it reads, and the earlier state of what it changes, is needed in turn.
   std::set<std::string> needed(outputs.begin(), outputs.end());
   std::vector<bool> kept(all.size(), false);
   for (std::size_t i = all.size(); i-- > 0;) {
     const PassBuilder& io = all[i].io;
-    const bool produces = std::any_of(io.writes.begin(), io.writes.end(), [&](const auto& n) { return needed.count(n); }) ||
-                          std::any_of(io.creates.begin(), io.creates.end(), [&](const auto& c) { return needed.count(c.first); });
+    const bool produces = std::any_of(io.writes.begin(), io.writes.end(),
+                                      [&](const auto& n) { return needed.count(n); }) ||
+                          std::any_of(io.creates.begin(), io.creates.end(),
+                                      [&](const auto& c) { return needed.count(c.first); });
     if (!produces) continue;
     kept[i] = true;
     for (const auto& c : io.creates) needed.erase(c.first);
     needed.insert(io.reads.begin(), io.reads.end());
     needed.insert(io.writes.begin(), io.writes.end());
   }
-  for (const auto& [name, desc] : imports) resources_.push_back({name, desc, "imported", {}, false});
+  for (const auto& [name, desc] : imports)
+    resources_.push_back({name, desc, "imported", {}, false});
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (!kept[i]) {
       dropped_.push_back(all[i].pass->name());
       continue;
     }
-    for (const auto& [name, desc] : all[i].io.creates) resources_.push_back({name, desc, all[i].pass->name(), {}, false});
+    for (const auto& [name, desc] : all[i].io.creates)
+      resources_.push_back({name, desc, all[i].pass->name(), {}, false});
     steps_.push_back(std::move(all[i]));
   }
   for (auto& r : resources_) {
     r.output = std::find(outputs.begin(), outputs.end(), r.name) != outputs.end();
     for (const auto& step : steps_)
-      if (std::find(step.io.reads.begin(), step.io.reads.end(), r.name) != step.io.reads.end()) r.readers.push_back(step.pass->name());
+      if (std::find(step.io.reads.begin(), step.io.reads.end(), r.name) != step.io.reads.end())
+        r.readers.push_back(step.pass->name());
     if (r.creator != "imported" && r.readers.empty() && !r.output)
-      broken(r.creator.c_str(), "creates '" + r.name + "', which nothing reads: it would be allocated for nothing");
+      broken(r.creator.c_str(),
+             "creates '" + r.name + "', which nothing reads: it would be allocated for nothing");
   }
 }
 
@@ -99,17 +117,26 @@ nlohmann::json FramePlan::describe(int width, int height) const {
   for (const auto& s : steps_) {
     json creates = json::array();
     for (const auto& c : s.io.creates) creates.push_back(c.first);
-    passes.push_back({{"name", s.pass->name()}, {"reads", s.io.reads}, {"writes", s.io.writes}, {"creates", creates}});
+    passes.push_back({{"name", s.pass->name()},
+                      {"reads", s.io.reads},
+                      {"writes", s.io.writes},
+                      {"creates", creates}});
   }
   json resources = json::array();
   for (const auto& r : resources_) {
-    const char* kind = r.desc.kind == ResourceDesc::Kind::Texture ? "texture" : r.desc.kind == ResourceDesc::Kind::Buffer ? "buffer" : "imported";
-    json entry = {{"name", r.name}, {"kind", kind}, {"bytes", r.desc.size(width, height)}, {"createdBy", r.creator},
-                  {"readBy", r.readers}, {"output", r.output}};
+    const char* kind = r.desc.kind == ResourceDesc::Kind::Texture  ? "texture"
+                       : r.desc.kind == ResourceDesc::Kind::Buffer ? "buffer"
+                                                                   : "imported";
+    json entry = {
+        {"name", r.name},         {"kind", kind},        {"bytes", r.desc.size(width, height)},
+        {"createdBy", r.creator}, {"readBy", r.readers}, {"output", r.output}};
     if (r.desc.kind == ResourceDesc::Kind::Texture) entry["format"] = formatName(r.desc.format);
     resources.push_back(entry);
   }
-  return {{"size", {width, height}}, {"passes", passes}, {"dropped", dropped_}, {"resources", resources},
+  return {{"size", {width, height}},
+          {"passes", passes},
+          {"dropped", dropped_},
+          {"resources", resources},
           {"frameBytes", frameBytes(width, height)}};
 }
 

@@ -1,7 +1,6 @@
 #pragma once
 #include "frame/Pass.hpp"
 
-#include <map>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -10,10 +9,10 @@
 namespace illum {
 
 // A frame built from its passes' declarations, checked once when built:
-// - every resource a pass reads or writes was created or imported before it (or by the pass itself);
+// - what a pass reads or writes was created or imported before it, or by the pass itself;
 // - a pass none of whose results reaches the frame's outputs is dropped, with its resources;
-// - every resource a kept pass creates is read by some kept pass or is an output: nothing unread is made.
-// A frame that breaks a rule is a programming error (std::logic_error naming the pass and resource).
+// - what a kept pass creates is read by a kept pass or is an output: nothing is made unread.
+// A frame that breaks a rule is a programming error (std::logic_error naming pass and resource).
 class FramePlan {
 public:
   struct Step {
@@ -30,15 +29,22 @@ public:
 
   FramePlan() = default;
   FramePlan(const std::vector<std::unique_ptr<Pass>>& passes, const FrameSetup& setup,
-            const std::vector<std::pair<std::string, ResourceDesc>>& imports, const std::vector<std::string>& outputs);
+            const std::vector<std::pair<std::string, ResourceDesc>>& imports,
+            const std::vector<std::string>& outputs);
 
-  const std::vector<Step>& steps() const { return steps_; }         // the passes that run, in order
-  const std::vector<std::string>& dropped() const { return dropped_; }  // passes whose results nobody reads
-  const std::vector<Resource>& resources() const { return resources_; }  // imported, then in creation order
+  const std::vector<Step>& steps() const { return steps_; }  // the passes that run, in order
+  const std::vector<std::string>& dropped() const {
+    return dropped_;
+  }  // passes whose results nobody reads
+  const std::vector<Resource>& resources() const {
+    return resources_;
+  }  // imported, then in creation order
   const Resource* find(const std::string& name) const;
-  std::size_t frameBytes(int width, int height) const;  // what the frame allocates (imports excluded)
+  std::size_t frameBytes(int width,
+                         int height) const;  // what the frame allocates (imports excluded)
 
-  // The graph as `illum info` shows it: passes with their reads and writes, resources with their bytes.
+  // The graph as `illum info` shows it: passes with their reads and writes, resources with their
+  // bytes.
   nlohmann::json describe(int width, int height) const;
 
 private:

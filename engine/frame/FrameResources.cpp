@@ -19,20 +19,25 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
     for (const auto& r : plan.resources()) {
       if (r.desc.kind == ResourceDesc::Kind::Texture) {
         auto old = textures_.find(r.name);
-        const bool keep = !resized && old != textures_.end() && old->second.desc.format == r.desc.format;
+        const bool keep =
+            !resized && old != textures_.end() && old->second.desc.format == r.desc.format;
         changed = changed || !keep;
-        textures.emplace(r.name, keep ? std::move(old->second) : Entry{r.desc, gl::Texture2D::renderTarget(r.desc.format, width, height)});
+        textures.emplace(r.name, keep ? std::move(old->second)
+                                      : Entry{r.desc, gl::Texture2D::renderTarget(r.desc.format,
+                                                                                  width, height)});
       } else if (r.desc.kind == ResourceDesc::Kind::Buffer) {
         auto& [desc, buffer] = buffers[r.name];
         desc = r.desc;
         buffer.upload(nullptr, r.desc.bytes);
       }
     }
-    // Texture storage fails without throwing: the GL records GL_OUT_OF_MEMORY (logged as it happens).
+    // Texture storage fails without throwing: the GL records GL_OUT_OF_MEMORY (logged as it
+    // happens).
     if (glGetError() == GL_OUT_OF_MEMORY) throw Error("the GL is out of memory");
   } catch (const Error& e) {
     throw Error(fmt::format("cannot make the {}x{} frame resources ({:.0f} MiB): {}", width, height,
-                            static_cast<double>(plan.frameBytes(width, height)) / (1 << 20), e.what()));
+                            static_cast<double>(plan.frameBytes(width, height)) / (1 << 20),
+                            e.what()));
   }
   changed = changed || textures.size() != textures_.size();
   textures_ = std::move(textures);
@@ -52,7 +57,8 @@ const gl::Buffer& FrameResources::buffer(const std::string& name) const {
   return it->second.second;
 }
 
-const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string>& colors, const std::string& depth) const {
+const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string>& colors,
+                                                   const std::string& depth) const {
   std::string key;
   for (const auto& c : colors) key += c + ",";
   key += "|" + depth;
@@ -60,7 +66,9 @@ const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string
   if (it == framebuffers_.end()) {
     std::vector<const gl::Texture2D*> attachments;
     for (const auto& c : colors) attachments.push_back(&texture(c));
-    it = framebuffers_.emplace(key, gl::Framebuffer(attachments, depth.empty() ? nullptr : &texture(depth))).first;
+    it = framebuffers_
+             .emplace(key, gl::Framebuffer(attachments, depth.empty() ? nullptr : &texture(depth)))
+             .first;
   }
   return it->second;
 }

@@ -10,9 +10,9 @@
 
 namespace illum {
 
-// The GL objects behind a plan's resources, owned by the frame and sized to its output: textures and
-// buffers by name, and the framebuffers passes draw into, made on first use. allocate() keeps what is
-// unchanged and frees what the new plan no longer has.
+// The GL objects behind a plan's resources, owned by the frame and sized to its output: textures
+// and buffers by name, and the framebuffers passes draw into, made on first use. allocate() keeps
+// what is unchanged and frees what the new plan no longer has.
 class FrameResources {
 public:
   void allocate(const FramePlan& plan, int width, int height);
@@ -21,7 +21,8 @@ public:
   const gl::Buffer& buffer(const std::string& name) const;
   bool has(const std::string& name) const { return textures_.count(name) || buffers_.count(name); }
   // A framebuffer over these textures (colour i at attachment i), made once per combination.
-  const gl::Framebuffer& framebuffer(const std::vector<std::string>& colors, const std::string& depth = {}) const;
+  const gl::Framebuffer& framebuffer(const std::vector<std::string>& colors,
+                                     const std::string& depth = {}) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

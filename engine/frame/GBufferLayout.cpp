@@ -10,18 +10,30 @@ namespace illum {
 namespace {
 
 constexpr std::array<std::pair<const char*, NormalEncoding>, 4> kNormals{
-    {{"rgba8", NormalEncoding::Rgba8}, {"oct16", NormalEncoding::Octahedral16}, {"rgba16f", NormalEncoding::Rgba16f}, {"rgba32f", NormalEncoding::Rgba32f}}};
+    {{"rgba8", NormalEncoding::Rgba8},
+     {"oct16", NormalEncoding::Octahedral16},
+     {"rgba16f", NormalEncoding::Rgba16f},
+     {"rgba32f", NormalEncoding::Rgba32f}}};
 constexpr std::array<std::pair<const char*, PositionEncoding>, 4> kPositions{
-    {{"rgba16f", PositionEncoding::Rgba16f}, {"rgba32f", PositionEncoding::Rgba32f}, {"depth24", PositionEncoding::Depth24}, {"depth32", PositionEncoding::Depth32}}};
+    {{"rgba16f", PositionEncoding::Rgba16f},
+     {"rgba32f", PositionEncoding::Rgba32f},
+     {"depth24", PositionEncoding::Depth24},
+     {"depth32", PositionEncoding::Depth32}}};
 
 }  // namespace
 
-NormalEncoding parseNormalEncoding(const std::string& s) { return parseEnum(kNormals, s, "--normals"); }
-PositionEncoding parsePositionEncoding(const std::string& s) { return parseEnum(kPositions, s, "--positions"); }
+NormalEncoding parseNormalEncoding(const std::string& s) {
+  return parseEnum(kNormals, s, "--normals");
+}
+PositionEncoding parsePositionEncoding(const std::string& s) {
+  return parseEnum(kPositions, s, "--positions");
+}
 const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
 const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
 
-FrameNeeds FrameNeeds::all() { return {true, true, true, 7, 7, {"full layout: every channel and shader variant"}}; }
+FrameNeeds FrameNeeds::all() {
+  return {true, true, true, 7, 7, {"full layout: every channel and shader variant"}};
+}
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
   FrameNeeds n{false, false, false, 0, 0, {}};
@@ -44,38 +56,60 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
     if (n.models & (1u << i)) models += std::string(models.empty() ? "" : ", ") + modelNames[i];
     if (n.lightTypes & (1u << i)) lights += std::string(lights.empty() ? "" : ", ") + lightNames[i];
   }
-  n.reasons.push_back("shaders compiled for the models " + models + " and the lights " + (lights.empty() ? "(none)" : lights));
-  n.reasons.push_back(n.specular ? "specular: some material has a specular colour" : "no specular channel: every ks is 0");
-  n.reasons.push_back(n.ambient ? "ambient: some material sets ka" : "no ambient channel: rho_a = rho_d everywhere");
-  n.reasons.push_back(n.emissive ? "emissive: some material emits" : "no emissive channel: nothing emits");
+  n.reasons.push_back("shaders compiled for the models " + models + " and the lights " +
+                      (lights.empty() ? "(none)" : lights));
+  n.reasons.push_back(n.specular ? "specular: some material has a specular colour"
+                                 : "no specular channel: every ks is 0");
+  n.reasons.push_back(n.ambient ? "ambient: some material sets ka"
+                                : "no ambient channel: rho_a = rho_d everywhere");
+  n.reasons.push_back(n.emissive ? "emissive: some material emits"
+                                 : "no emissive channel: nothing emits");
   return n;
 }
 
-GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding position, const FrameNeeds& needs) {
+GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding position,
+                                  const FrameNeeds& needs) {
   GBufferLayout l;
   l.models = needs.models;
   l.lightTypes = needs.lightTypes;
   l.normal = normal;
   l.position = position;
-  l.channels.push_back({"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, model + 4 x toon bands"});
+  l.channels.push_back(
+      {"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, model + 4 x toon bands"});
   switch (normal) {
-    case NormalEncoding::Rgba8: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, 4, "n.xyz x 0.5 + 0.5 (8-bit)"}); break;
-    case NormalEncoding::Octahedral16: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RG16, 4, "n, octahedral in 2 x 16 bits"}); break;
-    case NormalEncoding::Rgba16f: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA16F, 8, "view-space n.xyz"}); break;
-    case NormalEncoding::Rgba32f: l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA32F, 16, "view-space n.xyz"}); break;
+    case NormalEncoding::Rgba8:
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, 4, "n.xyz x 0.5 + 0.5 (8-bit)"});
+      break;
+    case NormalEncoding::Octahedral16:
+      l.channels.push_back(
+          {"normal", "GBUFFER_NORMAL", GL_RG16, 4, "n, octahedral in 2 x 16 bits"});
+      break;
+    case NormalEncoding::Rgba16f:
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA16F, 8, "view-space n.xyz"});
+      break;
+    case NormalEncoding::Rgba32f:
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA32F, 16, "view-space n.xyz"});
+      break;
   }
-  if (needs.specular) l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, 8, "rho_s.rgb, shininess"});
-  if (needs.ambient) l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, 8, "rho_a.rgb"});
-  if (needs.emissive) l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, 8, "emissive.rgb"});
-  if (position == PositionEncoding::Rgba16f) l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA16F, 8, "view-space p.xyz"});
-  if (position == PositionEncoding::Rgba32f) l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"});
-  l.depthFormat = position == PositionEncoding::Depth24 ? GL_DEPTH_COMPONENT24 : GL_DEPTH_COMPONENT32F;
+  if (needs.specular)
+    l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, 8, "rho_s.rgb, shininess"});
+  if (needs.ambient)
+    l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, 8, "rho_a.rgb"});
+  if (needs.emissive)
+    l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, 8, "emissive.rgb"});
+  if (position == PositionEncoding::Rgba16f)
+    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA16F, 8, "view-space p.xyz"});
+  if (position == PositionEncoding::Rgba32f)
+    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"});
+  l.depthFormat =
+      position == PositionEncoding::Depth24 ? GL_DEPTH_COMPONENT24 : GL_DEPTH_COMPONENT32F;
   return l;
 }
 
 std::string GBufferLayout::defines() const {
   std::string out;
-  for (std::size_t i = 0; i < channels.size(); ++i) out += "#define " + channels[i].define + " " + std::to_string(i) + "\n";
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    out += "#define " + channels[i].define + " " + std::to_string(i) + "\n";
   out += std::string("#define NORMAL_") + toString(normal) + "\n";
   if (positionFromDepth()) out += "#define POSITION_FROM_DEPTH\n";
   // Variants: the branches of models and lights the scene does not have are compiled out.

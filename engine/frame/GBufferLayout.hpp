@@ -9,16 +9,22 @@ namespace illum {
 
 struct Scene;
 
-// How the G-buffer stores normals and positions: the precision knobs whose trade `illum bench` measures.
+// How the G-buffer stores normals and positions: the precision knobs whose trade `illum bench`
+// measures.
 enum class NormalEncoding { Rgba8, Octahedral16, Rgba16f, Rgba32f };
-enum class PositionEncoding { Rgba16f, Rgba32f, Depth24, Depth32 };  // Depth*: rebuilt from the depth buffer
+enum class PositionEncoding {
+  Rgba16f,
+  Rgba32f,
+  Depth24,
+  Depth32
+};  // Depth*: rebuilt from the depth buffer
 
-// What the scene uses: a G-buffer channel nothing reads is left out, and the shaders are compiled only
-// for the shading models and light types present (the reasons go to `illum info`).
+// What the scene uses: a G-buffer channel nothing reads is left out, and the shaders are compiled
+// only for the shading models and light types present (the reasons go to `illum info`).
 struct FrameNeeds {
-  bool specular = true;  // some material has a non-zero specular colour
-  bool ambient = true;   // some material's rho_a differs from rho_d (extras.illum.ka)
-  bool emissive = true;  // some material emits
+  bool specular = true;     // some material has a non-zero specular colour
+  bool ambient = true;      // some material's rho_a differs from rho_d (extras.illum.ka)
+  bool emissive = true;     // some material emits
   unsigned models = 7;      // bit MODEL_*: the shading models in use
   unsigned lightTypes = 7;  // bit LIGHT_*: the light types in the scene
   std::vector<std::string> reasons;
@@ -27,11 +33,12 @@ struct FrameNeeds {
   static FrameNeeds all();
 };
 
-// The G-buffer, one row per render target; the row's index is its attachment, fragment output location
-// and texture unit. The FBO, the GLSL #defines and the debug-view names all come from this table.
+// The G-buffer, one row per render target; the row's index is its attachment, fragment output
+// location and texture unit. The FBO, the GLSL #defines and the debug-view names all come from this
+// table.
 struct GBufferChannel {
-  std::string name;      // also the debug view that shows it
-  std::string define;    // GLSL macro holding the location
+  std::string name;    // also the debug view that shows it
+  std::string define;  // GLSL macro holding the location
   GLenum format;
   int bytesPerPixel;
   std::string contents;  // what gbuffer.frag packs into it
@@ -45,14 +52,19 @@ struct GBufferLayout {
 
   unsigned models = 7, lightTypes = 7;  // the shader variants (FrameNeeds)
 
-  static GBufferLayout make(NormalEncoding normal, PositionEncoding position, const FrameNeeds& needs);
-  std::string defines() const;  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
-  int bytesPerPixel() const;    // colour channels and depth
-  bool positionFromDepth() const { return position == PositionEncoding::Depth24 || position == PositionEncoding::Depth32; }
+  static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
+                            const FrameNeeds& needs);
+  std::string defines()
+      const;                  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
+  int bytesPerPixel() const;  // colour channels and depth
+  bool positionFromDepth() const {
+    return position == PositionEncoding::Depth24 || position == PositionEncoding::Depth32;
+  }
 };
 
-NormalEncoding parseNormalEncoding(const std::string&);      // rgba8 | oct16 | rgba16f | rgba32f
-PositionEncoding parsePositionEncoding(const std::string&);  // rgba16f | rgba32f | depth24 | depth32
+NormalEncoding parseNormalEncoding(const std::string&);  // rgba8 | oct16 | rgba16f | rgba32f
+PositionEncoding parsePositionEncoding(
+    const std::string&);  // rgba16f | rgba32f | depth24 | depth32
 const char* toString(NormalEncoding);
 const char* toString(PositionEncoding);
 

@@ -11,8 +11,8 @@ namespace illum {
 
 struct FrameContext;
 
-// What a pass's declaration may depend on: known before any GL object exists (`illum info` plans frames
-// without a context).
+// What a pass's declaration may depend on: known before any GL object exists (`illum info` plans
+// frames without a context).
 struct FrameSetup {
   const RenderSettings& settings;
   const GBufferLayout& layout;
@@ -23,9 +23,15 @@ struct FrameSetup {
 // FrameGraph::Builder, reduced to what this engine needs).
 struct PassBuilder {
   void read(const std::string& name) { reads.push_back(name); }
-  void write(const std::string& name) { writes.push_back(name); }  // changes what an earlier pass made
-  void createTexture(const std::string& name, GLenum format) { creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0}}); }
-  void createBuffer(const std::string& name, std::size_t bytes) { creates.push_back({name, {ResourceDesc::Kind::Buffer, 0, bytes}}); }
+  void write(const std::string& name) {
+    writes.push_back(name);
+  }  // changes what an earlier pass made
+  void createTexture(const std::string& name, GLenum format) {
+    creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0}});
+  }
+  void createBuffer(const std::string& name, std::size_t bytes) {
+    creates.push_back({name, {ResourceDesc::Kind::Buffer, 0, bytes}});
+  }
 
   bool uses(const std::string& name) const;  // reads, writes or creates it
 
@@ -40,7 +46,8 @@ struct PassBuilder {
 class Pass {
 public:
   virtual ~Pass() = default;
-  virtual const char* name() const = 0;  // shown by debug groups, `illum info`, bench JSON and the docs
+  virtual const char* name()
+      const = 0;  // shown by debug groups, `illum info`, bench JSON and the docs
   virtual void declare(const FrameSetup& setup, PassBuilder& io) const = 0;
   virtual void execute(const FrameContext& frame) = 0;
 };

@@ -6,10 +6,11 @@ namespace illum {
 
 namespace {
 
-constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{{{"deferred", RenderPath::Deferred},
-                                                                   {"forward", RenderPath::Forward},
-                                                                   {"gouraud", RenderPath::Gouraud},
-                                                                   {"gouraud-flat", RenderPath::GouraudFlat}}};
+constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{
+    {{"deferred", RenderPath::Deferred},
+     {"forward", RenderPath::Forward},
+     {"gouraud", RenderPath::Gouraud},
+     {"gouraud-flat", RenderPath::GouraudFlat}}};
 constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::Final},
                                                                {"albedo", View::Albedo},
                                                                {"normal", View::Normal},
@@ -21,14 +22,18 @@ constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::F
                                                                {"specular", View::Specular},
                                                                {"light-count", View::LightCount}}};
 constexpr std::array<std::pair<const char*, Lighting>, 4> kLightings{
-    {{"auto", Lighting::Auto}, {"volumes", Lighting::Volumes}, {"fullscreen", Lighting::Fullscreen}, {"tiled", Lighting::Tiled}}};
-constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{{{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
+    {{"auto", Lighting::Auto},
+     {"volumes", Lighting::Volumes},
+     {"fullscreen", Lighting::Fullscreen},
+     {"tiled", Lighting::Tiled}}};
+constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{
+    {{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
 
 }  // namespace
 
 bool RenderSettings::gbufferView() const {
-  return view == View::Albedo || view == View::Normal || view == View::Depth || view == View::Position ||
-         view == View::Material || view == View::LightCount;
+  return view == View::Albedo || view == View::Normal || view == View::Depth ||
+         view == View::Position || view == View::Material || view == View::LightCount;
 }
 
 RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }
@@ -38,7 +43,8 @@ Lighting parseLighting(const std::string& s) { return parseEnum(kLightings, s, "
 const char* toString(Lighting l) { return nameOf(kLightings, l); }
 
 namespace {
-constexpr std::array<std::pair<const char*, GLenum>, 3> kHdrFormats{{{"rgba16f", GL_RGBA16F}, {"rgba32f", GL_RGBA32F}, {"r11g11b10f", GL_R11F_G11F_B10F}}};
+constexpr std::array<std::pair<const char*, GLenum>, 3> kHdrFormats{
+    {{"rgba16f", GL_RGBA16F}, {"rgba32f", GL_RGBA32F}, {"r11g11b10f", GL_R11F_G11F_B10F}}};
 }  // namespace
 
 GLenum parseHdrFormat(const std::string& s) { return parseEnum(kHdrFormats, s, "--hdr"); }

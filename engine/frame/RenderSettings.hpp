@@ -1,6 +1,6 @@
 #pragma once
-#include "gl/Gl.hpp"
 #include "frame/GBufferLayout.hpp"
+#include "gl/Gl.hpp"
 #include "scene/Material.hpp"
 
 #include <glm/vec3.hpp>
@@ -10,11 +10,22 @@
 namespace illum {
 
 enum class RenderPath { Deferred, Forward, Gouraud, GouraudFlat };
-enum class View { Final, Albedo, Normal, Depth, Position, Material, Ambient, Diffuse, Specular, LightCount };
+enum class View {
+  Final,
+  Albedo,
+  Normal,
+  Depth,
+  Position,
+  Material,
+  Ambient,
+  Diffuse,
+  Specular,
+  LightCount
+};
 enum class ToneMap { Clamp, Reinhard, Aces };
 // How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
-// tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few lights and
-// tiles for many (Renderer::lightingFor).
+// tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few
+// lights and tiles for many (Renderer::lightingFor).
 enum class Lighting { Auto, Volumes, Fullscreen, Tiled };
 
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.
@@ -26,16 +37,17 @@ struct RenderSettings {
   View view = View::Final;
   float exposure = 1.0f;
   ToneMap tonemap = ToneMap::Clamp;
-  std::optional<glm::vec3> ambient;   // overrides the scene's ambient
-  float cutoff = 1.0f / 256.0f;       // tau: light volumes end where I·max(c)/d^2 falls to it
+  std::optional<glm::vec3> ambient;  // overrides the scene's ambient
+  float cutoff = 1.0f / 256.0f;      // tau: light volumes end where I·max(c)/d^2 falls to it
   bool toonSpecular = true;
-  GLenum hdrFormat = GL_RGBA16F;      // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
+  GLenum hdrFormat =
+      GL_RGBA16F;  // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
   NormalEncoding normals = NormalEncoding::Rgba16f;
   PositionEncoding positions = PositionEncoding::Rgba32f;
-  bool fullGBuffer = false;           // every channel, even those the scene's materials never read
-  bool modelViewNormals = false;      // the wrong normal transform, for the report's picture only
+  bool fullGBuffer = false;       // every channel, even those the scene's materials never read
+  bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
 
-  bool gbufferView() const;           // a view that shows a G-buffer channel, so needs the deferred path
+  bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
 };
 
 RenderPath parsePath(const std::string&);

@@ -8,16 +8,17 @@ namespace illum {
 
 // The names of the frame's resources. G-buffer channels are "gbuffer." + their layout name.
 namespace resource {
-inline const std::string kScene = "scene";    // imported: the scene's meshes and textures (GpuScene)
-inline const std::string kLights = "lights";  // imported: the light list, uploaded before the passes (LightList)
+inline const std::string kScene = "scene";  // imported: the scene's meshes and textures (GpuScene)
+inline const std::string kLights =
+    "lights";  // imported: the light list, uploaded before the passes (LightList)
 inline const std::string kDepth = "depth";
-inline const std::string kHdr = "hdr";        // linear radiance
-inline const std::string kLdr = "ldr";        // 8-bit sRGB, what a PNG holds
+inline const std::string kHdr = "hdr";  // linear radiance
+inline const std::string kLdr = "ldr";  // 8-bit sRGB, what a PNG holds
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }
 }  // namespace resource
 
-// What a resource is: a texture the size of the output, a buffer of a fixed size, or imported (owned
-// outside the frame, there before the first pass).
+// What a resource is: a texture the size of the output, a buffer of a fixed size, or imported
+// (owned outside the frame, there before the first pass).
 struct ResourceDesc {
   enum class Kind { Texture, Buffer, Imported };
   Kind kind = Kind::Texture;

@@ -16,6 +16,8 @@ void Buffer::upload(const void* data, std::size_t bytes) {
   size_ = bytes;
 }
 
-void Buffer::bindBase(GLenum target, GLuint index) const { glBindBufferBase(target, index, handle_.id()); }
+void Buffer::bindBase(GLenum target, GLuint index) const {
+  glBindBufferBase(target, index, handle_.id());
+}
 
 }  // namespace illum::gl

@@ -13,7 +13,9 @@ public:
 
   void upload(const void* data, std::size_t bytes);
   template <class T>
-  void upload(std::span<const T> data) { upload(data.data(), data.size_bytes()); }
+  void upload(std::span<const T> data) {
+    upload(data.data(), data.size_bytes());
+  }
 
   void bindBase(GLenum target, GLuint index) const;
   GLuint id() const { return handle_.id(); }

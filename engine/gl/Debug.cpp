@@ -13,8 +13,8 @@ std::atomic<int> g_errors{0};
 std::mutex g_lastMutex;
 std::string g_last;
 
-void GLAD_API_PTR onMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message,
-                            const void*) {
+void GLAD_API_PTR onMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                            const GLchar* message, const void*) {
   if (type == GL_DEBUG_TYPE_PUSH_GROUP || type == GL_DEBUG_TYPE_POP_GROUP) return;
   if (type == GL_DEBUG_TYPE_ERROR) {
     ++g_errors;
@@ -41,7 +41,9 @@ std::string lastError() {
   return g_last;
 }
 
-DebugGroup::DebugGroup(const char* name) { glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, name); }
+DebugGroup::DebugGroup(const char* name) {
+  glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, name);
+}
 DebugGroup::~DebugGroup() { glPopDebugGroup(); }
 
 }  // namespace illum::gl

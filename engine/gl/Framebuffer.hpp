@@ -7,7 +7,8 @@
 
 namespace illum::gl {
 
-// A framebuffer over textures owned elsewhere (the frame's targets); colour i goes to draw buffer i.
+// A framebuffer over textures owned elsewhere (the frame's targets); colour i goes to draw buffer
+// i.
 class Framebuffer {
 public:
   Framebuffer() = default;

@@ -27,18 +27,22 @@ std::string nameFiles(const std::string& log, const std::vector<std::string>& fi
 
 std::string infoLog(GLuint object, bool program) {
   GLint length = 0;
-  program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
+          : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
   program ? glGetProgramInfoLog(object, length, nullptr, log.data())
           : glGetShaderInfoLog(object, length, nullptr, log.data());
   return log.c_str();
 }
 
-// The names of the plain uniforms a stage declares ("uniform <type> <name>;" or "[n];"), blocks excluded.
-// Declarations inside #if blocks of other variants count too: declared, only inactive here.
+// The names of the plain uniforms a stage declares ("uniform <type> <name>;" or "[n];"), blocks
+// excluded. Declarations inside #if blocks of other variants count too: declared, only inactive
+// here.
 void declaredUniforms(const std::string& source, std::vector<std::pair<std::string, GLint>>& out) {
-  static const std::regex declaration(R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*[;\[])");
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration); it != std::sregex_iterator(); ++it)
+  static const std::regex declaration(
+      R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*[;\[])");
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration);
+       it != std::sregex_iterator(); ++it)
     out.emplace_back((*it)[1].str(), -1);
 }
 
@@ -72,7 +76,8 @@ Program::Program(const std::vector<ShaderStage>& stages) {
   if (!ok) throw std::runtime_error("shader link failed:\n" + infoLog(handle_.id(), true));
   std::sort(uniforms_.begin(), uniforms_.end());
   uniforms_.erase(std::unique(uniforms_.begin(), uniforms_.end()), uniforms_.end());
-  for (auto& [name, location] : uniforms_) location = glGetUniformLocation(handle_.id(), name.c_str());
+  for (auto& [name, location] : uniforms_)
+    location = glGetUniformLocation(handle_.id(), name.c_str());
 }
 
 GLint Program::location(const char* name) const {

@@ -6,21 +6,22 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace illum::gl {
 
 struct ShaderStage {
   GLenum type;
-  std::string source;               // complete, preprocessed GLSL
-  std::vector<std::string> files;   // source-string number -> file name, for error messages
+  std::string source;              // complete, preprocessed GLSL
+  std::vector<std::string> files;  // source-string number -> file name, for error messages
 };
 
-// A linked program. Uniforms are set by name (programs here have a handful of them). Setting a name the
-// program's sources never declare is a bug (a typo, a stale pass) and throws; a declared uniform the
-// compiler optimised away (an unused branch of this variant) is set silently, as GL does.
+// A linked program. Uniforms are set by name (programs here have a handful of them). Setting a name
+// the program's sources never declare is a bug (a typo, a stale pass) and throws; a declared
+// uniform the compiler optimised away (an unused branch of this variant) is set silently, as GL
+// does.
 class Program {
 public:
   Program() = default;
@@ -38,7 +39,8 @@ public:
   void set(const char* name, const glm::mat4& v) const;
 
 private:
-  GLint location(const char* name) const;  // -1 for a declared but inactive uniform; throws if undeclared
+  GLint location(
+      const char* name) const;  // -1 for a declared but inactive uniform; throws if undeclared
   ProgramHandle handle_;
   std::vector<std::pair<std::string, GLint>> uniforms_;  // every uniform the sources declare
   std::string files_;                                    // the stages' files, for the error

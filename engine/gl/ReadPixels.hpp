@@ -6,7 +6,8 @@
 
 namespace illum::gl {
 
-// The RGB pixels of `buffer` of a framebuffer (0: the window's), rows flipped to file order (top first).
+// The RGB pixels of `buffer` of a framebuffer (0: the window's), rows flipped to file order (top
+// first).
 template <class T>
 Image<T> readPixels(GLuint framebuffer, GLenum buffer, int width, int height) {
   constexpr GLenum type = sizeof(T) == 1 ? GL_UNSIGNED_BYTE : GL_FLOAT;

@@ -21,7 +21,8 @@ void RenderState::apply() const {
   enable(GL_BLEND, blend.enabled);
   glBlendFunc(blend.source, blend.destination);
   glBlendEquation(blend.equation);
-  glColorMask(glBool(colorWrite[0]), glBool(colorWrite[1]), glBool(colorWrite[2]), glBool(colorWrite[3]));
+  glColorMask(glBool(colorWrite[0]), glBool(colorWrite[1]), glBool(colorWrite[2]),
+              glBool(colorWrite[3]));
 }
 
 }  // namespace illum::gl

@@ -3,9 +3,10 @@
 
 namespace illum::gl {
 
-// The whole fixed-function state of a draw, applied at once (sokol_gfx's pipeline state is the model):
-// every field is set by apply(), so no pass inherits what the previous one left. The defaults are the
-// state a fullscreen pass wants: no depth, no culling, no blending, every colour channel written.
+// The whole fixed-function state of a draw, applied at once (sokol_gfx's pipeline state is the
+// model): every field is set by apply(), so no pass inherits what the previous one left. The
+// defaults are the state a fullscreen pass wants: no depth, no culling, no blending, every colour
+// channel written.
 struct RenderState {
   enum class Cull { None, Back, Front };
   struct Blend {

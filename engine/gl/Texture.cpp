@@ -29,7 +29,8 @@ Texture2D Texture2D::renderTarget(GLenum internalFormat, int width, int height) 
   return t;
 }
 
-Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb, const SamplerDesc& s) {
+Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb,
+                           const SamplerDesc& s) {
   Texture2D t;
   t.handle_ = create2D();
   t.format_ = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;

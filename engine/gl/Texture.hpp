@@ -17,7 +17,8 @@ class Texture2D {
 public:
   Texture2D() = default;
   static Texture2D renderTarget(GLenum internalFormat, int width, int height);
-  static Texture2D image(const std::uint8_t* rgba8, int width, int height, bool srgb, const SamplerDesc&);
+  static Texture2D image(const std::uint8_t* rgba8, int width, int height, bool srgb,
+                         const SamplerDesc&);
 
   void bind(GLuint unit) const { glBindTextureUnit(unit, handle_.id()); }
   GLuint id() const { return handle_.id(); }

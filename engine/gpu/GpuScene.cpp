@@ -11,7 +11,9 @@
 namespace illum {
 
 namespace {
-GLenum orDefault(int value, GLenum fallback) { return value > 0 ? static_cast<GLenum>(value) : fallback; }
+GLenum orDefault(int value, GLenum fallback) {
+  return value > 0 ? static_cast<GLenum>(value) : fallback;
+}
 }  // namespace
 
 GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
@@ -19,13 +21,15 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   for (const auto& t : scene.textures) {
     if (t.width > maxSize || t.height > maxSize)
-      log::warn("{}: texture '{}' is {}x{}, over this context's {}; it is ignored", scene.source, t.name, t.width, t.height, maxSize);
+      log::warn("{}: texture '{}' is {}x{}, over this context's {}; it is ignored", scene.source,
+                t.name, t.width, t.height, maxSize);
     if (t.rgba.empty() || t.width > maxSize || t.height > maxSize) {
       textures_.emplace_back();
       continue;
     }
-    const gl::SamplerDesc sampler{orDefault(t.minFilter, GL_LINEAR_MIPMAP_LINEAR), orDefault(t.magFilter, GL_LINEAR),
-                                  orDefault(t.wrapS, GL_REPEAT), orDefault(t.wrapT, GL_REPEAT)};
+    const gl::SamplerDesc sampler{orDefault(t.minFilter, GL_LINEAR_MIPMAP_LINEAR),
+                                  orDefault(t.magFilter, GL_LINEAR), orDefault(t.wrapS, GL_REPEAT),
+                                  orDefault(t.wrapT, GL_REPEAT)};
     // Base colour and emissive are the only textures read, and both are sRGB.
     textures_.push_back(gl::Texture2D::image(t.rgba.data(), t.width, t.height, true, sampler));
   }
@@ -43,7 +47,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       g.vao = gl::VertexArrayHandle(vao);
       glVertexArrayVertexBuffer(vao, 0, g.vertices.id(), 0, sizeof(Vertex));
       glVertexArrayElementBuffer(vao, g.indices.id());
-      const GLuint offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal), offsetof(Vertex, texcoord)};
+      const GLuint offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal),
+                                offsetof(Vertex, texcoord)};
       const GLint sizes[] = {3, 3, 2};
       for (GLuint a = 0; a < 3; ++a) {
         glEnableVertexArrayAttrib(vao, a);
@@ -66,8 +71,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const auto mesh = static_cast<std::size_t>(scene.instances[i].mesh);
     for (std::size_t p = 0; p < centers[mesh].size(); ++p) {
-      const auto queue = static_cast<std::size_t>(scene.material(scene.meshes[mesh].primitives[p].material).alphaMode);
-      queues_[queue].push_back({static_cast<int>(i), static_cast<int>(mesh), static_cast<int>(p), centers[mesh][p]});
+      const auto queue = static_cast<std::size_t>(
+          scene.material(scene.meshes[mesh].primitives[p].material).alphaMode);
+      queues_[queue].push_back(
+          {static_cast<int>(i), static_cast<int>(mesh), static_cast<int>(p), centers[mesh][p]});
     }
   }
 }
@@ -75,19 +82,24 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
 void GpuScene::sort(const glm::dmat4& view) {
   for (auto& queue : queues_) {
     for (auto& d : queue)
-      d.distance = -(view * glm::dmat4(scene_.instances[static_cast<std::size_t>(d.instance)].world) * glm::dvec4(glm::dvec3(d.center), 1.0)).z;
+      d.distance =
+          -(view * glm::dmat4(scene_.instances[static_cast<std::size_t>(d.instance)].world) *
+            glm::dvec4(glm::dvec3(d.center), 1.0))
+               .z;
   }
   const auto nearFirst = [](const Draw& a, const Draw& b) { return a.distance < b.distance; };
   std::stable_sort(queues_[0].begin(), queues_[0].end(), nearFirst);
   std::stable_sort(queues_[1].begin(), queues_[1].end(), nearFirst);
-  std::stable_sort(queues_[2].begin(), queues_[2].end(), [](const Draw& a, const Draw& b) { return a.distance > b.distance; });
+  std::stable_sort(queues_[2].begin(), queues_[2].end(),
+                   [](const Draw& a, const Draw& b) { return a.distance > b.distance; });
 }
 
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
   auto usable = [&](int t) { return primitive.hasTexcoords && t >= 0 && textures_[t].id() != 0; };
   int textures = 0;
-  if (usable(m.baseColorTexture)) textures |= 1, textures_[m.baseColorTexture].bind(UNIT_BASE_COLOR);
+  if (usable(m.baseColorTexture))
+    textures |= 1, textures_[m.baseColorTexture].bind(UNIT_BASE_COLOR);
   if (usable(m.emissiveTexture)) textures |= 2, textures_[m.emissiveTexture].bind(UNIT_EMISSIVE);
   program.set("uBaseColor", glm::vec4(m.diffuseFactor(), m.baseColor.a));
   program.set("uEmissive", m.emissive);
@@ -103,7 +115,8 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   program.set("uDoubleSided", m.doubleSided ? 1 : 0);
 }
 
-void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue, bool modelViewNormals) const {
+void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue,
+                    bool modelViewNormals) const {
   program.use();
   int current = -1;
   for (const Draw& d : queues_[static_cast<int>(queue)]) {
@@ -112,12 +125,17 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
       current = d.instance;
       const glm::mat4 modelView(view * glm::dmat4(instance.world));  // in double: see Light.cpp
       program.set("uModelView", modelView);
-      program.set("uNormalMatrix", modelViewNormals ? glm::mat3(modelView) : glm::transpose(glm::inverse(glm::mat3(modelView))));
+      program.set("uNormalMatrix", modelViewNormals
+                                       ? glm::mat3(modelView)
+                                       : glm::transpose(glm::inverse(glm::mat3(modelView))));
     }
-    const GpuPrimitive& primitive = meshes_[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
-    // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is front.
+    const GpuPrimitive& primitive =
+        meshes_[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+    // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is
+    // front.
     glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
-    scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
+    scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE)
+                                                    : glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     setMaterial(program, primitive);
     glBindVertexArray(primitive.vao.id());

@@ -10,12 +10,14 @@
 
 namespace illum {
 
-// The draw queues, by the material's alpha mode. Opaque and alpha-mask draws are sorted front to back
-// (hidden fragments fail the depth test early), blended ones back to front (over what is behind them).
+// The draw queues, by the material's alpha mode. Opaque and alpha-mask draws are sorted front to
+// back (hidden fragments fail the depth test early), blended ones back to front (over what is
+// behind them).
 enum class DrawQueue { Opaque, Mask, Blend };
 
 // The scene's meshes and textures on the GPU, and the one way to draw them: every pass that draws
-// geometry (G-buffer, forward) goes through draw(), so they set the same uniforms and cull the same faces.
+// geometry (G-buffer, forward) goes through draw(), so they set the same uniforms and cull the same
+// faces.
 class GpuScene {
 public:
   explicit GpuScene(const Scene& scene);
@@ -31,10 +33,11 @@ public:
   const std::vector<Draw>& queue(DrawQueue queue) const { return queues_[static_cast<int>(queue)]; }
 
   // Draws a queue with `program` (a mesh-drawing vertex stage + a material.glsl fragment stage).
-  // Culls single-sided back faces per draw, over the pass's render state; the next pass applies its own.
-  // `modelViewNormals` transforms normals by the model-view matrix instead of the normal matrix: wrong
-  // under non-uniform scale, and there only to show why (the report's picture).
-  void draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue, bool modelViewNormals = false) const;
+  // Culls single-sided back faces per draw, over the pass's render state; the next pass applies its
+  // own. `modelViewNormals` transforms normals by the model-view matrix instead of the normal
+  // matrix: wrong under non-uniform scale, and there only to show why (the report's picture).
+  void draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue,
+            bool modelViewNormals = false) const;
 
 private:
   struct GpuPrimitive {
@@ -47,7 +50,7 @@ private:
   void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
 
   const Scene& scene_;
-  std::vector<Draw> queues_[3];  // by DrawQueue
+  std::vector<Draw> queues_[3];                    // by DrawQueue
   std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
   std::vector<gl::Texture2D> textures_;            // per Scene::textures; id 0: no usable image
 };

@@ -10,7 +10,8 @@ LightList::Volume LightList::volumeOf(const Light& light) {
 
 void LightList::update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff) {
   std::vector<gpu::GpuLight> groups[3];
-  for (const auto& light : lights) groups[static_cast<int>(volumeOf(light))].push_back(light.pack(view, cutoff));
+  for (const auto& light : lights)
+    groups[static_cast<int>(volumeOf(light))].push_back(light.pack(view, cutoff));
   packed_.clear();
   Range* ranges[3] = {&directional, &spheres, &cones};
   for (int g = 0; g < 3; ++g) {

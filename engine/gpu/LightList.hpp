@@ -7,15 +7,19 @@
 
 namespace illum {
 
-// The scene's lights packed for the GPU in view space, grouped by the volume that bounds them, so each
-// group is one instanced draw: [directional | sphere volumes | cone volumes].
+// The scene's lights packed for the GPU in view space, grouped by the volume that bounds them, so
+// each group is one instanced draw: [directional | sphere volumes | cone volumes].
 class LightList {
 public:
   struct Range {
     int first = 0, count = 0;
   };
 
-  enum class Volume { Fullscreen = VOLUME_FULLSCREEN, Sphere = VOLUME_SPHERE, Cone = VOLUME_CONE };  // also the group order
+  enum class Volume {
+    Fullscreen = VOLUME_FULLSCREEN,
+    Sphere = VOLUME_SPHERE,
+    Cone = VOLUME_CONE
+  };  // also the group order
   static Volume volumeOf(const Light& light);
 
   void update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff);

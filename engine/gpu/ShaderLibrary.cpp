@@ -17,8 +17,10 @@ std::string_view sourceOf(const std::string& file) {
   return it->second;
 }
 
-// Appends `file` to `out` with its includes expanded; each file is included once (#pragma once semantics).
-void expand(const std::string& file, std::string& out, std::vector<std::string>& files, std::set<std::string>& seen) {
+// Appends `file` to `out` with its includes expanded; each file is included once (#pragma once
+// semantics).
+void expand(const std::string& file, std::string& out, std::vector<std::string>& files,
+            std::set<std::string>& seen) {
   if (!seen.insert(file).second) return;
   const int index = static_cast<int>(files.size());
   files.push_back(file);
@@ -69,7 +71,8 @@ const gl::Program& ShaderLibrary::build(const std::vector<std::pair<GLenum, std:
   return *slot;
 }
 
-const gl::Program& ShaderLibrary::compute(const std::string& file, const std::vector<std::string>& defines) {
+const gl::Program& ShaderLibrary::compute(const std::string& file,
+                                          const std::vector<std::string>& defines) {
   return build({{GL_COMPUTE_SHADER, file}}, defines);
 }
 

@@ -19,7 +19,8 @@ public:
   const gl::Program& compute(const std::string& file, const std::vector<std::string>& defines = {});
 
   // The preprocessed text of one stage (exposed for tests of the preprocessor).
-  gl::ShaderStage preprocess(GLenum type, const std::string& file, const std::vector<std::string>& defines) const;
+  gl::ShaderStage preprocess(GLenum type, const std::string& file,
+                             const std::vector<std::string>& defines) const;
 
 private:
   const gl::Program& build(const std::vector<std::pair<GLenum, std::string>>& stages,

@@ -11,14 +11,16 @@ struct VolumeMesh {
   std::vector<glm::vec3> vertices;  // triangle list, counter-clockwise seen from outside
 };
 
-// The tessellation the lighting pass uses. Coarser volumes shade a few more pixels, finer ones cost more
-// triangles per light: time a change with `illum bench` on hundreds of lights.
+// The tessellation the lighting pass uses. Coarser volumes shade a few more pixels, finer ones cost
+// more triangles per light: time a change with `illum bench` on hundreds of lights.
 inline constexpr int kLightSphereSubdivisions = 1;  // 80 faces, circumradius 1.07
 inline constexpr int kLightConeSegments = 16;
 
-// A subdivided icosahedron scaled so that its faces lie outside the unit sphere: it encloses the sphere.
+// A subdivided icosahedron scaled so that its faces lie outside the unit sphere: it encloses the
+// sphere.
 VolumeMesh unitSphereVolume(int subdivisions);
-// A cone with apex at the origin, axis +z, height 1 and base radius 1, its polygon enclosing the circle.
+// A cone with apex at the origin, axis +z, height 1 and base radius 1, its polygon enclosing the
+// circle.
 VolumeMesh unitConeVolume(int segments);
 
 // A light volume on the GPU: positions only, drawn instanced, one instance per light.

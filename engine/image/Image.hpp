@@ -17,7 +17,8 @@ struct Image {
 using HdrImage = Image<float>;         // linear radiance
 using LdrImage = Image<std::uint8_t>;  // 8-bit sRGB
 
-// The bytes of a PNG (8-bit sRGB) or an OpenEXR file (half float, NaN and Inf removed), for OutputFiles.
+// The bytes of a PNG (8-bit sRGB) or an OpenEXR file (half float, NaN and Inf removed), for
+// OutputFiles.
 std::string encodePng(const LdrImage& image);
 std::string encodeExr(const HdrImage& image);
 // One PNG through OutputFiles: checked, written beside `file` and renamed into place.

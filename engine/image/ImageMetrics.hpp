@@ -3,7 +3,8 @@
 
 namespace illum {
 
-// Differences between two images of one size, over all channels (and, with a mask, only where it is set).
+// Differences between two images of one size, over all channels (and, with a mask, only where it is
+// set).
 struct ErrorStats {
   double maxAbs = 0.0;
   double meanAbs = 0.0;
@@ -15,7 +16,8 @@ ErrorStats compareImages(const LdrImage& a, const LdrImage& reference);  // peak
 // The share of pixels with any channel differing by more than `levels`.
 double fractionOver(const LdrImage& a, const LdrImage& b, int levels);
 
-// Pixels whose largest channel is at least `fraction` of the image's largest: the size of a highlight.
+// Pixels whose largest channel is at least `fraction` of the image's largest: the size of a
+// highlight.
 std::size_t areaAbove(const HdrImage& image, double fraction);
 
 }  // namespace illum

@@ -27,28 +27,35 @@ Passes passesOf(const RenderSettings& s, Lighting lighting) {
   Passes frame;
   switch (s.path) {
     case RenderPath::Deferred:
-      if (lighting == Lighting::Tiled) append<GBufferPass, TiledLightingPass>(frame);
-      else if (lighting == Lighting::Fullscreen) append<GBufferPass, FullscreenLightingPass>(frame);
-      else append<GBufferPass, LightingPass>(frame);
+      if (lighting == Lighting::Tiled)
+        append<GBufferPass, TiledLightingPass>(frame);
+      else if (lighting == Lighting::Fullscreen)
+        append<GBufferPass, FullscreenLightingPass>(frame);
+      else
+        append<GBufferPass, LightingPass>(frame);
       break;
     case RenderPath::Forward: append<ForwardPhongPass>(frame); break;
     case RenderPath::Gouraud:
     case RenderPath::GouraudFlat: append<ForwardGouraudPass>(frame); break;
   }
-  if (s.gbufferView()) append<DebugViewPass>(frame);
-  else append<ToneMapPass>(frame);
+  if (s.gbufferView())
+    append<DebugViewPass>(frame);
+  else
+    append<ToneMapPass>(frame);
   return frame;
 }
 
 GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
   const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
-  return GBufferLayout::make(s.normals, s.positions, s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
+  return GBufferLayout::make(s.normals, s.positions,
+                             s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
 }
 
 std::size_t sceneBytes(const Scene& scene) {
   std::size_t bytes = 0;
   for (const auto& m : scene.meshes)
-    for (const auto& p : m.primitives) bytes += p.vertices.size() * sizeof(Vertex) + p.indices.size() * sizeof(std::uint32_t);
+    for (const auto& p : m.primitives)
+      bytes += p.vertices.size() * sizeof(Vertex) + p.indices.size() * sizeof(std::uint32_t);
   for (const auto& t : scene.textures) bytes += t.rgba.size() * 4 / 3;  // with the mipmaps
   return bytes;
 }
@@ -62,16 +69,22 @@ std::size_t boundedLights(const Scene& scene) {
 }
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings) {
-  Frame f{layoutFor(scene, settings), Renderer::lightingFor(settings.lighting, boundedLights(scene)), {}, {}};
+  Frame f{layoutFor(scene, settings),
+          Renderer::lightingFor(settings.lighting, boundedLights(scene)),
+          {},
+          {}};
   f.passes = passesOf(settings, f.lighting);
-  // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows them.
+  // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
+  // them.
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
   std::vector<std::string> outputs{resource::kLdr};
   if (!channelView) outputs.push_back(resource::kHdr);
   const std::vector<std::pair<std::string, ResourceDesc>> imports{
       {resource::kScene, {ResourceDesc::Kind::Imported, 0, sceneBytes(scene)}},
-      {resource::kLights, {ResourceDesc::Kind::Imported, 0, scene.lights.size() * sizeof(gpu::GpuLight)}}};
-  f.plan = FramePlan(f.passes, FrameSetup{settings, f.layout, boundedLights(scene)}, imports, outputs);
+      {resource::kLights,
+       {ResourceDesc::Kind::Imported, 0, scene.lights.size() * sizeof(gpu::GpuLight)}}};
+  f.plan =
+      FramePlan(f.passes, FrameSetup{settings, f.layout, boundedLights(scene)}, imports, outputs);
   return f;
 }
 

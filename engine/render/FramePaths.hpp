@@ -7,8 +7,8 @@
 
 namespace illum {
 
-// One frame as data: its G-buffer layout, its passes in order, and the plan they make. Built without a
-// GL context, so `illum info` shows the same frame the renderer runs.
+// One frame as data: its G-buffer layout, its passes in order, and the plan they make. Built
+// without a GL context, so `illum info` shows the same frame the renderer runs.
 struct Frame {
   GBufferLayout layout;
   Lighting lighting;  // the deferred technique, Auto resolved
@@ -17,6 +17,7 @@ struct Frame {
 };
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings);
-std::size_t boundedLights(const Scene& scene);  // point and spot lights, which the volumes and tiles bound
+std::size_t boundedLights(
+    const Scene& scene);  // point and spot lights, which the volumes and tiles bound
 
 }  // namespace illum

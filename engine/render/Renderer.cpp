@@ -51,7 +51,8 @@ Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights) {
 Lighting Renderer::lighting() const { return frame_.lighting; }
 
 const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t boundedLights) {
-  const bool volumes = s.path == RenderPath::Deferred && lightingFor(s.lighting, boundedLights) == Lighting::Volumes;
+  const bool volumes =
+      s.path == RenderPath::Deferred && lightingFor(s.lighting, boundedLights) == Lighting::Volumes;
   if (volumes && s.hdrFormat != GL_RGBA32F && boundedLights >= kHalfFloatVolumesLimit)
     return "light volumes blend each light into a half-float HDR target, whose sums round to 11 bits: where "
            "many lights overlap, their small contributions are lost (4096 overlapping lights measured 62% dark); "
@@ -63,25 +64,35 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
   const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
   if (s.width < 1 || s.height < 1) throw UsageError("--size " + size + " must be at least 1x1");
   if (s.width > maxTextureSize || s.height > maxTextureSize)
-    throw UsageError("--size " + size + " is larger than the context's largest texture, " + std::to_string(maxTextureSize) +
-                     "x" + std::to_string(maxTextureSize));
-  if (!(std::isfinite(s.exposure) && s.exposure >= 0.0f)) throw UsageError("--exposure must be a finite number >= 0");
+    throw UsageError("--size " + size + " is larger than the context's largest texture, " +
+                     std::to_string(maxTextureSize) + "x" + std::to_string(maxTextureSize));
+  if (!(std::isfinite(s.exposure) && s.exposure >= 0.0f))
+    throw UsageError("--exposure must be a finite number >= 0");
   if (!(s.cutoff > 0.0f && s.cutoff <= 1.0f)) throw UsageError("--cutoff must be in (0, 1]");
   if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
                      std::isfinite(s.ambient->r + s.ambient->g + s.ambient->b)))
     throw UsageError("--ambient must be three finite values >= 0");
   if (s.path != RenderPath::Deferred && s.gbufferView())
-    throw UsageError(std::string("--view ") + toString(s.view) + " shows the G-buffer and needs --path deferred");
+    throw UsageError(std::string("--view ") + toString(s.view) +
+                     " shows the G-buffer and needs --path deferred");
 }
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
-    : scene_(scene), settings_(checked(settings)), shaders_(""), gpuScene_(scene), emptyVao_(makeEmptyVao()) {
+    : scene_(scene),
+      settings_(checked(settings)),
+      shaders_(""),
+      gpuScene_(scene),
+      emptyVao_(makeEmptyVao()) {
   rebuildFrame();
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Bounds bounds = scene.bounds();
   camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
-  // The depth ramp and position scale of the debug views span the scene's bounds as the camera sees them.
-  const float distance = bounds.valid() ? static_cast<float>(glm::length(glm::dvec3(camera_.view() * glm::dvec4(glm::dvec3(bounds.center()), 1.0)))) : 1.0f;
+  // The depth ramp and position scale of the debug views span the scene's bounds as the camera sees
+  // them.
+  const float distance = bounds.valid()
+                             ? static_cast<float>(glm::length(glm::dvec3(
+                                   camera_.view() * glm::dvec4(glm::dvec3(bounds.center()), 1.0))))
+                             : 1.0f;
   extent_ = bounds.valid() ? std::max(bounds.radius(), 1e-6f) : 1.0f;
   depthRange_ = glm::vec2(std::max(distance - extent_, 0.0f), distance + extent_);
 }
@@ -96,37 +107,46 @@ void Renderer::setSettings(const RenderSettings& settings) {
 void Renderer::rebuildFrame() {
   frame_ = buildFrame(scene_, settings_);
   const std::string defines = frame_.layout.defines();
-  if (defines != shaderDefines_) {  // new variants: the programs built so far are for another layout
+  if (defines !=
+      shaderDefines_) {  // new variants: the programs built so far are for another layout
     shaders_ = ShaderLibrary(defines);
     shaderDefines_ = defines;
   }
   resources_.allocate(frame_.plan, settings_.width, settings_.height);
 }
 
-glm::vec3 Renderer::ambient() const { return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f))); }
+glm::vec3 Renderer::ambient() const {
+  return settings_.ambient.value_or(scene_.ambient.value_or(glm::vec3(0.03f)));
+}
 
 void Renderer::render() {
   // Lights may have been added since the frame was built: a light type its shaders lack, or a count
   // that changes what Auto picks, means a new frame.
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
-  if ((types & ~frame_.layout.lightTypes) || lightingFor(settings_.lighting, boundedLights(scene_)) != frame_.lighting) rebuildFrame();
+  if ((types & ~frame_.layout.lightTypes) ||
+      lightingFor(settings_.lighting, boundedLights(scene_)) != frame_.lighting)
+    rebuildFrame();
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
-  const gpu::FrameData data{projection, glm::inverse(projection), glm::vec4(ambient(), 0.0f), termWeights(settings_.view),
-                            glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1, settings_.toonSpecular, 0, 0)};
+  const gpu::FrameData data{projection, glm::inverse(projection), glm::vec4(ambient(), 0.0f),
+                            termWeights(settings_.view),
+                            glm::ivec4(settings_.model ? static_cast<int>(*settings_.model) : -1,
+                                       settings_.toonSpecular, 0, 0)};
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff);
   gpuScene_.sort(view);
-  const char* warning = accuracyWarning(settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
+  const char* warning = accuracyWarning(
+      settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
   if (warning && warning != warned_) log::warn("{}: {}", scene_.source, warning);
   warned_ = warning;
 
-  const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f), 0.0f);
-  FrameContext frame{settings_,  frame_.layout, gpuScene_,   lights_, resources_,    shaders_,
-                     view,       projection,    background, depthRange_, extent_, emptyVao_.id()};
+  const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f),
+                             0.0f);
+  FrameContext frame{settings_, frame_.layout, gpuScene_,  lights_,     resources_, shaders_,
+                     view,      projection,    background, depthRange_, extent_,    emptyVao_.id()};
 
   passTimes_.clear();
   for (const auto& step : frame_.plan.steps()) {
@@ -148,13 +168,16 @@ void Renderer::render() {
       glBeginQuery(GL_TIME_ELAPSED, queries_[passTimes_.size()].id());
       execute();
       glEndQuery(GL_TIME_ELAPSED);
-      passTimes_.push_back({name, 0.0});  // read back after the frame, without stalling between passes
+      passTimes_.push_back(
+          {name, 0.0});  // read back after the frame, without stalling between passes
     } else {
       glFinish();
       const auto start = std::chrono::steady_clock::now();
       execute();
       glFinish();
-      passTimes_.push_back({name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
+      passTimes_.push_back(
+          {name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count()});
     }
   }
   if (passClock_ == PassClock::TimerQuery)
@@ -168,12 +191,17 @@ void Renderer::render() {
 
 HdrImage Renderer::readHdr() const {
   if (!resources_.has(resource::kHdr))
-    throw Error(std::string("the ") + toString(settings_.view) + " view shows a G-buffer channel and has no HDR image: save it as .png");
-  return gl::readPixels<float>(resources_.framebuffer({resource::kHdr}).id(), GL_COLOR_ATTACHMENT0, resources_.width(), resources_.height());
+    throw Error(std::string("the ") + toString(settings_.view) +
+                " view shows a G-buffer channel and has no HDR image: save it as .png");
+  return gl::readPixels<float>(resources_.framebuffer({resource::kHdr}).id(), GL_COLOR_ATTACHMENT0,
+                               resources_.width(), resources_.height());
 }
 LdrImage Renderer::readLdr() const {
-  return gl::readPixels<std::uint8_t>(ldrFramebuffer().id(), GL_COLOR_ATTACHMENT0, resources_.width(), resources_.height());
+  return gl::readPixels<std::uint8_t>(ldrFramebuffer().id(), GL_COLOR_ATTACHMENT0,
+                                      resources_.width(), resources_.height());
 }
-const gl::Framebuffer& Renderer::ldrFramebuffer() const { return resources_.framebuffer({resource::kLdr}); }
+const gl::Framebuffer& Renderer::ldrFramebuffer() const {
+  return resources_.framebuffer({resource::kLdr});
+}
 
 }  // namespace illum

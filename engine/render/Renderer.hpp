@@ -20,9 +20,9 @@ public:
   ~Renderer();
 
   void render();
-  // Per-pass times of the last frame, in order. `Finish` brackets each pass with glFinish and a steady
-  // clock (right on llvmpipe, whose timer queries under-read 100x); `TimerQuery` uses GL_TIME_ELAPSED
-  // queries (right on a GPU, where glFinish stalls the pipeline).
+  // Per-pass times of the last frame, in order. `Finish` brackets each pass with glFinish and a
+  // steady clock (right on llvmpipe, whose timer queries under-read 100x); `TimerQuery` uses
+  // GL_TIME_ELAPSED queries (right on a GPU, where glFinish stalls the pipeline).
   enum class PassClock { Off, Finish, TimerQuery };
   struct PassTime {
     const char* pass;
@@ -31,10 +31,12 @@ public:
   void setPassTiming(PassClock clock) { passClock_ = clock; }
   const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
-  void setSettings(const RenderSettings& settings);  // new resources only where the plan's size or formats change
+  void setSettings(const RenderSettings&
+                       settings);  // new resources only where the plan's size or formats change
   const RenderSettings& settings() const { return settings_; }
   const Camera& camera() const { return camera_; }
-  HdrImage readHdr() const;  // linear radiance of the last frame (throws for a G-buffer channel view)
+  HdrImage readHdr()
+      const;  // linear radiance of the last frame (throws for a G-buffer channel view)
   LdrImage readLdr() const;  // what a PNG holds
   const gl::Framebuffer& ldrFramebuffer() const;
 
@@ -48,8 +50,9 @@ public:
   static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
   static constexpr std::size_t kTiledFromLights = 128;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
-  // Why these settings may give a visibly wrong image with this many point and spot lights, or null:
-  // light volumes blending many lights into a half-float target (partial sums round to 11 bits).
+  // Why these settings may give a visibly wrong image with this many point and spot lights, or
+  // null: light volumes blending many lights into a half-float target (partial sums round to 11
+  // bits).
   static const char* accuracyWarning(const RenderSettings& settings, std::size_t boundedLights);
   static constexpr std::size_t kHalfFloatVolumesLimit = 1024;
 

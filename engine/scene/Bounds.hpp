@@ -7,7 +7,8 @@
 
 namespace illum {
 
-// An axis-aligned box; non-finite points are ignored so one bad vertex cannot make the scene infinite.
+// An axis-aligned box; non-finite points are ignored so one bad vertex cannot make the scene
+// infinite.
 struct Bounds {
   glm::vec3 min{std::numeric_limits<float>::max()};
   glm::vec3 max{std::numeric_limits<float>::lowest()};
@@ -25,7 +26,8 @@ struct Bounds {
     Bounds out;
     if (!valid()) return out;
     for (int i = 0; i < 8; ++i)
-      out.add(glm::vec3(m * glm::vec4(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z, 1.0f)));
+      out.add(glm::vec3(m * glm::vec4(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y,
+                                      i & 4 ? max.z : min.z, 1.0f)));
     return out;
   }
   glm::vec3 center() const { return (min + max) * 0.5f; }

@@ -9,7 +9,8 @@ namespace illum {
 glm::dmat4 Camera::view() const { return glm::inverse(glm::dmat4(world)); }
 
 glm::mat4 Camera::projection(float aspect) const {
-  return zfar ? glm::perspective(yfov, aspect, znear, *zfar) : glm::infinitePerspective(yfov, aspect, znear);
+  return zfar ? glm::perspective(yfov, aspect, znear, *zfar)
+              : glm::infinitePerspective(yfov, aspect, znear);
 }
 
 Camera Camera::framing(const Bounds& bounds, float aspect) {
@@ -17,7 +18,8 @@ Camera Camera::framing(const Bounds& bounds, float aspect) {
   const glm::vec3 center = bounds.valid() ? bounds.center() : glm::vec3(0.0f);
   const float radius = bounds.valid() ? std::max(bounds.radius(), 1e-3f) : 1.0f;
   // The narrower of the two fields of view decides the distance at which the bounding sphere fits.
-  const float halfFov = std::min(camera.yfov, 2.0f * std::atan(std::tan(camera.yfov / 2) * aspect)) / 2;
+  const float halfFov =
+      std::min(camera.yfov, 2.0f * std::atan(std::tan(camera.yfov / 2) * aspect)) / 2;
   const float distance = radius / std::sin(halfFov) * 1.05f;
   const glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.35f, 1.0f));
   const glm::vec3 eye = center + direction * distance;

@@ -8,15 +8,17 @@ namespace illum {
 
 // A perspective camera: the world transform of its node and the glTF projection parameters.
 struct Camera {
-  glm::mat4 world{1.0f};           // camera-to-world; looks down its local -Z
-  float yfov = 0.785398163f;       // radians
+  glm::mat4 world{1.0f};      // camera-to-world; looks down its local -Z
+  float yfov = 0.785398163f;  // radians
   float znear = 0.1f;
-  std::optional<float> zfar;       // absent: infinite far plane
+  std::optional<float> zfar;  // absent: infinite far plane
 
-  glm::dmat4 view() const;  // double: composed with model transforms before the result goes to float
+  glm::dmat4 view()
+      const;  // double: composed with model transforms before the result goes to float
   glm::mat4 projection(float aspect) const;
 
-  // Frames `bounds` from the front (+Z), a little above, so the whole box fits the vertical field of view.
+  // Frames `bounds` from the front (+Z), a little above, so the whole box fits the vertical field
+  // of view.
   static Camera framing(const Bounds& bounds, float aspect);
 };
 

@@ -2,9 +2,9 @@
 
 #include "util/Errors.hpp"
 
+#include <tiny_gltf.h>
 #include <algorithm>
 #include <cstring>
-#include <tiny_gltf.h>
 
 namespace illum {
 
@@ -23,11 +23,13 @@ int componentBytes(int type) {
   }
 }
 
-// Reads component `type` at `p` as a double; normalized integers map to [0,1] or [-1,1] (glTF 3.11).
+// Reads component `type` at `p` as a double; normalized integers map to [0,1] or [-1,1] (glTF
+// 3.11).
 double readComponent(const unsigned char* p, int type, bool normalized) {
   auto get = [&](auto value, double scale) {
     std::memcpy(&value, p, sizeof value);
-    return normalized ? std::max(static_cast<double>(value) / scale, -1.0) : static_cast<double>(value);
+    return normalized ? std::max(static_cast<double>(value) / scale, -1.0)
+                      : static_cast<double>(value);
   };
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: return get(std::int8_t{}, 127.0);
@@ -49,11 +51,13 @@ struct View {
   std::size_t stride;
 };
 
-// Checks that `count` elements of `elementBytes` fit in the buffer view at `offset`; returns where they start.
+// Checks that `count` elements of `elementBytes` fit in the buffer view at `offset`; returns where
+// they start.
 View checkedView(const tinygltf::Model& model, int viewIndex, std::size_t offset, std::size_t count,
                  std::size_t elementBytes, const std::string& what) {
   if (viewIndex < 0 || viewIndex >= static_cast<int>(model.bufferViews.size()))
-    throw Error(what + " refers to bufferView " + std::to_string(viewIndex) + ", which does not exist");
+    throw Error(what + " refers to bufferView " + std::to_string(viewIndex) +
+                ", which does not exist");
   const auto& view = model.bufferViews[viewIndex];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
     throw Error(what + ": bufferView " + std::to_string(viewIndex) + " refers to a missing buffer");
@@ -61,8 +65,8 @@ View checkedView(const tinygltf::Model& model, int viewIndex, std::size_t offset
   const std::size_t stride = view.byteStride ? view.byteStride : elementBytes;
   if (stride < elementBytes) throw Error(what + ": byteStride is smaller than one element");
   if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
-    throw Error(what + ": bufferView " + std::to_string(viewIndex) + " runs past the end of its buffer (" +
-                std::to_string(buffer.size()) + " bytes)");
+    throw Error(what + ": bufferView " + std::to_string(viewIndex) +
+                " runs past the end of its buffer (" + std::to_string(buffer.size()) + " bytes)");
   if (count > 0) {
     // (count - 1) * stride + elementBytes <= byteLength - offset, written so nothing overflows.
     if (offset > view.byteLength || elementBytes > view.byteLength - offset ||
@@ -75,14 +79,18 @@ View checkedView(const tinygltf::Model& model, int viewIndex, std::size_t offset
 
 std::vector<double> readAccessor(const tinygltf::Model& model, int index, int components) {
   const std::string what = "accessor " + std::to_string(index);
-  if (index < 0 || index >= static_cast<int>(model.accessors.size())) throw Error(what + " does not exist");
+  if (index < 0 || index >= static_cast<int>(model.accessors.size()))
+    throw Error(what + " does not exist");
   const auto& a = model.accessors[index];
   const int bytes = componentBytes(a.componentType);
-  if (bytes == 0) throw Error(what + ": unsupported componentType " + std::to_string(a.componentType));
+  if (bytes == 0)
+    throw Error(what + ": unsupported componentType " + std::to_string(a.componentType));
   const int have = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
   if (have != components)
-    throw Error(what + ": expected " + std::to_string(components) + " components, has " + std::to_string(have));
-  if (a.count > (std::size_t{1} << 28)) throw Error(what + ": count " + std::to_string(a.count) + " is absurd");
+    throw Error(what + ": expected " + std::to_string(components) + " components, has " +
+                std::to_string(have));
+  if (a.count > (std::size_t{1} << 28))
+    throw Error(what + ": count " + std::to_string(a.count) + " is absurd");
 
   std::vector<double> out(a.count * components, 0.0);  // no bufferView: zeros (glTF 3.6.2.3)
   const std::size_t elementBytes = static_cast<std::size_t>(bytes) * components;
@@ -90,20 +98,25 @@ std::vector<double> readAccessor(const tinygltf::Model& model, int index, int co
     const View v = checkedView(model, a.bufferView, a.byteOffset, a.count, elementBytes, what);
     for (std::size_t i = 0; i < a.count; ++i)
       for (int c = 0; c < components; ++c)
-        out[i * components + c] = readComponent(v.data + i * v.stride + c * bytes, a.componentType, a.normalized);
+        out[i * components + c] =
+            readComponent(v.data + i * v.stride + c * bytes, a.componentType, a.normalized);
   }
   if (a.sparse.isSparse) {
     const auto& s = a.sparse;
     const int ib = componentBytes(s.indices.componentType);
     if (ib == 0 || s.count < 0 || static_cast<std::size_t>(s.count) > a.count)
       throw Error(what + ": malformed sparse block");
-    const View iv = checkedView(model, s.indices.bufferView, s.indices.byteOffset, s.count, ib, what + " sparse indices");
-    const View vv = checkedView(model, s.values.bufferView, s.values.byteOffset, s.count, elementBytes, what + " sparse values");
+    const View iv = checkedView(model, s.indices.bufferView, s.indices.byteOffset, s.count, ib,
+                                what + " sparse indices");
+    const View vv = checkedView(model, s.values.bufferView, s.values.byteOffset, s.count,
+                                elementBytes, what + " sparse values");
     for (int k = 0; k < s.count; ++k) {
-      const auto target = static_cast<std::size_t>(readComponent(iv.data + k * ib, s.indices.componentType, false));
+      const auto target =
+          static_cast<std::size_t>(readComponent(iv.data + k * ib, s.indices.componentType, false));
       if (target >= a.count) throw Error(what + ": sparse index out of range");
       for (int c = 0; c < components; ++c)
-        out[target * components + c] = readComponent(vv.data + k * elementBytes + c * bytes, a.componentType, a.normalized);
+        out[target * components + c] =
+            readComponent(vv.data + k * elementBytes + c * bytes, a.componentType, a.normalized);
     }
   }
   return out;
@@ -119,14 +132,17 @@ std::vector<float> readFloats(const tinygltf::Model& model, int accessor, int co
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessor) {
   if (accessor >= 0 && accessor < static_cast<int>(model.accessors.size())) {
     const int type = model.accessors[accessor].componentType;
-    if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+    if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
       throw Error("accessor " + std::to_string(accessor) + ": indices must be unsigned integers");
-    if (model.accessors[accessor].normalized) throw Error("accessor " + std::to_string(accessor) + ": indices cannot be normalized");
+    if (model.accessors[accessor].normalized)
+      throw Error("accessor " + std::to_string(accessor) + ": indices cannot be normalized");
   }
   const auto values = readAccessor(model, accessor, 1);
   std::vector<std::uint32_t> out(values.size());
-  std::transform(values.begin(), values.end(), out.begin(), [](double v) { return static_cast<std::uint32_t>(v); });
+  std::transform(values.begin(), values.end(), out.begin(),
+                 [](double v) { return static_cast<std::uint32_t>(v); });
   return out;
 }
 

@@ -4,11 +4,11 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <tiny_gltf.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <algorithm>
 #include <numbers>
-#include <tiny_gltf.h>
 
 namespace illum {
 
@@ -23,23 +23,29 @@ bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 // Decodes an image to RGBA8 whatever tinygltf gave (1-4 components, 8 or 16 bits).
 std::vector<std::uint8_t> toRgba8(const tinygltf::Image& image) {
   const int c = image.component, bytes = image.bits / 8;
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  if (c < 1 || c > 4 || (bytes != 1 && bytes != 2) || image.image.size() < pixels * c * bytes) return {};
+  const std::size_t pixels =
+      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (c < 1 || c > 4 || (bytes != 1 && bytes != 2) || image.image.size() < pixels * c * bytes)
+    return {};
   std::vector<std::uint8_t> out(pixels * 4);
   for (std::size_t i = 0; i < pixels; ++i)
     for (int k = 0; k < 4; ++k) {
       // Grey fills rgb; a missing alpha is opaque. 16-bit channels keep their high byte.
       const int src = c >= 3 ? k : (k < 3 ? 0 : 1);
-      out[i * 4 + k] = (k == 3 && c != 2 && c != 4) ? 255 : image.image[(i * c + std::min(src, c - 1)) * bytes + (bytes - 1)];
+      out[i * 4 + k] = (k == 3 && c != 2 && c != 4)
+                           ? 255
+                           : image.image[(i * c + std::min(src, c - 1)) * bytes + (bytes - 1)];
     }
   return out;
 }
 
 int textureIndex(const tinygltf::Model& model, int index, int texCoord, const std::string& where) {
   if (index < 0) return -1;
-  if (index >= static_cast<int>(model.textures.size())) throw Error(where + ": texture " + std::to_string(index) + " does not exist");
+  if (index >= static_cast<int>(model.textures.size()))
+    throw Error(where + ": texture " + std::to_string(index) + " does not exist");
   if (texCoord != 0) {
-    log::warn("{}: texture uses TEXCOORD_{}, only TEXCOORD_0 is supported; the texture is ignored", where, texCoord);
+    log::warn("{}: texture uses TEXCOORD_{}, only TEXCOORD_0 is supported; the texture is ignored",
+              where, texCoord);
     return -1;
   }
   return index;
@@ -53,32 +59,46 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   m.name = src.name.empty() ? "material " + std::to_string(index) : src.name;
   const std::string where = "material '" + m.name + "'";
   const auto& pbr = src.pbrMetallicRoughness;
-  if (pbr.baseColorFactor.size() == 4) m.baseColor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
+  if (pbr.baseColorFactor.size() == 4)
+    m.baseColor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
+                   pbr.baseColorFactor[3]};
   m.metallic = static_cast<float>(pbr.metallicFactor);
   m.roughness = static_cast<float>(pbr.roughnessFactor);
   m.emissive = toVec3(src.emissiveFactor, glm::vec3(0.0f));
-  for (float v : {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
-    if (!finiteNonNegative(v)) throw Error(where + ": colour and factor values must be finite and >= 0");
-  for (const int unused : {src.normalTexture.index, src.occlusionTexture.index, pbr.metallicRoughnessTexture.index})
+  for (float v : {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic,
+                  m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
+    if (!finiteNonNegative(v))
+      throw Error(where + ": colour and factor values must be finite and >= 0");
+  for (const int unused :
+       {src.normalTexture.index, src.occlusionTexture.index, pbr.metallicRoughnessTexture.index})
     if (unused >= static_cast<int>(model.textures.size()))
-      throw Error(where + ": texture " + std::to_string(unused) + " does not exist");  // not drawn yet, but a broken file
-  m.baseColorTexture = textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
-  m.emissiveTexture = textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
-  m.alphaMode = src.alphaMode == "MASK" ? AlphaMode::Mask : src.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+      throw Error(where + ": texture " + std::to_string(unused) +
+                  " does not exist");  // not drawn yet, but a broken file
+  m.baseColorTexture =
+      textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
+  m.emissiveTexture =
+      textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
+  m.alphaMode = src.alphaMode == "MASK"    ? AlphaMode::Mask
+                : src.alphaMode == "BLEND" ? AlphaMode::Blend
+                                           : AlphaMode::Opaque;
   m.alphaCutoff = static_cast<float>(src.alphaCutoff);
   m.doubleSided = src.doubleSided;
 
   const IllumExtras extras(src.extras, where);
   if (auto name = extras.string("model")) {
     m.model = parseShadingModel(*name);
-    if (!m.model) throw Error(where + ": extras.illum.model must be phong, blinn-phong or toon, not '" + *name + "'");
+    if (!m.model)
+      throw Error(where + ": extras.illum.model must be phong, blinn-phong or toon, not '" + *name +
+                  "'");
   }
   m.ka = extras.color("ka");
   m.kd = extras.color("kd");
   m.ks = extras.color("ks");
-  if (auto s = extras.number("shininess")) m.shininess = static_cast<float>(*s);  // clamped when used
+  if (auto s = extras.number("shininess"))
+    m.shininess = static_cast<float>(*s);  // clamped when used
   if (auto bands = extras.number("toonBands")) {
-    if (*bands < 1 || *bands > 256 || *bands != std::floor(*bands)) throw Error(where + ": extras.illum.toonBands must be an integer in [1, 256]");
+    if (*bands < 1 || *bands > 256 || *bands != std::floor(*bands))
+      throw Error(where + ": extras.illum.toonBands must be an integer in [1, 256]");
     m.toonBands = static_cast<int>(*bands);
   }
   return m;
@@ -98,9 +118,12 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
       image.height = image.rgba.empty() ? 0 : src.height;
     }
     // A texture that silently went missing would render a plausible, wrong image.
-    if (image.rgba.empty()) throw Error("texture " + std::to_string(i) + " ('" + image.name + "') has no usable image (missing or undecodable)");
+    if (image.rgba.empty())
+      throw Error("texture " + std::to_string(i) + " ('" + image.name +
+                  "') has no usable image (missing or undecodable)");
     if (t.sampler >= static_cast<int>(model.samplers.size()))
-      throw Error("texture " + std::to_string(i) + " refers to sampler " + std::to_string(t.sampler) + ", which does not exist");
+      throw Error("texture " + std::to_string(i) + " refers to sampler " +
+                  std::to_string(t.sampler) + ", which does not exist");
     if (t.sampler >= 0) {
       const auto& s = model.samplers[t.sampler];
       const std::string where = "samplers[" + std::to_string(t.sampler) + "].";
@@ -124,35 +147,46 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
 
 Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int index) {
   const std::string where = "camera " + std::to_string(index);
-  if (camera.type != "perspective") throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
+  if (camera.type != "perspective")
+    throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
   const auto& p = camera.perspective;
   if (!(p.yfov >= 1e-4 && p.yfov <= 3.14)) throw Error(where + ": yfov must be in [1e-4, 3.14]");
-  // The scene file's bounds: a nearer plane leaves no depth precision; a farther one beyond float range is
-  // the infinite projection it would become anyway.
+  // The scene file's bounds: a nearer plane leaves no depth precision; a farther one beyond float
+  // range is the infinite projection it would become anyway.
   if (!(p.znear >= 1e-6 && p.znear <= 1e6)) throw Error(where + ": znear must be in [1e-6, 1e6]");
-  if (p.zfar != 0.0 && !(p.zfar >= p.znear * 1.0001)) throw Error(where + ": zfar must be at least 1.0001 x znear");
+  if (p.zfar != 0.0 && !(p.zfar >= p.znear * 1.0001))
+    throw Error(where + ": zfar must be at least 1.0001 x znear");
   const glm::vec3 up(world[1]), back(world[2]);
-  if (!(glm::length(back) > 1e-12f && glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
-    throw Error(where + ": its node's transform is singular (a zero scale), so the camera has no direction");
+  if (!(glm::length(back) > 1e-12f &&
+        glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
+    throw Error(
+        where +
+        ": its node's transform is singular (a zero scale), so the camera has no direction");
   Camera c;
-  // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's camera
-  // sits under a 0.01 root) would otherwise scale every light distance. Keep position and orientation.
+  // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's
+  // camera sits under a 0.01 root) would otherwise scale every light distance. Keep position and
+  // orientation.
   const glm::vec3 z = glm::normalize(glm::vec3(world[2]));
   const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(world[1]), z));
-  c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f), world[3]);
+  c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f),
+                      world[3]);
   c.yfov = static_cast<float>(p.yfov);
   c.znear = static_cast<float>(p.znear);
-  if (p.zfar != 0.0 && p.zfar <= std::numeric_limits<float>::max()) c.zfar = static_cast<float>(p.zfar);
+  if (p.zfar != 0.0 && p.zfar <= std::numeric_limits<float>::max())
+    c.zfar = static_cast<float>(p.zfar);
   return c;
 }
 
-std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Node& node, int nodeIndex, const glm::mat4& world) {
+std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Node& node,
+                               int nodeIndex, const glm::mat4& world) {
   const auto ext = node.extensions.find("KHR_lights_punctual");
   if (ext == node.extensions.end()) return std::nullopt;
   const std::string where = "node " + std::to_string(nodeIndex) + " light";
-  if (!ext->second.Has("light") || !ext->second.Get("light").IsInt()) throw Error(where + ": KHR_lights_punctual.light must be an index");
+  if (!ext->second.Has("light") || !ext->second.Get("light").IsInt())
+    throw Error(where + ": KHR_lights_punctual.light must be an index");
   const int index = ext->second.Get("light").Get<int>();
-  if (index < 0 || index >= static_cast<int>(model.lights.size())) throw Error(where + " " + std::to_string(index) + " does not exist");
+  if (index < 0 || index >= static_cast<int>(model.lights.size()))
+    throw Error(where + " " + std::to_string(index) + " does not exist");
   const auto& src = model.lights[index];
   const std::string name = src.name.empty() ? "light " + std::to_string(index) : src.name;
   const std::string at = "light '" + name + "'";
@@ -184,7 +218,8 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     s.direction = direction;
     s.innerCone = static_cast<float>(src.spot.innerConeAngle);
     s.outerCone = static_cast<float>(src.spot.outerConeAngle);
-    if (!(s.innerCone >= 0.0f && s.innerCone <= s.outerCone && s.outerCone <= std::numbers::pi / 2 + 1e-6))
+    if (!(s.innerCone >= 0.0f && s.innerCone <= s.outerCone &&
+          s.outerCone <= std::numbers::pi / 2 + 1e-6))
       throw Error(at + ": spot cone angles must satisfy 0 <= inner <= outer <= pi/2");
     auto exponent = IllumExtras(src.extras, at).number("spotExponent");
     if (!exponent) exponent = IllumExtras(node.extras, where).number("spotExponent");

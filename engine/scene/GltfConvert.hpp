@@ -16,7 +16,8 @@ namespace illum {
 Material convertMaterial(const tinygltf::Model& model, int index);
 std::vector<TextureImage> convertTextures(const tinygltf::Model& model);
 Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int index);
-std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Node& node, int nodeIndex, const glm::mat4& world);
+std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Node& node,
+                               int nodeIndex, const glm::mat4& world);
 std::optional<glm::vec3> sceneAmbient(const tinygltf::Scene& scene);
 
 }  // namespace illum

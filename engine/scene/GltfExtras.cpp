@@ -2,12 +2,13 @@
 
 #include "util/Errors.hpp"
 
-#include <cmath>
 #include <tiny_gltf.h>
+#include <cmath>
 
 namespace illum {
 
-IllumExtras::IllumExtras(const tinygltf::Value& extras, std::string where) : where_(std::move(where)) {
+IllumExtras::IllumExtras(const tinygltf::Value& extras, std::string where)
+    : where_(std::move(where)) {
   if (extras.IsObject() && extras.Has("illum")) {
     illum_ = &extras.Get("illum");
     if (!illum_->IsObject()) throw Error(where_ + ": extras.illum must be an object");
@@ -28,10 +29,12 @@ std::optional<glm::vec3> IllumExtras::color(const char* key) const {
   bool ok = v.IsArray() && v.ArrayLen() == 3;
   glm::vec3 c(0.0f);
   for (int i = 0; ok && i < 3; ++i) {
-    ok = v.Get(i).IsNumber() && std::isfinite(v.Get(i).GetNumberAsDouble()) && v.Get(i).GetNumberAsDouble() >= 0;
+    ok = v.Get(i).IsNumber() && std::isfinite(v.Get(i).GetNumberAsDouble()) &&
+         v.Get(i).GetNumberAsDouble() >= 0;
     if (ok) c[i] = static_cast<float>(v.Get(i).GetNumberAsDouble());
   }
-  if (!ok) throw Error(where_ + ": extras.illum." + key + " must be [r, g, b] with finite values >= 0");
+  if (!ok)
+    throw Error(where_ + ": extras.illum." + key + " must be [r, g, b] with finite values >= 0");
   return c;
 }
 

@@ -9,7 +9,8 @@ class Value;
 
 namespace illum {
 
-// Typed access to the `extras.illum` object of a glTF element; a wrong type throws Error naming `where`.
+// Typed access to the `extras.illum` object of a glTF element; a wrong type throws Error naming
+// `where`.
 class IllumExtras {
 public:
   IllumExtras(const tinygltf::Value& extras, std::string where);

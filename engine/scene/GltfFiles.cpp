@@ -1,12 +1,12 @@
 #include "scene/GltfFiles.hpp"
 
 #include "scene/InputFile.hpp"
-#include "util/Paths.hpp"
 #include "util/Errors.hpp"
+#include "util/Paths.hpp"
 
-#include <cstring>
 #include <stb/stb_image.h>
 #include <tiny_gltf.h>
+#include <cstring>
 
 namespace illum {
 
@@ -17,11 +17,19 @@ namespace fs = std::filesystem;
 // tinygltf's decoding of a URI into a file name (its dlib::urldecode: %XX and '+').
 std::string decodeUri(const std::string& uri) {
   std::string out;
-  auto hex = [](char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : 0; };
+  auto hex = [](char c) {
+    return c >= '0' && c <= '9'   ? c - '0'
+           : c >= 'a' && c <= 'f' ? c - 'a' + 10
+           : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                  : 0;
+  };
   for (std::size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '+') out += ' ';
-    else if (uri[i] == '%' && i + 2 < uri.size()) out += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2])), i += 2;
-    else out += uri[i];
+    if (uri[i] == '+')
+      out += ' ';
+    else if (uri[i] == '%' && i + 2 < uri.size())
+      out += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2])), i += 2;
+    else
+      out += uri[i];
   }
   return out;
 }
@@ -32,9 +40,10 @@ bool fileExists(const std::string&, void*) { return true; }
 
 std::string expandPath(const std::string& path, void*) { return path; }
 
-// Reads the file the URI names, after problem() (and the byte budget) allowed it: the file checked, with
-// dot segments resolved as RFC 3986 resolves them, is the file opened.
-bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+// Reads the file the URI names, after problem() (and the byte budget) allowed it: the file checked,
+// with dot segments resolved as RFC 3986 resolves them, is the file opened.
+bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+              void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
   std::uint64_t size = 0;
   std::string problem = files.problem(path, size);
@@ -58,18 +67,21 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 }
 
 // The image's size from its header, charged to the budget before tinygltf decodes it.
-bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width, int height,
-               const unsigned char* bytes, int size, void* user) {
+bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width,
+               int height, const unsigned char* bytes, int size, void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
   int w = 0, h = 0, components = 0;
   const std::string what = "image " + std::to_string(index);
   if (stbi_info_from_memory(bytes, size, &w, &h, &components)) {
     std::string why;
-    if (static_cast<std::uint64_t>(w) > limits::kTextureSide || static_cast<std::uint64_t>(h) > limits::kTextureSide)
+    if (static_cast<std::uint64_t>(w) > limits::kTextureSide ||
+        static_cast<std::uint64_t>(h) > limits::kTextureSide)
       why = what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
             std::to_string(limits::kTextureSide) + " texels a side";
     try {
-      if (why.empty()) files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), what + " texels");
+      if (why.empty())
+        files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h),
+                              what + " texels");
     } catch (const std::exception& e) {
       why = e.what();
     }
@@ -80,42 +92,54 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
 
 }  // namespace
 
-GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool confine, SceneBudget& budget,
-                     std::vector<fs::path>& inputs)
-    : folder_(canonicalPath(gltf).parent_path()), confine_(confine), budget_(budget), inputs_(inputs) {
+GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool confine,
+                     SceneBudget& budget, std::vector<fs::path>& inputs)
+    : folder_(canonicalPath(gltf).parent_path()),
+      confine_(confine),
+      budget_(budget),
+      inputs_(inputs) {
   if (!root.is_object()) return;
-  // A URI is relative to the glTF file (RFC 3986): tinygltf would join an absolute path or another scheme
-  // to the folder; say what it is instead.
+  // A URI is relative to the glTF file (RFC 3986): tinygltf would join an absolute path or another
+  // scheme to the folder; say what it is instead.
   for (const char* array : {"buffers", "images"})
     if (root.contains(array) && root[array].is_array())
       for (const auto& item : root[array]) {
-        const std::string uri = item.is_object() && item.contains("uri") && item["uri"].is_string() ? item["uri"].get<std::string>() : "";
+        const std::string uri = item.is_object() && item.contains("uri") && item["uri"].is_string()
+                                    ? item["uri"].get<std::string>()
+                                    : "";
         const auto colon = uri.find(':'), slash = uri.find('/');
-        if (uri.rfind("data:", 0) != 0 && (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
-          throw Error(std::string(array) + " uri '" + uri + "' is not a path relative to the glTF file (illum reads only files in its folder)");
+        if (uri.rfind("data:", 0) != 0 &&
+            (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
+          throw Error(
+              std::string(array) + " uri '" + uri +
+              "' is not a path relative to the glTF file (illum reads only files in its folder)");
       }
   if (!root.contains("buffers") || !root["buffers"].is_array()) return;
   for (const auto& buffer : root["buffers"]) {
-    if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string() || !buffer.contains("byteLength") ||
-        !buffer["byteLength"].is_number_unsigned())
+    if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string() ||
+        !buffer.contains("byteLength") || !buffer["byteLength"].is_number_unsigned())
       continue;
     const std::string uri = buffer["uri"].get<std::string>();
     if (uri.rfind("data:", 0) == 0) continue;
-    bufferBytes_[canonicalPath(folder_ / decodeUri(uri))] = buffer["byteLength"].get<std::uint64_t>();
+    bufferBytes_[canonicalPath(folder_ / decodeUri(uri))] =
+        buffer["byteLength"].get<std::uint64_t>();
   }
 }
 
 std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) const {
-  if (path.find('\0') != std::string::npos) return "a URI decodes to a path holding a NUL byte ('" + path.substr(0, path.find('\0')) + "...')";
+  if (path.find('\0') != std::string::npos)
+    return "a URI decodes to a path holding a NUL byte ('" + path.substr(0, path.find('\0')) +
+           "...')";
   const fs::path file = canonicalPath(path);
   if (confine_ && !isInside(file, folder_))
     return "'" + path + "' is outside the glTF file's folder '" + folder_.string() +
-             "' (illum reads a glTF's buffers and images only from its folder; --unconfined lifts this)";
+           "' (illum reads a glTF's buffers and images only from its folder; --unconfined lifts this)";
   std::string why = inputFileProblem(file, limits::kFileBytes, size);
   if (why.empty()) {
     const auto it = bufferBytes_.find(file);
     if (it != bufferBytes_.end() && it->second != size)
-      why = std::to_string(size) + " bytes, but its buffer's byteLength is " + std::to_string(it->second);
+      why = std::to_string(size) + " bytes, but its buffer's byteLength is " +
+            std::to_string(it->second);
   }
   return why.empty() ? why : "cannot read '" + path + "': " + why;
 }

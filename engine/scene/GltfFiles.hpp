@@ -15,22 +15,22 @@ class TinyGLTF;
 namespace illum {
 
 // The files one glTF may read, and those it has read: tinygltf's file callbacks and image loader go
-// through this. tinygltf's own callbacks expand paths with wordexp(), read a directory as a file of size
-// 2^63 and read a file whole before comparing its size with the buffer's byteLength; these read only
-// regular files, whose size is checked first (against byteLength for a buffer, the file limit for an
-// image), confined to the glTF's folder unless `confine` is off, and decode an image only once its
-// header's size fits the texel budget.
+// through this. tinygltf's own callbacks expand paths with wordexp(), read a directory as a file of
+// size 2^63 and read a file whole before comparing its size with the buffer's byteLength; these
+// read only regular files, whose size is checked first (against byteLength for a buffer, the file
+// limit for an image), confined to the glTF's folder unless `confine` is off, and decode an image
+// only once its header's size fits the texel budget.
 class GltfFiles {
 public:
-  GltfFiles(const std::filesystem::path& gltf, const nlohmann::json& root, bool confine, SceneBudget& budget,
-            std::vector<std::filesystem::path>& inputs);
+  GltfFiles(const std::filesystem::path& gltf, const nlohmann::json& root, bool confine,
+            SceneBudget& budget, std::vector<std::filesystem::path>& inputs);
   void install(tinygltf::TinyGLTF& loader);
 
   // Why `path` may not be read (empty if it may); sets `size`.
   std::string problem(const std::string& path, std::uint64_t& size) const;
-  // Adds `why` to tinygltf's message and returns false (a callback's answer). The first file or image
-  // refused is kept: tinygltf turns a refused image into a warning, and the loader reports it as the
-  // error it is.
+  // Adds `why` to tinygltf's message and returns false (a callback's answer). The first file or
+  // image refused is kept: tinygltf turns a refused image into a warning, and the loader reports it
+  // as the error it is.
   bool refuse(const std::string& why, std::string* err);
   const std::string& refusal() const { return refusal_; }
   SceneBudget& budget() { return budget_; }
@@ -39,14 +39,15 @@ public:
 private:
   std::filesystem::path folder_;
   bool confine_;
-  std::map<std::filesystem::path, std::uint64_t> bufferBytes_;  // canonical path -> its buffer's byteLength
+  std::map<std::filesystem::path, std::uint64_t>
+      bufferBytes_;  // canonical path -> its buffer's byteLength
   SceneBudget& budget_;
   std::vector<std::filesystem::path>& inputs_;
   std::string refusal_;
 };
 
-// The JSON text of a .gltf, or the JSON chunk of a .glb; empty when the container is malformed (tinygltf
-// then reports what is wrong with it).
+// The JSON text of a .gltf, or the JSON chunk of a .glb; empty when the container is malformed
+// (tinygltf then reports what is wrong with it).
 std::string gltfJson(const std::string& bytes, bool binary);
 
 }  // namespace illum

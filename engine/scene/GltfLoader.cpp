@@ -8,21 +8,22 @@
 #include "scene/PrimitiveBuilder.hpp"
 #include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
-#include "util/Paths.hpp"
 #include "util/Log.hpp"
+#include "util/Paths.hpp"
 
+#include <tiny_gltf.h>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
-#include <glm/matrix.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <tiny_gltf.h>
+#include <glm/matrix.hpp>
 
 namespace illum {
 
 namespace {
 
 const char* modeName(int mode) {
-  static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+  static const char* names[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
+                                "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   return mode >= 0 && mode < 7 ? names[mode] : "unknown mode";
 }
 
@@ -30,14 +31,16 @@ const char* modeName(int mode) {
 bool isBinary(const std::string& bytes) {
   if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return false;
   if (bytes.size() >= 8 && bytes[4] != 2)
-    throw Error("GLB version " + std::to_string(static_cast<unsigned char>(bytes[4])) + " is not supported (glTF 2.0 only)");
+    throw Error("GLB version " + std::to_string(static_cast<unsigned char>(bytes[4])) +
+                " is not supported (glTF 2.0 only)");
   return true;
 }
 
 // tinygltf's messages, one a line, as one line.
 std::string oneLine(std::string text) {
   text.erase(text.find_last_not_of('\n') + 1);
-  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
+  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
+    text.replace(at, 1, "; ");
   return text;
 }
 
@@ -48,24 +51,29 @@ tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   load.inputs.push_back(canonicalPath(file));
   const bool binary = isBinary(bytes);
   const std::string text = gltfJson(bytes, binary);
-  const nlohmann::json root = text.empty() ? nlohmann::json() : parseStrictJson(text);  // a broken GLB: tinygltf says how
+  const nlohmann::json root =
+      text.empty() ? nlohmann::json() : parseStrictJson(text);  // a broken GLB: tinygltf says how
   if (!text.empty()) checkGltfSchema(root);
   tinygltf::TinyGLTF loader;
   GltfFiles files(file, root, load.options.confine, load.budget, load.inputs);
   files.install(loader);
   tinygltf::Model model;
   std::string err, warn;
-  const std::string base = canonicalPath(file).parent_path().string();  // a linked file's URIs are the target's
+  const std::string base =
+      canonicalPath(file).parent_path().string();  // a linked file's URIs are the target's
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), base)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data,
+                                                       static_cast<unsigned>(bytes.size()), base)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                                      static_cast<unsigned>(bytes.size()), base);
   if (!files.refusal().empty()) throw Error(files.refusal());
   if (!warn.empty()) log::warn("{}: {}", file.string(), oneLine(warn));
   if (!ok) throw Error(err.empty() ? "not a valid glTF 2.0 file" : oneLine(err));
   if (!model.asset.version.empty() && model.asset.version.rfind("2.", 0) != 0)
     throw Error("glTF version " + model.asset.version + " is not supported (2.x only)");
   for (const auto& ext : model.extensionsRequired)
-    if (ext != "KHR_lights_punctual") throw Error("requires extension " + ext + ", which illum does not support");
+    if (ext != "KHR_lights_punctual")
+      throw Error("requires extension " + ext + ", which illum does not support");
   return model;
 }
 
@@ -77,19 +85,26 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
   }
   glm::dvec3 t(0.0), s(1.0);
   glm::dquat r(1.0, 0.0, 0.0, 0.0);
-  if (node.translation.size() == 3) t = {node.translation[0], node.translation[1], node.translation[2]};
+  if (node.translation.size() == 3)
+    t = {node.translation[0], node.translation[1], node.translation[2]};
   if (node.scale.size() == 3) s = {node.scale[0], node.scale[1], node.scale[2]};
-  if (node.rotation.size() == 4) r = glm::normalize(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
-  return glm::mat4(glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s));
+  if (node.rotation.size() == 4)
+    r = glm::normalize(
+        glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+  return glm::mat4(glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) *
+                   glm::scale(glm::dmat4(1.0), s));
 }
 
 // An accessor's declared count (0 for a missing one, which is reported where it is read).
 std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
-  return accessor >= 0 && accessor < static_cast<int>(model.accessors.size()) ? model.accessors[accessor].count : 0;
+  return accessor >= 0 && accessor < static_cast<int>(model.accessors.size())
+             ? model.accessors[accessor].count
+             : 0;
 }
 
 // Vertices and triangles are charged from the accessors' counts before anything is read.
-void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions, SceneBudget& budget) {
+void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions,
+            SceneBudget& budget) {
   budget.vertices(countOf(model, positions), "vertices");
   const std::uint64_t corners = countOf(model, prim.indices >= 0 ? prim.indices : positions);
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
@@ -101,14 +116,20 @@ Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
   for (std::size_t p = 0; p < src.primitives.size(); ++p) {
     const auto& prim = src.primitives[p];
     const std::string where = "mesh '" + mesh.name + "' primitive " + std::to_string(p);
-    auto attribute = [&](const char* name) { auto it = prim.attributes.find(name); return it == prim.attributes.end() ? -1 : it->second; };
+    auto attribute = [&](const char* name) {
+      auto it = prim.attributes.find(name);
+      return it == prim.attributes.end() ? -1 : it->second;
+    };
     if (prim.mode < 4 && prim.mode >= 0) {
-      log::warn("{}: {} primitives are not drawn (triangles, strips and fans only)", where, modeName(prim.mode));
+      log::warn("{}: {} primitives are not drawn (triangles, strips and fans only)", where,
+                modeName(prim.mode));
       continue;
     }
-    if (prim.mode > 6 || prim.mode < 0) throw Error(where + ": unknown primitive mode " + std::to_string(prim.mode));
+    if (prim.mode > 6 || prim.mode < 0)
+      throw Error(where + ": unknown primitive mode " + std::to_string(prim.mode));
     if (attribute("POSITION") < 0) throw Error(where + ": no POSITION attribute");
-    if (prim.material >= static_cast<int>(model.materials.size())) throw Error(where + ": material index out of range");
+    if (prim.material >= static_cast<int>(model.materials.size()))
+      throw Error(where + ": material index out of range");
     try {
       charge(model, prim, attribute("POSITION"), budget);
       PrimitiveInput in;
@@ -128,10 +149,14 @@ Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
       BuildReport report;
       buildPrimitive(in, out, report);
       if (report.droppedTriangles > 0)
-        log::warn("{}: dropped {} triangles with out-of-range indices or non-finite positions", where, report.droppedTriangles);
-      if (report.repairedNormals > 0) log::warn("{}: replaced {} zero-length or non-finite normals", where, report.repairedNormals);
+        log::warn("{}: dropped {} triangles with out-of-range indices or non-finite positions",
+                  where, report.droppedTriangles);
+      if (report.repairedNormals > 0)
+        log::warn("{}: replaced {} zero-length or non-finite normals", where,
+                  report.repairedNormals);
       if (out.indices.empty() && report.droppedTriangles > 0)
-        throw Error("all " + std::to_string(report.droppedTriangles) + " triangles have out-of-range indices or non-finite positions");
+        throw Error("all " + std::to_string(report.droppedTriangles) +
+                    " triangles have out-of-range indices or non-finite positions");
       if (!out.indices.empty()) mesh.primitives.push_back(std::move(out));
     } catch (const Error& e) {
       throw Error(where + ": " + e.what());
@@ -140,13 +165,16 @@ Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
   return mesh;
 }
 
-// Walks the node hierarchy depth first, without recursion (a hierarchy 10,000 deep is a valid file).
+// Walks the node hierarchy depth first, without recursion (a hierarchy 10,000 deep is a valid
+// file).
 struct Traversal {
   const tinygltf::Model& model;
   Scene& scene;
   SceneBudget& budget;
-  std::vector<int> meshSlot = std::vector<int>(model.meshes.size(), -1);  // glTF mesh -> Scene::meshes, on first use
-  std::vector<int> parent = std::vector<int>(model.nodes.size(), -2);     // -2: not visited, -1: a root
+  std::vector<int> meshSlot =
+      std::vector<int>(model.meshes.size(), -1);  // glTF mesh -> Scene::meshes, on first use
+  std::vector<int> parent =
+      std::vector<int>(model.nodes.size(), -2);  // -2: not visited, -1: a root
 
   bool isAncestor(int node, int of) const {
     for (int n = of; n >= 0; n = parent[n])
@@ -159,11 +187,15 @@ struct Traversal {
     const std::string where = "node " + std::to_string(index);
     // A transform that overflows single precision would put NaN into every pixel it touches.
     for (int c = 0; c < 16; ++c)
-      if (!std::isfinite(world[c / 4][c % 4])) throw Error(where + ": its transform is not finite in single precision");
+      if (!std::isfinite(world[c / 4][c % 4]))
+        throw Error(where + ": its transform is not finite in single precision");
     if (node.mesh >= static_cast<int>(model.meshes.size()) || node.mesh < -1)
-      throw Error(where + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
-    if (node.skin >= static_cast<int>(model.skins.size())) throw Error(where + " refers to a missing skin");
-    // A zero scale hides a node (glTF animations use it); nearly singular, its normals would be NaN.
+      throw Error(where + " refers to mesh " + std::to_string(node.mesh) +
+                  ", which does not exist");
+    if (node.skin >= static_cast<int>(model.skins.size()))
+      throw Error(where + " refers to a missing skin");
+    // A zero scale hides a node (glTF animations use it); nearly singular, its normals would be
+    // NaN.
     if (node.mesh >= 0 && std::abs(glm::determinant(glm::dmat3(world))) < 1e-30) {
       log::warn("{}: its transform is singular (a zero scale); its mesh is not drawn", where);
     } else if (node.mesh >= 0) {
@@ -173,9 +205,12 @@ struct Traversal {
       }
       scene.instances.push_back({meshSlot[node.mesh], world});
     }
-    if (node.camera >= static_cast<int>(model.cameras.size())) throw Error(where + " refers to a missing camera");
-    if (node.camera >= 0 && !scene.camera) scene.camera = convertCamera(model.cameras[node.camera], world, node.camera);
-    if (auto light = nodeLight(model, node, index, world)) scene.lights.push_back(std::move(*light));
+    if (node.camera >= static_cast<int>(model.cameras.size()))
+      throw Error(where + " refers to a missing camera");
+    if (node.camera >= 0 && !scene.camera)
+      scene.camera = convertCamera(model.cameras[node.camera], world, node.camera);
+    if (auto light = nodeLight(model, node, index, world))
+      scene.lights.push_back(std::move(*light));
   }
 
   void walk(int root) {
@@ -191,12 +226,15 @@ struct Traversal {
         throw Error("a node refers to node " + std::to_string(v.node) + ", which does not exist");
       if (parent[v.node] != -2)
         throw Error("node " + std::to_string(v.node) +
-                    (isAncestor(v.node, v.parent) ? " is its own ancestor (cycle in the node hierarchy)" : " has more than one parent"));
+                    (isAncestor(v.node, v.parent)
+                         ? " is its own ancestor (cycle in the node hierarchy)"
+                         : " has more than one parent"));
       parent[v.node] = v.parent;
       const glm::mat4 world = v.parentWorld * localTransform(model.nodes[v.node]);
       enter(v.node, world);
       const auto& children = model.nodes[v.node].children;
-      for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, v.node, world});  // in file order
+      for (auto c = children.rbegin(); c != children.rend(); ++c)
+        stack.push_back({*c, v.node, world});  // in file order
     }
   }
 };
@@ -220,10 +258,12 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
     const int sceneIndex = model.defaultScene < 0 ? 0 : model.defaultScene;
     if (sceneIndex >= static_cast<int>(model.scenes.size()))
       throw Error("default scene " + std::to_string(sceneIndex) + " does not exist");
-    for (std::size_t i = 0; i < model.materials.size(); ++i) scene.materials.push_back(convertMaterial(model, static_cast<int>(i)));
+    for (std::size_t i = 0; i < model.materials.size(); ++i)
+      scene.materials.push_back(convertMaterial(model, static_cast<int>(i)));
     scene.textures = convertTextures(model);
     for (auto& m : scene.materials)
-      if (m.alphaMode == AlphaMode::Blend) log::warn("material '{}': alphaMode BLEND is drawn opaque", m.name);
+      if (m.alphaMode == AlphaMode::Blend)
+        log::warn("material '{}': alphaMode BLEND is drawn opaque", m.name);
     const auto& gltfScene = model.scenes[sceneIndex];
     scene.ambient = sceneAmbient(gltfScene);
     Traversal traversal{model, scene, load.budget};

@@ -7,7 +7,8 @@
 namespace illum {
 
 struct LoadOptions {
-  bool confine = true;  // buffer and image URIs (and a scene file's glTF files) stay inside their file's folder
+  bool confine = true;  // buffer and image URIs (and a scene file's glTF files) stay inside their
+                        // file's folder
 };
 // One scene load: what it may read, what it has cost so far, and the files it has read.
 struct SceneLoad {
@@ -16,9 +17,10 @@ struct SceneLoad {
   std::vector<std::filesystem::path> inputs;
 };
 
-// Loads a glTF 2.0 file (.gltf or .glb) with its KHR_lights_punctual lights and first perspective camera.
-// Throws Error naming the file and the fault for anything malformed, unsupported or over the limits of
-// SceneLimits.hpp; logs warnings for what it skips (line and point primitives, unknown light types).
+// Loads a glTF 2.0 file (.gltf or .glb) with its KHR_lights_punctual lights and first perspective
+// camera. Throws Error naming the file and the fault for anything malformed, unsupported or over
+// the limits of SceneLimits.hpp; logs warnings for what it skips (line and point primitives,
+// unknown light types).
 Scene loadGltf(const std::filesystem::path& file, const LoadOptions& options = {});
 // As part of a larger load (a scene file's objects), charging its budget.
 Scene loadGltf(const std::filesystem::path& file, SceneLoad& load);

@@ -14,32 +14,73 @@ namespace {
 
 using nlohmann::json;
 
-// Index: a reference or enumerant, held as an int by tinygltf (so 2^32 + 1 would wrap to 1); Size: a
-// byte count or offset, held as a size_t.
-enum class Kind { Index, Size, Number, String, Bool, Object, Numbers, Vec3, Vec4, Mat4, Indices, IndexMap, ObjectArray,
-                  TextureInfo };
+// Index: a reference or enumerant, held as an int by tinygltf (so 2^32 + 1 would wrap to 1); Size:
+// a byte count or offset, held as a size_t.
+enum class Kind {
+  Index,
+  Size,
+  Number,
+  String,
+  Bool,
+  Object,
+  Numbers,
+  Vec3,
+  Vec4,
+  Mat4,
+  Indices,
+  IndexMap,
+  ObjectArray,
+  TextureInfo
+};
 
 // Per top-level array: the properties of its elements that illum reads, and their kinds.
 using Shape = std::map<std::string, Kind>;
 const std::map<std::string, Shape>& shapes() {
   static const std::map<std::string, Shape> table = {
-      {"accessors", {{"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index},
-                     {"normalized", Kind::Bool}, {"count", Kind::Size}, {"type", Kind::String},
-                     {"max", Kind::Numbers}, {"min", Kind::Numbers}, {"sparse", Kind::Object}}},
-      {"bufferViews", {{"buffer", Kind::Index}, {"byteOffset", Kind::Size}, {"byteLength", Kind::Size},
-                       {"byteStride", Kind::Size}, {"target", Kind::Index}}},
+      {"accessors",
+       {{"bufferView", Kind::Index},
+        {"byteOffset", Kind::Size},
+        {"componentType", Kind::Index},
+        {"normalized", Kind::Bool},
+        {"count", Kind::Size},
+        {"type", Kind::String},
+        {"max", Kind::Numbers},
+        {"min", Kind::Numbers},
+        {"sparse", Kind::Object}}},
+      {"bufferViews",
+       {{"buffer", Kind::Index},
+        {"byteOffset", Kind::Size},
+        {"byteLength", Kind::Size},
+        {"byteStride", Kind::Size},
+        {"target", Kind::Index}}},
       {"buffers", {{"byteLength", Kind::Size}, {"uri", Kind::String}}},
       {"cameras", {{"type", Kind::String}, {"perspective", Kind::Object}}},
       {"images", {{"uri", Kind::String}, {"bufferView", Kind::Index}, {"mimeType", Kind::String}}},
-      {"materials", {{"pbrMetallicRoughness", Kind::Object}, {"emissiveFactor", Kind::Vec3},
-                     {"emissiveTexture", Kind::TextureInfo}, {"normalTexture", Kind::TextureInfo},
-                     {"occlusionTexture", Kind::TextureInfo}, {"alphaMode", Kind::String},
-                     {"alphaCutoff", Kind::Number}, {"doubleSided", Kind::Bool}}},
+      {"materials",
+       {{"pbrMetallicRoughness", Kind::Object},
+        {"emissiveFactor", Kind::Vec3},
+        {"emissiveTexture", Kind::TextureInfo},
+        {"normalTexture", Kind::TextureInfo},
+        {"occlusionTexture", Kind::TextureInfo},
+        {"alphaMode", Kind::String},
+        {"alphaCutoff", Kind::Number},
+        {"doubleSided", Kind::Bool}}},
       {"meshes", {{"primitives", Kind::ObjectArray}, {"weights", Kind::Numbers}}},
-      {"nodes", {{"camera", Kind::Index}, {"mesh", Kind::Index}, {"skin", Kind::Index}, {"children", Kind::Indices},
-                 {"matrix", Kind::Mat4}, {"rotation", Kind::Vec4}, {"scale", Kind::Vec3},
-                 {"translation", Kind::Vec3}, {"extensions", Kind::Object}}},
-      {"samplers", {{"magFilter", Kind::Index}, {"minFilter", Kind::Index}, {"wrapS", Kind::Index}, {"wrapT", Kind::Index}}},
+      {"nodes",
+       {{"camera", Kind::Index},
+        {"mesh", Kind::Index},
+        {"skin", Kind::Index},
+        {"children", Kind::Indices},
+        {"matrix", Kind::Mat4},
+        {"rotation", Kind::Vec4},
+        {"scale", Kind::Vec3},
+        {"translation", Kind::Vec3},
+        {"extensions", Kind::Object}}},
+      {"samplers",
+       {{"magFilter", Kind::Index},
+        {"minFilter", Kind::Index},
+        {"wrapS", Kind::Index},
+        {"wrapT", Kind::Index}}},
       {"scenes", {{"nodes", Kind::Indices}}},
       {"textures", {{"sampler", Kind::Index}, {"source", Kind::Index}}},
       {"animations", {}},
@@ -48,25 +89,46 @@ const std::map<std::string, Shape>& shapes() {
   return table;
 }
 
-const Shape kPrimitive = {{"attributes", Kind::IndexMap}, {"indices", Kind::Index}, {"material", Kind::Index},
-                          {"mode", Kind::Index}, {"targets", Kind::ObjectArray}};
-const Shape kPbr = {{"baseColorFactor", Kind::Vec4}, {"metallicFactor", Kind::Number}, {"roughnessFactor", Kind::Number},
-                    {"baseColorTexture", Kind::TextureInfo}, {"metallicRoughnessTexture", Kind::TextureInfo}};
-const Shape kTextureInfo = {{"index", Kind::Index}, {"texCoord", Kind::Index}, {"scale", Kind::Number}, {"strength", Kind::Number}};
-const Shape kPerspective = {{"yfov", Kind::Number}, {"znear", Kind::Number}, {"zfar", Kind::Number}, {"aspectRatio", Kind::Number}};
+const Shape kPrimitive = {{"attributes", Kind::IndexMap},
+                          {"indices", Kind::Index},
+                          {"material", Kind::Index},
+                          {"mode", Kind::Index},
+                          {"targets", Kind::ObjectArray}};
+const Shape kPbr = {{"baseColorFactor", Kind::Vec4},
+                    {"metallicFactor", Kind::Number},
+                    {"roughnessFactor", Kind::Number},
+                    {"baseColorTexture", Kind::TextureInfo},
+                    {"metallicRoughnessTexture", Kind::TextureInfo}};
+const Shape kTextureInfo = {{"index", Kind::Index},
+                            {"texCoord", Kind::Index},
+                            {"scale", Kind::Number},
+                            {"strength", Kind::Number}};
+const Shape kPerspective = {{"yfov", Kind::Number},
+                            {"znear", Kind::Number},
+                            {"zfar", Kind::Number},
+                            {"aspectRatio", Kind::Number}};
 const Shape kSparse = {{"count", Kind::Size}, {"indices", Kind::Object}, {"values", Kind::Object}};
-const Shape kSparseView = {{"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
+const Shape kSparseView = {
+    {"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
 // KHR_lights_punctual: the lights of the file, and a node's use of one.
-const Shape kLight = {{"type", Kind::String}, {"color", Kind::Vec3}, {"intensity", Kind::Number}, {"range", Kind::Number},
+const Shape kLight = {{"type", Kind::String},
+                      {"color", Kind::Vec3},
+                      {"intensity", Kind::Number},
+                      {"range", Kind::Number},
                       {"spot", Kind::Object}};
 const Shape kSpot = {{"innerConeAngle", Kind::Number}, {"outerConeAngle", Kind::Number}};
 const Shape kNodeLight = {{"light", Kind::Index}};
 const Shape kAsset = {{"version", Kind::String}, {"minVersion", Kind::String}};
 
-bool isSize(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0); }
-bool isIndex(const json& v) { return isSize(v) && v.get<std::uint64_t>() <= std::numeric_limits<int>::max(); }
+bool isSize(const json& v) {
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0);
+}
+bool isIndex(const json& v) {
+  return isSize(v) && v.get<std::uint64_t>() <= std::numeric_limits<int>::max();
+}
 bool isNumbers(const json& v, std::size_t n) {
-  return v.is_array() && (n == 0 || v.size() == n) && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
+  return v.is_array() && (n == 0 || v.size() == n) &&
+         std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
 }
 
 const char* expected(Kind k) {
@@ -98,26 +160,34 @@ void checkValue(const json& v, Kind kind, const std::string& where) {
     case Kind::String: ok = v.is_string(); break;
     case Kind::Bool: ok = v.is_boolean(); break;
     case Kind::Object: ok = v.is_object(); break;
-    case Kind::TextureInfo: ok = v.is_object(); if (ok) checkObject(v, kTextureInfo, where); break;
+    case Kind::TextureInfo:
+      ok = v.is_object();
+      if (ok) checkObject(v, kTextureInfo, where);
+      break;
     case Kind::Numbers: ok = isNumbers(v, 0); break;
     case Kind::Vec3: ok = isNumbers(v, 3); break;
     case Kind::Vec4: ok = isNumbers(v, 4); break;
     case Kind::Mat4: ok = isNumbers(v, 16); break;
     case Kind::Indices: ok = v.is_array() && std::all_of(v.begin(), v.end(), isIndex); break;
     case Kind::IndexMap: ok = v.is_object() && std::all_of(v.begin(), v.end(), isIndex); break;
-    case Kind::ObjectArray: ok = v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_object(); }); break;
+    case Kind::ObjectArray:
+      ok = v.is_array() &&
+           std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_object(); });
+      break;
   }
   if (!ok) throw Error(where + " must be " + expected(kind));
 }
 
 void checkObject(const json& object, const Shape& shape, const std::string& where) {
-  if (object.contains("name") && !object["name"].is_string()) throw Error(where + ".name must be a string");
+  if (object.contains("name") && !object["name"].is_string())
+    throw Error(where + ".name must be a string");
   for (const auto& [key, kind] : shape)
     if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
 }
 
 // `object[key]`, where it is present, as an object of `shape`.
-void checkMember(const json& object, const char* key, const Shape& shape, const std::string& where) {
+void checkMember(const json& object, const char* key, const Shape& shape,
+                 const std::string& where) {
   if (!object.is_object() || !object.contains(key)) return;
   const std::string at = where.empty() ? std::string(key) : where + "." + key;
   checkValue(object[key], Kind::Object, at);
@@ -140,9 +210,9 @@ void checkLightsExtension(const json& root) {
   }
 }
 
-// An image's buffer view must lie inside its buffer: tinygltf hands it to the image decoder unchecked
-// (found by fuzzing: stb_image read past the GLB's buffer). Accessors' views are checked where they are
-// read (GltfAccessor.cpp).
+// An image's buffer view must lie inside its buffer: tinygltf hands it to the image decoder
+// unchecked (found by fuzzing: stb_image read past the GLB's buffer). Accessors' views are checked
+// where they are read (GltfAccessor.cpp).
 void checkImageBufferViews(const json& root) {
   if (!root.contains("images") || !root.contains("bufferViews")) return;
   const json empty = json::array();
@@ -154,14 +224,19 @@ void checkImageBufferViews(const json& root) {
     const std::string where = "bufferViews[" + std::to_string(i) + "]";
     if (i >= views.size()) throw Error("an image refers to " + where + ", which does not exist");
     const json& view = views[i];
-    if (!view.contains("buffer") || !view.contains("byteLength")) throw Error(where + " needs a buffer and a byteLength");
+    if (!view.contains("buffer") || !view.contains("byteLength"))
+      throw Error(where + " needs a buffer and a byteLength");
     const auto b = view["buffer"].get<std::uint64_t>();
-    if (b >= buffers.size()) throw Error(where + ".buffer refers to buffer " + std::to_string(b) + ", which does not exist");
-    const std::uint64_t offset = view.value("byteOffset", std::uint64_t{0}), length = view["byteLength"].get<std::uint64_t>();
+    if (b >= buffers.size())
+      throw Error(where + ".buffer refers to buffer " + std::to_string(b) +
+                  ", which does not exist");
+    const std::uint64_t offset = view.value("byteOffset", std::uint64_t{0}),
+                        length = view["byteLength"].get<std::uint64_t>();
     const std::uint64_t size = buffers[b].value("byteLength", std::uint64_t{0});
     if (offset > size || length > size - offset)
-      throw Error(where + " (bytes " + std::to_string(offset) + " + " + std::to_string(length) + ") runs past buffer " +
-                  std::to_string(b) + " (byteLength " + std::to_string(size) + ")");
+      throw Error(where + " (bytes " + std::to_string(offset) + " + " + std::to_string(length) +
+                  ") runs past buffer " + std::to_string(b) + " (byteLength " +
+                  std::to_string(size) + ")");
   }
 }
 
@@ -181,7 +256,8 @@ void checkGltfSchema(const json& root) {
       checkObject(element, shape, where);
       if (key == "meshes" && element.contains("primitives"))
         for (std::size_t p = 0; p < element["primitives"].size(); ++p)
-          checkObject(element["primitives"][p], kPrimitive, where + ".primitives[" + std::to_string(p) + "]");
+          checkObject(element["primitives"][p], kPrimitive,
+                      where + ".primitives[" + std::to_string(p) + "]");
       if (key == "materials") checkMember(element, "pbrMetallicRoughness", kPbr, where);
       if (key == "cameras") checkMember(element, "perspective", kPerspective, where);
       if (key == "accessors" && element.contains("sparse")) {
@@ -190,7 +266,8 @@ void checkGltfSchema(const json& root) {
         checkMember(element["sparse"], "values", kSparseView, where + ".sparse");
       }
       if (key == "nodes" && element.contains("extensions"))
-        checkMember(element["extensions"], "KHR_lights_punctual", kNodeLight, where + ".extensions");
+        checkMember(element["extensions"], "KHR_lights_punctual", kNodeLight,
+                    where + ".extensions");
     }
   }
   checkImageBufferViews(root);

@@ -6,8 +6,10 @@
 
 namespace illum {
 
-std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t maxBytes, std::uint64_t& size) {
-  if (file.native().find('\0') != std::string::npos) return "the path holds a NUL byte";  // the system would cut it there
+std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t maxBytes,
+                             std::uint64_t& size) {
+  if (file.native().find('\0') != std::string::npos)
+    return "the path holds a NUL byte";  // the system would cut it there
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (!std::filesystem::exists(status)) return "no such file";
@@ -16,7 +18,8 @@ std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t ma
   size = std::filesystem::file_size(file, ec);
   if (ec) return ec.message();
   if (size > maxBytes)
-    return std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes) + " for one file";
+    return std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes) +
+           " for one file";
   return {};
 }
 
@@ -27,7 +30,8 @@ std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBy
   std::ifstream in(file, std::ios::binary);
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (!in || in.gcount() != static_cast<std::streamsize>(size)) throw Error("cannot read '" + file.string() + "'");
+  if (!in || in.gcount() != static_cast<std::streamsize>(size))
+    throw Error("cannot read '" + file.string() + "'");
   return bytes;
 }
 

@@ -2,15 +2,16 @@
 
 #include "util/Errors.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace illum {
 
 JsonObject::JsonObject(const nlohmann::json& value, std::string path, std::string file)
     : value_(value), path_(std::move(path)), file_(std::move(file)) {
-  if (!value_.is_object()) throw Error(file_ + ": " + (path_.empty() ? "the scene" : path_) + " must be an object");
+  if (!value_.is_object())
+    throw Error(file_ + ": " + (path_.empty() ? "the scene" : path_) + " must be an object");
 }
 
 void JsonObject::fail(const std::string& key, const std::string& what) const {
@@ -26,7 +27,8 @@ const nlohmann::json* JsonObject::get(const std::string& key) const {
 std::optional<double> JsonObject::number(const std::string& key, double min, double max) const {
   const auto* v = get(key);
   if (!v) return std::nullopt;
-  if (!v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() < min || v->get<double>() > max)
+  if (!v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() < min ||
+      v->get<double>() > max)
     fail(key, fmt::format("expected a number in [{}, {}], got {}", min, max, v->dump()));
   return v->get<double>();
 }
@@ -46,12 +48,15 @@ std::optional<bool> JsonObject::boolean(const std::string& key) const {
   return v->get<bool>();
 }
 
-std::optional<std::string> JsonObject::string(const std::string& key, const std::vector<std::string>& allowed) const {
+std::optional<std::string> JsonObject::string(const std::string& key,
+                                              const std::vector<std::string>& allowed) const {
   const auto* v = get(key);
   if (!v) return std::nullopt;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
-  if (!v->is_string()) fail(key, "expected " + (allowed.empty() ? std::string("a string") : list) + ", got " + v->dump());
+  if (!v->is_string())
+    fail(key,
+         "expected " + (allowed.empty() ? std::string("a string") : list) + ", got " + v->dump());
   const auto s = v->get<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
     fail(key, "expected " + list + ", got \"" + s + "\"");
@@ -64,14 +69,18 @@ std::optional<glm::vec3> JsonObject::vec3(const std::string& key, float min, flo
   bool ok = v->is_array() && v->size() == 3;
   glm::vec3 out(0.0f);
   for (std::size_t i = 0; ok && i < 3; ++i) {
-    ok = (*v)[i].is_number() && std::isfinite((*v)[i].get<double>()) && (*v)[i].get<double>() >= min && (*v)[i].get<double>() <= max;
+    ok = (*v)[i].is_number() && std::isfinite((*v)[i].get<double>()) &&
+         (*v)[i].get<double>() >= min && (*v)[i].get<double>() <= max;
     if (ok) out[static_cast<int>(i)] = (*v)[i].get<float>();
   }
-  if (!ok) fail(key, fmt::format("expected [x, y, z] with numbers in [{}, {}], got {}", min, max, v->dump()));
+  if (!ok)
+    fail(key,
+         fmt::format("expected [x, y, z] with numbers in [{}, {}], got {}", min, max, v->dump()));
   return out;
 }
 
-std::optional<glm::vec3> JsonObject::scalarOrVec3(const std::string& key, float min, float max) const {
+std::optional<glm::vec3> JsonObject::scalarOrVec3(const std::string& key, float min,
+                                                  float max) const {
   if (const auto* v = get(key); v && v->is_number()) {
     const auto s = number(key, min, max);
     return glm::vec3(static_cast<float>(*s));
@@ -91,7 +100,8 @@ std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
   if (!v) return out;
   if (!v->is_array()) fail(key, "expected an array of objects, got " + v->dump().substr(0, 40));
   for (std::size_t i = 0; i < v->size(); ++i)
-    out.emplace_back((*v)[i], fmt::format("{}{}[{}]", path_.empty() ? "" : path_ + ".", key, i), file_);
+    out.emplace_back((*v)[i], fmt::format("{}{}[{}]", path_.empty() ? "" : path_ + ".", key, i),
+                     file_);
   return out;
 }
 
@@ -101,7 +111,8 @@ std::vector<std::pair<std::string, JsonObject>> JsonObject::members(const std::s
   if (!v) return out;
   if (!v->is_object()) fail(key, "expected an object of named objects");
   for (const auto& [name, value] : v->items())
-    out.emplace_back(name, JsonObject(value, (path_.empty() ? "" : path_ + ".") + key + "." + name, file_));
+    out.emplace_back(
+        name, JsonObject(value, (path_.empty() ? "" : path_ + ".") + key + "." + name, file_));
   return out;
 }
 

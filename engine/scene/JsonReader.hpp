@@ -8,8 +8,8 @@
 
 namespace illum {
 
-// Strict, typed reading of one JSON object of a scene file. Every error names the file, the key's path
-// and what was expected; finish() rejects the keys nobody read (typos do not pass silently).
+// Strict, typed reading of one JSON object of a scene file. Every error names the file, the key's
+// path and what was expected; finish() rejects the keys nobody read (typos do not pass silently).
 class JsonObject {
 public:
   JsonObject(const nlohmann::json& value, std::string path, std::string file);
@@ -19,11 +19,14 @@ public:
   std::optional<double> number(const std::string& key, double min, double max) const;
   std::optional<int> integer(const std::string& key, int min, int max) const;
   std::optional<bool> boolean(const std::string& key) const;
-  std::optional<std::string> string(const std::string& key, const std::vector<std::string>& allowed = {}) const;
-  std::optional<glm::vec3> vec3(const std::string& key, float min = -1e30f, float max = 1e30f) const;
+  std::optional<std::string> string(const std::string& key,
+                                    const std::vector<std::string>& allowed = {}) const;
+  std::optional<glm::vec3> vec3(const std::string& key, float min = -1e30f,
+                                float max = 1e30f) const;
   std::optional<JsonObject> object(const std::string& key) const;
   std::vector<JsonObject> objects(const std::string& key) const;  // an array of objects
-  std::vector<std::pair<std::string, JsonObject>> members(const std::string& key) const;  // an object of objects
+  std::vector<std::pair<std::string, JsonObject>> members(
+      const std::string& key) const;  // an object of objects
   // A number or [x, y, z]: a uniform or per-axis scale, count, etc.
   std::optional<glm::vec3> scalarOrVec3(const std::string& key, float min, float max) const;
 

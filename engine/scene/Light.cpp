@@ -6,9 +6,11 @@
 namespace illum {
 
 namespace {
-// In double: far from the origin the world position and the view translation are both large, and only
-// their difference, small, goes to the GPU.
-glm::vec3 toView(const glm::dmat4& view, const glm::vec3& p) { return glm::vec3(view * glm::dvec4(glm::dvec3(p), 1.0)); }
+// In double: far from the origin the world position and the view translation are both large, and
+// only their difference, small, goes to the GPU.
+glm::vec3 toView(const glm::dmat4& view, const glm::vec3& p) {
+  return glm::vec3(view * glm::dvec4(glm::dvec3(p), 1.0));
+}
 glm::vec3 directionToView(const glm::dmat4& view, const glm::vec3& d) {
   const glm::dvec3 v = glm::dvec3(view * glm::dvec4(glm::dvec3(d), 0.0));
   return glm::vec3(v / std::sqrt(std::max(glm::dot(v, v), 1e-24)));
@@ -24,16 +26,19 @@ float LocalLight::effectiveRange(float cutoff) const {
 }
 
 gpu::GpuLight PointLight::pack(const glm::dmat4& view, float cutoff) const {
-  return {glm::vec4(toView(view, position), effectiveRange(cutoff)), glm::vec4(0, 0, -1, LIGHT_POINT),
-          glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
+  return {glm::vec4(toView(view, position), effectiveRange(cutoff)),
+          glm::vec4(0, 0, -1, LIGHT_POINT), glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
 }
 
-float SpotLight::coneScale() const { return 1.0f / std::max(1e-3f, std::cos(innerCone) - std::cos(outerCone)); }
+float SpotLight::coneScale() const {
+  return 1.0f / std::max(1e-3f, std::cos(innerCone) - std::cos(outerCone));
+}
 float SpotLight::coneOffset() const { return -std::cos(outerCone) * coneScale(); }
 
 gpu::GpuLight SpotLight::pack(const glm::dmat4& view, float cutoff) const {
   return {glm::vec4(toView(view, position), effectiveRange(cutoff)),
-          glm::vec4(directionToView(view, direction), LIGHT_SPOT), glm::vec4(color * intensity, 0.0f),
+          glm::vec4(directionToView(view, direction), LIGHT_SPOT),
+          glm::vec4(color * intensity, 0.0f),
           glm::vec4(coneScale(), coneOffset(), exponent, std::tan(outerCone))};
 }
 

@@ -16,7 +16,8 @@ struct LightColor {
   float peak() const;  // intensity x max(colour): what the cutoff radius is measured against
 };
 
-// Shared by point and spot lights: range given by the file, else the cutoff radius (docs/lighting.md).
+// Shared by point and spot lights: range given by the file, else the cutoff radius
+// (docs/lighting.md).
 struct LocalLight : LightColor {
   glm::vec3 position{0.0f};    // world space
   std::optional<float> range;  // absent: derived from the cutoff threshold

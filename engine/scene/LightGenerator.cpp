@@ -41,10 +41,13 @@ void generateLights(Scene& scene, const LightGenerator& g, float countScale) {
         positions.push_back(glm::mix(g.min, g.max, t));
       }
   } else {
-    for (std::uint64_t i = 0; i < g.lightCount(countScale); ++i) positions.push_back(glm::mix(g.min, g.max, glm::vec3(u(rng), u(rng), u(rng))));
+    for (std::uint64_t i = 0; i < g.lightCount(countScale); ++i)
+      positions.push_back(glm::mix(g.min, g.max, glm::vec3(u(rng), u(rng), u(rng))));
   }
   for (const glm::vec3& p : positions) {
-    const glm::vec3 tint = glm::mix(g.color, hue(u(rng)) * glm::vec3(std::max({g.color.r, g.color.g, g.color.b})), g.colorSpread);
+    const glm::vec3 tint =
+        glm::mix(g.color, hue(u(rng)) * glm::vec3(std::max({g.color.r, g.color.g, g.color.b})),
+                 g.colorSpread);
     LocalLight base;
     base.position = p;
     base.color = tint;
@@ -65,7 +68,8 @@ void generateLights(Scene& scene, const LightGenerator& g, float countScale) {
     }
     if (g.orbitRadius && g.orbitPeriod)
       scene.animation.orbits.push_back({static_cast<int>(scene.lights.size()), p, *g.orbitRadius,
-                                        *g.orbitPeriod * (u(rng) < 0.5f ? -1.0f : 1.0f), 6.2831853f * u(rng)});
+                                        *g.orbitPeriod * (u(rng) < 0.5f ? -1.0f : 1.0f),
+                                        6.2831853f * u(rng)});
     scene.lights.push_back(std::move(light));
   }
 }

@@ -8,8 +8,8 @@ namespace illum {
 
 struct Scene;
 
-// A scene file's light generator: N point or spot lights on a grid or at seeded random places in a box,
-// colours spread around a base colour, optionally orbiting where they were placed.
+// A scene file's light generator: N point or spot lights on a grid or at seeded random places in a
+// box, colours spread around a base colour, optionally orbiting where they were placed.
 struct LightGenerator {
   bool grid = false;
   int count = 16;          // random: the number of lights; grid: lights per side (x and z)
@@ -23,12 +23,14 @@ struct LightGenerator {
   float spotOuter = 0.6f, spotInner = 0.4f;
   std::optional<float> orbitRadius, orbitPeriod;
 
-  // The lights it makes at `countScale`: count, or count x count on a grid (each side scaled by the root).
+  // The lights it makes at `countScale`: count, or count x count on a grid (each side scaled by the
+  // root).
   std::uint64_t lightCount(float countScale = 1.0f) const;
 };
 
-// Appends the generator's lights (and their orbits) to `scene`. `countScale` multiplies the number of
-// lights (the viewer's L and Shift+L); a grid keeps its shape and scales each side by its square root.
+// Appends the generator's lights (and their orbits) to `scene`. `countScale` multiplies the number
+// of lights (the viewer's L and Shift+L); a grid keeps its shape and scales each side by its square
+// root.
 void generateLights(Scene& scene, const LightGenerator& generator, float countScale = 1.0f);
 
 }  // namespace illum

@@ -6,11 +6,16 @@
 
 namespace illum {
 
-enum class ShadingModel { Phong = 0, BlinnPhong = 1, Toon = 2 };  // values match MODEL_* in light_data.h
+enum class ShadingModel {
+  Phong = 0,
+  BlinnPhong = 1,
+  Toon = 2
+};  // values match MODEL_* in light_data.h
 enum class AlphaMode { Opaque, Mask, Blend };
 
 const char* toString(ShadingModel);
-std::optional<ShadingModel> parseShadingModel(const std::string& name);  // "phong" | "blinn-phong" | "toon"
+std::optional<ShadingModel> parseShadingModel(
+    const std::string& name);  // "phong" | "blinn-phong" | "toon"
 
 // A glTF material with the `extras.illum` overrides, mapped as docs/lighting.md says.
 struct Material {
@@ -18,7 +23,7 @@ struct Material {
   glm::vec4 baseColor{1.0f};
   int baseColorTexture = -1;  // index into Scene::textures, sRGB
   glm::vec3 emissive{0.0f};
-  int emissiveTexture = -1;   // sRGB
+  int emissiveTexture = -1;  // sRGB
   float metallic = 1.0f;
   float roughness = 1.0f;
   AlphaMode alphaMode = AlphaMode::Opaque;
@@ -31,7 +36,8 @@ struct Material {
   std::optional<float> shininess;
   int toonBands = 4;
 
-  // Derived as docs/lighting.md says; the shaders apply the same rule per pixel once textures are sampled.
+  // Derived as docs/lighting.md says; the shaders apply the same rule per pixel once textures are
+  // sampled.
   glm::vec3 diffuseFactor() const { return kd ? *kd : glm::vec3(baseColor); }
   float specularExponent() const;  // given or from roughness, clamped to [1, 10000]
   ShadingModel shadingModel() const { return model.value_or(ShadingModel::Phong); }

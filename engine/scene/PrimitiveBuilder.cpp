@@ -10,7 +10,9 @@ namespace {
 
 constexpr int kTriangles = 4, kStrip = 5, kFan = 6;
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   return glm::cross(b - a, c - a);  // counter-clockwise front side, length = twice the area
@@ -26,8 +28,10 @@ std::vector<std::uint32_t> triangulate(const std::vector<std::uint32_t>& order, 
   } else if (mode == kStrip) {
     for (std::size_t i = 2; i < n; ++i) {
       // Every other triangle of a strip is reversed so that all keep the first one's winding.
-      if (i % 2 == 0) out.insert(out.end(), {order[i - 2], order[i - 1], order[i]});
-      else out.insert(out.end(), {order[i - 1], order[i - 2], order[i]});
+      if (i % 2 == 0)
+        out.insert(out.end(), {order[i - 2], order[i - 1], order[i]});
+      else
+        out.insert(out.end(), {order[i - 1], order[i - 2], order[i]});
     }
   } else if (mode == kFan) {
     for (std::size_t i = 2; i < n; ++i) out.insert(out.end(), {order[0], order[i - 1], order[i]});
@@ -45,9 +49,12 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
   }
   const std::vector<std::uint32_t> triangles = triangulate(order, in.mode);
 
-  auto position = [&](std::uint32_t i) { return glm::vec3(in.positions[3 * i], in.positions[3 * i + 1], in.positions[3 * i + 2]); };
+  auto position = [&](std::uint32_t i) {
+    return glm::vec3(in.positions[3 * i], in.positions[3 * i + 1], in.positions[3 * i + 2]);
+  };
   auto texcoord = [&](std::uint32_t i) {
-    return in.texcoords.empty() ? glm::vec2(0.0f) : glm::vec2(in.texcoords[2 * i], in.texcoords[2 * i + 1]);
+    return in.texcoords.empty() ? glm::vec2(0.0f)
+                                : glm::vec2(in.texcoords[2 * i], in.texcoords[2 * i + 1]);
   };
 
   // Keep the triangles whose corners exist and are finite.
@@ -55,9 +62,13 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
   kept.reserve(triangles.size());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     bool ok = true;
-    for (int k = 0; k < 3; ++k) ok = ok && triangles[t + k] < vertexCount && finite(position(triangles[t + k]));
-    if (ok) kept.insert(kept.end(), triangles.begin() + static_cast<std::ptrdiff_t>(t), triangles.begin() + static_cast<std::ptrdiff_t>(t + 3));
-    else ++report.droppedTriangles;
+    for (int k = 0; k < 3; ++k)
+      ok = ok && triangles[t + k] < vertexCount && finite(position(triangles[t + k]));
+    if (ok)
+      kept.insert(kept.end(), triangles.begin() + static_cast<std::ptrdiff_t>(t),
+                  triangles.begin() + static_cast<std::ptrdiff_t>(t + 3));
+    else
+      ++report.droppedTriangles;
   }
 
   out.vertices.clear();
@@ -80,20 +91,25 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
     out.vertices.resize(vertexCount);
     std::vector<glm::vec3> faceSum(vertexCount, glm::vec3(0.0f));
     for (std::size_t t = 0; t < kept.size(); t += 3) {
-      const glm::vec3 n = faceNormal(position(kept[t]), position(kept[t + 1]), position(kept[t + 2]));
-      if (finite(n)) for (int k = 0; k < 3; ++k) faceSum[kept[t + k]] += n;
+      const glm::vec3 n =
+          faceNormal(position(kept[t]), position(kept[t + 1]), position(kept[t + 2]));
+      if (finite(n))
+        for (int k = 0; k < 3; ++k) faceSum[kept[t + k]] += n;
     }
     for (std::size_t i = 0; i < vertexCount; ++i) {
       glm::vec3 n(in.normals[3 * i], in.normals[3 * i + 1], in.normals[3 * i + 2]);
       float len = finite(n) ? glm::length(n) : 0.0f;
       if (!(len > 1e-6f) || !std::isfinite(len)) {
-        // An unusable normal would turn into NaN or black: use the area-weighted face normal instead.
+        // An unusable normal would turn into NaN or black: use the area-weighted face normal
+        // instead.
         n = faceSum[i];
         len = glm::length(n);
         ++report.repairedNormals;
       }
-      const glm::vec3 unit = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
-      out.vertices[i] = {position(static_cast<std::uint32_t>(i)), unit, texcoord(static_cast<std::uint32_t>(i))};
+      const glm::vec3 unit =
+          len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      out.vertices[i] = {position(static_cast<std::uint32_t>(i)), unit,
+                         texcoord(static_cast<std::uint32_t>(i))};
     }
     out.indices = std::move(kept);
   }

@@ -9,24 +9,26 @@ namespace illum {
 
 // Raw attributes of one glTF primitive, as read from its accessors.
 struct PrimitiveInput {
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;    // xyz per vertex, or empty
-  std::vector<float> texcoords;  // uv per vertex, or empty
+  std::vector<float> positions;        // xyz per vertex
+  std::vector<float> normals;          // xyz per vertex, or empty
+  std::vector<float> texcoords;        // uv per vertex, or empty
   std::vector<std::uint32_t> indices;  // empty: non-indexed
-  int mode = 4;                  // glTF primitive mode
+  int mode = 4;                        // glTF primitive mode
 };
 
 struct BuildReport {
-  std::size_t droppedTriangles = 0;   // out-of-range indices or non-finite positions
-  std::size_t repairedNormals = 0;    // zero-length or non-finite normals replaced by face normals
+  std::size_t droppedTriangles = 0;  // out-of-range indices or non-finite positions
+  std::size_t repairedNormals = 0;   // zero-length or non-finite normals replaced by face normals
 };
 
-// Turns triangles, strips and fans into an indexed triangle list; generates flat normals when the input
-// has none (glTF rule), normalises given normals, repairs unusable ones, drops broken triangles.
-// Returns false (with nothing built) for point and line modes, which the engine does not draw.
+// Turns triangles, strips and fans into an indexed triangle list; generates flat normals when the
+// input has none (glTF rule), normalises given normals, repairs unusable ones, drops broken
+// triangles. Returns false (with nothing built) for point and line modes, which the engine does not
+// draw.
 bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& report);
 
-// The triangle list of a triangle-like mode: TRIANGLES as is, strips and fans unrolled (glTF 3.7.2.1).
+// The triangle list of a triangle-like mode: TRIANGLES as is, strips and fans unrolled (glTF
+// 3.7.2.1).
 std::vector<std::uint32_t> triangulate(const std::vector<std::uint32_t>& order, int mode);
 
 }  // namespace illum

@@ -9,7 +9,8 @@ bool MeshInstance::mirrored() const { return glm::determinant(glm::mat3(world)) 
 Bounds Scene::bounds() const {
   Bounds b;
   for (const auto& instance : instances)
-    for (const auto& primitive : meshes[instance.mesh].primitives) b.add(primitive.bounds.transformed(instance.world));
+    for (const auto& primitive : meshes[instance.mesh].primitives)
+      b.add(primitive.bounds.transformed(instance.world));
   return b;
 }
 
@@ -26,7 +27,8 @@ const Material& Scene::material(int index) const {
     m.name = "(default)";
     return m;
   }();
-  return index >= 0 && index < static_cast<int>(materials.size()) ? materials[index] : defaultMaterial;
+  return index >= 0 && index < static_cast<int>(materials.size()) ? materials[index]
+                                                                  : defaultMaterial;
 }
 
 }  // namespace illum

@@ -53,7 +53,8 @@ struct TextureImage {
 
 struct Scene {
   std::string source;  // the file it came from, for messages
-  std::vector<std::filesystem::path> inputs;  // every file it read (canonical): an output never replaces one
+  std::vector<std::filesystem::path>
+      inputs;  // every file it read (canonical): an output never replaces one
   std::vector<Mesh> meshes;
   std::vector<MeshInstance> instances;
   std::vector<Material> materials;
@@ -65,7 +66,8 @@ struct Scene {
   Animation animation;
   std::vector<LightGenerator> generators;  // a scene file's; their lights follow the fixed ones
   std::size_t fixedLights = 0;             // lights before the generated ones
-  std::optional<std::string> defaultPath, defaultModel;  // a scene file's preferred --path and --model
+  std::optional<std::string> defaultPath,
+      defaultModel;  // a scene file's preferred --path and --model
 
   Bounds bounds() const;
   std::size_t triangleCount() const;

@@ -21,7 +21,8 @@ glm::mat4 transformOf(const JsonObject& o) {
   const glm::vec3 position = o.vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f));
   const glm::vec3 degrees = o.vec3("rotation", -3600.0f, 3600.0f).value_or(glm::vec3(0.0f));
   const glm::vec3 scale = o.scalarOrVec3("scale", -1e6f, 1e6f).value_or(glm::vec3(1.0f));
-  if (glm::any(glm::lessThan(glm::abs(scale), glm::vec3(1e-6f)))) o.fail("scale", "must not be zero (nor under 1e-6 in size)");
+  if (glm::any(glm::lessThan(glm::abs(scale), glm::vec3(1e-6f))))
+    o.fail("scale", "must not be zero (nor under 1e-6 in size)");
   // Rotations in degrees about x, then y, then z.
   glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
   m = glm::rotate(m, glm::radians(degrees.z), glm::vec3(0, 0, 1));
@@ -40,23 +41,26 @@ Material materialOf(const JsonObject& o, const std::string& name) {
   m.emissive = o.vec3("emissive", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   m.metallic = static_cast<float>(o.number("metallic", 0.0, 1.0).value_or(0.0));
   m.roughness = static_cast<float>(o.number("roughness", 0.0, 1.0).value_or(0.5));
-  if (auto s = o.number("shininess", -1e9, 1e9)) m.shininess = static_cast<float>(*s);  // clamped when used
-  if (auto model = o.string("model", {"phong", "blinn-phong", "toon"})) m.model = parseShadingModel(*model);
+  if (auto s = o.number("shininess", -1e9, 1e9))
+    m.shininess = static_cast<float>(*s);  // clamped when used
+  if (auto model = o.string("model", {"phong", "blinn-phong", "toon"}))
+    m.model = parseShadingModel(*model);
   m.toonBands = o.integer("toonBands", 1, 256).value_or(4);
   m.doubleSided = o.boolean("doubleSided").value_or(false);
   o.finish();
   return m;
 }
 
-// A glTF file's meshes, materials and textures, appended to the scene once however often it is placed;
-// what each placement adds: instances of those meshes and copies of its lights.
+// A glTF file's meshes, materials and textures, appended to the scene once however often it is
+// placed; what each placement adds: instances of those meshes and copies of its lights.
 struct GltfPart {
   std::vector<MeshInstance> instances;
   std::vector<Light> lights;
 };
 
 GltfPart append(Scene& into, Scene part) {
-  const int meshes = static_cast<int>(into.meshes.size()), materials = static_cast<int>(into.materials.size()),
+  const int meshes = static_cast<int>(into.meshes.size()),
+            materials = static_cast<int>(into.materials.size()),
             textures = static_cast<int>(into.textures.size());
   for (auto& m : part.materials) {
     if (m.baseColorTexture >= 0) m.baseColorTexture += textures;
@@ -74,10 +78,14 @@ GltfPart append(Scene& into, Scene part) {
 void place(Scene& into, const GltfPart& part, const glm::mat4& transform) {
   for (const auto& i : part.instances) into.instances.push_back({i.mesh, transform * i.world});
   for (Light light : part.lights) {
-    std::visit([&](auto& l) {
-      if constexpr (requires { l.position; }) l.position = glm::vec3(transform * glm::vec4(l.position, 1.0f));
-      if constexpr (requires { l.direction; }) l.direction = glm::normalize(glm::vec3(transform * glm::vec4(l.direction, 0.0f)));
-    }, light.kind);
+    std::visit(
+        [&](auto& l) {
+          if constexpr (requires { l.position; })
+            l.position = glm::vec3(transform * glm::vec4(l.position, 1.0f));
+          if constexpr (requires { l.direction; })
+            l.direction = glm::normalize(glm::vec3(transform * glm::vec4(l.direction, 0.0f)));
+        },
+        light.kind);
     into.lights.push_back(std::move(light));
   }
 }
@@ -85,14 +93,18 @@ void place(Scene& into, const GltfPart& part, const glm::mat4& transform) {
 // What one scene file's load shares: its budget and inputs, and each glTF file it has loaded.
 struct SceneFileLoad {
   SceneLoad load;
-  std::filesystem::path dir;                         // canonical
+  std::filesystem::path dir;                        // canonical
   std::map<std::filesystem::path, GltfPart> gltfs;  // by canonical path
 };
 
-const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file, SceneFileLoad& state) {
+const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file,
+                         SceneFileLoad& state) {
   const std::filesystem::path path = canonicalPath(state.dir / file);
   if (state.load.options.confine && !isInside(path, state.dir))
-    o.fail("gltf", "'" + file + "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
+    o.fail(
+        "gltf",
+        "'" + file +
+            "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
   if (auto it = state.gltfs.find(path); it != state.gltfs.end()) return it->second;
   try {
     return state.gltfs[path] = append(scene, loadGltf(state.dir / file, state.load));
@@ -101,32 +113,38 @@ const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& f
   }
 }
 
-void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials, SceneFileLoad& state) {
+void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, int>& materials,
+               SceneFileLoad& state) {
   // A shape's material: a name from "materials", or written inline.
-  if (o.has("gltf") && o.has("material")) o.fail("material", "applies to shapes; a glTF file brings its own");
+  if (o.has("gltf") && o.has("material"))
+    o.fail("material", "applies to shapes; a glTF file brings its own");
   int material = -1;
   if (o.isObject("material")) {
     material = static_cast<int>(scene.materials.size());
     scene.materials.push_back(materialOf(*o.object("material"), o.path() + ".material"));
   } else if (auto name = o.string("material")) {
     const auto it = materials.find(*name);
-    if (it == materials.end()) o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
+    if (it == materials.end())
+      o.fail("material", "no material named \"" + *name + "\" in \"materials\"");
     material = it->second;
   }
   const std::string at = o.file() + ": " + o.path();
   glm::mat4 transform = transformOf(o);
-  // `repeat`: a grid of copies, count [x, y, z] with spacing [x, y, z], centred on the object's position.
+  // `repeat`: a grid of copies, count [x, y, z] with spacing [x, y, z], centred on the object's
+  // position.
   glm::ivec3 count(1);
   glm::vec3 spacing(0.0f);
   if (auto r = o.object("repeat")) {
     const glm::vec3 c = r->scalarOrVec3("count", 1.0f, 1000.0f).value_or(glm::vec3(1.0f));
-    if (glm::any(glm::notEqual(c, glm::floor(c)))) r->fail("count", "expected whole numbers of copies");
+    if (glm::any(glm::notEqual(c, glm::floor(c))))
+      r->fail("count", "expected whole numbers of copies");
     count = glm::ivec3(c);
     spacing = r->vec3("spacing", -kBig, kBig).value_or(glm::vec3(1.0f));
     r->finish();
     if (count.x * count.y * count.z > 100000) o.fail("repeat", "more than 100000 copies");
   }
-  // A shape is one mesh; a glTF file's meshes are loaded once per file. Either is instanced per copy.
+  // A shape is one mesh; a glTF file's meshes are loaded once per file. Either is instanced per
+  // copy.
   GltfPart shape;
   const GltfPart* part = &shape;
   if (auto file = o.string("gltf")) {
@@ -137,17 +155,25 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
     const int rings = o.integer("rings", 2, 1024).value_or(32);
     const int divisions = o.integer("divisions", 1, 1024).value_or(1);
     const std::uint64_t r = rings, d = divisions;
-    state.load.budget.vertices(*kind == "sphere" ? (r + 1) * (2 * r + 1) : *kind == "plane" ? (d + 1) * (d + 1) : 24, at + " vertices");
-    state.load.budget.triangles(*kind == "sphere" ? 4 * r * r : *kind == "plane" ? 2 * d * d : 12, at + " triangles");
-    Primitive p = *kind == "sphere" ? makeSphere(rings, 2 * rings, material)
-                  : *kind == "plane" ? makePlane(divisions, material) : makeBox(material);
+    state.load.budget.vertices(*kind == "sphere"  ? (r + 1) * (2 * r + 1)
+                               : *kind == "plane" ? (d + 1) * (d + 1)
+                                                  : 24,
+                               at + " vertices");
+    state.load.budget.triangles(*kind == "sphere"  ? 4 * r * r
+                                : *kind == "plane" ? 2 * d * d
+                                                   : 12,
+                                at + " triangles");
+    Primitive p = *kind == "sphere"  ? makeSphere(rings, 2 * rings, material)
+                  : *kind == "plane" ? makePlane(divisions, material)
+                                     : makeBox(material);
     shape.instances.push_back({static_cast<int>(scene.meshes.size()), glm::mat4(1.0f)});
     scene.meshes.push_back({*kind, {std::move(p)}});
   }
   o.finish();
   std::uint64_t instances = scene.instances.size(), lights = scene.lights.size();
   const auto copies = static_cast<std::uint64_t>(count.x) * count.y * count.z;
-  SceneBudget::charge(instances, copies * part->instances.size(), limits::kInstances, at + " mesh instances");
+  SceneBudget::charge(instances, copies * part->instances.size(), limits::kInstances,
+                      at + " mesh instances");
   SceneBudget::charge(lights, copies * part->lights.size(), limits::kLights, at + " lights");
   for (int x = 0; x < count.x; ++x)
     for (int y = 0; y < count.y; ++y)
@@ -167,7 +193,8 @@ Light lightOf(const JsonObject& o) {
   base.position = o.vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f));
   glm::vec3 direction = o.vec3("direction", -1e6f, 1e6f).value_or(glm::vec3(0.0f, -1.0f, 0.0f));
   if (auto target = o.vec3("target", -kBig, kBig)) direction = *target - base.position;
-  if (glm::length(direction) < 1e-9f) o.fail("direction", "must not be zero (or equal to the position)");
+  if (glm::length(direction) < 1e-9f)
+    o.fail("direction", "must not be zero (or equal to the position)");
   direction = glm::normalize(direction);
   Light light{o.string("name").value_or(*type), PointLight{}};
   if (*type == "point") {
@@ -196,7 +223,8 @@ LightGenerator generatorOf(const JsonObject& o) {
   LightGenerator g;
   g.grid = *o.string("generate", {"grid", "random"}) == "grid";
   g.count = o.integer("count", 1, 1 << 20).value_or(16);
-  g.type = o.string("type", {"point", "spot"}).value_or("point") == "spot" ? LIGHT_SPOT : LIGHT_POINT;
+  g.type =
+      o.string("type", {"point", "spot"}).value_or("point") == "spot" ? LIGHT_SPOT : LIGHT_POINT;
   g.seed = static_cast<unsigned>(o.integer("seed", 0, 1 << 30).value_or(1));
   g.min = o.vec3("min", -kBig, kBig).value_or(glm::vec3(-1.0f));
   g.max = o.vec3("max", -kBig, kBig).value_or(glm::vec3(1.0f));
@@ -219,7 +247,8 @@ LightGenerator generatorOf(const JsonObject& o) {
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.filename().string();
-  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file, options) : loadGltf(file, options);
+  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file, options)
+                                                                    : loadGltf(file, options);
 }
 
 Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& options) {
@@ -244,10 +273,13 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   scene.inputs = std::move(state.load.inputs);
   const auto lights = root.objects("lights");
   if (lights.size() > limits::kLights)
-    root.fail("lights", std::to_string(lights.size()) + " lights, over the limit of " + std::to_string(limits::kLights));
+    root.fail("lights", std::to_string(lights.size()) + " lights, over the limit of " +
+                            std::to_string(limits::kLights));
   for (const auto& l : lights)
-    if (l.has("generate")) scene.generators.push_back(generatorOf(l));
-    else scene.lights.push_back(lightOf(l));
+    if (l.has("generate"))
+      scene.generators.push_back(generatorOf(l));
+    else
+      scene.lights.push_back(lightOf(l));
   if (auto s = root.object("sun")) {
     Sun sun;
     sun.period = static_cast<float>(s->number("period", 0.01, 1e7).value_or(24.0));
@@ -259,7 +291,8 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
     if (glm::length(sun.sunrise) < 1e-3f) s->fail("sunrise", "must not be zero");
     sun.axis = glm::normalize(sun.axis);
     sun.sunrise = glm::normalize(sun.sunrise);
-    if (std::abs(glm::dot(sun.axis, sun.sunrise)) > 0.999f) s->fail("sunrise", "must not be parallel to the axis");
+    if (std::abs(glm::dot(sun.axis, sun.sunrise)) > 0.999f)
+      s->fail("sunrise", "must not be parallel to the axis");
     if (auto a = s->vec3("dayAmbient", 0.0f, 1e3f)) sun.dayAmbient = *a;
     if (auto a = s->vec3("nightAmbient", 0.0f, 1e3f)) sun.nightAmbient = *a;
     s->finish();
@@ -283,12 +316,15 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
     camera.world = glm::inverse(glm::lookAt(eye, target, up));
     camera.yfov = static_cast<float>(c->number("yfov", 0.01, 3.1).value_or(0.8));
     camera.znear = static_cast<float>(c->number("znear", 1e-6, 1e6).value_or(0.1));
-    if (auto far = c->number("zfar", camera.znear * 1.0001, 1e12)) camera.zfar = static_cast<float>(*far);
+    if (auto far = c->number("zfar", camera.znear * 1.0001, 1e12))
+      camera.zfar = static_cast<float>(*far);
     c->finish();
     scene.camera = camera;
   }
-  if (auto t = root.number("time", -1e9, 1e9)) animate(scene, static_cast<float>(*t));
-  else animate(scene, 0.0f);
+  if (auto t = root.number("time", -1e9, 1e9))
+    animate(scene, static_cast<float>(*t));
+  else
+    animate(scene, 0.0f);
   root.finish();
   checkSceneCost(scene);
   return scene;
@@ -296,9 +332,13 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
 
 void regenerateLights(Scene& scene, float countScale) {
   std::uint64_t total = scene.fixedLights;
-  for (const auto& g : scene.generators) SceneBudget::charge(total, g.lightCount(countScale), limits::kLights, scene.source + ": generated lights");
+  for (const auto& g : scene.generators)
+    SceneBudget::charge(total, g.lightCount(countScale), limits::kLights,
+                        scene.source + ": generated lights");
   scene.lights.resize(scene.fixedLights);
-  std::erase_if(scene.animation.orbits, [&](const LightOrbit& o) { return o.light >= static_cast<int>(scene.fixedLights); });
+  std::erase_if(scene.animation.orbits, [&](const LightOrbit& o) {
+    return o.light >= static_cast<int>(scene.fixedLights);
+  });
   for (const auto& g : scene.generators) generateLights(scene, g, countScale);
 }
 

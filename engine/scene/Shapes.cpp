@@ -18,7 +18,8 @@ template <class F>
 void grid(Primitive& p, int columns, int rows, F at) {
   const auto base = static_cast<std::uint32_t>(p.vertices.size());
   for (int r = 0; r <= rows; ++r)
-    for (int c = 0; c <= columns; ++c) p.vertices.push_back(at(static_cast<float>(c) / columns, static_cast<float>(r) / rows));
+    for (int c = 0; c <= columns; ++c)
+      p.vertices.push_back(at(static_cast<float>(c) / columns, static_cast<float>(r) / rows));
   const auto stride = static_cast<std::uint32_t>(columns + 1);
   for (std::uint32_t r = 0; r < static_cast<std::uint32_t>(rows); ++r)
     for (std::uint32_t c = 0; c < static_cast<std::uint32_t>(columns); ++c) {
@@ -35,16 +36,21 @@ Primitive makeSphere(int rings, int segments, int material) {
   segments = std::max(segments, 3);
   grid(p, segments, rings, [](float u, float v) {
     const float theta = std::numbers::pi_v<float> * v, phi = 2.0f * std::numbers::pi_v<float> * u;
-    const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+    const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                      -std::sin(theta) * std::sin(phi));
     return Vertex{n, n, {u, v}};
   });
-  // Drop the zero-area triangles at the poles: cell (r, c) emitted triangles 2 (r * segments + c) and +1;
-  // in the first row the first of them joins two pole vertices, in the last row the second does.
+  // Drop the zero-area triangles at the poles: cell (r, c) emitted triangles 2 (r * segments + c)
+  // and +1; in the first row the first of them joins two pole vertices, in the last row the second
+  // does.
   std::vector<std::uint32_t> kept;
   for (std::size_t t = 0; t < p.indices.size() / 3; ++t) {
     const std::size_t row = t / 2 / static_cast<std::size_t>(segments);
-    const bool pole = (row == 0 && t % 2 == 0) || (row == static_cast<std::size_t>(rings - 1) && t % 2 == 1);
-    if (!pole) kept.insert(kept.end(), p.indices.begin() + static_cast<std::ptrdiff_t>(3 * t), p.indices.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
+    const bool pole =
+        (row == 0 && t % 2 == 0) || (row == static_cast<std::size_t>(rings - 1) && t % 2 == 1);
+    if (!pole)
+      kept.insert(kept.end(), p.indices.begin() + static_cast<std::ptrdiff_t>(3 * t),
+                  p.indices.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
   }
   p.indices = std::move(kept);
   return finish(std::move(p));
@@ -88,7 +94,9 @@ Primitive makeBox(int material) {
       u[(axis + 1) % 3] = 1.0f;
       v[(axis + 2) % 3] = 1.0f;
       if (sign > 0) std::swap(u, v);
-      grid(p, 1, 1, [&](float a, float b) { return Vertex{n + (2.0f * a - 1.0f) * u + (2.0f * b - 1.0f) * v, n, {a, b}}; });
+      grid(p, 1, 1, [&](float a, float b) {
+        return Vertex{n + (2.0f * a - 1.0f) * u + (2.0f * b - 1.0f) * v, n, {a, b}};
+      });
     }
   return finish(std::move(p));
 }

@@ -15,9 +15,12 @@ void checkDepth(const std::string& text) {
   bool inString = false, escaped = false;
   for (const char c : text) {
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
@@ -35,7 +38,8 @@ nlohmann::json parseStrictJson(const std::string& text) {
   using nlohmann::json;
   // A parsed DOM takes several times its text, and a .gltf's binary data belongs in its buffers.
   if (text.size() > limits::kJsonBytes)
-    throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(limits::kJsonBytes));
+    throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " +
+                std::to_string(limits::kJsonBytes));
   checkDepth(text);
   std::vector<std::set<std::string>> keys;  // of each open object (and an empty set per open array)
   const json::parser_callback_t noKeyTwice = [&](int, json::parse_event_t event, json& parsed) {
@@ -55,8 +59,10 @@ nlohmann::json parseStrictJson(const std::string& text) {
   try {
     return json::parse(text, noKeyTwice);
   } catch (const json::exception& e) {
-    const std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, ..."
-    throw Error("not valid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
+    const std::string what =
+        e.what();  // "[json.exception.parse_error.101] parse error at line 1, ..."
+    throw Error("not valid JSON: " +
+                what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The formulas of docs/lighting.md in double precision: the CPU reference that GL output is tested against.
-// shaders/common/lighting.glsl is the same code in GLSL; change both or neither.
+// The formulas of docs/lighting.md in double precision: the CPU reference that GL output is tested
+// against. shaders/common/lighting.glsl is the same code in GLSL; change both or neither.
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -13,9 +13,9 @@ using glm::dvec3;
 enum class Model { Phong, BlinnPhong, Toon };
 
 struct Surface {
-  dvec3 p;          // view-space position
-  dvec3 n;          // unit normal, facing the viewer's side
-  dvec3 kd, ks, ka; // rho_d, rho_s, rho_a
+  dvec3 p;           // view-space position
+  dvec3 n;           // unit normal, facing the viewer's side
+  dvec3 kd, ks, ka;  // rho_d, rho_s, rho_a
   dvec3 emissive{0.0};
   double shininess = 1.0;  // already clamped to [1, 10000]
   Model model = Model::Phong;
@@ -23,13 +23,16 @@ struct Surface {
   bool toonSpecular = true;
 };
 
-// The light as it reaches p: unit direction toward it and its colour there (Lk = colour·I·att·spot).
+// The light as it reaches p: unit direction toward it and its colour there (Lk =
+// colour·I·att·spot).
 struct Incident {
   dvec3 l;
   dvec3 radiance;
 };
 
-inline dvec3 safeNormalize(const dvec3& x) { return x / std::sqrt(std::max(glm::dot(x, x), 1e-12)); }
+inline dvec3 safeNormalize(const dvec3& x) {
+  return x / std::sqrt(std::max(glm::dot(x, x), 1e-12));
+}
 
 inline double attenuation(double d, double range) {
   const double q = std::pow(d / range, 4.0);
@@ -41,17 +44,23 @@ inline double spotFactor(double cd, double scale, double offset, double exponent
   return t * t * (exponent > 0.0 ? std::pow(std::max(cd, 0.0), exponent) : 1.0);
 }
 
-inline double coneScale(double inner, double outer) { return 1.0 / std::max(1e-3, std::cos(inner) - std::cos(outer)); }
-inline double coneOffset(double inner, double outer) { return -std::cos(outer) * coneScale(inner, outer); }
+inline double coneScale(double inner, double outer) {
+  return 1.0 / std::max(1e-3, std::cos(inner) - std::cos(outer));
+}
+inline double coneOffset(double inner, double outer) {
+  return -std::cos(outer) * coneScale(inner, outer);
+}
 
-inline Incident pointLight(const dvec3& p, const dvec3& lightPos, const dvec3& radiance, double range) {
+inline Incident pointLight(const dvec3& p, const dvec3& lightPos, const dvec3& radiance,
+                           double range) {
   const dvec3 toLight = lightPos - p;
   const double d = glm::length(toLight);
   return {safeNormalize(toLight), radiance * attenuation(d, range)};
 }
 
-inline Incident spotLight(const dvec3& p, const dvec3& lightPos, const dvec3& spotDir, const dvec3& radiance,
-                          double range, double inner, double outer, double exponent) {
+inline Incident spotLight(const dvec3& p, const dvec3& lightPos, const dvec3& spotDir,
+                          const dvec3& radiance, double range, double inner, double outer,
+                          double exponent) {
   Incident in = pointLight(p, lightPos, radiance, range);
   const double cd = glm::dot(spotDir, -in.l);
   in.radiance *= spotFactor(cd, coneScale(inner, outer), coneOffset(inner, outer), exponent);
@@ -67,7 +76,8 @@ struct Terms {
   dvec3 specular{0.0};
 };
 
-// One light's diffuse and specular contribution (already multiplied by Lk and the material colours).
+// One light's diffuse and specular contribution (already multiplied by Lk and the material
+// colours).
 inline Terms shade(const Surface& s, const Incident& in) {
   const dvec3 e = safeNormalize(-s.p);
   const double ndotl = glm::dot(s.n, in.l);
@@ -84,7 +94,8 @@ inline Terms shade(const Surface& s, const Incident& in) {
     case Model::BlinnPhong: spec = std::pow(std::max(glm::dot(s.n, h), 0.0), s.shininess); break;
     case Model::Toon:
       k = std::ceil(k * s.toonBands) / s.toonBands;
-      spec = s.toonSpecular && std::pow(std::max(glm::dot(s.n, h), 0.0), s.shininess) >= 0.5 ? 1.0 : 0.0;
+      spec = s.toonSpecular && std::pow(std::max(glm::dot(s.n, h), 0.0), s.shininess) >= 0.5 ? 1.0
+                                                                                             : 0.0;
       break;
   }
   return {in.radiance * s.kd * k, in.radiance * s.ks * spec};

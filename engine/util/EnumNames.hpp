@@ -1,5 +1,6 @@
 #pragma once
-// Command-line names of enums: a {name, value} table, parsed with a usage error that lists the names.
+// Command-line names of enums: a {name, value} table, parsed with a usage error that lists the
+// names.
 #include "util/Errors.hpp"
 
 #include <array>

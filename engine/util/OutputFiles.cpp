@@ -3,11 +3,11 @@
 #include "util/Errors.hpp"
 #include "util/Paths.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace illum {
 
@@ -20,8 +20,6 @@ namespace {
 }
 
 constexpr std::size_t kLongestName = 255;  // NAME_MAX of Linux file systems
-
-
 
 }  // namespace
 
@@ -37,18 +35,24 @@ void OutputFiles::discard() {
 void OutputFiles::check(const fs::path& target) const {
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   struct stat s {};
-  if (::stat(folder.c_str(), &s) != 0 || !S_ISDIR(s.st_mode)) refuse(target, "no such folder '" + folder.string() + "'");
-  if (target.filename().native().size() > kLongestName) refuse(target, "its name is longer than 255 bytes");
+  if (::stat(folder.c_str(), &s) != 0 || !S_ISDIR(s.st_mode))
+    refuse(target, "no such folder '" + folder.string() + "'");
+  if (target.filename().native().size() > kLongestName)
+    refuse(target, "its name is longer than 255 bytes");
   if (::lstat(target.c_str(), &s) != 0) return;  // a new file
-  if (S_ISLNK(s.st_mode)) refuse(target, "it is a symbolic link (illum does not write through links)");
+  if (S_ISLNK(s.st_mode))
+    refuse(target, "it is a symbolic link (illum does not write through links)");
   if (S_ISDIR(s.st_mode)) refuse(target, "it is a directory");
   if (!S_ISREG(s.st_mode)) refuse(target, "it is not a regular file");
   for (const auto& input : inputs_) {
     std::error_code ec;
-    if (fs::equivalent(target, input, ec)) refuse(target, "it is one of the scene's inputs ('" + input.string() + "')");
+    if (fs::equivalent(target, input, ec))
+      refuse(target, "it is one of the scene's inputs ('" + input.string() + "')");
   }
-  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for everyone.
-  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0) refuse(target, "permission denied (the file is read-only)");
+  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for
+  // everyone.
+  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0)
+    refuse(target, "permission denied (the file is read-only)");
 }
 
 void OutputFiles::plan(const fs::path& target) {

@@ -3,11 +3,12 @@
 
 namespace illum {
 
-// `file` absolute, with symbolic links and dot segments resolved as far as it exists (the rest lexically,
-// as RFC 3986 removes dot segments).
+// `file` absolute, with symbolic links and dot segments resolved as far as it exists (the rest
+// lexically, as RFC 3986 removes dot segments).
 inline std::filesystem::path canonicalPath(const std::filesystem::path& file) {
   std::error_code ec;
-  const std::filesystem::path c = std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
+  const std::filesystem::path c =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
   return ec ? file.lexically_normal() : c;
 }
 

@@ -4,16 +4,18 @@
 
 namespace illum {
 
-// `text` with control characters (a NUL, an escape sequence, a newline) written as \xNN: names from a
-// file or the command line reach the terminal as data, and a NUL cannot cut a message short.
+// `text` with control characters (a NUL, an escape sequence, a newline) written as \xNN: names from
+// a file or the command line reach the terminal as data, and a NUL cannot cut a message short.
 inline std::string printable(std::string_view text) {
   static const char* hex = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
-    else out += c;
+    if (u < 0x20 || u == 0x7f)
+      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    else
+      out += c;
   }
   return out;
 }

@@ -1,5 +1,5 @@
-// One definition of the data the lighting shaders read, compiled as C++ (engine) and as GLSL (shaders).
-// Only vec4/mat4/ivec4 members: std140 and std430 then lay them out exactly as C++ does.
+// One definition of the data the lighting shaders read, compiled as C++ (engine) and as GLSL
+// (shaders). Only vec4/mat4/ivec4 members: std140 and std430 then lay them out exactly as C++ does.
 #ifdef __cplusplus
 #pragma once
 #include <glm/mat4x4.hpp>
@@ -23,16 +23,16 @@ struct GpuLight {
   vec4 positionRange;  // xyz: position; w: range (attenuation window and light-volume radius)
   vec4 directionType;  // xyz: unit direction the light shines along; w: LIGHT_* type
   vec4 radiance;       // rgb: colour x intensity
-  vec4 spot;           // x: cone scale, y: cone offset, z: exponent, w: tan(outer) for the cone volume
+  vec4 spot;  // x: cone scale, y: cone offset, z: exponent, w: tan(outer) for the cone volume
 };
 
 // Per-frame constants (uniform buffer, std140).
 struct FrameData {
   mat4 projection;
   mat4 inverseProjection;  // rebuilds view-space positions from depth
-  vec4 ambient;      // rgb: scene ambient La
-  vec4 terms;        // weights of emissive, ambient, diffuse, specular (debug views isolate one)
-  ivec4 options;     // x: shading-model override (-1: per material), y: toon specular on
+  vec4 ambient;            // rgb: scene ambient La
+  vec4 terms;     // weights of emissive, ambient, diffuse, specular (debug views isolate one)
+  ivec4 options;  // x: shading-model override (-1: per material), y: toon specular on
 };
 
 #ifdef __cplusplus

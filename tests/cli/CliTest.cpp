@@ -1,5 +1,5 @@
-// The `illum` program as a user runs it: exit codes (0 ok, 1 error, 2 usage), messages that name the
-// problem, outputs that exist only on success, and both headless contexts.
+// The `illum` program as a user runs it: exit codes (0 ok, 1 error, 2 usage), messages that name
+// the problem, outputs that exist only on success, and both headless contexts.
 #include "image/Image.hpp"
 #include "support/Cli.hpp"
 #include "support/Hostile.hpp"
@@ -7,14 +7,14 @@
 #include "support/Models.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <numeric>
 #include <fstream>
-#include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 namespace illum::test {
 namespace {
@@ -41,12 +41,15 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --ambient 1,2", "R,G,B"},
       {"render BOX -o x.png --context vulkan", "--context"},
       {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
-      {"render BOX -o x.png --lighting clustered", "--lighting must be auto|volumes|fullscreen|tiled"},
+      {"render BOX -o x.png --lighting clustered",
+       "--lighting must be auto|volumes|fullscreen|tiled"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
       {"render BOX -o x.png --size 32768x32768", "largest texture"},
-      {"render BOX -o x.png --size 100000x100000", "--size width expects a whole number in [1, 65536]"},
-      {"render BOX -o x.png --size 0x0", "--size width expects a whole number in [1, 65536], got '0'"},
+      {"render BOX -o x.png --size 100000x100000",
+       "--size width expects a whole number in [1, 65536]"},
+      {"render BOX -o x.png --size 0x0",
+       "--size width expects a whole number in [1, 65536], got '0'"},
       {"info", "one SCENE"},
       {"info BOX --bogus", "unknown option"},
   };
@@ -75,27 +78,32 @@ TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
   EXPECT_NE(r.output.find("/nonexistent/dir/out.png"), std::string::npos) << r.output;
 }
 
-// Every generated bad file (HostileInputTest) through the program: exit 1, the file named, no image.
+// Every generated bad file (HostileInputTest) through the program: exit 1, the file named, no
+// image.
 TEST(CliTest, GeneratedBadFilesExitOneAndWriteNothing) {
   for (const HostileCase& c : hostileGltfCases()) {
     const auto png = out("hostile.png");
-    const Outcome r = illum("render " + quote(c.file.string()) + " -o " + png.string() + " --size 16x16");
+    const Outcome r =
+        illum("render " + quote(c.file.string()) + " -o " + png.string() + " --size 16x16");
     EXPECT_EQ(r.status, 1) << c.name << "\n" << r.output;
-    EXPECT_NE(r.output.find(c.file.filename().string()), std::string::npos) << c.name << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.file.filename().string()), std::string::npos) << c.name << "\n"
+                                                                            << r.output;
     EXPECT_FALSE(std::filesystem::exists(png)) << c.name;
   }
 }
 
-// Render targets the GL cannot allocate (here under a 6 GB address-space limit: 16384x16384 needs 14 GiB)
-// are an error that names the size, not a crash.
+// Render targets the GL cannot allocate (here under a 6 GB address-space limit: 16384x16384 needs
+// 14 GiB) are an error that names the size, not a crash.
 TEST(CliTest, TargetsTooLargeForMemoryAreAnError) {
 #ifdef __SANITIZE_ADDRESS__
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit leaves";
 #endif
   const auto png = out("huge.png");
-  const Outcome r = run("ulimit -v 6000000; " + std::string(ILLUM_BINARY) + " 2>&1 render " + kBox + " -o " + png.string() + " --size 16384x16384");
+  const Outcome r = run("ulimit -v 6000000; " + std::string(ILLUM_BINARY) + " 2>&1 render " + kBox +
+                        " -o " + png.string() + " --size 16384x16384");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("cannot make the 16384x16384 frame resources"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot make the 16384x16384 frame resources"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(std::filesystem::exists(png));
 }
 
@@ -108,14 +116,20 @@ TEST(CliTest, RendersPngOfTheRequestedSize) {
   EXPECT_EQ(image.height, 64);
   EXPECT_GT(*std::max_element(image.rgb.begin(), image.rgb.end()), 150);
   for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
-    EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos) << entry.path();  // no temporary file left
+    EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos)
+        << entry.path();  // no temporary file left
 }
 
 TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {
   const auto exr = out("sample.exr"), dim = out("dim.png"), bright = out("bright.png");
-  ASSERT_EQ(illum("render " + kSample + " -o " + exr.string() + " --size 48x32 --exposure 4").status, 0);
-  ASSERT_EQ(illum("render " + kSample + " -o " + dim.string() + " --size 48x32 --exposure 0.25").status, 0);
-  ASSERT_EQ(illum("render " + kSample + " -o " + bright.string() + " --size 48x32 --exposure 4").status, 0);
+  ASSERT_EQ(
+      illum("render " + kSample + " -o " + exr.string() + " --size 48x32 --exposure 4").status, 0);
+  ASSERT_EQ(
+      illum("render " + kSample + " -o " + dim.string() + " --size 48x32 --exposure 0.25").status,
+      0);
+  ASSERT_EQ(
+      illum("render " + kSample + " -o " + bright.string() + " --size 48x32 --exposure 4").status,
+      0);
   auto in = OIIO::ImageInput::open(exr.string());
   ASSERT_TRUE(in);
   std::vector<float> pixels(48 * 32 * in->spec().nchannels);
@@ -123,20 +137,24 @@ TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {
   const float peak = *std::max_element(pixels.begin(), pixels.end());
   EXPECT_GT(peak, 1.0f);  // HDR: not clamped to the 8-bit range
   for (float v : pixels) ASSERT_TRUE(std::isfinite(v));
-  // Exposure changes the PNG but not the EXR: the linear value at the centre, through the sRGB curve
-  // at exposure 0.25, is what the dim PNG holds.
+  // Exposure changes the PNG but not the EXR: the linear value at the centre, through the sRGB
+  // curve at exposure 0.25, is what the dim PNG holds.
   const LdrImage d = readPng(dim);
   const int c = (16 * 48 + 24);
   const float linear = std::min(1.0f, 0.25f * pixels[c * in->spec().nchannels]);
-  const float srgb = linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  const float srgb =
+      linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
   EXPECT_NEAR(d.rgb[c * 3], 255.0f * srgb, 1.5f);
   EXPECT_GT(readPng(bright).rgb[c * 3], d.rgb[c * 3]);
 }
 
 TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
   const auto a = out("osmesa.png"), b = out("egl.png");
-  ASSERT_EQ(illum("render " + kSample + " -o " + a.string() + " --size 96x64 --context osmesa").status, 0);
-  const Outcome r = run(kDriverLeaksIgnored + ILLUM_BINARY + " 2>&1 render " + kSample + " -o " + b.string() + " --size 96x64 --context egl");
+  ASSERT_EQ(
+      illum("render " + kSample + " -o " + a.string() + " --size 96x64 --context osmesa").status,
+      0);
+  const Outcome r = run(kDriverLeaksIgnored + ILLUM_BINARY + " 2>&1 render " + kSample + " -o " +
+                        b.string() + " --size 96x64 --context egl");
   ASSERT_EQ(r.status, 0) << r.output;
   const Difference d = compare(readPng(a), readPng(b), 1);
   EXPECT_LE(d.fractionOver, 0.001) << "max " << d.maxAbs;
@@ -145,7 +163,8 @@ TEST(CliTest, EglAndOsmesaRenderTheSameImage) {
 TEST(CliTest, ReportWritesEveryImageItLists) {
   const auto dir = std::filesystem::path(ILLUM_TEST_OUTPUT) / "report";
   std::filesystem::remove_all(dir);
-  const Outcome r = illum("report " + dir.string() + " --samples " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples"));
+  const Outcome r = illum("report " + dir.string() + " --samples " +
+                          quote(std::string(ILLUM_SOURCE_DIR) + "/samples"));
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(dir / "report.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -157,19 +176,23 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
     ++images;
   }
   EXPECT_GE(images, 30u);
-  for (const char* section : {"## 1.", "## 2.", "## 3.", "## 4.", "## 5.", "## 6.", "normal matrix"})
+  for (const char* section :
+       {"## 1.", "## 2.", "## 3.", "## 4.", "## 5.", "## 6.", "normal matrix"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
   EXPECT_EQ(md.find("nan"), std::string::npos);
   EXPECT_EQ(illum("report " + dir.string() + " --samples /nonexistent").status, 1);
 }
 
-// The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static scene and
-// for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa builds), which round a
-// channel at most one 8-bit level apart (measured: max 1, on both scenes).
+// The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static
+// scene and for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa
+// builds), which round a channel at most one 8-bit level apart (measured: max 1, on both scenes).
 TEST(CliTest, ViewerShowsWhatRenderWrites) {
-  for (const std::string& args : {quote(sample("tp3.scene.json").string()), quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
+  for (const std::string& args :
+       {quote(sample("tp3.scene.json").string()),
+        quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
     const auto shot = out("view.png"), rendered = out("render.png");
-    const Outcome v = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
+    const Outcome v = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " +
+                          std::string(ILLUM_BINARY) + " view " + args +
                           " --size 160x120 --frames 3 --screenshot " + shot.string() + " 2>&1");
     ASSERT_EQ(v.status, 0) << v.output;
     ASSERT_EQ(illum("render " + args + " --size 160x120 -o " + rendered.string()).status, 0);
@@ -180,28 +203,33 @@ TEST(CliTest, ViewerShowsWhatRenderWrites) {
     EXPECT_LE(d.maxAbs, 1.0) << args << ": max " << d.maxAbs << "; " << writeDiff(a, b, "viewer");
     EXPECT_GT(*std::max_element(a.rgb.begin(), a.rgb.end()), 100);
   }
-  EXPECT_EQ(illum("view " + kSample + " --screenshot x.png").status, 2);  // a screenshot needs --frames
+  EXPECT_EQ(illum("view " + kSample + " --screenshot x.png").status,
+            2);  // a screenshot needs --frames
 }
 
 TEST(CliTest, RenderWritesATimedSequence) {
   const auto first = out("day_0000.png"), last = out("day_0003.png");
-  const Outcome r = illum("render " + quote(sample("sun.scene.json").string()) + " -o " + out("day.png").string() +
-                          " --size 48x32 --frames 4 --fps 0.2 --time 2");
+  const Outcome r = illum("render " + quote(sample("sun.scene.json").string()) + " -o " +
+                          out("day.png").string() + " --size 48x32 --frames 4 --fps 0.2 --time 2");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(first));
   EXPECT_TRUE(std::filesystem::exists(last));
   // 2 s (morning) and 17 s (night, period 20): the night frame is darker.
-  auto mean = [](const LdrImage& i) { return std::accumulate(i.rgb.begin(), i.rgb.end(), 0.0) / i.rgb.size(); };
+  auto mean = [](const LdrImage& i) {
+    return std::accumulate(i.rgb.begin(), i.rgb.end(), 0.0) / i.rgb.size();
+  };
   EXPECT_GT(mean(readPng(first)), 2.0 * mean(readPng(last)));
   EXPECT_EQ(illum("render " + kBox + " -o x.png --frames 0").status, 2);
 }
 
-// A tiny sweep writes the documented schema; the reference configuration measured against itself has no
-// error; the techniques' pixel-light pairs order as their culling promises.
+// A tiny sweep writes the documented schema; the reference configuration measured against itself
+// has no error; the techniques' pixel-light pairs order as their culling promises.
 TEST(CliTest, BenchWritesItsSchema) {
   const auto json = out("bench.json"), md = out("bench.md"), plot = out("bench.png");
-  const Outcome r = illum("bench " + kSample + " --json " + json.string() + " --md " + md.string() + " --plot " + plot.string() +
-                          " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096 --hdrs rgba16f");
+  const Outcome r = illum(
+      "bench " + kSample + " --json " + json.string() + " --md " + md.string() + " --plot " +
+      plot.string() +
+      " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096 --hdrs rgba16f");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);
@@ -211,7 +239,8 @@ TEST(CliTest, BenchWritesItsSchema) {
   ASSERT_EQ(j["results"].size(), 2u * 7u * 2u);  // light counts x techniques x cutoffs
   std::map<std::string, double> pairs;
   for (const auto& e : j["results"]) {
-    for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms", "passes_ms", "target_bytes", "error"})
+    for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms",
+                            "passes_ms", "target_bytes", "error"})
       ASSERT_TRUE(e.contains(key)) << key;
     EXPECT_GT(e["frame_ms"]["median"].get<double>(), 0.0);
     EXPECT_LE(e["frame_ms"]["median"].get<double>(), e["frame_ms"]["max"].get<double>());
@@ -223,12 +252,15 @@ TEST(CliTest, BenchWritesItsSchema) {
     if (e["lights"] == 32 && e["cutoff"] == 1.0 / 256 && !e["pixel_light_pairs"].is_null())
       pairs[e["technique"]] = e["pixel_light_pairs"].get<double>();
   }
-  EXPECT_LT(pairs["deferred-volumes"], pairs["deferred-fullscreen"] / 4);  // volumes shade a fraction
+  EXPECT_LT(pairs["deferred-volumes"],
+            pairs["deferred-fullscreen"] / 4);  // volumes shade a fraction
   EXPECT_LT(pairs["deferred-tiled"], pairs["deferred-fullscreen"]);
   EXPECT_EQ(pairs["forward"], pairs["deferred-fullscreen"]);  // every light at every covered pixel
   EXPECT_EQ(illum("bench " + kSample + " --json x.json --techniques warp").status, 2);
   // The GPU clock path (timer queries) runs here too; llvmpipe's readings are low but present.
-  const Outcome t = illum("bench " + kSample + " --json " + json.string() + " --techniques deferred-tiled --lights 4 --sizes 32x32 --frames 1 --clock timer");
+  const Outcome t =
+      illum("bench " + kSample + " --json " + json.string() +
+            " --techniques deferred-tiled --lights 4 --sizes 32x32 --frames 1 --clock timer");
   ASSERT_EQ(t.status, 0) << t.output;
   std::ifstream again(json);
   const auto timed = nlohmann::json::parse(again);
@@ -245,21 +277,25 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   EXPECT_EQ(j["frame"]["gbuffer"].size(), 4u);
   EXPECT_EQ(j["frame"]["fullGbufferBytesPerPixel"], 60);
   EXPECT_EQ(j["frame"]["gbufferBytesPerPixel"], 44);
-  r = illum("info " + quote(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) + " --json 2>/dev/null");
+  r = illum("info " +
+            quote(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) +
+            " --json 2>/dev/null");
   const auto lamp = nlohmann::json::parse(r.output);
   EXPECT_EQ(lamp["lights"]["point"], 5);
   EXPECT_EQ(lamp["frame"]["lightDraws"]["spheres"], 5);
   r = illum("info " + quote(sample("many_lights.scene.json").string()) + " --json");
   const auto many = nlohmann::json::parse(r.output);
   EXPECT_EQ(many["lights"]["point"], 400);
-  EXPECT_EQ(many["frame"]["graph"]["passes"][1]["name"], "TiledLightingPass");  // the default for hundreds of lights
+  EXPECT_EQ(many["frame"]["graph"]["passes"][1]["name"],
+            "TiledLightingPass");  // the default for hundreds of lights
   EXPECT_EQ(j["frame"]["graph"]["passes"][1]["name"], "LightingPass");
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
 }
 
-// The frame graph at the output size: every resource's bytes, who makes and reads it, and what is not run.
+// The frame graph at the output size: every resource's bytes, who makes and reads it, and what is
+// not run.
 TEST(CliTest, InfoPrintsTheFrameGraphWithItsBytes) {
   Outcome r = illum("info " + kBox + " --size 100x50 --json");
   ASSERT_EQ(r.status, 0) << r.output;

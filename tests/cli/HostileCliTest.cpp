@@ -1,6 +1,6 @@
-// The program as an attacker and a careless user run it: output files that must not be written (links,
-// read-only files, the scene's own inputs, directories), paths a shell must never see, work that fails
-// half way, absurd numbers, and names and files of every kind.
+// The program as an attacker and a careless user run it: output files that must not be written
+// (links, read-only files, the scene's own inputs, directories), paths a shell must never see, work
+// that fails half way, absurd numbers, and names and files of every kind.
 #include "image/Image.hpp"
 #include "support/Cli.hpp"
 #include "support/Files.hpp"
@@ -8,11 +8,11 @@
 #include "support/Models.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/stat.h>
 
 namespace illum::test {
 namespace {
@@ -21,28 +21,35 @@ namespace fs = std::filesystem;
 
 const std::string kBox = quote(testData("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
-const std::string kTinyBench = " --techniques forward --lights 2 --sizes 16x16 --frames 1 --warmup 0";
+const std::string kTinyBench =
+    " --techniques forward --lights 2 --sizes 16x16 --frames 1 --warmup 0";
 
 fs::path scratch(const std::string& name) { return freshFolder(fs::path("hostile-cli") / name); }
 
-void write(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+}
 
 // Every file under `dir`, for "nothing else was written".
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(e.path().lexically_relative(dir).string());
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    names.push_back(e.path().lexically_relative(dir).string());
   std::sort(names.begin(), names.end());
   return names;
 }
 
-bool says(const Outcome& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
+bool says(const Outcome& r, const std::string& text) {
+  return r.output.find(text) != std::string::npos;
+}
 
-// The plot script ran through std::system with the paths pasted in: a quote in a name ran a command.
+// The plot script ran through std::system with the paths pasted in: a quote in a name ran a
+// command.
 TEST(HostileCliTest, OutputPathsNeverReachAShell) {
   const auto dir = scratch("shell");
   const std::string json = "it's.json", plot = "p'; touch PWNED; echo '.png";
-  const Outcome r = run("cd " + quote(dir.string()) + " && " + ILLUM_BINARY + " 2>&1 bench " + kSample + " --json " + quote(json) +
-                        " --plot " + quote(plot) + kTinyBench);
+  const Outcome r = run("cd " + quote(dir.string()) + " && " + ILLUM_BINARY + " 2>&1 bench " +
+                        kSample + " --json " + quote(json) + " --plot " + quote(plot) + kTinyBench);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir / "PWNED"));
   EXPECT_TRUE(fs::exists(dir / json));
@@ -50,8 +57,8 @@ TEST(HostileCliTest, OutputPathsNeverReachAShell) {
   EXPECT_EQ(listing(dir), (std::vector<std::string>{json, plot}));
 }
 
-// The old temporary name (OUT.png.partial.png) was predictable and opened through a link: a link planted
-// there by another user made root overwrite the link's target.
+// The old temporary name (OUT.png.partial.png) was predictable and opened through a link: a link
+// planted there by another user made root overwrite the link's target.
 TEST(HostileCliTest, OutputsNeverFollowOrReplaceSymbolicLinks) {
   const auto dir = scratch("links");
   write(dir / "victim", "precious");
@@ -64,38 +71,44 @@ TEST(HostileCliTest, OutputsNeverFollowOrReplaceSymbolicLinks) {
   EXPECT_TRUE(says(r, "link.png': it is a symbolic link")) << r.output;
   EXPECT_EQ(contents(dir / "victim"), "precious");
   EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
-  EXPECT_EQ(listing(dir), (std::vector<std::string>{"link.png", "out.png", "out.png.partial.png", "victim"}));  // no temporary left
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"link.png", "out.png", "out.png.partial.png",
+                                                    "victim"}));  // no temporary left
 }
 
 TEST(HostileCliTest, ReadOnlyFilesAndDirectoriesAreNotReplaced) {
   const auto dir = scratch("readonly");
   write(dir / "kept.png", "mine");
-  fs::permissions(dir / "kept.png", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(dir / "kept.png",
+                  fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   Outcome r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "kept.png").string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "kept.png': permission denied (the file is read-only)")) << r.output;
   EXPECT_EQ(contents(dir / "kept.png"), "mine");
-  EXPECT_EQ(fs::status(dir / "kept.png").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  EXPECT_EQ(fs::status(dir / "kept.png").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   fs::create_directories(dir / "folder.png");
   r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "folder.png").string()));
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(says(r, "folder.png': it is a directory")) << r.output;  // was "cannot write 'dir.png': Success"
+  EXPECT_TRUE(says(r, "folder.png': it is a directory"))
+      << r.output;  // was "cannot write 'dir.png': Success"
 }
 
 // -o naming a texture of the scene replaced the texture with the render.
 TEST(HostileCliTest, AnOutputNeverReplacesOneOfTheScenesInputs) {
   const auto model = hostileBase();
   const auto texture = model.parent_path() / "CesiumLogoFlat.png";
-  fs::permissions(texture, fs::perms::owner_write, fs::perm_options::add);  // writable: only being an input protects it
+  fs::permissions(texture, fs::perms::owner_write,
+                  fs::perm_options::add);  // writable: only being an input protects it
   const std::string before = contents(texture);
-  Outcome r = illum("render " + quote(model.string()) + " --size 8x8 -o " + quote(texture.string()));
+  Outcome r =
+      illum("render " + quote(model.string()) + " --size 8x8 -o " + quote(texture.string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "CesiumLogoFlat.png': it is one of the scene's inputs")) << r.output;
   EXPECT_EQ(contents(texture), before);
   // Through a scene file, and through another spelling of the same file.
   write(model.parent_path() / "box.scene.json", R"({"objects": [{"gltf": "original.gltf"}]})");
-  r = illum("render " + quote((model.parent_path() / "box.scene.json").string()) + " --size 8x8 -o " +
-            quote((model.parent_path() / "." / "CesiumLogoFlat.png").string()));
+  r = illum("render " + quote((model.parent_path() / "box.scene.json").string()) +
+            " --size 8x8 -o " + quote((model.parent_path() / "." / "CesiumLogoFlat.png").string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "one of the scene's inputs")) << r.output;
   EXPECT_EQ(contents(texture), before);
@@ -105,21 +118,25 @@ TEST(HostileCliTest, AnOutputNeverReplacesOneOfTheScenesInputs) {
 TEST(HostileCliTest, AFailedCommandLeavesNoPartialOutput) {
   const auto dir = scratch("partial");
   fs::create_directories(dir / "seq_0002.png");  // the third frame cannot be written
-  Outcome r = illum("render " + kBox + " --size 8x8 --frames 3 -o " + quote((dir / "seq.png").string()));
+  Outcome r =
+      illum("render " + kBox + " --size 8x8 --frames 3 -o " + quote((dir / "seq.png").string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "seq_0002.png': it is a directory")) << r.output;
   EXPECT_EQ(listing(dir), std::vector<std::string>{"seq_0002.png"});
   // bench: an impossible --md or --json fails before any configuration runs, and leaves no JSON.
-  r = illum("bench " + kSample + " --json " + quote((dir / "b.json").string()) + " --md /nonexistent/x.md" + kTinyBench);
+  r = illum("bench " + kSample + " --json " + quote((dir / "b.json").string()) +
+            " --md /nonexistent/x.md" + kTinyBench);
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "cannot write '/nonexistent/x.md': no such folder")) << r.output;
-  r = illum("bench " + kSample + " --json /nonexistent/dir/b.json --lights 1,2,4,8,16,32,64,128 --frames 10000");
+  r = illum("bench " + kSample +
+            " --json /nonexistent/dir/b.json --lights 1,2,4,8,16,32,64,128 --frames 10000");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "cannot write '/nonexistent/dir/b.json': no such folder")) << r.output;
   EXPECT_EQ(listing(dir), std::vector<std::string>{"seq_0002.png"});
   // report: report.md cannot be written after 30 images were; none of them stays, nor their folder.
   fs::create_directories(dir / "report.md");
-  r = illum("report " + quote(dir.string()) + " --samples " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples"));
+  r = illum("report " + quote(dir.string()) + " --samples " +
+            quote(std::string(ILLUM_SOURCE_DIR) + "/samples"));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "report.md': it is a directory")) << r.output;
   EXPECT_EQ(listing(dir), (std::vector<std::string>{"report.md", "seq_0002.png"}));
@@ -129,7 +146,8 @@ TEST(HostileCliTest, AFailedCommandLeavesNoPartialOutput) {
 TEST(HostileCliTest, ScreenshotsAreCheckedAndExrHoldsRadiance) {
   const auto dir = scratch("screenshot");
   for (const char* name : {"shot.jpg", "shot.tif", "shot"}) {
-    const Outcome r = illum("view " + kSample + " --frames 1 --screenshot " + quote((dir / name).string()));
+    const Outcome r =
+        illum("view " + kSample + " --frames 1 --screenshot " + quote((dir / name).string()));
     EXPECT_EQ(r.status, 2) << name;
     EXPECT_TRUE(says(r, "--screenshot must name a .png or .exr file")) << r.output;
   }
@@ -137,39 +155,53 @@ TEST(HostileCliTest, ScreenshotsAreCheckedAndExrHoldsRadiance) {
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "no such folder")) << r.output;  // before any window opened
   const auto shot = dir / "shot.exr", rendered = dir / "render.exr";
-  r = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 640x480x24' " + ILLUM_BINARY + " view " + kSample +
-          " --size 32x24 --frames 2 --exposure 0.25 --screenshot " + quote(shot.string()) + " 2>&1");
+  r = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 640x480x24' " + ILLUM_BINARY + " view " +
+          kSample + " --size 32x24 --frames 2 --exposure 0.25 --screenshot " +
+          quote(shot.string()) + " 2>&1");
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_EQ(illum("render " + kSample + " --size 32x24 -o " + quote(rendered.string())).status, 0);
   auto pixels = [](const fs::path& file) {
     auto in = OIIO::ImageInput::open(file.string());
-    std::vector<float> v(static_cast<std::size_t>(in->spec().image_pixels()) * in->spec().nchannels);
+    std::vector<float> v(static_cast<std::size_t>(in->spec().image_pixels()) *
+                         in->spec().nchannels);
     in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, v.data());
     return v;
   };
   const auto a = pixels(shot), b = pixels(rendered);
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_GT(*std::max_element(a.begin(), a.end()), 1.0f);  // radiance, not 8-bit values, and not exposed
-  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a[i], b[i], 1e-2f * std::max(1.0f, b[i])) << i;
+  EXPECT_GT(*std::max_element(a.begin(), a.end()),
+            1.0f);  // radiance, not 8-bit values, and not exposed
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_NEAR(a[i], b[i], 1e-2f * std::max(1.0f, b[i])) << i;
 }
 
 // Each rendered black or ran a wrong count before: every number is parsed whole and checked against
 // the range its option states.
 TEST(HostileCliTest, NumbersOutsideTheirRangeAreUsageErrors) {
   const std::pair<std::string, std::string> cases[] = {
-      {"render BOX -o x.png --time 1e38", "--time expects a number in [-1000000000, 1000000000], got '1e38'"},
+      {"render BOX -o x.png --time 1e38",
+       "--time expects a number in [-1000000000, 1000000000], got '1e38'"},
       {"render BOX -o x.png --fps 1e-45", "--fps expects a number in [0.001, 10000], got '1e-45'"},
-      {"render BOX -o x.png --frames 1.9", "--frames expects a whole number in [1, 100000], got '1.9'"},
-      {"render BOX -o x.png --exposure 1e30", "--exposure expects a number in [0, 1000000], got '1e30'"},
-      {"render BOX -o x.png --size 160x90junk", "--size height expects a whole number in [1, 65536], got '90junk'"},
+      {"render BOX -o x.png --frames 1.9",
+       "--frames expects a whole number in [1, 100000], got '1.9'"},
+      {"render BOX -o x.png --exposure 1e30",
+       "--exposure expects a number in [0, 1000000], got '1e30'"},
+      {"render BOX -o x.png --size 160x90junk",
+       "--size height expects a whole number in [1, 65536], got '90junk'"},
       {"view BOX --frames 1.9", "--frames expects a whole number in [1, 1000000], got '1.9'"},
       {"view BOX --time 1e38", "--time expects a number in [-1000000000, 1000000000]"},
-      {"bench BOX --json x.json --lights 1e9", "--lights expects a whole number in [1, 65536], got '1e9'"},
-      {"bench BOX --json x.json --lights 16abc", "--lights expects a whole number in [1, 65536], got '16abc'"},
-      {"bench BOX --json x.json --lights 1000000000", "--lights expects a whole number in [1, 65536]"},
-      {"bench BOX --json x.json --sizes 160x90junk", "--sizes height expects a whole number in [1, 65536], got '90junk'"},
-      {"bench BOX --json x.json --frames 1.9", "--frames expects a whole number in [1, 10000], got '1.9'"},
-      {"bench BOX --json x.json --cutoffs 1/0", "--cutoffs expects a number in [1e-09, 1000000000], got '0'"},
+      {"bench BOX --json x.json --lights 1e9",
+       "--lights expects a whole number in [1, 65536], got '1e9'"},
+      {"bench BOX --json x.json --lights 16abc",
+       "--lights expects a whole number in [1, 65536], got '16abc'"},
+      {"bench BOX --json x.json --lights 1000000000",
+       "--lights expects a whole number in [1, 65536]"},
+      {"bench BOX --json x.json --sizes 160x90junk",
+       "--sizes height expects a whole number in [1, 65536], got '90junk'"},
+      {"bench BOX --json x.json --frames 1.9",
+       "--frames expects a whole number in [1, 10000], got '1.9'"},
+      {"bench BOX --json x.json --cutoffs 1/0",
+       "--cutoffs expects a number in [1e-09, 1000000000], got '0'"},
       {"bench BOX --json x.json --plot p.jpg", "--plot must name a .png file"},
   };
   for (auto [args, message] : cases) {
@@ -183,7 +215,9 @@ TEST(HostileCliTest, NumbersOutsideTheirRangeAreUsageErrors) {
 // `info` described the deferred frame whatever the scene file's "path" said.
 TEST(HostileCliTest, InfoListsThePassesOfTheScenesOwnPath) {
   const auto dir = scratch("info");
-  write(dir / "g.scene.json", R"({"path": "gouraud", "objects": [{"shape": "box"}], "lights": [{"type": "point", "position": [0, 2, 2]}]})");
+  write(
+      dir / "g.scene.json",
+      R"({"path": "gouraud", "objects": [{"shape": "box"}], "lights": [{"type": "point", "position": [0, 2, 2]}]})");
   const Outcome r = illum("info " + quote((dir / "g.scene.json").string()) + " --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
@@ -203,7 +237,8 @@ TEST(HostileCliTest, NamesThatAreNotUtf8StayValidJson) {
   const Outcome r = illum("info " + quote((dir / "bo\xff\xfex.gltf").string()) + " --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
-  EXPECT_NE(j["file"].get<std::string>().find("bo\xef\xbf\xbd\xef\xbf\xbdx.gltf"), std::string::npos);  // U+FFFD each
+  EXPECT_NE(j["file"].get<std::string>().find("bo\xef\xbf\xbd\xef\xbf\xbdx.gltf"),
+            std::string::npos);  // U+FFFD each
 }
 
 // A FIFO as the scene blocked forever; a directory gave "basic_filebuf::underflow" and no name.
@@ -211,10 +246,12 @@ TEST(HostileCliTest, ScenesThatAreNotRegularFilesFailFast) {
   const auto dir = scratch("special");
   ASSERT_EQ(::mkfifo((dir / "fifo.gltf").c_str(), 0600), 0);
   fs::create_directories(dir / "folder.scene.json");
-  Outcome r = run("timeout 60 " + std::string(ILLUM_BINARY) + " 2>&1 info " + quote((dir / "fifo.gltf").string()));
+  Outcome r = run("timeout 60 " + std::string(ILLUM_BINARY) + " 2>&1 info " +
+                  quote((dir / "fifo.gltf").string()));
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_TRUE(says(r, "fifo.gltf': not a regular file")) << r.output;
-  r = illum("render " + quote((dir / "folder.scene.json").string()) + " -o " + quote((dir / "x.png").string()));
+  r = illum("render " + quote((dir / "folder.scene.json").string()) + " -o " +
+            quote((dir / "x.png").string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "folder.scene.json': is a directory")) << r.output;
 }
@@ -222,19 +259,24 @@ TEST(HostileCliTest, ScenesThatAreNotRegularFilesFailFast) {
 // A glTF whose buffer lies outside its folder: refused by default, read with --unconfined.
 TEST(HostileCliTest, UnconfinedLetsAModelReadOutsideItsFolder) {
   hostileBase();
-  const auto model = mutatedBox("cli-outside", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "../original/BoxTextured0.bin"; });
+  const auto model = mutatedBox("cli-outside", [](nlohmann::json& j) {
+    j["buffers"][0]["uri"] = "../original/BoxTextured0.bin";
+  });
   const auto png = out("unconfined.png");
   Outcome r = illum("render " + quote(model.string()) + " --size 8x8 -o " + quote(png.string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "is outside the glTF file's folder")) << r.output;
-  r = illum("render " + quote(model.string()) + " --size 8x8 --unconfined -o " + quote(png.string()));
+  r = illum("render " + quote(model.string()) + " --size 8x8 --unconfined -o " +
+            quote(png.string()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(png));
 }
 
-// A scene file named without a folder ("tp3.scene.json" from samples/) found none of its glTF files.
+// A scene file named without a folder ("tp3.scene.json" from samples/) found none of its glTF
+// files.
 TEST(HostileCliTest, ASceneFileNamedWithoutAFolderLoads) {
-  const Outcome r = run("cd " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples") + " && " + ILLUM_BINARY + " 2>&1 info tp3.scene.json");
+  const Outcome r = run("cd " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples") + " && " +
+                        ILLUM_BINARY + " 2>&1 info tp3.scene.json");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(says(r, "tp3.scene.json")) << r.output;
 }
@@ -243,21 +285,23 @@ TEST(HostileCliTest, ASceneFileNamedWithoutAFolderLoads) {
 TEST(HostileCliTest, OneFileNamedAsTwoOutputsIsRefused) {
   const auto dir = scratch("twice");
   const std::string json = quote((dir / "b.json").string());
-  Outcome r = illum("bench " + kSample + " --json " + json + " --md " + quote((dir / "." / "b.json").string()) + kTinyBench);
+  Outcome r = illum("bench " + kSample + " --json " + json + " --md " +
+                    quote((dir / "." / "b.json").string()) + kTinyBench);
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "it is named twice")) << r.output;
   EXPECT_TRUE(listing(dir).empty());
 }
 
-// Long names (a valid 254-byte name failed after the render: the temporary name was longer), and names
-// with control characters, which reach the log escaped.
+// Long names (a valid 254-byte name failed after the render: the temporary name was longer), and
+// names with control characters, which reach the log escaped.
 TEST(HostileCliTest, LongAndOddOutputNamesAreWrittenAndLoggedSafely) {
   const auto dir = scratch("names-out");
   const auto longest = dir / (std::string(251, 'x') + ".png");
   Outcome r = illum("render " + kBox + " --size 8x8 -o " + quote(longest.string()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(longest));
-  r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / (std::string(252, 'x') + ".png")).string()));
+  r = illum("render " + kBox + " --size 8x8 -o " +
+            quote((dir / (std::string(252, 'x') + ".png")).string()));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(says(r, "its name is longer than 255 bytes")) << r.output;
   r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "new\nline\x1b[31m.png").string()));
@@ -268,17 +312,20 @@ TEST(HostileCliTest, LongAndOddOutputNamesAreWrittenAndLoggedSafely) {
   EXPECT_EQ(illum("bench " + kBox + " --json x.json --lights 2,").status, 2);
 }
 
-// std::bad_alloc reached the user bare. A scene within every bound (four 1024-ring spheres, 745 MB here)
-// under an 800 MB address-space limit (the libraries take about 600 MB of it) runs out of memory.
+// std::bad_alloc reached the user bare. A scene within every bound (four 1024-ring spheres, 745 MB
+// here) under an 800 MB address-space limit (the libraries take about 600 MB of it) runs out of
+// memory.
 TEST(HostileCliTest, RunningOutOfMemoryIsAnErrorNotACrash) {
 #ifdef __SANITIZE_ADDRESS__
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit leaves";
 #endif
   const auto dir = scratch("memory");
   std::string objects;
-  for (int i = 0; i < 4; ++i) objects += std::string(i ? ", " : "") + R"({"shape": "sphere", "rings": 1024})";
+  for (int i = 0; i < 4; ++i)
+    objects += std::string(i ? ", " : "") + R"({"shape": "sphere", "rings": 1024})";
   write(dir / "big.scene.json", R"({"objects": [)" + objects + "]}");
-  const Outcome r = run("ulimit -v 800000; " + std::string(ILLUM_BINARY) + " 2>&1 info " + quote((dir / "big.scene.json").string()));
+  const Outcome r = run("ulimit -v 800000; " + std::string(ILLUM_BINARY) + " 2>&1 info " +
+                        quote((dir / "big.scene.json").string()));
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_TRUE(says(r, "out of memory running 'info'")) << r.output;
 }

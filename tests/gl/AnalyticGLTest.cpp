@@ -1,5 +1,5 @@
-// GL output against the double-precision reference of docs/lighting.md, pixel by pixel, on a plane facing the
-// camera lit by one light of each type, for each shading model, on both per-pixel paths.
+// GL output against the double-precision reference of docs/lighting.md, pixel by pixel, on a plane
+// facing the camera lit by one light of each type, for each shading model, on both per-pixel paths.
 #include "render/Renderer.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -17,8 +17,10 @@ namespace {
 void expectBothPathsMatch(const Scene& scene, RenderSettings settings, const PlaneGeometry& plane) {
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
-    const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, plane), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
+    const RelativeError e =
+        relativeError(renderHdr(scene, settings), referenceImage(scene, settings, plane), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl
+                               << " ref " << e.ref;
   }
 }
 
@@ -38,12 +40,11 @@ TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
   const HdrImage gl = renderHdr(scene, settings);
   const HdrImage ref = referenceImage(scene, settings, kPlaneDistance);
   ASSERT_TRUE(allFinite(gl));
-  // Forward shades in fp32 from fp32 inputs: a few ulps through pow() and the attenuation (measured:
-  // 1.4e-5 worst, at the spot cone edge). Deferred
-  // reads normal, albedo and shininess from RGBA16F channels (11-bit mantissa, relative 2^-11 = 4.9e-4),
-  // and the product of three such roundings stays under 2.5e-3 (measured: 6.5e-4); the floor (1e-3)
-  // covers dark pixels.
-  // Toon's band edges and its specular step are discontinuous: rounding moves a pixel across a band edge,
+  // Forward shades in fp32 from fp32 inputs: a few ulps through pow() and the attenuation
+  // (measured: 1.4e-5 worst, at the spot cone edge). Deferred reads normal, albedo and shininess
+  // from RGBA16F channels (11-bit mantissa, relative 2^-11 = 4.9e-4), and the product of three such
+  // roundings stays under 2.5e-3 (measured: 6.5e-4); the floor (1e-3) covers dark pixels. Toon's
+  // band edges and its specular step are discontinuous: rounding moves a pixel across a band edge,
   // so toon is judged by the share of pixels beyond tolerance instead (see below).
   const double tolerance = path == RenderPath::Forward ? 5e-5 : 2.5e-3;
   const RelativeError e = relativeError(gl, ref, 1e-3);
@@ -51,7 +52,8 @@ TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
   if (model == ShadingModel::Toon) {
     EXPECT_LE(d.fractionOver, 0.005) << "worst " << e.worst << " at " << e.x << "," << e.y;
   } else {
-    EXPECT_LE(e.worst, tolerance) << "at " << e.x << "," << e.y << ": gl " << e.gl << " ref " << e.ref;
+    EXPECT_LE(e.worst, tolerance) << "at " << e.x << "," << e.y << ": gl " << e.gl << " ref "
+                                  << e.ref;
   }
   // The image is lit beyond ambient somewhere, so the comparison is not vacuous.
   EXPECT_GT(*std::max_element(ref.rgb.begin(), ref.rgb.end()), 0.2f);
@@ -61,28 +63,30 @@ std::string name(const ::testing::TestParamInfo<Param>& info) {
   const auto [type, model, path] = info.param;
   const char* types[] = {"Directional", "Point", "Spot"};
   const char* models[] = {"Phong", "BlinnPhong", "Toon"};
-  return std::string(types[type]) + models[static_cast<int>(model)] + (path == RenderPath::Forward ? "Forward" : "Deferred");
+  return std::string(types[type]) + models[static_cast<int>(model)] +
+         (path == RenderPath::Forward ? "Forward" : "Deferred");
 }
 
-INSTANTIATE_TEST_SUITE_P(AllLightsModelsPaths, AnalyticGLTest,
-                         ::testing::Combine(::testing::Values(LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT),
-                                            ::testing::Values(ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon),
-                                            ::testing::Values(RenderPath::Deferred, RenderPath::Forward)),
-                         name);
-
+INSTANTIATE_TEST_SUITE_P(
+    AllLightsModelsPaths, AnalyticGLTest,
+    ::testing::Combine(::testing::Values(LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT),
+                       ::testing::Values(ShadingModel::Phong, ShadingModel::BlinnPhong,
+                                         ShadingModel::Toon),
+                       ::testing::Values(RenderPath::Deferred, RenderPath::Forward)),
+    name);
 
 class AnalyticPlaneGLTest : public GLTest {};
 
-// A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the front face
-// so the single-sided plane is still drawn, and the normal matrix keeps its normal at +z: the image is
-// the unmirrored plane's, which the reference gives.
+// A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the
+// front face so the single-sided plane is still drawn, and the normal matrix keeps its normal at
+// +z: the image is the unmirrored plane's, which the reference gives.
 TEST_F(AnalyticPlaneGLTest, MirroredNodeKeepsFrontFacesAndNormals) {
   Scene scene = litPlane(glowingMaterial());
-  scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
+  scene.instances[0].world = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0),
+                                       glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   ASSERT_TRUE(scene.instances[0].mirrored());
   expectBothPathsMatch(scene, exactSettings(64, 48), kFacing);
 }
-
 
 // A tilted plane under a non-uniform node scale: its normal must go through the normal matrix
 // (inverse transpose), not the model-view matrix, or the lighting tilts the wrong way.
@@ -94,7 +98,8 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   Scene scene = facingPlane(glowingMaterial(), kPlaneDistance);
   Primitive& prim = scene.meshes[0].primitives[0];
   const glm::dvec3 centre = worldPoint / scale;
-  const glm::dvec3 u = glm::normalize(glm::cross(modelNormal, glm::dvec3(0, 1, 0))), v = glm::cross(modelNormal, u);
+  const glm::dvec3 u = glm::normalize(glm::cross(modelNormal, glm::dvec3(0, 1, 0))),
+                   v = glm::cross(modelNormal, u);
   const double h = 200.0;
   for (int i = 0; i < 4; ++i) {
     const double a = (i == 1 || i == 2) ? h : -h, b = i >= 2 ? h : -h;
@@ -102,15 +107,17 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   }
   prim.bounds = Bounds{};
   for (const auto& vert : prim.vertices) prim.bounds.add(vert.position);
-  scene.materials[0].doubleSided = true;  // which winding faces the camera is not what this test is about
+  scene.materials[0].doubleSided =
+      true;  // which winding faces the camera is not what this test is about
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), scale));
   scene.lights.push_back(standardLight(LIGHT_POINT));
-  expectBothPathsMatch(scene, exactSettings(64, 48), {worldPoint, glm::normalize(modelNormal / scale)});
+  expectBothPathsMatch(scene, exactSettings(64, 48),
+                       {worldPoint, glm::normalize(modelNormal / scale)});
 }
 
-// Negative and non-uniform at once, single-sided: scale (-1, 2, 0.5) mirrors the winding (the front face
-// must flip or the plane is culled) and moves the plane to z = -2; its normal, through the inverse
-// transpose diag(-1, 1/2, 2), stays +z.
+// Negative and non-uniform at once, single-sided: scale (-1, 2, 0.5) mirrors the winding (the front
+// face must flip or the plane is culled) and moves the plane to z = -2; its normal, through the
+// inverse transpose diag(-1, 1/2, 2), stays +z.
 TEST_F(AnalyticPlaneGLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
   Scene scene = litPlane(glowingMaterial());
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)));
@@ -118,8 +125,8 @@ TEST_F(AnalyticPlaneGLTest, NegativeNonUniformScaleKeepsWindingAndNormals) {
   expectBothPathsMatch(scene, exactSettings(64, 48), {glm::dvec3(0, 0, -2), glm::dvec3(0, 0, 1)});
 }
 
-// Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of intensity
-// 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
+// Thousands of lights in one storage buffer, no uniform-array cap: 3000 directional lights of
+// intensity 1/3000 light the plane exactly as one light of intensity 1 does, on both paths.
 TEST_F(AnalyticPlaneGLTest, ThousandsOfLightsAddUpLikeOne) {
   Scene one = facingPlane(glowingMaterial(), kPlaneDistance), many = one;
   DirectionalLight d;
@@ -131,23 +138,27 @@ TEST_F(AnalyticPlaneGLTest, ThousandsOfLightsAddUpLikeOne) {
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
     // fp32 sums of 3000 terms: at worst 3000 x 6e-8 = 1.8e-4 relative (measured 4.7e-5 and 7.7e-5).
-    EXPECT_LE(relativeError(renderHdr(many, settings), renderHdr(one, settings), 1e-3).worst, 2e-4) << toString(path);
+    EXPECT_LE(relativeError(renderHdr(many, settings), renderHdr(one, settings), 1e-3).worst, 2e-4)
+        << toString(path);
   }
 }
 
-// The HDR accumulation target's precision: each format against the reference, with the tolerance its
-// mantissa allows (RGBA32F: the G-buffer's 2.5e-3 dominates; RGBA16F: + 2^-11; R11G11B10F: blue keeps
-// 5 mantissa bits, and the ambient write and the light's blend each round by up to 2^-6: 5e-2 with the
-// dim pixels near the floor, measured 4.1%).
+// The HDR accumulation target's precision: each format against the reference, with the tolerance
+// its mantissa allows (RGBA32F: the G-buffer's 2.5e-3 dominates; RGBA16F: + 2^-11; R11G11B10F: blue
+// keeps 5 mantissa bits, and the ambient write and the light's blend each round by up to 2^-6: 5e-2
+// with the dim pixels near the floor, measured 4.1%).
 TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
   Scene scene = litPlane(glowingMaterial());
-  for (const auto& [format, tolerance] : {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
+  for (const auto& [format, tolerance] :
+       {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
     for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled}) {
       RenderSettings settings = exactSettings(64, 48);
       settings.hdrFormat = format;
       settings.lighting = lighting;
-      const RelativeError e = relativeError(renderHdr(scene, settings), referenceImage(scene, settings, kPlaneDistance), 1e-3);
-      EXPECT_LE(e.worst, tolerance) << hdrFormatName(format) << " " << toString(lighting) << " at " << e.x << "," << e.y;
+      const RelativeError e = relativeError(renderHdr(scene, settings),
+                                            referenceImage(scene, settings, kPlaneDistance), 1e-3);
+      EXPECT_LE(e.worst, tolerance)
+          << hdrFormatName(format) << " " << toString(lighting) << " at " << e.x << "," << e.y;
     }
 }
 
@@ -167,7 +178,8 @@ TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     settings.path = path;
     // emissive (1 x texture) + ambient (rho_a = rho_d = texture, La = 1): twice the linear value.
-    EXPECT_NEAR(renderHdr(scene, settings).at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3) << toString(path);
+    EXPECT_NEAR(renderHdr(scene, settings).at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3)
+        << toString(path);
   }
 }
 

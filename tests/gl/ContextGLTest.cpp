@@ -17,8 +17,8 @@ TEST_F(ContextGLTest, OsmesaGivesOpenGL45Core) {
   EXPECT_FALSE(context().renderer().empty());
 }
 
-// Not in the GLTest fixture, the one GL test that is not: it makes a GL error on purpose, to show that
-// the fixture's check would see one.
+// Not in the GLTest fixture, the one GL test that is not: it makes a GL error on purpose, to show
+// that the fixture's check would see one.
 TEST(ContextDebugOutputGLTest, AGlErrorIsCounted) {
   gl::resetErrorCount();
   glEnable(0xFFFF);  // invalid enum: KHR_debug must report it

@@ -1,5 +1,5 @@
-// The debug views show what they name: G-buffer channels decode to the material and geometry that were
-// written, and the ambient, diffuse and specular views add up to the final image.
+// The debug views show what they name: G-buffer channels decode to the material and geometry that
+// were written, and the ambient, diffuse and specular views add up to the final image.
 #include "render/Renderer.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -18,7 +18,8 @@ class DebugViewGLTest : public GLTest {};
 TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
   const Scene scene = litPlane(kMaterial);
   auto hdr = [&](View v) { return renderHdr(scene, exactSettings(64, 48, v)); };
-  const HdrImage final = hdr(View::Final), ambient = hdr(View::Ambient), diffuse = hdr(View::Diffuse), specular = hdr(View::Specular);
+  const HdrImage final = hdr(View::Final), ambient = hdr(View::Ambient),
+                 diffuse = hdr(View::Diffuse), specular = hdr(View::Specular);
   HdrImage sum = ambient;
   double specularEnergy = 0.0;
   for (std::size_t i = 0; i < sum.rgb.size(); ++i) {
@@ -26,7 +27,8 @@ TEST_F(DebugViewGLTest, TermViewsSumToTheFinalImage) {
     specularEnergy += specular.rgb[i];
   }
   EXPECT_GT(specularEnergy, 1.0);  // each view holds its own term, not nothing
-  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.02 -> 0.020004).
+  // Exact up to the emissive constant, which the G-buffer stores in half precision (0.02 ->
+  // 0.020004).
   EXPECT_LE(compare(final, sum, 1e-4).maxAbs, 1e-4);
   // The ambient view is rho_a · La alone: kd (rho_a defaults to it) times the default 0.03 grey.
   EXPECT_NEAR(ambient.at(10, 10)[0], 0.6f * 0.03f, 1e-4);
@@ -55,7 +57,8 @@ TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
 TEST_F(DebugViewGLTest, LightCountCountsOverlappingLights) {
   Scene scene = facingPlane(kMaterial, kPlaneDistance);
   // Three point lights that each cover the whole plane, and a directional light.
-  for (int i = 0; i < 3; ++i) scene.lights.push_back({"p", pointLight({0.0f, 0.0f, -3.0f}, 1.0f, 100.0f)});
+  for (int i = 0; i < 3; ++i)
+    scene.lights.push_back({"p", pointLight({0.0f, 0.0f, -3.0f}, 1.0f, 100.0f)});
   scene.lights.push_back({"d", DirectionalLight{}});
   const HdrImage counts = renderHdr(scene, exactSettings(64, 48, View::LightCount));
   EXPECT_FLOAT_EQ(counts.at(32, 24)[0], 4.0f);

@@ -16,8 +16,11 @@ class FrameGLTest : public GLTest {};
 
 // A typo in a uniform's name used to set location -1, which GL ignores: every test passed.
 TEST_F(FrameGLTest, SettingAUniformTheProgramDoesNotDeclareThrows) {
-  ShaderLibrary shaders(GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all()).defines());
-  const gl::Program& program = shaders.program("fullscreen.vert", "tonemap.frag", {"HDR_IMAGE_FORMAT rgba16f"});
+  ShaderLibrary shaders(
+      GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all())
+          .defines());
+  const gl::Program& program =
+      shaders.program("fullscreen.vert", "tonemap.frag", {"HDR_IMAGE_FORMAT rgba16f"});
   EXPECT_NO_THROW(program.set("uExposure", 1.0f));
   try {
     program.set("uExposre", 1.0f);
@@ -31,16 +34,23 @@ TEST_F(FrameGLTest, SettingAUniformTheProgramDoesNotDeclareThrows) {
 // Whatever state the GL was left in (by a viewer's overlay, a test, the previous pass), the frame
 // applies its own: the image is the same.
 TEST_F(FrameGLTest, NoStateLeaksIntoAFrame) {
-  const Scene scene = loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
+  const Scene scene =
+      loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
   for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
     RenderSettings s;
     s.width = 64, s.height = 48, s.path = path;
     Renderer renderer(scene, s);
     renderer.render();
     const LdrImage clean = renderer.readLdr();
-    gl::RenderState hostile{.depthTest = true, .depthFunc = GL_NEVER, .depthWrite = false, .depthClamp = true,
-                            .depthBiasSlope = 4.0f, .depthBiasConstant = 100.0f, .cull = gl::RenderState::Cull::Front,
-                            .frontFaceClockwise = true, .blend = {true, GL_ZERO, GL_ONE, GL_FUNC_REVERSE_SUBTRACT},
+    gl::RenderState hostile{.depthTest = true,
+                            .depthFunc = GL_NEVER,
+                            .depthWrite = false,
+                            .depthClamp = true,
+                            .depthBiasSlope = 4.0f,
+                            .depthBiasConstant = 100.0f,
+                            .cull = gl::RenderState::Cull::Front,
+                            .frontFaceClockwise = true,
+                            .blend = {true, GL_ZERO, GL_ONE, GL_FUNC_REVERSE_SUBTRACT},
                             .colorWrite = {false, true, false, false}};
     hostile.apply();
     renderer.render();
@@ -48,7 +58,8 @@ TEST_F(FrameGLTest, NoStateLeaksIntoAFrame) {
   }
 }
 
-// Opaque draws come nearest first (early depth rejection), blended ones farthest first (compositing).
+// Opaque draws come nearest first (early depth rejection), blended ones farthest first
+// (compositing).
 TEST_F(FrameGLTest, DrawQueuesAreSortedByDistance) {
   Scene scene = shapeScene(makeBox(0), Material{}, 10.0f);
   Material blended;
@@ -57,7 +68,8 @@ TEST_F(FrameGLTest, DrawQueuesAreSortedByDistance) {
   Primitive glass = makeBox(1);
   scene.meshes.push_back({"glass", {glass}});
   scene.instances.clear();
-  const float depths[] = {-3.0f, -9.0f, -5.0f};  // view space = world space: the camera is the identity
+  const float depths[] = {-3.0f, -9.0f,
+                          -5.0f};  // view space = world space: the camera is the identity
   for (const float z : depths) {
     scene.instances.push_back({0, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});
     scene.instances.push_back({1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});

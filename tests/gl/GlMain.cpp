@@ -1,6 +1,7 @@
 #include "support/GlEnvironment.hpp"
 
-// GL tests have their own main so the one context exists before the first test and is shared by all.
+// GL tests have their own main so the one context exists before the first test and is shared by
+// all.
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   illum::test::installGlEnvironment();

@@ -1,5 +1,6 @@
-// Gouraud shading: exact interpolation of the reference at the vertices, flat = the provoking vertex,
-// convergence to per-pixel shading as the tessellation rises, and the course's Blinn-Phong question.
+// Gouraud shading: exact interpolation of the reference at the vertices, flat = the provoking
+// vertex, convergence to per-pixel shading as the tessellation rises, and the course's Blinn-Phong
+// question.
 #include "image/ImageMetrics.hpp"
 #include "scene/Shapes.hpp"
 #include "support/Analytic.hpp"
@@ -31,10 +32,10 @@ glm::dvec3 barycentric(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
 
 class GouraudGLTest : public GLTest, public ::testing::WithParamInterface<RenderPath> {};
 
-// facingPlane's quad is v0 (-h,-h), v1 (h,-h), v2 (h,h), v3 (-h,h) drawn as (0,1,2) and (0,2,3). On a plane
-// of constant depth perspective-correct interpolation is affine, so each pixel must hold the barycentric
-// mix of the reference radiance at the three corners (smooth), or the last corner's (flat: GL's
-// provoking vertex). Pixels within a pixel of the shared diagonal are skipped.
+// facingPlane's quad is v0 (-h,-h), v1 (h,-h), v2 (h,h), v3 (-h,h) drawn as (0,1,2) and (0,2,3). On
+// a plane of constant depth perspective-correct interpolation is affine, so each pixel must hold
+// the barycentric mix of the reference radiance at the three corners (smooth), or the last corner's
+// (flat: GL's provoking vertex). Pixels within a pixel of the shared diagonal are skipped.
 TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
   const bool flat = GetParam() == RenderPath::GouraudFlat;
   Scene scene = facingPlane(shiny(), kPlaneDistance, kHalf);
@@ -45,20 +46,25 @@ TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
   const glm::dvec2 corner[4] = {{-kHalf, -kHalf}, {kHalf, -kHalf}, {kHalf, kHalf}, {-kHalf, kHalf}};
   glm::dvec3 atCorner[4];
   for (int i = 0; i < 4; ++i)
-    atCorner[i] = referenceRadiance(scene, settings, glm::dvec3(corner[i], -kPlaneDistance), glm::dvec3(0, 0, 1));
+    atCorner[i] = referenceRadiance(scene, settings, glm::dvec3(corner[i], -kPlaneDistance),
+                                    glm::dvec3(0, 0, 1));
   const double t = std::tan(0.45), aspect = 96.0 / 64.0;
   double worst = 0.0;
   int checked = 0;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 96; ++x) {
-      const glm::dvec2 q = glm::dvec2(((x + 0.5) / 96 * 2 - 1) * t * aspect, (1 - (y + 0.5) / 64 * 2) * t) * double(kPlaneDistance);
+      const glm::dvec2 q =
+          glm::dvec2(((x + 0.5) / 96 * 2 - 1) * t * aspect, (1 - (y + 0.5) / 64 * 2) * t) *
+          double(kPlaneDistance);
       if (std::abs(q.x - q.y) < 2.0 * kPlaneDistance * t / 64) continue;
       const bool first = q.y < q.x;  // below the diagonal v0 -> v2: triangle (0, 1, 2)
       const int a = 0, b = first ? 1 : 2, c = first ? 2 : 3;
       const glm::dvec3 w = barycentric(q, corner[a], corner[b], corner[c]);
-      const glm::dvec3 expected = flat ? atCorner[c] : w.x * atCorner[a] + w.y * atCorner[b] + w.z * atCorner[c];
+      const glm::dvec3 expected =
+          flat ? atCorner[c] : w.x * atCorner[a] + w.y * atCorner[b] + w.z * atCorner[c];
       for (int k = 0; k < 3; ++k)
-        worst = std::max(worst, std::abs(gl.at(x, y)[k] - expected[k]) / (std::abs(expected[k]) + 1e-3));
+        worst = std::max(worst,
+                         std::abs(gl.at(x, y)[k] - expected[k]) / (std::abs(expected[k]) + 1e-3));
       ++checked;
     }
   EXPECT_GT(checked, 5000);
@@ -66,8 +72,12 @@ TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
   EXPECT_LE(worst, 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(SmoothAndFlat, GouraudGLTest, ::testing::Values(RenderPath::Gouraud, RenderPath::GouraudFlat),
-                         [](const auto& info) { return std::string(info.param == RenderPath::Gouraud ? "Smooth" : "Flat"); });
+INSTANTIATE_TEST_SUITE_P(SmoothAndFlat, GouraudGLTest,
+                         ::testing::Values(RenderPath::Gouraud, RenderPath::GouraudFlat),
+                         [](const auto& info) {
+                           return std::string(info.param == RenderPath::Gouraud ? "Smooth"
+                                                                                : "Flat");
+                         });
 
 Scene sphere(int rings, const Material& m) {
   Scene scene = shapeScene(makeSphere(rings, 2 * rings, 0), m, 3.0f);
@@ -87,7 +97,9 @@ TEST_F(GouraudConvergenceGLTest, ErrorFallsAsTessellationRises) {
   double previous = 1e30, first = 0.0, last = 0.0;
   for (const int rings : {6, 12, 24, 48, 96}) {
     const Scene s = sphere(rings, shiny());
-    const double error = compareImages(renderPath(s, RenderPath::Gouraud), renderPath(s, RenderPath::Forward), 1.0).meanAbs;
+    const double error =
+        compareImages(renderPath(s, RenderPath::Gouraud), renderPath(s, RenderPath::Forward), 1.0)
+            .meanAbs;
     EXPECT_LT(error, previous) << rings << " rings";
     previous = error;
     if (rings == 6) first = error;
@@ -104,13 +116,15 @@ TEST_F(GouraudConvergenceGLTest, CoarseSphereMissesTheHighlightBetweenVertices) 
   float worst = 0.0f;
   std::size_t at = 0;
   for (std::size_t i = 0; i < pixel.rgb.size(); ++i)
-    if (std::abs(gouraud.rgb[i] - pixel.rgb[i]) > worst) worst = std::abs(gouraud.rgb[i] - pixel.rgb[i]), at = i;
-  EXPECT_GT(worst, 0.2f * peak);    // a large error...
+    if (std::abs(gouraud.rgb[i] - pixel.rgb[i]) > worst)
+      worst = std::abs(gouraud.rgb[i] - pixel.rgb[i]), at = i;
+  EXPECT_GT(worst, 0.2f * peak);          // a large error...
   EXPECT_GT(pixel.rgb[at], 0.3f * peak);  // ...inside the per-pixel highlight
 }
 
-// Exercise 3: at the same exponent Blinn-Phong's highlight is broader than Phong's; n·h's angle is about
-// half r·e's, so the exponent must grow about 4x to match. Measured as the area above half the peak.
+// Exercise 3: at the same exponent Blinn-Phong's highlight is broader than Phong's; n·h's angle is
+// about half r·e's, so the exponent must grow about 4x to match. Measured as the area above half
+// the peak.
 class GouraudBlinnPhongGLTest : public GLTest {};
 
 TEST_F(GouraudBlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBetter) {
@@ -122,7 +136,8 @@ TEST_F(GouraudBlinnPhongGLTest, FourTimesTheShininessMatchesPhongsHighlightBette
     return static_cast<double>(areaAbove(renderHdr(scene, settings), 0.5));
   };
   const double phong = area(ShadingModel::Phong, 32.0f);
-  const double blinn = area(ShadingModel::BlinnPhong, 32.0f), blinn4 = area(ShadingModel::BlinnPhong, 128.0f);
+  const double blinn = area(ShadingModel::BlinnPhong, 32.0f),
+               blinn4 = area(ShadingModel::BlinnPhong, 128.0f);
   EXPECT_GT(phong, 20.0);
   EXPECT_GT(blinn, 1.5 * phong);
   EXPECT_LT(std::abs(blinn4 - phong), std::abs(blinn - phong));

@@ -1,5 +1,5 @@
-// Light volumes: they must never cut light off (every pixel the reference lights is shaded), must stay
-// right with the camera inside them, and must bound the work to the pixels they cover.
+// Light volumes: they must never cut light off (every pixel the reference lights is shaded), must
+// stay right with the camera inside them, and must bound the work to the pixels they cover.
 #include "render/Renderer.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -20,9 +20,9 @@ Material plain() {
 }
 
 struct Coverage {
-  int shaded = 0;   // pixels the light-count view counts
-  int lit = 0;      // pixels the reference gets light at
-  int missed = 0;   // lit but not shaded: light cut off by the volume
+  int shaded = 0;  // pixels the light-count view counts
+  int lit = 0;     // pixels the reference gets light at
+  int missed = 0;  // lit but not shaded: light cut off by the volume
 };
 
 Coverage coverage(const Scene& scene, RenderSettings settings) {
@@ -52,7 +52,8 @@ TEST_F(LightVolumeGLTest, PointVolumeCoversItsLightAndLittleElse) {
   const Coverage c = coverage(scene, small());
   EXPECT_GT(c.lit, 100);
   EXPECT_EQ(c.missed, 0);
-  // The sphere's silhouette exceeds the lit disc on the plane, but a fullscreen draw would shade 12288.
+  // The sphere's silhouette exceeds the lit disc on the plane, but a fullscreen draw would shade
+  // 12288.
   EXPECT_LT(c.shaded, 4 * c.lit);
 }
 
@@ -69,13 +70,16 @@ TEST_F(LightVolumeGLTest, CameraInsideAVolumeIsStillLitCorrectly) {
   Scene scene = facingPlane(plain(), kPlaneDistance);
   // The camera (at the origin) is well inside the range.
   scene.lights.push_back({"surrounding point", pointLight({0.0f, 0.0f, -0.5f}, 6.0f, 30.0f)});
-  const RelativeError e = relativeError(renderHdr(scene, small()), referenceImage(scene, small(), kPlaneDistance), 1e-3);
+  const RelativeError e = relativeError(renderHdr(scene, small()),
+                                        referenceImage(scene, small(), kPlaneDistance), 1e-3);
   EXPECT_LE(e.worst, 2.5e-3) << "at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
 }
 
 TEST_F(LightVolumeGLTest, SmallerCutoffGrowsTheVolume) {
   Scene scene = facingPlane(plain(), kPlaneDistance);
-  scene.lights.push_back({"unbounded point", pointLight({0.0f, 0.0f, -3.5f}, 0.02f)});  // no range: the cutoff decides it
+  scene.lights.push_back(
+      {"unbounded point",
+       pointLight({0.0f, 0.0f, -3.5f}, 0.02f)});  // no range: the cutoff decides it
   RenderSettings coarse = small(), fine = small();
   coarse.cutoff = 1.0f / 16.0f;
   fine.cutoff = 1.0f / 4096.0f;

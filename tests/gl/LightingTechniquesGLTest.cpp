@@ -1,7 +1,8 @@
-// The three deferred lighting techniques read the same G-buffer and call the same shade(): they differ
-// only in which lights each pixel sums and in what order, so their HDR images agree to float rounding.
-// The forward path is the reference they all answer to: it sums every light per fragment, from fp32
-// inputs instead of the G-buffer's. Auto is none of them: it picks one (Renderer::lightingFor).
+// The three deferred lighting techniques read the same G-buffer and call the same shade(): they
+// differ only in which lights each pixel sums and in what order, so their HDR images agree to float
+// rounding. The forward path is the reference they all answer to: it sums every light per fragment,
+// from fp32 inputs instead of the G-buffer's. Auto is none of them: it picks one
+// (Renderer::lightingFor).
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "support/Analytic.hpp"
@@ -14,7 +15,8 @@
 namespace illum::test {
 namespace {
 
-class LightingTechniquesGLTest : public GLTest, public ::testing::WithParamInterface<const char*> {};
+class LightingTechniquesGLTest : public GLTest,
+                                 public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(LightingTechniquesGLTest, VolumesFullscreenAndTilesAgree) {
   Scene scene = loadScene(sample(GetParam()));
@@ -24,17 +26,19 @@ TEST_P(LightingTechniquesGLTest, VolumesFullscreenAndTilesAgree) {
   EXPECT_GT(*std::max_element(volumes.rgb.begin(), volumes.rgb.end()), 0.1f);  // lit, not all black
   for (const Lighting technique : {Lighting::Fullscreen, Lighting::Tiled}) {
     settings.lighting = technique;
-    // fp32 sums of up to a few hundred terms in another order: relative 1e-5 (measured: a few 1e-7);
-    // a light cut off by its volume or missing from a tile would be off by its whole contribution.
+    // fp32 sums of up to a few hundred terms in another order: relative 1e-5 (measured: a few
+    // 1e-7); a light cut off by its volume or missing from a tile would be off by its whole
+    // contribution.
     const RelativeError e = relativeError(renderHdr(scene, settings), volumes, 1e-3);
-    EXPECT_LE(e.worst, 1e-5) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl << " vs " << e.ref;
+    EXPECT_LE(e.worst, 1e-5) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl
+                             << " vs " << e.ref;
   }
 }
 
-// Against the forward image, with fp32 normals (positions are fp32 by default) so that the G-buffer's
-// only rounding is its half-float material channels: the 2.5e-3 of AnalyticGLTest for the deferred path
-// against the double-precision reference. A technique that lost a light, or lit a pixel twice, would
-// be off by that light's whole share.
+// Against the forward image, with fp32 normals (positions are fp32 by default) so that the
+// G-buffer's only rounding is its half-float material channels: the 2.5e-3 of AnalyticGLTest for
+// the deferred path against the double-precision reference. A technique that lost a light, or lit a
+// pixel twice, would be off by that light's whole share.
 TEST_P(LightingTechniquesGLTest, EachTechniqueMatchesTheForwardPath) {
   Scene scene = loadScene(sample(GetParam()));
   RenderSettings settings = exactSettings(160, 96);
@@ -46,12 +50,14 @@ TEST_P(LightingTechniquesGLTest, EachTechniqueMatchesTheForwardPath) {
     settings.lighting = technique;
     const RelativeError e = relativeError(renderHdr(scene, settings), forward, 1e-3);
     RecordProperty(std::string(toString(technique)) + "_worst", std::to_string(e.worst));
-    EXPECT_LE(e.worst, 2.5e-3) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl << " vs " << e.ref;
+    EXPECT_LE(e.worst, 2.5e-3) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl
+                               << " vs " << e.ref;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Samples, LightingTechniquesGLTest,
-                         ::testing::Values("many_lights.scene.json", "spots.scene.json", "sun.scene.json", "spot_and_sun.gltf"),
+                         ::testing::Values("many_lights.scene.json", "spots.scene.json",
+                                           "sun.scene.json", "spot_and_sun.gltf"),
                          [](const auto& info) {
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
@@ -67,11 +73,12 @@ TEST_F(LightingTechniquesAutoGLTest, VolumesBelowTheThresholdTilesFromItOthersKe
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
   for (const Lighting requested : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
     for (const std::size_t lights : {std::size_t{0}, k - 1, k, 32 * k})
-      EXPECT_EQ(Renderer::lightingFor(requested, lights), requested) << toString(requested) << " " << lights;
+      EXPECT_EQ(Renderer::lightingFor(requested, lights), requested)
+          << toString(requested) << " " << lights;
 }
 
-// A frame with Auto runs the pass of the technique it picked, counting point and spot lights only (a
-// directional light has no volume to bound it).
+// A frame with Auto runs the pass of the technique it picked, counting point and spot lights only
+// (a directional light has no volume to bound it).
 TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
   constexpr std::size_t k = Renderer::kTiledFromLights;
   struct Case {
@@ -87,20 +94,23 @@ TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
   for (const Case& c : cases) {
     Scene scene = facingPlane(shinyMaterial(), kPlaneDistance);
     for (std::size_t i = 0; i < c.points; ++i)
-      scene.lights.push_back({"point", pointLight({0.01f * static_cast<float>(i) - 0.5f, 0.3f, -3.0f}, 0.01f)});
+      scene.lights.push_back(
+          {"point", pointLight({0.01f * static_cast<float>(i) - 0.5f, 0.3f, -3.0f}, 0.01f)});
     for (std::size_t i = 0; i < c.spots; ++i) {
       SpotLight s;
       s.position = {0.0f, 0.0f, -1.0f};
       s.direction = {0.0f, 0.0f, -1.0f};
       scene.lights.push_back({"spot", s});
     }
-    for (std::size_t i = 0; i < c.directionals; ++i) scene.lights.push_back({"directional", DirectionalLight{}});
+    for (std::size_t i = 0; i < c.directionals; ++i)
+      scene.lights.push_back({"directional", DirectionalLight{}});
     RenderSettings settings = exactSettings(32, 24);
     ASSERT_EQ(settings.lighting, Lighting::Auto);  // the default
     Renderer renderer(scene, settings);
     renderer.setPassTiming(Renderer::PassClock::Finish);
     renderer.render();
-    SCOPED_TRACE(testing::Message() << c.points << " points, " << c.spots << " spots, " << c.directionals << " directional");
+    SCOPED_TRACE(testing::Message() << c.points << " points, " << c.spots << " spots, "
+                                    << c.directionals << " directional");
     EXPECT_EQ(renderer.lighting(), c.picked) << toString(renderer.lighting());
     std::vector<std::string> passes;
     for (const auto& t : renderer.passTimes()) passes.push_back(t.pass);

@@ -1,5 +1,6 @@
-// The sweep over the optional corpus (-DILLUM_ASSETS): every model in its gltf/ loads and renders on both
-// paths without a GL error or a non-finite pixel. Without a corpus, one case skips and says so.
+// The sweep over the optional corpus (-DILLUM_ASSETS): every model in its gltf/ loads and renders
+// on both paths without a GL error or a non-finite pixel. Without a corpus, one case skips and says
+// so.
 #include "scene/GltfLoader.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -34,12 +35,16 @@ TEST_P(ModelsGLTest, RendersFinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, ModelsGLTest, ::testing::ValuesIn(corpusModels()), [](const auto& info) {
-  if (info.param.empty()) return std::string("NoCorpus");
-  std::string name = info.param.parent_path().parent_path().filename().string() + "_" + info.param.parent_path().filename().string();
-  for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return name;
-});
+INSTANTIATE_TEST_SUITE_P(Corpus, ModelsGLTest, ::testing::ValuesIn(corpusModels()),
+                         [](const auto& info) {
+                           if (info.param.empty()) return std::string("NoCorpus");
+                           std::string name =
+                               info.param.parent_path().parent_path().filename().string() + "_" +
+                               info.param.parent_path().filename().string();
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace illum::test

@@ -1,6 +1,7 @@
-// Shading parameters at their extremes, each on every per-pixel path (forward, and deferred with volumes,
-// tiles and the fullscreen loop): the HDR image stays finite and matches the double-precision reference
-// of docs/lighting.md, or, where the light cannot reach, equals the scene without that light.
+// Shading parameters at their extremes, each on every per-pixel path (forward, and deferred with
+// volumes, tiles and the fullscreen loop): the HDR image stays finite and matches the
+// double-precision reference of docs/lighting.md, or, where the light cannot reach, equals the
+// scene without that light.
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "scene/Shapes.hpp"
@@ -35,11 +36,13 @@ RenderSettings on(const Path& p, RenderSettings s) {
   return s;
 }
 
-// Every path matches the reference: forward to fp32 rounding, deferred to the G-buffer's half floats
-// (the bounds of AnalyticGLTest, 5e-5 and 2.5e-3). An ill-conditioned case widens the forward bound by
-// its condition number: x^s turns a relative error e of x into s·e, a spot with inner = outer scales
-// cos by 1/max(1e-3, 0) = 1000, a light grazing the surface divides by a small n·l.
-void expectMatchesReference(const Scene& scene, const RenderSettings& settings, double forwardTolerance = 5e-5) {
+// Every path matches the reference: forward to fp32 rounding, deferred to the G-buffer's half
+// floats (the bounds of AnalyticGLTest, 5e-5 and 2.5e-3). An ill-conditioned case widens the
+// forward bound by its condition number: x^s turns a relative error e of x into s·e, a spot with
+// inner = outer scales cos by 1/max(1e-3, 0) = 1000, a light grazing the surface divides by a small
+// n·l.
+void expectMatchesReference(const Scene& scene, const RenderSettings& settings,
+                            double forwardTolerance = 5e-5) {
   constexpr double floor = 1e-3;  // the radiance under which errors count as absolute
   const HdrImage ref = referenceImage(scene, settings, kPlaneDistance);
   ASSERT_TRUE(allFinite(ref));
@@ -58,7 +61,8 @@ void expectSameAs(const Scene& scene, const Scene& twin, const RenderSettings& s
     const HdrImage a = renderHdr(scene, on(p, settings)), b = renderHdr(twin, on(p, settings));
     ASSERT_TRUE(allFinite(a)) << p.name;
     const RelativeError e = relativeError(a, b, 1e-3);
-    EXPECT_LE(e.worst, 1e-6) << p.name << " at " << e.x << "," << e.y << ": " << e.gl << " vs " << e.ref;
+    EXPECT_LE(e.worst, 1e-6) << p.name << " at " << e.x << "," << e.y << ": " << e.gl << " vs "
+                             << e.ref;
   }
 }
 
@@ -79,9 +83,10 @@ TEST_F(ShadingExtremesGLTest, ShininessOneAndTenThousand) {
       m.shininess = s;
       m.model = model;
       SCOPED_TRACE(testing::Message() << "shininess " << s << " " << toString(model));
-      // A light near the mirror direction, so that s = 10000 still leaves a visible highlight; fp32 pow
-      // at s = 10000: measured 3.1e-4.
-      expectMatchesReference(plane(m, {{"p", pointLight({0.05f, 0.0f, -2.0f}, 3.0f)}}), kSettings, s > 1.0f ? 1e-3 : 5e-5);
+      // A light near the mirror direction, so that s = 10000 still leaves a visible highlight; fp32
+      // pow at s = 10000: measured 3.1e-4.
+      expectMatchesReference(plane(m, {{"p", pointLight({0.05f, 0.0f, -2.0f}, 3.0f)}}), kSettings,
+                             s > 1.0f ? 1e-3 : 5e-5);
     }
 }
 
@@ -102,10 +107,12 @@ TEST_F(ShadingExtremesGLTest, ShininessZeroOrNegativeIsClampedToOne) {
 TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
   const Scene dark = plane(shinyMaterial(), {});
   for (const glm::vec3 direction : {glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)}) {
-    for (const ShadingModel model : {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon}) {
+    for (const ShadingModel model :
+         {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon}) {
       Material m = shinyMaterial();
       m.model = model;
-      SCOPED_TRACE(testing::Message() << "direction " << direction.x << "," << direction.z << " " << toString(model));
+      SCOPED_TRACE(testing::Message()
+                   << "direction " << direction.x << "," << direction.z << " " << toString(model));
       Scene lit = plane(m, {{"d", directionalLight(direction, 2.0f)}});
       Scene twin = dark;
       twin.materials[0] = m;
@@ -114,12 +121,13 @@ TEST_F(ShadingExtremesGLTest, GrazingAndBackLightAddNothing) {
   }
 }
 
-// A point light on the surface (d -> 0, the attenuation at its 1/max(d^2, 1e-8) bound) and one a hair
-// above it: finite, and right wherever the pixel is not the light's own.
+// A point light on the surface (d -> 0, the attenuation at its 1/max(d^2, 1e-8) bound) and one a
+// hair above it: finite, and right wherever the pixel is not the light's own.
 TEST_F(ShadingExtremesGLTest, LightOnTheShadedPoint) {
   for (const float height : {0.0f, 1e-3f}) {
     SCOPED_TRACE(testing::Message() << "height " << height);
-    const Scene scene = plane(shinyMaterial(), {{"p", pointLight({0.0f, 0.0f, -kPlaneDistance + height}, 1.0f)}});
+    const Scene scene =
+        plane(shinyMaterial(), {{"p", pointLight({0.0f, 0.0f, -kPlaneDistance + height}, 1.0f)}});
     // n·l = height / d: the fp32 position's error (1e-7 x 4) over a 1e-3 height, measured 1.9e-4.
     expectMatchesReference(scene, kSettings, 1e-3);
   }
@@ -137,36 +145,49 @@ TEST_F(ShadingExtremesGLTest, SpotCones) {
   struct Cone {
     float inner, outer, exponent;
   };
-  for (const Cone c : {Cone{0.3f, 0.3f, 0.0f}, Cone{0.0f, 1.5707963f, 0.0f}, Cone{0.1f, 0.5f, 1000.0f}, Cone{0.1f, 0.5f, 1.0f}}) {
-    SCOPED_TRACE(testing::Message() << "inner " << c.inner << " outer " << c.outer << " exponent " << c.exponent);
-    // Conditioned by the cone scale (1000 at inner = outer; measured 1.5e-3) and the exponent (1.6e-4 at 1000).
-    expectMatchesReference(plane(shinyMaterial(), {{"s", spotLight(c.inner, c.outer, c.exponent, 6.0f, 8.0f)}}), kSettings,
-                           c.inner == c.outer ? 5e-3 : c.exponent > 1.0f ? 1e-3 : 5e-5);
+  for (const Cone c : {Cone{0.3f, 0.3f, 0.0f}, Cone{0.0f, 1.5707963f, 0.0f},
+                       Cone{0.1f, 0.5f, 1000.0f}, Cone{0.1f, 0.5f, 1.0f}}) {
+    SCOPED_TRACE(testing::Message()
+                 << "inner " << c.inner << " outer " << c.outer << " exponent " << c.exponent);
+    // Conditioned by the cone scale (1000 at inner = outer; measured 1.5e-3) and the exponent
+    // (1.6e-4 at 1000).
+    expectMatchesReference(
+        plane(shinyMaterial(), {{"s", spotLight(c.inner, c.outer, c.exponent, 6.0f, 8.0f)}}),
+        kSettings,
+        c.inner == c.outer  ? 5e-3
+        : c.exponent > 1.0f ? 1e-3
+                            : 5e-5);
   }
 }
 
 TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
   const glm::vec3 where(0.3f, 0.2f, -2.5f);
   // A range of 1e-6 reaches no surface; intensity 0 adds nothing: both equal the unlit plane.
-  expectSameAs(plane(shinyMaterial(), {{"tiny", pointLight(where, 5.0f, 1e-6f)}}), plane(shinyMaterial(), {}), kSettings);
-  expectSameAs(plane(shinyMaterial(), {{"off", pointLight(where, 0.0f)}}), plane(shinyMaterial(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"tiny", pointLight(where, 5.0f, 1e-6f)}}),
+               plane(shinyMaterial(), {}), kSettings);
+  expectSameAs(plane(shinyMaterial(), {{"off", pointLight(where, 0.0f)}}),
+               plane(shinyMaterial(), {}), kSettings);
   for (const auto& [range, intensity] : {std::pair{1e9f, 3.0f}, {6.0f, 1e9f}}) {
     SCOPED_TRACE(testing::Message() << "range " << range << " intensity " << intensity);
-    expectMatchesReference(plane(shinyMaterial(), {{"p", pointLight(where, intensity, range)}}), kSettings);
+    expectMatchesReference(plane(shinyMaterial(), {{"p", pointLight(where, intensity, range)}}),
+                           kSettings);
   }
 }
 
-// Radiance beyond a half float's 65504: one light of intensity 1e9, and 4096 overlapping bright lights
-// summed into the default RGBA16F target. The HDR target (what an EXR holds) saturates at 65504 instead
-// of overflowing to +Inf, on every path; below that it still follows the reference. Forward, tiles and
-// the fullscreen loop sum in fp32 and round once; light volumes blend each light into the half-float
-// target, whose partial sums round to 11 bits: once a sum reaches S, a light adding less than S x 2^-12
-// adds nothing, so 4096 overlapping contributions come out low (measured: up to 62% low; the renderer
-// warns, Renderer::accuracyWarning, and the default lighting uses tiles at that light count).
+// Radiance beyond a half float's 65504: one light of intensity 1e9, and 4096 overlapping bright
+// lights summed into the default RGBA16F target. The HDR target (what an EXR holds) saturates at
+// 65504 instead of overflowing to +Inf, on every path; below that it still follows the reference.
+// Forward, tiles and the fullscreen loop sum in fp32 and round once; light volumes blend each light
+// into the half-float target, whose partial sums round to 11 bits: once a sum reaches S, a light
+// adding less than S x 2^-12 adds nothing, so 4096 overlapping contributions come out low
+// (measured: up to 62% low; the renderer warns, Renderer::accuracyWarning, and the default lighting
+// uses tiles at that light count).
 TEST_F(ShadingExtremesGLTest, HalfFloatTargetSaturatesInsteadOfOverflowing) {
   Scene many = plane(shinyMaterial(), {});
   for (int i = 0; i < 4096; ++i)
-    many.lights.push_back({"p", pointLight({0.02f * static_cast<float>(i % 64) - 0.64f, 0.02f * static_cast<float>(i / 64) - 0.64f, -3.0f}, 40.0f, 3.0f)});
+    many.lights.push_back({"p", pointLight({0.02f * static_cast<float>(i % 64) - 0.64f,
+                                            0.02f * static_cast<float>(i / 64) - 0.64f, -3.0f},
+                                           40.0f, 3.0f)});
   const Scene bright = plane(shinyMaterial(), {{"p", pointLight({0.3f, 0.2f, -2.5f}, 1e9f, 6.0f)}});
   for (const Scene* scene : std::array<const Scene*, 2>{&many, &bright}) {
     RenderSettings s = kSettings;
@@ -181,7 +202,8 @@ TEST_F(ShadingExtremesGLTest, HalfFloatTargetSaturatesInsteadOfOverflowing) {
         const double expected = std::min(static_cast<double>(ref.rgb[i]), 65504.0);
         // Half-float rounding of each summed term (2^-11 relative) and of the G-buffer inputs.
         if (p.lighting == Lighting::Volumes && scene == &many)
-          ASSERT_LE(gl.rgb[i], expected * (1.0 + 4e-3) + 1e-3) << "value " << i;  // stalled sums only lose
+          ASSERT_LE(gl.rgb[i], expected * (1.0 + 4e-3) + 1e-3)
+              << "value " << i;  // stalled sums only lose
         else
           ASSERT_NEAR(gl.rgb[i], expected, 4e-3 * expected + 1e-3) << "value " << i;
         saturated += gl.rgb[i] == 65504.0f;
@@ -199,7 +221,8 @@ TEST_F(ShadingExtremesGLTest, BrokenNormalsAndDegenerateTrianglesRenderAsTheInta
   addTestLights(intact);
   auto normals = [](float value) {
     return [value](std::string& b) {
-      for (std::size_t at = 0; at < 288; at += sizeof value) std::memcpy(b.data() + at, &value, sizeof value);
+      for (std::size_t at = 0; at < 288; at += sizeof value)
+        std::memcpy(b.data() + at, &value, sizeof value);
     };
   };
   // Six more indices after the 36: (0, 0, 0) and (1, 1, 2), both zero-area.

@@ -8,7 +8,8 @@ namespace illum::test {
 
 using glm::dvec3;
 
-reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const dvec3& p, const dvec3& n) {
+reference::Surface referenceSurface(const Material& m, const RenderSettings& settings,
+                                    const dvec3& p, const dvec3& n) {
   reference::Surface s;
   s.p = p;
   s.n = n;
@@ -17,7 +18,8 @@ reference::Surface referenceSurface(const Material& m, const RenderSettings& set
   s.ks = m.ks ? dvec3(*m.ks) : glm::mix(dvec3(0.04), s.kd, static_cast<double>(m.metallic));
   s.emissive = dvec3(m.emissive);
   s.shininess = m.specularExponent();
-  s.model = static_cast<reference::Model>(static_cast<int>(settings.model.value_or(m.shadingModel())));
+  s.model =
+      static_cast<reference::Model>(static_cast<int>(settings.model.value_or(m.shadingModel())));
   s.toonBands = m.toonBands;
   s.toonSpecular = settings.toonSpecular;
   return s;
@@ -25,13 +27,16 @@ reference::Surface referenceSurface(const Material& m, const RenderSettings& set
 
 reference::Incident referenceIncident(const Light& light, const dvec3& p, float cutoff) {
   if (const auto* d = std::get_if<DirectionalLight>(&light.kind))
-    return reference::directionalLight(dvec3(d->direction), dvec3(d->color) * static_cast<double>(d->intensity));
+    return reference::directionalLight(dvec3(d->direction),
+                                       dvec3(d->color) * static_cast<double>(d->intensity));
   if (const auto* s = std::get_if<SpotLight>(&light.kind))
-    return reference::spotLight(p, dvec3(s->position), reference::safeNormalize(dvec3(s->direction)),
-                                dvec3(s->color) * static_cast<double>(s->intensity), s->effectiveRange(cutoff),
-                                s->innerCone, s->outerCone, s->exponent);
+    return reference::spotLight(p, dvec3(s->position),
+                                reference::safeNormalize(dvec3(s->direction)),
+                                dvec3(s->color) * static_cast<double>(s->intensity),
+                                s->effectiveRange(cutoff), s->innerCone, s->outerCone, s->exponent);
   const auto& pt = std::get<PointLight>(light.kind);
-  return reference::pointLight(p, dvec3(pt.position), dvec3(pt.color) * static_cast<double>(pt.intensity),
+  return reference::pointLight(p, dvec3(pt.position),
+                               dvec3(pt.color) * static_cast<double>(pt.intensity),
                                pt.effectiveRange(cutoff));
 }
 
@@ -39,8 +44,11 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, floa
   return referenceImage(scene, settings, PlaneGeometry{dvec3(0, 0, -distance), dvec3(0, 0, 1)});
 }
 
-HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane) {
-  HdrImage image{settings.width, settings.height, std::vector<float>(static_cast<std::size_t>(settings.width) * settings.height * 3)};
+HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
+                        const PlaneGeometry& plane) {
+  HdrImage image{
+      settings.width, settings.height,
+      std::vector<float>(static_cast<std::size_t>(settings.width) * settings.height * 3)};
   const double aspect = static_cast<double>(settings.width) / settings.height;
   const double t = std::tan(static_cast<double>(scene.camera->yfov) / 2.0);
   for (int y = 0; y < settings.height; ++y)
@@ -52,14 +60,16 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, cons
       const double along = glm::dot(plane.normal, plane.point) / glm::dot(plane.normal, ray);
       if (!(along > 0.0)) continue;
       const dvec3 p = ray * along;
-      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal : -plane.normal;  // the side facing the eye
+      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal
+                                                      : -plane.normal;  // the side facing the eye
       const dvec3 L = referenceRadiance(scene, settings, p, n);
       for (int c = 0; c < 3; ++c) image.at(x, y)[c] = static_cast<float>(L[c]);
     }
   return image;
 }
 
-dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const dvec3& p, const dvec3& n) {
+dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const dvec3& p,
+                        const dvec3& n) {
   const dvec3 La = dvec3(settings.ambient.value_or(scene.ambient.value_or(glm::vec3(0.03f))));
   const reference::Surface s = referenceSurface(scene.materials[0], settings, p, n);
   dvec3 L = reference::ambient(s, La);

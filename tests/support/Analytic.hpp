@@ -1,6 +1,6 @@
 #pragma once
-#include "image/Image.hpp"
 #include "frame/RenderSettings.hpp"
+#include "image/Image.hpp"
 #include "scene/Scene.hpp"
 #include "shading/Shading.hpp"
 #include "support/Scenes.hpp"
@@ -12,12 +12,15 @@ struct PlaneGeometry {
   glm::dvec3 point, normal;
 };
 
-// The scene's plane shaded by the double-precision reference of docs/lighting.md at every pixel centre (row 0
-// at the top), with the settings' size, model override, ambient and cutoff; 0 where a ray misses it.
-HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, const PlaneGeometry& plane);
+// The scene's plane shaded by the double-precision reference of docs/lighting.md at every pixel
+// centre (row 0 at the top), with the settings' size, model override, ambient and cutoff; 0 where a
+// ray misses it.
+HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
+                        const PlaneGeometry& plane);
 HdrImage referenceImage(const Scene& scene, const RenderSettings& settings, float distance);
 
-// A small frame with an RGBA32F HDR target, so the G-buffer's own precision is the only rounding left.
+// A small frame with an RGBA32F HDR target, so the G-buffer's own precision is the only rounding
+// left.
 RenderSettings exactSettings(int width, int height, View view = View::Final);
 HdrImage renderHdr(const Scene& scene, const RenderSettings& settings);
 LdrImage renderLdr(const Scene& scene, const RenderSettings& settings);
@@ -30,11 +33,14 @@ struct RelativeError {
 };
 RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor);
 
-// The reference's Surface for a material at a point (the per-pixel rule of docs/lighting.md, no texture).
-// docs/lighting.md's radiance at one point of the scene's material (emissive, ambient and every light).
-glm::dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
+// The reference's Surface for a material at a point (the per-pixel rule of docs/lighting.md, no
+// texture). docs/lighting.md's radiance at one point of the scene's material (emissive, ambient and
+// every light).
+glm::dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings,
+                             const glm::dvec3& p, const glm::dvec3& n);
 
-reference::Surface referenceSurface(const Material& m, const RenderSettings& settings, const glm::dvec3& p, const glm::dvec3& n);
+reference::Surface referenceSurface(const Material& m, const RenderSettings& settings,
+                                    const glm::dvec3& p, const glm::dvec3& n);
 reference::Incident referenceIncident(const Light& light, const glm::dvec3& p, float cutoff);
 
 }  // namespace illum::test

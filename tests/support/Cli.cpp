@@ -1,8 +1,8 @@
 #include "support/Cli.hpp"
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 namespace illum::test {
 

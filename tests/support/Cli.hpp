@@ -15,9 +15,10 @@ Outcome run(const std::string& command);
 // `illum ARGS`; stderr joins stdout first, so an argument list may still send it elsewhere.
 Outcome illum(const std::string& args);
 
-// For the EGL and GLX (window) contexts: Mesa loads its DRI driver with dlopen and unloads it at exit,
-// leaving allocations that LeakSanitizer cannot attribute to any module (so no suppression matches).
-// Leak checking stays on for every other run; elsewhere than a sanitizer build the variable is unused.
+// For the EGL and GLX (window) contexts: Mesa loads its DRI driver with dlopen and unloads it at
+// exit, leaving allocations that LeakSanitizer cannot attribute to any module (so no suppression
+// matches). Leak checking stays on for every other run; elsewhere than a sanitizer build the
+// variable is unused.
 inline const std::string kDriverLeaksIgnored = "ASAN_OPTIONS=detect_leaks=0 ";
 
 // NAME in the CLI tests' output folder, removed if it exists.

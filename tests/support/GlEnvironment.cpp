@@ -19,4 +19,3 @@ Context& context() { return *g_context; }
 void installGlEnvironment() { ::testing::AddGlobalTestEnvironment(new Environment); }
 
 }  // namespace illum::test
-

@@ -3,12 +3,12 @@
 #include "support/Files.hpp"
 #include "support/Models.hpp"
 
+#include <unistd.h>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 namespace illum::test {
 
@@ -21,37 +21,43 @@ const fs::path kDir = fs::path(ILLUM_TEST_OUTPUT) / "hostile";
 
 std::string readAll(const fs::path& file) { return contents(file); }
 
-// Written beside and renamed into place: ctest runs test processes side by side, and one must never read
-// a file another is rewriting.
+// Written beside and renamed into place: ctest runs test processes side by side, and one must never
+// read a file another is rewriting.
 void writeAll(const fs::path& file, const std::string& bytes) {
   const fs::path temp = file.string() + ".tmp" + std::to_string(::getpid());
-  std::ofstream(temp, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(temp, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   fs::rename(temp, file);
 }
 
-void fill(std::string& buffer, std::size_t offset, std::size_t length, const void* value, std::size_t size) {
-  for (std::size_t at = offset; at + size <= offset + length; at += size) std::memcpy(buffer.data() + at, value, size);
+void fill(std::string& buffer, std::size_t offset, std::size_t length, const void* value,
+          std::size_t size) {
+  for (std::size_t at = offset; at + size <= offset + length; at += size)
+    std::memcpy(buffer.data() + at, value, size);
 }
 
-// Stands for [[[...]]] 100,000 deep, written into the text by mutatedBox (serialising that deep a value
-// would overflow the test's own stack).
+// Stands for [[[...]]] 100,000 deep, written into the text by mutatedBox (serialising that deep a
+// value would overflow the test's own stack).
 const std::string kDeep = "@deep-array@";
 json nested() { return kDeep; }
 
 constexpr std::size_t kPositions = 288;
 
-// A PNG signature and IHDR chunk claiming width x height RGB8: all an image decoder reads for its size.
+// A PNG signature and IHDR chunk claiming width x height RGB8: all an image decoder reads for its
+// size.
 std::string pngHeader(std::uint32_t width, std::uint32_t height) {
   std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
   for (std::uint32_t v : {width, height})
     for (int shift = 24; shift >= 0; shift -= 8) png += static_cast<char>((v >> shift) & 0xff);
-  png += std::string("\x08\x02\0\0\0\0\0\0\0", 9);  // 8 bits, RGB, deflate, no filter, no interlace, CRC
+  png += std::string("\x08\x02\0\0\0\0\0\0\0",
+                     9);  // 8 bits, RGB, deflate, no filter, no interlace, CRC
   return png;
 }  // BoxTextured0.bin: 24 x vec3 normals, then 24 x vec3 positions
 
 }  // namespace
 
-fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& edit, const std::function<void(std::string&)>& bytes) {
+fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& edit,
+                    const std::function<void(std::string&)>& bytes) {
   const fs::path source = testData("gltf/BoxTextured/glTF");
   const fs::path dir = kDir / name;
   fs::create_directories(dir);
@@ -72,7 +78,6 @@ fs::path mutatedBox(const std::string& name, const std::function<void(json&)>& e
 
 namespace {
 
-
 // Accessor `index` asks for `count` zeros (no bufferView: zero-filled, glTF 3.6.2.3).
 std::function<void(json&)> zeroFilled(int index, std::uint64_t count) {
   return [=](json& j) {
@@ -90,19 +95,22 @@ void withLight(json& j, const json& light) {
 }  // namespace
 
 void withCamera(json& j, double znear, double zfar) {
-  j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", zfar}}}}};
+  j["cameras"] = {{{"type", "perspective"},
+                   {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", zfar}}}}};
   j["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
   j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
 }
 
 namespace {
 
-HostileCase make(const std::string& name, const std::string& fault, const std::function<void(json&)>& edit,
+HostileCase make(const std::string& name, const std::string& fault,
+                 const std::function<void(json&)>& edit,
                  const std::function<void(std::string&)>& bytes = {}) {
   return {name, mutatedBox(name, edit, bytes), fault};
 }
 
-HostileCase raw(const std::string& name, const std::string& extension, const std::string& contents, const std::string& fault) {
+HostileCase raw(const std::string& name, const std::string& extension, const std::string& contents,
+                const std::string& fault) {
   fs::create_directories(kDir / name);
   const fs::path file = kDir / name / (name + extension);
   writeAll(file, contents);
@@ -125,78 +133,142 @@ const std::vector<HostileCase>& hostileGltfCases() {
         raw("truncated-glb", ".glb", glb.substr(0, glb.size() * 3 / 5), "Invalid glTF binary"),
         raw("not-json", ".gltf", std::string("\x89PNG\r\n\x1a\n\0\0garbage", 18), "parse error"),
         make("short-buffer", "buffer", {}, [](std::string& b) { b.resize(400); }),
-        make("missing-buffer", "nowhere.bin", [](json& j) { j["buffers"][0]["uri"] = "nowhere.bin"; }),
-        make("garbage-data-uri", "Failed to decode", [](json& j) { j["buffers"][0]["uri"] = "data:application/octet-stream;base64,!!!"; }),
-        make("missing-image", "nowhere.png': no such file", [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
-        make("accessor-past-its-view", "do not fit in bufferView", [](json& j) { j["accessors"][0]["count"] = 1000; }),
-        make("huge-count", "more would pass the limit of 16777216", [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
-        make("negative-count", "accessors[0].count", [](json& j) { j["accessors"][0]["count"] = -1; }),
-        make("view-past-its-buffer", "bufferView", [](json& j) { j["bufferViews"][0]["byteOffset"] = 1000000000; }),
-        make("float-indices", "indices", [](json& j) { j["accessors"][0]["componentType"] = 5126; }),
-        make("indices-out-of-range", "out-of-range indices", {}, [&](std::string& b) { fill(b, 768, 72, &far, sizeof far); }),
-        make("nan-positions", "non-finite positions", {}, [&](std::string& b) { fill(b, kPositions, 288, &nan, sizeof nan); }),
+        make("missing-buffer", "nowhere.bin",
+             [](json& j) { j["buffers"][0]["uri"] = "nowhere.bin"; }),
+        make("garbage-data-uri", "Failed to decode",
+             [](json& j) { j["buffers"][0]["uri"] = "data:application/octet-stream;base64,!!!"; }),
+        make("missing-image", "nowhere.png': no such file",
+             [](json& j) { j["images"][0]["uri"] = "nowhere.png"; }),
+        make("accessor-past-its-view", "do not fit in bufferView",
+             [](json& j) { j["accessors"][0]["count"] = 1000; }),
+        make("huge-count", "more would pass the limit of 16777216",
+             [](json& j) { j["accessors"][0]["count"] = 4294967295u; }),
+        make("negative-count", "accessors[0].count",
+             [](json& j) { j["accessors"][0]["count"] = -1; }),
+        make("view-past-its-buffer", "bufferView",
+             [](json& j) { j["bufferViews"][0]["byteOffset"] = 1000000000; }),
+        make("float-indices", "indices",
+             [](json& j) { j["accessors"][0]["componentType"] = 5126; }),
+        make("indices-out-of-range", "out-of-range indices", {},
+             [&](std::string& b) { fill(b, 768, 72, &far, sizeof far); }),
+        make("nan-positions", "non-finite positions", {},
+             [&](std::string& b) { fill(b, kPositions, 288, &nan, sizeof nan); }),
         make("bad-mesh-index", "mesh", [](json& j) { j["nodes"][1]["mesh"] = 7; }),
-        // Bombs: a few hundred bytes that ask for gigabytes, refused from the counts before allocating.
-        make("deep-extras", "nested deeper than 64", [](json& j) { j["asset"]["extras"] = nested(); }),
-        make("deep-material-extras", "nested deeper than 64", [](json& j) { j["materials"][0]["extras"] = nested(); }),
+        // Bombs: a few hundred bytes that ask for gigabytes, refused from the counts before
+        // allocating.
+        make("deep-extras", "nested deeper than 64",
+             [](json& j) { j["asset"]["extras"] = nested(); }),
+        make("deep-material-extras", "nested deeper than 64",
+             [](json& j) { j["materials"][0]["extras"] = nested(); }),
         make("zero-filled-accessor", "limit of 16777216", zeroFilled(2, 1u << 26)),
-        make("sparse-accessor", "limit of 16777216", [](json& j) {
-          zeroFilled(2, 1u << 28)(j);
-          j["accessors"][2]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}, {"values", {{"bufferView", 0}}}};
-        }),
-        make("huge-image", "over the limit of 16384 texels a side", [](json& j) { j["images"][0]["uri"] = "huge.png"; }),
+        make("sparse-accessor", "limit of 16777216",
+             [](json& j) {
+               zeroFilled(2, 1u << 28)(j);
+               j["accessors"][2]["sparse"] = {
+                   {"count", 1},
+                   {"indices", {{"bufferView", 0}, {"componentType", 5123}}},
+                   {"values", {{"bufferView", 0}}}};
+             }),
+        make("huge-image", "over the limit of 16384 texels a side",
+             [](json& j) { j["images"][0]["uri"] = "huge.png"; }),
         // Files outside the model's folder.
-        make("absolute-uri", "buffers uri '/etc/passwd' is not a path relative to the glTF file", [](json& j) { j["buffers"][0]["uri"] = "/etc/passwd"; }),
-        make("file-scheme-uri", "images uri 'file:///etc/passwd' is not a path relative", [](json& j) { j["images"][0]["uri"] = "file:///etc/passwd"; }),
-        make("climbing-uri", "outside the glTF file's folder", [](json& j) { j["images"][0]["uri"] = "../original/CesiumLogoFlat.png"; }),
-        make("buffer-size-mismatch", "but its buffer's byteLength is 60", [](json& j) {
-          j["buffers"][0]["byteLength"] = 60;
-          j["bufferViews"] = json::array();  // no view may reach past the 60 bytes either
-        }),
+        make("absolute-uri", "buffers uri '/etc/passwd' is not a path relative to the glTF file",
+             [](json& j) { j["buffers"][0]["uri"] = "/etc/passwd"; }),
+        make("file-scheme-uri", "images uri 'file:///etc/passwd' is not a path relative",
+             [](json& j) { j["images"][0]["uri"] = "file:///etc/passwd"; }),
+        make("climbing-uri", "outside the glTF file's folder",
+             [](json& j) { j["images"][0]["uri"] = "../original/CesiumLogoFlat.png"; }),
+        make("buffer-size-mismatch", "but its buffer's byteLength is 60",
+             [](json& j) {
+               j["buffers"][0]["byteLength"] = 60;
+               j["bufferViews"] = json::array();  // no view may reach past the 60 bytes either
+             }),
         // Indices past int range wrap in tinygltf (2^32 + 1 becomes 1).
-        make("wrapping-mesh-index", "nodes[1].mesh must be an integer in [0, 2147483647]", [](json& j) { j["nodes"][1]["mesh"] = 4294967297u; }),
-        make("wrapping-mode", "mode must be an integer", [](json& j) { j["meshes"][0]["primitives"][0]["mode"] = 4294967296u; }),
-        make("wrapping-material", "material must be an integer", [](json& j) { j["meshes"][0]["primitives"][0]["material"] = 4294967296u; }),
-        make("wrapping-accessor", "attributes must be an object whose values", [](json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 4294967298u; }),
-        make("wrapping-scene", "scene must be an integer", [](json& j) { j["scene"] = 4294967296u; }),
-        make("wrapping-light", "KHR_lights_punctual.light must be an integer", [](json& j) {
-          withLight(j, {{"type", "point"}});
-          j["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 4294967296u;
-        }),
+        make("wrapping-mesh-index", "nodes[1].mesh must be an integer in [0, 2147483647]",
+             [](json& j) { j["nodes"][1]["mesh"] = 4294967297u; }),
+        make("wrapping-mode", "mode must be an integer",
+             [](json& j) { j["meshes"][0]["primitives"][0]["mode"] = 4294967296u; }),
+        make("wrapping-material", "material must be an integer",
+             [](json& j) { j["meshes"][0]["primitives"][0]["material"] = 4294967296u; }),
+        make("wrapping-accessor", "attributes must be an object whose values",
+             [](json& j) {
+               j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 4294967298u;
+             }),
+        make("wrapping-scene", "scene must be an integer",
+             [](json& j) { j["scene"] = 4294967296u; }),
+        make("wrapping-light", "KHR_lights_punctual.light must be an integer",
+             [](json& j) {
+               withLight(j, {{"type", "point"}});
+               j["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 4294967296u;
+             }),
         // KHR_lights_punctual properties of the wrong type would become defaults.
-        make("light-intensity-string", "lights[0].intensity must be a number", [](json& j) { withLight(j, {{"type", "point"}, {"intensity", "20"}}); }),
-        make("light-colour-name", "lights[0].color must be an array of 3 numbers", [](json& j) { withLight(j, {{"type", "point"}, {"color", "red"}}); }),
-        make("light-colour-two", "lights[0].color must be an array of 3 numbers", [](json& j) { withLight(j, {{"type", "point"}, {"color", {1, 1}}}); }),
-        make("light-cone-string", "spot.outerConeAngle must be a number", [](json& j) {
-          withLight(j, {{"type", "spot"}, {"spot", {{"outerConeAngle", "0.5"}}}});
-        }),
-        make("light-type-number", "lights[0].type must be a string", [](json& j) { withLight(j, {{"type", 3}}); }),
-        make("translation-two", "nodes[1].translation must be an array of 3 numbers", [](json& j) { j["nodes"][1]["translation"] = {1, 2}; }),
-        // Cameras: a near plane with no depth precision left; values finite in double, degenerate in float.
-        make("camera-znear", "znear must be in [1e-6, 1e6]", [](json& j) { withCamera(j, 1e-8, 100.0); }),
-        make("camera-yfov", "yfov must be in [1e-4, 3.14]", [](json& j) {
-          withCamera(j, 0.1, 100.0);
-          j["cameras"][0]["perspective"]["yfov"] = 1e-50;
-        }),
-        make("camera-zero-scale", "the camera has no direction", [](json& j) {
-          withCamera(j, 0.1, 100.0);
-          j["nodes"].back()["scale"] = {0, 0, 0};
-        }),
-        make("matrix-overflow", "node 0: its transform is not finite in single precision", [](json& j) { j["nodes"][0]["matrix"][0] = 1e308; }),
+        make("light-intensity-string", "lights[0].intensity must be a number",
+             [](json& j) {
+               withLight(j, {{"type", "point"}, {"intensity", "20"}});
+             }),
+        make("light-colour-name", "lights[0].color must be an array of 3 numbers",
+             [](json& j) {
+               withLight(j, {{"type", "point"}, {"color", "red"}});
+             }),
+        make("light-colour-two", "lights[0].color must be an array of 3 numbers",
+             [](json& j) {
+               withLight(j, {{"type", "point"}, {"color", {1, 1}}});
+             }),
+        make("light-cone-string", "spot.outerConeAngle must be a number",
+             [](json& j) {
+               withLight(j, {{"type", "spot"}, {"spot", {{"outerConeAngle", "0.5"}}}});
+             }),
+        make("light-type-number", "lights[0].type must be a string",
+             [](json& j) {
+               withLight(j, {{"type", 3}});
+             }),
+        make("translation-two", "nodes[1].translation must be an array of 3 numbers",
+             [](json& j) {
+               j["nodes"][1]["translation"] = {1, 2};
+             }),
+        // Cameras: a near plane with no depth precision left; values finite in double, degenerate
+        // in float.
+        make("camera-znear", "znear must be in [1e-6, 1e6]",
+             [](json& j) { withCamera(j, 1e-8, 100.0); }),
+        make("camera-yfov", "yfov must be in [1e-4, 3.14]",
+             [](json& j) {
+               withCamera(j, 0.1, 100.0);
+               j["cameras"][0]["perspective"]["yfov"] = 1e-50;
+             }),
+        make("camera-zero-scale", "the camera has no direction",
+             [](json& j) {
+               withCamera(j, 0.1, 100.0);
+               j["nodes"].back()["scale"] = {0, 0, 0};
+             }),
+        make("matrix-overflow", "node 0: its transform is not finite in single precision",
+             [](json& j) { j["nodes"][0]["matrix"][0] = 1e308; }),
         // Counts and references checked before anything is read or reaches the GL.
-        make("normal-count-bomb", "NORMAL has a different count than POSITION", zeroFilled(1, 1u << 28)),
-        make("texcoord-count-bomb", "TEXCOORD_0 has a different count than POSITION", zeroFilled(3, 1u << 28)),
-        make("sampler-wrap", "samplers[0].wrapS: 12345 is not a glTF sampler value", [](json& j) { j["samplers"][0]["wrapS"] = 12345; }),
-        make("sampler-filter", "samplers[0].magFilter: 9984 is not a glTF sampler value", [](json& j) { j["samplers"][0]["magFilter"] = 9984; }),
-        make("missing-sampler", "refers to sampler 5, which does not exist", [](json& j) { j["textures"][0]["sampler"] = 5; }),
-        make("missing-normal-texture", "texture 7 does not exist", [](json& j) { j["materials"][0]["normalTexture"] = {{"index", 7}}; }),
-        make("missing-skin", "node 1 refers to a missing skin", [](json& j) { j["nodes"][1]["skin"] = 0; }),
-        make("node-light-not-object", "nodes[1].extensions.KHR_lights_punctual must be an object", [](json& j) {
-          withLight(j, {{"type", "point"}});
-          j["nodes"][1]["extensions"]["KHR_lights_punctual"] = "x";
-        }),
-        make("asset-version-number", "asset.version must be a string", [](json& j) { j["asset"]["version"] = 2; }),
-        raw("number-overflow", ".gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [1e309]}]})", "not valid JSON: number overflow"),
+        make("normal-count-bomb", "NORMAL has a different count than POSITION",
+             zeroFilled(1, 1u << 28)),
+        make("texcoord-count-bomb", "TEXCOORD_0 has a different count than POSITION",
+             zeroFilled(3, 1u << 28)),
+        make("sampler-wrap", "samplers[0].wrapS: 12345 is not a glTF sampler value",
+             [](json& j) { j["samplers"][0]["wrapS"] = 12345; }),
+        make("sampler-filter", "samplers[0].magFilter: 9984 is not a glTF sampler value",
+             [](json& j) { j["samplers"][0]["magFilter"] = 9984; }),
+        make("missing-sampler", "refers to sampler 5, which does not exist",
+             [](json& j) { j["textures"][0]["sampler"] = 5; }),
+        make("missing-normal-texture", "texture 7 does not exist",
+             [](json& j) {
+               j["materials"][0]["normalTexture"] = {{"index", 7}};
+             }),
+        make("missing-skin", "node 1 refers to a missing skin",
+             [](json& j) { j["nodes"][1]["skin"] = 0; }),
+        make("node-light-not-object", "nodes[1].extensions.KHR_lights_punctual must be an object",
+             [](json& j) {
+               withLight(j, {{"type", "point"}});
+               j["nodes"][1]["extensions"]["KHR_lights_punctual"] = "x";
+             }),
+        make("asset-version-number", "asset.version must be a string",
+             [](json& j) { j["asset"]["version"] = 2; }),
+        raw("number-overflow", ".gltf",
+            R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [1e309]}]})",
+            "not valid JSON: number overflow"),
     };
   }();
   return cases;

@@ -15,10 +15,11 @@ struct HostileCase {
   std::string fault;
 };
 
-// BoxTextured copied under the test output folder as NAME/NAME.gltf, with `edit` applied to its JSON and
-// `bytes` to its buffer (BoxTextured0.bin: normals at bytes 0-287, positions 288-575, texcoords 576-767,
-// 36 uint16 indices 768-839).
-std::filesystem::path mutatedBox(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
+// BoxTextured copied under the test output folder as NAME/NAME.gltf, with `edit` applied to its
+// JSON and `bytes` to its buffer (BoxTextured0.bin: normals at bytes 0-287, positions 288-575,
+// texcoords 576-767, 36 uint16 indices 768-839).
+std::filesystem::path mutatedBox(const std::string& name,
+                                 const std::function<void(nlohmann::json&)>& edit,
                                  const std::function<void(std::string&)>& bytes = {});
 
 // Adds a perspective camera (on its own root node) to a glTF's JSON.

@@ -17,7 +17,8 @@ Difference compareImpl(const Image<T>& a, const Image<T>& b, double threshold) {
     for (int x = 0; x < a.width; ++x) {
       double pixelMax = 0.0;
       for (int c = 0; c < 3; ++c) {
-        const double diff = std::abs(static_cast<double>(a.at(x, y)[c]) - static_cast<double>(b.at(x, y)[c]));
+        const double diff =
+            std::abs(static_cast<double>(a.at(x, y)[c]) - static_cast<double>(b.at(x, y)[c]));
         sum += diff;
         pixelMax = std::max(pixelMax, std::isnan(diff) ? 1e30 : diff);
       }
@@ -31,13 +32,18 @@ Difference compareImpl(const Image<T>& a, const Image<T>& b, double threshold) {
 }
 }  // namespace
 
-Difference compare(const LdrImage& a, const LdrImage& b, int threshold) { return compareImpl(a, b, threshold); }
-Difference compare(const HdrImage& a, const HdrImage& b, double threshold) { return compareImpl(a, b, threshold); }
+Difference compare(const LdrImage& a, const LdrImage& b, int threshold) {
+  return compareImpl(a, b, threshold);
+}
+Difference compare(const HdrImage& a, const HdrImage& b, double threshold) {
+  return compareImpl(a, b, threshold);
+}
 
 std::string writeDiff(const LdrImage& a, const LdrImage& b, const std::string& name) {
   LdrImage diff{a.width, a.height, std::vector<std::uint8_t>(a.rgb.size())};
   for (std::size_t i = 0; i < a.rgb.size() && i < b.rgb.size(); ++i)
-    diff.rgb[i] = static_cast<std::uint8_t>(std::min(255, 8 * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
+    diff.rgb[i] =
+        static_cast<std::uint8_t>(std::min(255, 8 * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
   std::filesystem::create_directories(ILLUM_TEST_OUTPUT);
   const std::string base = std::string(ILLUM_TEST_OUTPUT) + "/" + name;
   writePng(diff, base + ".diff.png");

@@ -24,8 +24,10 @@ Scene facingPlane(const Material& material, float distance, float halfSize) {
   const float h = halfSize > 0.0f ? halfSize : 50.0f * distance;
   Primitive p;
   const glm::vec3 n(0, 0, 1);
-  p.vertices = {{{-h, -h, -distance}, n, {0, 0}}, {{h, -h, -distance}, n, {1, 0}},
-                {{h, h, -distance}, n, {1, 1}}, {{-h, h, -distance}, n, {0, 1}}};
+  p.vertices = {{{-h, -h, -distance}, n, {0, 0}},
+                {{h, -h, -distance}, n, {1, 0}},
+                {{h, h, -distance}, n, {1, 1}},
+                {{-h, h, -distance}, n, {0, 1}}};
   p.indices = {0, 1, 2, 0, 2, 3};
   p.material = 0;
   for (const auto& v : p.vertices) p.bounds.add(v.position);

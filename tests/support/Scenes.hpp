@@ -1,6 +1,6 @@
 #pragma once
-// The scenes, materials and lights the GL tests share: a plane facing the camera at the origin (which
-// looks down -z with an identity transform, so view space = world space) and what lights it.
+// The scenes, materials and lights the GL tests share: a plane facing the camera at the origin
+// (which looks down -z with an identity transform, so view space = world space) and what lights it.
 #include "scene/Scene.hpp"
 
 #include <optional>
@@ -15,17 +15,19 @@ Material shinyMaterial();
 Material glowingMaterial();
 
 // A square plane at z = -distance facing +z, toward the camera. Large enough to fill the view.
-Scene facingPlane(const Material& material, float distance, float halfSize = 0.0f);  // 0: 50 x distance
+Scene facingPlane(const Material& material, float distance,
+                  float halfSize = 0.0f);  // 0: 50 x distance
 
-PointLight pointLight(glm::vec3 position, float intensity, std::optional<float> range = std::nullopt);
+PointLight pointLight(glm::vec3 position, float intensity,
+                      std::optional<float> range = std::nullopt);
 DirectionalLight directionalLight(glm::vec3 direction, float intensity);
 // A spot just in front of the camera, at (0, 0, -1), aimed at the plane a little right of and above
 // its centre (along (0.2, 0.1, -1)).
 SpotLight spotLight(float inner, float outer, float exponent, float intensity, float range);
 
 // One light of each type (LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT) that lights the plane at
-// kPlaneDistance off-centre: the point light at (0.8, 0.5, -2.5), a spot from (0, 0, -1), a sun from
-// the upper right.
+// kPlaneDistance off-centre: the point light at (0.8, 0.5, -2.5), a spot from (0, 0, -1), a sun
+// from the upper right.
 Light standardLight(int type);
 
 // facingPlane(material, kPlaneDistance) lit by standardLight(LIGHT_POINT).

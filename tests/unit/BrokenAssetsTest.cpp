@@ -1,6 +1,6 @@
-// Every broken file (tests/data/broken, copied from the shared assets) either loads (where the shared
-// assets' README says it is valid or tolerable) or fails with an Error that names the file and the
-// fault; nothing crashes.
+// Every broken file (tests/data/broken, copied from the shared assets) either loads (where the
+// shared assets' README says it is valid or tolerable) or fails with an Error that names the file
+// and the fault; nothing crashes.
 #include "scene/GltfLoader.hpp"
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
@@ -12,8 +12,8 @@ namespace illum::test {
 namespace {
 
 struct Expectation {
-  const char* file;  // under broken/
-  const char* fault; // expected in the message; nullptr: the file must load
+  const char* file;   // under broken/
+  const char* fault;  // expected in the message; nullptr: the file must load
 };
 
 const Expectation kBroken[] = {
@@ -49,10 +49,13 @@ const Expectation kBroken[] = {
     {"glTF-Sample-Assets/Box With Spaces/glTF/Box With Spaces.gltf", nullptr},
     {"glTF-Sample-Assets/Unicode❤♻Test/glTF/Unicode❤♻Test.gltf", nullptr},
     {"glTF-Sample-Assets/Unicode❤♻Test/glTF-Binary/Unicode❤♻Test.glb", nullptr},
-    {"tinygltf/models/BoundsChecking/invalid-primitive-indices.gltf", "indices accessor out of bounds"},
+    {"tinygltf/models/BoundsChecking/invalid-primitive-indices.gltf",
+     "indices accessor out of bounds"},
     {"tinygltf/models/BoundsChecking/invalid-buffer-view-index.gltf", "invalid bufferView"},
-    {"tinygltf/models/BoundsChecking/invalid-buffer-index.gltf", "refers to buffer 1, which does not exist"},
-    {"tinygltf/models/BoundsChecking/integer-out-of-bounds.gltf", "byteLength must be a non-negative integer"},
+    {"tinygltf/models/BoundsChecking/invalid-buffer-index.gltf",
+     "refers to buffer 1, which does not exist"},
+    {"tinygltf/models/BoundsChecking/integer-out-of-bounds.gltf",
+     "byteLength must be a non-negative integer"},
     {"tinygltf/models/Cube-texture-ext/Cube-textransform.gltf", nullptr},
     {"tinygltf/models/CubeImageUriSpaces/CubeImageUriSpaces.gltf", nullptr},
     {"tinygltf/models/CubeImageUriSpaces/CubeImageUriMultipleSpaces.gltf", nullptr},
@@ -81,7 +84,8 @@ TEST_P(BrokenAssetsTest, LoadsOrFailsClearly) {
     ADD_FAILURE() << file << " loaded, but should fail with '" << e.fault << "'";
   } catch (const Error& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find(file.string()), std::string::npos) << "the message must name the file: " << what;
+    EXPECT_NE(what.find(file.string()), std::string::npos)
+        << "the message must name the file: " << what;
     EXPECT_NE(what.find(e.fault), std::string::npos) << what;
   }
 }
@@ -112,11 +116,13 @@ TEST(BrokenAssetsCoverageTest, EveryBrokenFileInTheCorpusIsListed) {
   EXPECT_EQ(modelFiles(corpus() / "broken"), listed());
 }
 
-INSTANTIATE_TEST_SUITE_P(TestData, BrokenAssetsTest, ::testing::ValuesIn(kBroken), [](const auto& info) {
-  std::string name = info.param.file;
-  for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return name + "_" + std::to_string(info.index);
-});
+INSTANTIATE_TEST_SUITE_P(TestData, BrokenAssetsTest, ::testing::ValuesIn(kBroken),
+                         [](const auto& info) {
+                           std::string name = info.param.file;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name + "_" + std::to_string(info.index);
+                         });
 
 }  // namespace
 }  // namespace illum::test

@@ -1,13 +1,13 @@
-// The viewer's keys, as data: each key of the documented key table (kKeyDoc, section kKeySection) maps
-// to the action the docs give it and no undocumented key does anything, and each action changes the
-// state, the scene or the camera as the docs say. No window needed.
+// The viewer's keys, as data: each key of the documented key table (kKeyDoc, section kKeySection)
+// maps to the action the docs give it and no undocumented key does anything, and each action
+// changes the state, the scene or the camera as the docs say. No window needed.
 #include "scene/SceneFile.hpp"
 #include "support/Files.hpp"
 #include "support/Models.hpp"
 #include "viewer/Controls.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -22,9 +22,10 @@ namespace {
 constexpr const char* kKeyDoc = "docs/usage.md";
 constexpr const char* kKeySection = "The viewer";
 
-// What the docs say each key does. `token` is the key as the docs spell it between backticks ("arrows"
-// is a plain word); `phrase` is what the same line says it does (keys and their phrases in the same
-// order, as in "`,` / `.` | shininess ÷2 / x2"); one action for each key the token names.
+// What the docs say each key does. `token` is the key as the docs spell it between backticks
+// ("arrows" is a plain word); `phrase` is what the same line says it does (keys and their phrases
+// in the same order, as in "`,` / `.` | shininess ÷2 / x2"); one action for each key the token
+// names.
 struct Documented {
   const char* token;
   const char* phrase;
@@ -41,7 +42,9 @@ const Documented kDocumented[] = {
     {"Shift+G", "previous view", {Action::PreviousView}},
     {"T", "next tone map", {Action::NextToneMap}},
     {"Tab", "select the next light", {Action::NextLight}},
-    {"arrows", "move it in x, z", {Action::LightLeft, Action::LightRight, Action::LightForward, Action::LightBack}},
+    {"arrows",
+     "move it in x, z",
+     {Action::LightLeft, Action::LightRight, Action::LightForward, Action::LightBack}},
     {"PageUp", "and y", {Action::LightUp}},
     {"PageDown", "and y", {Action::LightDown}},
     {"+", "its intensity x1.25", {Action::Brighter}},
@@ -57,16 +60,19 @@ const Documented kDocumented[] = {
     {"P", "pause the clock", {Action::PauseSun}},
     {"O", "twice as fast", {Action::FasterSun}},
     {"Shift+O", "slow", {Action::SlowerSun}},
-    {"W A S D Q E", "fly",
-     {Action::FlyForward, Action::FlyLeft, Action::FlyBack, Action::FlyRight, Action::FlyDown, Action::FlyUp}},
+    {"W A S D Q E",
+     "fly",
+     {Action::FlyForward, Action::FlyLeft, Action::FlyBack, Action::FlyRight, Action::FlyDown,
+      Action::FlyUp}},
     {"R", "back to the scene's camera", {Action::ResetCamera}},
     {"F12", "screenshot", {Action::Screenshot}},
     {"Esc", "quit", {Action::Quit}},
     {"H", "prints the keys", {Action::Help}},  // in the text above the table
 };
 
-using Binding = std::pair<int, int>;            // GLFW key, modifier bits
-using Keys = std::vector<std::vector<Binding>>;  // each key a token names, with the bindings that press it
+using Binding = std::pair<int, int>;  // GLFW key, modifier bits
+using Keys =
+    std::vector<std::vector<Binding>>;  // each key a token names, with the bindings that press it
 
 std::optional<int> namedKey(const std::string& name) {
   if (name.size() == 1) {
@@ -74,16 +80,23 @@ std::optional<int> namedKey(const std::string& name) {
     if (c >= 'A' && c <= 'Z') return GLFW_KEY_A + (c - 'A');
     if (c >= '0' && c <= '9') return GLFW_KEY_0 + (c - '0');
     static const std::map<char, int> punctuation = {
-        {'[', GLFW_KEY_LEFT_BRACKET}, {']', GLFW_KEY_RIGHT_BRACKET}, {';', GLFW_KEY_SEMICOLON}, {'\'', GLFW_KEY_APOSTROPHE},
-        {',', GLFW_KEY_COMMA},        {'.', GLFW_KEY_PERIOD},         {'=', GLFW_KEY_EQUAL},     {'/', GLFW_KEY_SLASH},
-        {'\\', GLFW_KEY_BACKSLASH}, {'`', GLFW_KEY_GRAVE_ACCENT}};
+        {'[', GLFW_KEY_LEFT_BRACKET}, {']', GLFW_KEY_RIGHT_BRACKET}, {';', GLFW_KEY_SEMICOLON},
+        {'\'', GLFW_KEY_APOSTROPHE},  {',', GLFW_KEY_COMMA},         {'.', GLFW_KEY_PERIOD},
+        {'=', GLFW_KEY_EQUAL},        {'/', GLFW_KEY_SLASH},         {'\\', GLFW_KEY_BACKSLASH},
+        {'`', GLFW_KEY_GRAVE_ACCENT}};
     if (const auto it = punctuation.find(c); it != punctuation.end()) return it->second;
   }
-  if (std::regex_match(name, std::regex("F([1-9]|1[0-9]|2[0-5])"))) return GLFW_KEY_F1 + std::stoi(name.substr(1)) - 1;
-  static const std::map<std::string, int> named = {
-      {"Tab", GLFW_KEY_TAB},        {"Esc", GLFW_KEY_ESCAPE},          {"Enter", GLFW_KEY_ENTER}, {"Space", GLFW_KEY_SPACE},
-      {"Backspace", GLFW_KEY_BACKSPACE}, {"PageUp", GLFW_KEY_PAGE_UP}, {"PageDown", GLFW_KEY_PAGE_DOWN},
-      {"Home", GLFW_KEY_HOME},      {"End", GLFW_KEY_END}};
+  if (std::regex_match(name, std::regex("F([1-9]|1[0-9]|2[0-5])")))
+    return GLFW_KEY_F1 + std::stoi(name.substr(1)) - 1;
+  static const std::map<std::string, int> named = {{"Tab", GLFW_KEY_TAB},
+                                                   {"Esc", GLFW_KEY_ESCAPE},
+                                                   {"Enter", GLFW_KEY_ENTER},
+                                                   {"Space", GLFW_KEY_SPACE},
+                                                   {"Backspace", GLFW_KEY_BACKSPACE},
+                                                   {"PageUp", GLFW_KEY_PAGE_UP},
+                                                   {"PageDown", GLFW_KEY_PAGE_DOWN},
+                                                   {"Home", GLFW_KEY_HOME},
+                                                   {"End", GLFW_KEY_END}};
   if (const auto it = named.find(name); it != named.end()) return it->second;
   return std::nullopt;
 }
@@ -91,8 +104,11 @@ std::optional<int> namedKey(const std::string& name) {
 // The keys a documented token names; nullopt for backticked text that is no key (a file name, say).
 std::optional<Keys> keysOf(std::string token) {
   if (token == "arrows")
-    return Keys{{{GLFW_KEY_LEFT, 0}}, {{GLFW_KEY_RIGHT, 0}}, {{GLFW_KEY_UP, 0}}, {{GLFW_KEY_DOWN, 0}}};
-  if (token == "+") return Keys{{{GLFW_KEY_EQUAL, GLFW_MOD_SHIFT}, {GLFW_KEY_KP_ADD, 0}}};  // Shift+= (US layout) or the keypad's
+    return Keys{
+        {{GLFW_KEY_LEFT, 0}}, {{GLFW_KEY_RIGHT, 0}}, {{GLFW_KEY_UP, 0}}, {{GLFW_KEY_DOWN, 0}}};
+  if (token == "+")
+    return Keys{{{GLFW_KEY_EQUAL, GLFW_MOD_SHIFT},
+                 {GLFW_KEY_KP_ADD, 0}}};  // Shift+= (US layout) or the keypad's
   if (token == "-") return Keys{{{GLFW_KEY_MINUS, 0}, {GLFW_KEY_KP_SUBTRACT, 0}}};
   int mods = 0;
   if (token.rfind("Shift+", 0) == 0) {
@@ -131,31 +147,36 @@ KeyDoc readKeyDoc() {
     }
     if (!inside) continue;
     doc.lines.push_back(line);
-    if (line.rfind("| ", 0) != 0 || line.find("---") != std::string::npos || line == "| keys | action |") continue;
+    if (line.rfind("| ", 0) != 0 || line.find("---") != std::string::npos ||
+        line == "| keys | action |")
+      continue;
     ++doc.rows;
     const std::string keysCell = line.substr(2, line.find(" | ") - 2);
     if (keysCell.find("arrows") != std::string::npos) doc.tableKeys.push_back("arrows");
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), backticked); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), backticked);
+         it != std::sregex_iterator(); ++it) {
       const std::string token = (*it)[1];
       if (keysOf(token)) {
         doc.tableKeys.push_back(token);
       } else {
         // Backticked text in the keys column must be a key this test can read.
-        EXPECT_EQ(keysCell.find("`" + token + "`"), std::string::npos) << "the key table names `" << token << "`, no key";
+        EXPECT_EQ(keysCell.find("`" + token + "`"), std::string::npos)
+            << "the key table names `" << token << "`, no key";
       }
     }
   }
   return doc;
 }
 
-// Where the docs say what `d` does: the line, and where on it its token and (after the keys column of a
-// table row) its phrase stand.
+// Where the docs say what `d` does: the line, and where on it its token and (after the keys column
+// of a table row) its phrase stand.
 struct Mention {
   std::size_t line, token, phrase;
 };
 
 std::optional<Mention> mentionOf(const KeyDoc& doc, const Documented& d) {
-  const std::string token = std::string(d.token) == "arrows" ? "arrows" : "`" + std::string(d.token) + "`";
+  const std::string token =
+      std::string(d.token) == "arrows" ? "arrows" : "`" + std::string(d.token) + "`";
   for (std::size_t i = 0; i < doc.lines.size(); ++i) {
     const std::string& line = doc.lines[i];
     const std::size_t actions = line.rfind("| ", 0) == 0 ? line.find(" | ") : 0;
@@ -174,15 +195,20 @@ TEST(ControlsTest, TheDocumentedKeyTableIsWhatTheKeysDo) {
   std::vector<std::optional<Mention>> mentions;
   for (const Documented& d : kDocumented) {
     mentions.push_back(mentionOf(doc, d));
-    EXPECT_TRUE(mentions.back()) << kKeyDoc << " no longer says that `" << d.token << "` does '" << d.phrase << "'";
+    EXPECT_TRUE(mentions.back()) << kKeyDoc << " no longer says that `" << d.token << "` does '"
+                                 << d.phrase << "'";
   }
   for (std::size_t a = 0; a < mentions.size(); ++a)
     for (std::size_t b = a + 1; b < mentions.size(); ++b)
-      if (mentions[a] && mentions[b] && mentions[a]->line == mentions[b]->line && mentions[a]->phrase != mentions[b]->phrase)
-        EXPECT_EQ(mentions[a]->token < mentions[b]->token, mentions[a]->phrase < mentions[b]->phrase)
-            << "`" << kDocumented[a].token << "` and `" << kDocumented[b].token << "` are documented the other way round";
+      if (mentions[a] && mentions[b] && mentions[a]->line == mentions[b]->line &&
+          mentions[a]->phrase != mentions[b]->phrase)
+        EXPECT_EQ(mentions[a]->token < mentions[b]->token,
+                  mentions[a]->phrase < mentions[b]->phrase)
+            << "`" << kDocumented[a].token << "` and `" << kDocumented[b].token
+            << "` are documented the other way round";
   for (const std::string& token : doc.tableKeys)
-    EXPECT_TRUE(std::any_of(std::begin(kDocumented), std::end(kDocumented), [&](const Documented& d) { return token == d.token; }))
+    EXPECT_TRUE(std::any_of(std::begin(kDocumented), std::end(kDocumented),
+                            [&](const Documented& d) { return token == d.token; }))
         << kKeyDoc << " documents `" << token << "`, which this test does not know";
   // Each documented key does what the docs say.
   std::map<Binding, Action> documented;
@@ -192,7 +218,8 @@ TEST(ControlsTest, TheDocumentedKeyTableIsWhatTheKeysDo) {
     for (std::size_t i = 0; i < keys.size(); ++i)
       for (const Binding& b : keys[i]) {
         documented[b] = d.actions[i];
-        EXPECT_EQ(actionFor(b.first, b.second), d.actions[i]) << "`" << d.token << "` (GLFW key " << b.first << ", mods " << b.second << ")";
+        EXPECT_EQ(actionFor(b.first, b.second), d.actions[i])
+            << "`" << d.token << "` (GLFW key " << b.first << ", mods " << b.second << ")";
       }
   }
   // No undocumented key does anything. Shift is ignored where the docs give only one of a key's two
@@ -201,10 +228,14 @@ TEST(ControlsTest, TheDocumentedKeyTableIsWhatTheKeysDo) {
     for (const int mods : {0, GLFW_MOD_SHIFT}) {
       const auto action = actionFor(key, mods);
       if (!action) continue;
-      const auto same = documented.find({key, mods}), other = documented.find({key, mods ^ GLFW_MOD_SHIFT});
-      const bool covered = same != documented.end() ? same->second == *action : other != documented.end() && other->second == *action;
-      EXPECT_TRUE(covered) << "GLFW key " << key << " with mods " << mods << " does action " << static_cast<int>(*action)
-                           << ", which " << kKeyDoc << " does not document";
+      const auto same = documented.find({key, mods}),
+                 other = documented.find({key, mods ^ GLFW_MOD_SHIFT});
+      const bool covered = same != documented.end()
+                               ? same->second == *action
+                               : other != documented.end() && other->second == *action;
+      EXPECT_TRUE(covered) << "GLFW key " << key << " with mods " << mods << " does action "
+                           << static_cast<int>(*action) << ", which " << kKeyDoc
+                           << " does not document";
     }
 }
 
@@ -243,7 +274,8 @@ TEST_F(ControlsActionTest, TheSelectedLightMovesBrightensAndReshapes) {
   const float intensity = spot.intensity, outer = spot.outerCone, exponent = spot.exponent;
   press(Action::LightRight);
   press(Action::LightUp);
-  EXPECT_NEAR(glm::length(spot.position - before - glm::vec3(state.step, state.step, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(spot.position - before - glm::vec3(state.step, state.step, 0)), 0.0f,
+              1e-6f);
   press(Action::Brighter);
   EXPECT_FLOAT_EQ(spot.intensity, intensity * 1.25f);
   press(Action::NarrowerSpot);
@@ -287,7 +319,8 @@ TEST(ControlsOrbitCameraTest, TakesOverTheScenesCameraUnchanged) {
   const Camera original = *scene.camera;
   const Camera again = OrbitCamera::from(original, 7.0f).camera();
   for (int c = 0; c < 4; ++c)
-    EXPECT_NEAR(glm::length(glm::vec3(again.world[c]) - glm::vec3(original.world[c])), 0.0f, 1e-4f) << "column " << c;
+    EXPECT_NEAR(glm::length(glm::vec3(again.world[c]) - glm::vec3(original.world[c])), 0.0f, 1e-4f)
+        << "column " << c;
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 namespace illum {
 namespace {
 
-// The needs follow the materials the primitives draw with: a primitive without a material uses the glTF
-// default one (metallic 1: specular = rho_d), even when every named material has ks = 0.
+// The needs follow the materials the primitives draw with: a primitive without a material uses the
+// glTF default one (metallic 1: specular = rho_d), even when every named material has ks = 0.
 TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   Material matte;
   matte.ks = glm::vec3(0.0f);
@@ -29,18 +29,19 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   EXPECT_EQ(FrameNeeds::of(scene, MODEL_TOON).models, 1u << MODEL_TOON);
 }
 
-// The default technique follows the light count: volumes for a few lights, tiles for many; a technique
-// asked for by name is kept.
+// The default technique follows the light count: volumes for a few lights, tiles for many; a
+// technique asked for by name is kept.
 TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 0), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights - 1), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights - 1),
+            Lighting::Volumes);
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights), Lighting::Tiled);
   EXPECT_EQ(Renderer::lightingFor(Lighting::Volumes, 5000), Lighting::Volumes);
   EXPECT_EQ(Renderer::lightingFor(Lighting::Fullscreen, 1), Lighting::Fullscreen);
 }
 
-// Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and only
-// that, is warned about.
+// Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and
+// only that, is warned about.
 TEST(FrameNeedsTest, WarnsWhereHalfFloatVolumeSumsStall) {
   RenderSettings s;
   s.lighting = Lighting::Volumes;

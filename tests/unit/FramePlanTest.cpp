@@ -1,4 +1,5 @@
-// The frame as data: every path's plan holds the rules, and a broken plan is refused when it is built.
+// The frame as data: every path's plan holds the rules, and a broken plan is refused when it is
+// built.
 #include "frame/FramePlan.hpp"
 #include "render/FramePaths.hpp"
 #include "scene/SceneFile.hpp"
@@ -11,8 +12,12 @@ namespace {
 // A pass that is only its declaration.
 class DeclaredPass : public Pass {
 public:
-  DeclaredPass(const char* name, std::vector<std::string> reads, std::vector<std::string> writes, std::vector<std::string> creates)
-      : name_(name), reads_(std::move(reads)), writes_(std::move(writes)), creates_(std::move(creates)) {}
+  DeclaredPass(const char* name, std::vector<std::string> reads, std::vector<std::string> writes,
+               std::vector<std::string> creates)
+      : name_(name),
+        reads_(std::move(reads)),
+        writes_(std::move(writes)),
+        creates_(std::move(creates)) {}
   const char* name() const override { return name_; }
   void declare(const FrameSetup&, PassBuilder& io) const override {
     for (const auto& r : reads_) io.read(r);
@@ -28,14 +33,18 @@ private:
 
 struct Plan {
   std::vector<std::unique_ptr<Pass>> passes;
-  Plan& add(const char* name, std::vector<std::string> reads, std::vector<std::string> writes, std::vector<std::string> creates) {
-    passes.push_back(std::make_unique<DeclaredPass>(name, std::move(reads), std::move(writes), std::move(creates)));
+  Plan& add(const char* name, std::vector<std::string> reads, std::vector<std::string> writes,
+            std::vector<std::string> creates) {
+    passes.push_back(std::make_unique<DeclaredPass>(name, std::move(reads), std::move(writes),
+                                                    std::move(creates)));
     return *this;
   }
   FramePlan build(std::vector<std::string> outputs = {"ldr"}) const {
     const RenderSettings settings;
-    const GBufferLayout layout = GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
-    return FramePlan(passes, FrameSetup{settings, layout, 0}, {{"lights", {ResourceDesc::Kind::Imported, 0, 64}}}, outputs);
+    const GBufferLayout layout =
+        GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
+    return FramePlan(passes, FrameSetup{settings, layout, 0},
+                     {{"lights", {ResourceDesc::Kind::Imported, 0, 64}}}, outputs);
   }
 };
 
@@ -58,16 +67,19 @@ TEST(FramePlanTest, AReadOfWhatNoEarlierPassMakesIsRefused) {
   const std::string e = planError(Plan().add("CullPass", {"tiles"}, {}, {"ldr"}));
   EXPECT_NE(e.find("CullPass uses 'tiles'"), std::string::npos) << e;
   // Order matters: the reader comes before the maker.
-  const std::string late = planError(Plan().add("Reader", {"x"}, {}, {"ldr"}).add("Maker", {}, {}, {"x"}));
+  const std::string late =
+      planError(Plan().add("Reader", {"x"}, {}, {"ldr"}).add("Maker", {}, {}, {"x"}));
   EXPECT_NE(late.find("Reader uses 'x'"), std::string::npos) << late;
   const std::string write = planError(Plan().add("Changer", {}, {"hdr"}, {"ldr"}));
   EXPECT_NE(write.find("Changer uses 'hdr'"), std::string::npos) << write;
 }
 
 TEST(FramePlanTest, AResourceIsCreatedOnce) {
-  const std::string e = planError(Plan().add("A", {}, {}, {"hdr"}).add("B", {"hdr"}, {}, {"hdr", "ldr"}));
+  const std::string e =
+      planError(Plan().add("A", {}, {}, {"hdr"}).add("B", {"hdr"}, {}, {"hdr", "ldr"}));
   EXPECT_NE(e.find("B creates 'hdr'"), std::string::npos) << e;
-  EXPECT_NE(planError(Plan().add("A", {}, {}, {"lights", "ldr"})).find("A creates 'lights'"), std::string::npos);
+  EXPECT_NE(planError(Plan().add("A", {}, {}, {"lights", "ldr"})).find("A creates 'lights'"),
+            std::string::npos);
 }
 
 TEST(FramePlanTest, AnOutputNoPassMakesIsRefused) {
@@ -76,8 +88,7 @@ TEST(FramePlanTest, AnOutputNoPassMakesIsRefused) {
 
 TEST(FramePlanTest, APassWhoseResultsNobodyReadsIsDroppedWithThem) {
   Plan passes;  // the plan points at the passes: they outlive it
-  const FramePlan plan = passes
-                             .add("Shadows", {"lights"}, {}, {"shadow"})
+  const FramePlan plan = passes.add("Shadows", {"lights"}, {}, {"shadow"})
                              .add("Lighting", {"lights"}, {}, {"hdr"})
                              .add("Debug", {"hdr"}, {}, {"ldr"})
                              .build();
@@ -96,8 +107,7 @@ TEST(FramePlanTest, AKeptPassMakingWhatNobodyReadsIsRefused) {
 // A pass that changes a resource needs the pass that made it, even when nothing else reads it.
 TEST(FramePlanTest, AChangeKeepsTheResourcesMaker) {
   Plan passes;
-  const FramePlan plan = passes
-                             .add("Maker", {}, {}, {"hdr"})
+  const FramePlan plan = passes.add("Maker", {}, {}, {"hdr"})
                              .add("Unrelated", {}, {}, {"other"})
                              .add("Changer", {}, {"hdr"}, {"ldr"})
                              .build({"ldr", "hdr"});
@@ -106,27 +116,36 @@ TEST(FramePlanTest, AChangeKeepsTheResourcesMaker) {
 
 TEST(FramePlanTest, BytesAreWhatEachResourceCostsAtTheOutputSize) {
   Plan passes;
-  const FramePlan plan = passes.add("A", {"lights"}, {}, {"hdr"}).add("B", {"hdr"}, {}, {"ldr"}).build();
+  const FramePlan plan =
+      passes.add("A", {"lights"}, {}, {"hdr"}).add("B", {"hdr"}, {}, {"ldr"}).build();
   EXPECT_EQ(plan.find("hdr")->desc.size(10, 20), 10u * 20u * 8u);  // rgba16f
-  EXPECT_EQ(plan.find("lights")->desc.size(10, 20), 64u);           // imported: its own size
-  EXPECT_EQ(plan.frameBytes(10, 20), 2u * 10u * 20u * 8u);          // imports are not the frame's
+  EXPECT_EQ(plan.find("lights")->desc.size(10, 20), 64u);          // imported: its own size
+  EXPECT_EQ(plan.frameBytes(10, 20), 2u * 10u * 20u * 8u);         // imports are not the frame's
 }
 
-// Every path, technique, view and layout plans a valid frame (the rules above hold for each), delivers
-// the 8-bit image, and makes the HDR target exactly when the view shows radiance.
+// Every path, technique, view and layout plans a valid frame (the rules above hold for each),
+// delivers the 8-bit image, and makes the HDR target exactly when the view shows radiance.
 TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
-  const Scene scene = loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
+  const Scene scene =
+      loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
   int frames = 0;
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward, RenderPath::Gouraud, RenderPath::GouraudFlat})
-    for (const Lighting lighting : {Lighting::Auto, Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
-      for (const View view : {View::Final, View::Albedo, View::Normal, View::Depth, View::Position, View::Material,
-                              View::Ambient, View::Diffuse, View::Specular, View::LightCount})
-        for (const PositionEncoding positions : {PositionEncoding::Rgba32f, PositionEncoding::Depth24})
+  for (const RenderPath path :
+       {RenderPath::Deferred, RenderPath::Forward, RenderPath::Gouraud, RenderPath::GouraudFlat})
+    for (const Lighting lighting :
+         {Lighting::Auto, Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
+      for (const View view :
+           {View::Final, View::Albedo, View::Normal, View::Depth, View::Position, View::Material,
+            View::Ambient, View::Diffuse, View::Specular, View::LightCount})
+        for (const PositionEncoding positions :
+             {PositionEncoding::Rgba32f, PositionEncoding::Depth24})
           for (const bool full : {false, true}) {
             RenderSettings s;
-            s.path = path, s.lighting = lighting, s.view = view, s.positions = positions, s.fullGBuffer = full;
-            if (path != RenderPath::Deferred && s.gbufferView()) continue;  // refused by Renderer::validate
-            SCOPED_TRACE(std::string(toString(path)) + " " + toString(lighting) + " " + toString(view));
+            s.path = path, s.lighting = lighting, s.view = view, s.positions = positions,
+            s.fullGBuffer = full;
+            if (path != RenderPath::Deferred && s.gbufferView())
+              continue;  // refused by Renderer::validate
+            SCOPED_TRACE(std::string(toString(path)) + " " + toString(lighting) + " " +
+                         toString(view));
             const Frame frame = buildFrame(scene, s);
             ++frames;
             ASSERT_NE(frame.plan.find("ldr"), nullptr);
@@ -134,7 +153,8 @@ TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
             EXPECT_EQ(frame.plan.find("hdr") != nullptr, radiance);
             EXPECT_EQ(frame.plan.dropped().empty(), radiance);
             for (const auto& c : frame.layout.channels)
-              EXPECT_EQ(frame.plan.find(resource::gbuffer(c.name)) != nullptr, path == RenderPath::Deferred);
+              EXPECT_EQ(frame.plan.find(resource::gbuffer(c.name)) != nullptr,
+                        path == RenderPath::Deferred);
           }
   EXPECT_EQ(frames, 4 * 10 * 2 * 2 + 3 * 4 * 4 * 2 * 2);
 }

@@ -2,10 +2,10 @@
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 namespace illum::test {
 namespace {
@@ -25,27 +25,33 @@ TEST(GltfLoaderTest, AllFormsOfAModelLoadTheSame) {
   EXPECT_EQ(loadGltf(testData("gltf/Box/glTF-Binary/Box.glb")).triangleCount(), gltf);
   EXPECT_EQ(loadGltf(testData("gltf/Box/glTF-Embedded/Box.gltf")).triangleCount(), gltf);
   // Interleaved attributes (byteStride) give the same vertices as the plain file.
-  const Scene a = loadGltf(testData("gltf/Box/glTF/Box.gltf")), b = loadGltf(testData("gltf/BoxInterleaved/glTF/BoxInterleaved.gltf"));
+  const Scene a = loadGltf(testData("gltf/Box/glTF/Box.gltf")),
+              b = loadGltf(testData("gltf/BoxInterleaved/glTF/BoxInterleaved.gltf"));
   ASSERT_EQ(a.meshes[0].primitives[0].vertices.size(), b.meshes[0].primitives[0].vertices.size());
-  EXPECT_EQ(a.meshes[0].primitives[0].vertices[5].normal, b.meshes[0].primitives[0].vertices[5].normal);
+  EXPECT_EQ(a.meshes[0].primitives[0].vertices[5].normal,
+            b.meshes[0].primitives[0].vertices[5].normal);
 }
 
 TEST(GltfLoaderTest, NoNormalsGivesFlatFrontFacingNormals) {
-  for (const char* file : {"gltf/Triangle/glTF/Triangle.gltf", "gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf"}) {
+  for (const char* file : {"gltf/Triangle/glTF/Triangle.gltf",
+                           "gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf"}) {
     const Scene s = loadGltf(testData(file));
     const Primitive& p = s.meshes.at(0).primitives.at(0);
     ASSERT_EQ(p.triangleCount(), 1u);
-    for (const auto& v : p.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1)) << file;  // CCW in the xy plane
+    for (const auto& v : p.vertices)
+      EXPECT_EQ(v.normal, glm::vec3(0, 0, 1)) << file;  // CCW in the xy plane
   }
 }
 
 TEST(GltfLoaderTest, CameraUnderAScaledNodeKeepsARigidView) {
-  // The Duck's camera hangs under a root scaled by 0.01: the view must not scale light distances by 100.
+  // The Duck's camera hangs under a root scaled by 0.01: the view must not scale light distances by
+  // 100.
   const Scene s = loadGltf(testData("gltf/Duck/glTF/Duck.gltf"));
   ASSERT_TRUE(s.camera);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(glm::length(glm::vec3(s.camera->world[i])), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::dot(glm::vec3(s.camera->world[0]), glm::vec3(s.camera->world[1])), 0.0f, 1e-5f);
-  EXPECT_NEAR(s.camera->world[3].x, 4.0011f, 1e-3f);  // 400.113 x 0.01: the position keeps the scale
+  EXPECT_NEAR(s.camera->world[3].x, 4.0011f,
+              1e-3f);  // 400.113 x 0.01: the position keeps the scale
 }
 
 TEST(GltfLoaderTest, MeshSharedByTwoNodesIsLoadedOnce) {
@@ -57,7 +63,8 @@ TEST(GltfLoaderTest, MeshSharedByTwoNodesIsLoadedOnce) {
 
 TEST(GltfLoaderTest, StripsAndFansAreTriangulatedLinesAndPointsSkipped) {
   const Scene s = loadGltf(testData("gltf/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"));
-  // TRIANGLES (2), TRIANGLE_STRIP and TRIANGLE_FAN over the same quad-ring data: 16 in all (the shared assets' README).
+  // TRIANGLES (2), TRIANGLE_STRIP and TRIANGLE_FAN over the same quad-ring data: 16 in all (the
+  // shared assets' README).
   EXPECT_EQ(s.triangleCount(), 16u);
   EXPECT_EQ(s.meshes.size(), 7u);
 }
@@ -98,12 +105,20 @@ TEST(GltfLoaderTest, SampleSpotHasItsConeAndTheCameraIsTheFiles) {
 }
 
 // Writes a minimal glTF with `material` and `light` JSON into a temporary file.
-std::filesystem::path writeGltf(const std::string& name, const std::string& material, const std::string& light = "") {
+std::filesystem::path writeGltf(const std::string& name, const std::string& material,
+                                const std::string& light = "") {
   const auto path = std::filesystem::temp_directory_path() / ("illum_" + name + ".gltf");
-  std::ofstream(path) << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0)" << (light.empty() ? "" : ",1") << R"(]}],
-    "nodes":[{"mesh":0})" << (light.empty() ? "" : R"(,{"extensions":{"KHR_lights_punctual":{"light":0}}})") << R"(],
+  std::ofstream(path)
+      << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0)"
+      << (light.empty() ? "" : ",1") << R"(]}],
+    "nodes":[{"mesh":0})"
+      << (light.empty() ? "" : R"(,{"extensions":{"KHR_lights_punctual":{"light":0}}})") << R"(],
     "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
-    "materials":[)" << material << R"(],)" << (light.empty() ? "" : R"("extensions":{"KHR_lights_punctual":{"lights":[)" + light + "]}},") << R"(
+    "materials":[)"
+      << material << R"(],)"
+      << (light.empty() ? ""
+                        : R"("extensions":{"KHR_lights_punctual":{"lights":[)" + light + "]}},")
+      << R"(
     "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
     "bufferViews":[{"buffer":0,"byteLength":36}],
     "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
@@ -111,7 +126,8 @@ std::filesystem::path writeGltf(const std::string& name, const std::string& mate
 }
 
 TEST(GltfLoaderTest, IllumExtrasOverrideTheMaterial) {
-  const Scene s = loadGltf(writeGltf("extras", R"({"extras":{"illum":{"model":"toon","ka":[0.1,0.2,0.3],"kd":[0.5,0.5,0.5],
+  const Scene s = loadGltf(writeGltf(
+      "extras", R"({"extras":{"illum":{"model":"toon","ka":[0.1,0.2,0.3],"kd":[0.5,0.5,0.5],
       "ks":[1,1,1],"shininess":64,"toonBands":3}}})"));
   const Material& m = s.materials.at(0);
   EXPECT_EQ(m.model, ShadingModel::Toon);
@@ -137,7 +153,8 @@ TEST(GltfLoaderTest, BadExtrasAndLightsAreErrorsNamingTheFileAndField) {
   EXPECT_NE(what.find("extras.illum.ka"), std::string::npos) << what;
   what = failure(writeGltf("badlight", "{}", R"({"type":"point","intensity":-1})"));
   EXPECT_NE(what.find("intensity"), std::string::npos) << what;
-  what = failure(writeGltf("badcone", "{}", R"({"type":"spot","spot":{"innerConeAngle":0.8,"outerConeAngle":0.4}})"));
+  what = failure(writeGltf(
+      "badcone", "{}", R"({"type":"spot","spot":{"innerConeAngle":0.8,"outerConeAngle":0.4}})"));
   EXPECT_NE(what.find("cone"), std::string::npos) << what;
   what = failure(std::filesystem::temp_directory_path() / "illum_does_not_exist.gltf");
   EXPECT_NE(what.find("no such file"), std::string::npos) << what;

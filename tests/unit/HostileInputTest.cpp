@@ -1,16 +1,16 @@
-// Generated bad glTF input, beyond the shared broken files: each mutation of a valid model is refused
-// with an illum::Error that names the file and the fault (never a crash, a std::bad_alloc or a silent
-// empty scene). The same files through `illum render` are in CliTest.
+// Generated bad glTF input, beyond the shared broken files: each mutation of a valid model is
+// refused with an illum::Error that names the file and the fault (never a crash, a std::bad_alloc
+// or a silent empty scene). The same files through `illum render` are in CliTest.
 #include "scene/SceneFile.hpp"
 #include "scene/SceneLimits.hpp"
-#include "support/Models.hpp"
 #include "support/Hostile.hpp"
+#include "support/Models.hpp"
 #include "util/Errors.hpp"
 
-#include <chrono>
-#include <fstream>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <chrono>
+#include <fstream>
 
 namespace illum::test {
 namespace {
@@ -26,7 +26,8 @@ TEST(HostileInputTest, EveryGeneratedBadFileIsRefusedByName) {
     } catch (const Error& e) {
       const std::string message = e.what();
       EXPECT_NE(message.find(c.file.filename().string()), std::string::npos) << message;
-      EXPECT_NE(message.find(c.fault), std::string::npos) << "expected '" << c.fault << "' in: " << message;
+      EXPECT_NE(message.find(c.fault), std::string::npos)
+          << "expected '" << c.fault << "' in: " << message;
     }
   }
 }
@@ -45,13 +46,16 @@ std::string errorOf(const std::filesystem::path& file, const LoadOptions& option
   return "(loaded)";
 }
 
-// A hierarchy 10,000 deep is valid glTF: walked without recursion, it loads (it overflowed the stack).
+// A hierarchy 10,000 deep is valid glTF: walked without recursion, it loads (it overflowed the
+// stack).
 TEST(HostileInputTest, ADeepNodeHierarchyLoads) {
   const auto file = mutatedBox("deep-hierarchy", [](nlohmann::json& j) {
     const int depth = 10000;
     j["nodes"] = nlohmann::json::array();
     for (int i = 0; i < depth; ++i)
-      j["nodes"].push_back(i + 1 < depth ? nlohmann::json{{"children", {i + 1}}, {"translation", {0.001, 0, 0}}} : nlohmann::json{{"mesh", 0}});
+      j["nodes"].push_back(
+          i + 1 < depth ? nlohmann::json{{"children", {i + 1}}, {"translation", {0.001, 0, 0}}}
+                        : nlohmann::json{{"mesh", 0}});
   });
   const Scene scene = loadScene(file);
   ASSERT_EQ(scene.instances.size(), 1u);
@@ -60,14 +64,15 @@ TEST(HostileInputTest, ADeepNodeHierarchyLoads) {
 
 // A far plane beyond float range is the infinite projection (it became +Inf, and a black image).
 TEST(HostileInputTest, AFarPlaneBeyondFloatRangeIsInfinite) {
-  const Scene scene = loadScene(mutatedBox("camera-zfar", [](nlohmann::json& j) { withCamera(j, 0.1, 1e39); }));
+  const Scene scene =
+      loadScene(mutatedBox("camera-zfar", [](nlohmann::json& j) { withCamera(j, 0.1, 1e39); }));
   ASSERT_TRUE(scene.camera);
   EXPECT_FALSE(scene.camera->zfar);
   EXPECT_FLOAT_EQ(scene.camera->znear, 0.1f);
 }
 
-// Sizes are known before reading: a 3 GB (sparse) file as the glTF, or as a buffer whose byteLength is
-// 60, is refused in well under the time reading it would take (58 s measured before).
+// Sizes are known before reading: a 3 GB (sparse) file as the glTF, or as a buffer whose byteLength
+// is 60, is refused in well under the time reading it would take (58 s measured before).
 TEST(HostileInputTest, LargeFilesAreRefusedBeforeTheyAreRead) {
   const auto dir = hostileBase().parent_path().parent_path() / "large";
   std::filesystem::create_directories(dir);
@@ -80,8 +85,11 @@ TEST(HostileInputTest, LargeFilesAreRefusedBeforeTheyAreRead) {
   });
   std::filesystem::resize_file(buffer.parent_path() / "BoxTextured0.bin", 2ull << 30);
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_NE(errorOf(big).find("3221225472 bytes, over the limit of 2147483648"), std::string::npos) << errorOf(big);
-  EXPECT_NE(errorOf(buffer).find("2147483648 bytes, but its buffer's byteLength is 60"), std::string::npos) << errorOf(buffer);
+  EXPECT_NE(errorOf(big).find("3221225472 bytes, over the limit of 2147483648"), std::string::npos)
+      << errorOf(big);
+  EXPECT_NE(errorOf(buffer).find("2147483648 bytes, but its buffer's byteLength is 60"),
+            std::string::npos)
+      << errorOf(buffer);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
   std::filesystem::remove(big);
   std::filesystem::remove(buffer.parent_path() / "BoxTextured0.bin");
@@ -90,26 +98,36 @@ TEST(HostileInputTest, LargeFilesAreRefusedBeforeTheyAreRead) {
 // Confinement is the default; --unconfined (LoadOptions::confine = false) reads a buffer elsewhere.
 TEST(HostileInputTest, FilesOutsideTheModelsFolderNeedUnconfined) {
   const auto original = hostileBase();
-  const auto file = mutatedBox("outside-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "../original/BoxTextured0.bin"; });
-  EXPECT_NE(errorOf(file).find("outside the glTF file's folder"), std::string::npos) << errorOf(file);
-  EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(), loadScene(original).triangleCount());
+  const auto file = mutatedBox("outside-buffer", [](nlohmann::json& j) {
+    j["buffers"][0]["uri"] = "../original/BoxTextured0.bin";
+  });
+  EXPECT_NE(errorOf(file).find("outside the glTF file's folder"), std::string::npos)
+      << errorOf(file);
+  EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(),
+            loadScene(original).triangleCount());
 }
 
-// A FIFO named by a URI blocked forever: inside the folder it is refused as not a file, outside it as
-// outside; neither is ever opened.
+// A FIFO named by a URI blocked forever: inside the folder it is refused as not a file, outside it
+// as outside; neither is ever opened.
 TEST(HostileInputTest, UrisNamingFifosAreRefusedWithoutOpeningThem) {
-  const auto inside = mutatedBox("fifo-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "fifo.bin"; });
+  const auto inside =
+      mutatedBox("fifo-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "fifo.bin"; });
   std::filesystem::remove(inside.parent_path() / "fifo.bin");
   ASSERT_EQ(::mkfifo((inside.parent_path() / "fifo.bin").c_str(), 0600), 0);
-  EXPECT_NE(errorOf(inside).find("fifo.bin': not a regular file"), std::string::npos) << errorOf(inside);
-  const auto outside = mutatedBox("fifo-image", [](nlohmann::json& j) { j["images"][0]["uri"] = "../fifo-buffer/fifo.bin"; });
-  EXPECT_NE(errorOf(outside).find("is outside the glTF file's folder"), std::string::npos) << errorOf(outside);
+  EXPECT_NE(errorOf(inside).find("fifo.bin': not a regular file"), std::string::npos)
+      << errorOf(inside);
+  const auto outside = mutatedBox(
+      "fifo-image", [](nlohmann::json& j) { j["images"][0]["uri"] = "../fifo-buffer/fifo.bin"; });
+  EXPECT_NE(errorOf(outside).find("is outside the glTF file's folder"), std::string::npos)
+      << errorOf(outside);
 }
 
-// URIs resolve as RFC 3986 says (dot segments removed, so "sub/../x" needs no "sub"), against the folder
-// of the file itself when the glTF is reached through a symbolic link.
+// URIs resolve as RFC 3986 says (dot segments removed, so "sub/../x" needs no "sub"), against the
+// folder of the file itself when the glTF is reached through a symbolic link.
 TEST(HostileInputTest, UrisResolveLikeUrisAndAgainstALinkedFilesTarget) {
-  const auto dotted = mutatedBox("dot-segments", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "missing/../BoxTextured0.bin"; });
+  const auto dotted = mutatedBox("dot-segments", [](nlohmann::json& j) {
+    j["buffers"][0]["uri"] = "missing/../BoxTextured0.bin";
+  });
   EXPECT_EQ(loadScene(dotted).triangleCount(), 12u);
   const auto dir = hostileBase().parent_path().parent_path() / "linked";
   std::filesystem::create_directories(dir);
@@ -118,13 +136,17 @@ TEST(HostileInputTest, UrisResolveLikeUrisAndAgainstALinkedFilesTarget) {
   EXPECT_EQ(loadScene(dir / "box.gltf").triangleCount(), 12u);
 }
 
-// A zero (or denormal) scale hides a node, as glTF animations use it; its normals would have been NaN.
+// A zero (or denormal) scale hides a node, as glTF animations use it; its normals would have been
+// NaN.
 TEST(HostileInputTest, ANodeWithASingularTransformIsNotDrawn) {
-  const Scene scene = loadScene(mutatedBox("zero-scale", [](nlohmann::json& j) { j["nodes"][1]["scale"] = {1, 1e-39, 1}; }));
+  const Scene scene = loadScene(mutatedBox("zero-scale", [](nlohmann::json& j) {
+    j["nodes"][1]["scale"] = {1, 1e-39, 1};
+  }));
   EXPECT_TRUE(scene.instances.empty());
 }
 
-// The texel, vertex, triangle and byte budgets are per scene: the last unit that fits, then one more.
+// The texel, vertex, triangle and byte budgets are per scene: the last unit that fits, then one
+// more.
 TEST(HostileInputTest, BudgetsHoldToTheirLimitAndRefuseOneMore) {
   SceneBudget budget;
   budget.texels(limits::kTexels - 1, "texels");
@@ -137,7 +159,10 @@ TEST(HostileInputTest, BudgetsHoldToTheirLimitAndRefuseOneMore) {
     budget.bytes(~std::uint64_t{0}, "'x.bin'");
     ADD_FAILURE() << "2^64 - 1 bytes passed";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("'x.bin': 18446744073709551615 more would pass the limit of 4294967296"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "'x.bin': 18446744073709551615 more would pass the limit of 4294967296"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,14 +1,14 @@
-// Scene files as an attacker writes them, beyond the table of bad keys in SceneFileTest: JSON too deep
-// to parse safely, files that are not files, a glTF repeated to fill the memory.
+// Scene files as an attacker writes them, beyond the table of bad keys in SceneFileTest: JSON too
+// deep to parse safely, files that are not files, a glTF repeated to fill the memory.
 #include "scene/SceneFile.hpp"
 #include "scene/StrictJson.hpp"
 #include "support/Hostile.hpp"
 #include "util/Errors.hpp"
 
-#include <chrono>
-#include <fstream>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <chrono>
+#include <fstream>
 
 namespace illum::test {
 namespace {
@@ -35,28 +35,37 @@ std::string failure(const fs::path& file) {
   return "(loaded)";
 }
 
-// 100,000 levels crashed tinygltf's recursive conversion and nlohmann's recursive dump; both kinds of
-// JSON file are refused by a scan before any parser runs, directly and through a scene file.
+// 100,000 levels crashed tinygltf's recursive conversion and nlohmann's recursive dump; both kinds
+// of JSON file are refused by a scan before any parser runs, directly and through a scene file.
 TEST(HostileSceneFileTest, JsonNestedTooDeepIsRefusedBeforeParsing) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  const auto scene = write(folder() / "deep.scene.json", R"({"objects": [], "extra": )" + deep + "}");
-  EXPECT_NE(failure(scene).find("deep.scene.json: JSON nested deeper than 64 levels"), std::string::npos) << failure(scene);
-  const auto gltf = mutatedBox("deep-asset", [](nlohmann::json& j) { j["asset"]["extras"] = "@deep-array@"; });
-  const auto including = write(gltf.parent_path() / "including.scene.json", R"({"objects": [{"gltf": "deep-asset.gltf"}]})");
+  const auto scene =
+      write(folder() / "deep.scene.json", R"({"objects": [], "extra": )" + deep + "}");
+  EXPECT_NE(failure(scene).find("deep.scene.json: JSON nested deeper than 64 levels"),
+            std::string::npos)
+      << failure(scene);
+  const auto gltf =
+      mutatedBox("deep-asset", [](nlohmann::json& j) { j["asset"]["extras"] = "@deep-array@"; });
+  const auto including = write(gltf.parent_path() / "including.scene.json",
+                               R"({"objects": [{"gltf": "deep-asset.gltf"}]})");
   const std::string what = failure(including);
   EXPECT_NE(what.find("including.scene.json: objects[0].gltf:"), std::string::npos) << what;
-  EXPECT_NE(what.find("deep-asset.gltf: JSON nested deeper than 64 levels"), std::string::npos) << what;
+  EXPECT_NE(what.find("deep-asset.gltf: JSON nested deeper than 64 levels"), std::string::npos)
+      << what;
 }
 
 // The bound is exact: 64 levels parse, 65 do not (brackets inside strings do not count).
 TEST(HostileSceneFileTest, SixtyFourLevelsOfJsonParse) {
-  const auto nested = [](int depth) { return std::string(depth, '[') + "\"[[{{\"" + std::string(depth, ']'); };
+  const auto nested = [](int depth) {
+    return std::string(depth, '[') + "\"[[{{\"" + std::string(depth, ']');
+  };
   EXPECT_EQ(parseStrictJson(nested(64))[0].size(), 1u);
   try {
     parseStrictJson(nested(65));
     ADD_FAILURE() << "65 levels parsed";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -71,9 +80,14 @@ TEST(HostileSceneFileTest, OnlyRegularFilesOfBoundedSizeAreRead) {
   std::ofstream(big).close();
   fs::resize_file(big, 100u << 20);
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_NE(failure(fifo).find("cannot read '" + fifo.string() + "': not a regular file"), std::string::npos) << failure(fifo);
-  EXPECT_NE(failure(dir).find("cannot read '" + dir.string() + "': is a directory"), std::string::npos) << failure(dir);
-  EXPECT_NE(failure(big).find("104857600 bytes, over the limit of 67108864"), std::string::npos) << failure(big);
+  EXPECT_NE(failure(fifo).find("cannot read '" + fifo.string() + "': not a regular file"),
+            std::string::npos)
+      << failure(fifo);
+  EXPECT_NE(failure(dir).find("cannot read '" + dir.string() + "': is a directory"),
+            std::string::npos)
+      << failure(dir);
+  EXPECT_NE(failure(big).find("104857600 bytes, over the limit of 67108864"), std::string::npos)
+      << failure(big);
   const auto gltfDir = folder() / "dir.gltf";
   fs::create_directories(gltfDir);
   EXPECT_NE(failure(gltfDir).find("is a directory"), std::string::npos) << failure(gltfDir);
@@ -81,8 +95,8 @@ TEST(HostileSceneFileTest, OnlyRegularFilesOfBoundedSizeAreRead) {
   fs::remove(big);
 }
 
-// Copies of a glTF share its meshes and textures (20 copies of WaterBottle took 3.3 GB); each copy is
-// an instance, with its own copy of the file's lights.
+// Copies of a glTF share its meshes and textures (20 copies of WaterBottle took 3.3 GB); each copy
+// is an instance, with its own copy of the file's lights.
 TEST(HostileSceneFileTest, CopiesOfAGltfShareItsMeshesAndTextures) {
   const auto base = hostileBase();
   const Scene one = loadScene(base);

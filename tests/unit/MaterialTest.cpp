@@ -1,15 +1,15 @@
 #include "scene/Material.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace illum {
 namespace {
 
 TEST(MaterialTest, ShininessFromRoughnessFollowsLightingMd) {
-  EXPECT_FLOAT_EQ(shininessFromRoughness(1.0f), 1.0f);          // 2/1 - 2 = 0, clamped to 1
-  EXPECT_FLOAT_EQ(shininessFromRoughness(0.5f), 30.0f);         // alpha = 0.25: 2/0.0625 - 2
-  EXPECT_FLOAT_EQ(shininessFromRoughness(0.0f), 10000.0f);      // r clamped to 0.03: 2/0.03^4 - 2 > 1e4
+  EXPECT_FLOAT_EQ(shininessFromRoughness(1.0f), 1.0f);      // 2/1 - 2 = 0, clamped to 1
+  EXPECT_FLOAT_EQ(shininessFromRoughness(0.5f), 30.0f);     // alpha = 0.25: 2/0.0625 - 2
+  EXPECT_FLOAT_EQ(shininessFromRoughness(0.0f), 10000.0f);  // r clamped to 0.03: 2/0.03^4 - 2 > 1e4
   EXPECT_FLOAT_EQ(shininessFromRoughness(-5.0f), 10000.0f);
   EXPECT_FLOAT_EQ(shininessFromRoughness(std::nanf("")), 1.0f);  // NaN roughness treated as 1
 }

@@ -1,12 +1,12 @@
-// OutputFiles, the one way illum writes a file: checked targets, exclusive temporary files beside them,
-// and a commit that renames them all, or nothing left at all.
+// OutputFiles, the one way illum writes a file: checked targets, exclusive temporary files beside
+// them, and a commit that renames them all, or nothing left at all.
 #include "support/Files.hpp"
 #include "util/Errors.hpp"
 #include "util/OutputFiles.hpp"
 
-#include <fstream>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <fstream>
 
 namespace illum {
 namespace {
@@ -15,9 +15,13 @@ namespace fs = std::filesystem;
 
 using test::contents;
 
-fs::path folder(const std::string& name) { return test::freshFolder(fs::path("output-files") / name); }
+fs::path folder(const std::string& name) {
+  return test::freshFolder(fs::path("output-files") / name);
+}
 
-std::size_t entries(const fs::path& dir) { return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {})); }
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
+}
 
 TEST(OutputFilesTest, NothingAppearsUntilCommitAndNothingStaysWithoutIt) {
   const auto dir = folder("commit");
@@ -36,14 +40,16 @@ TEST(OutputFilesTest, NothingAppearsUntilCommitAndNothingStaysWithoutIt) {
   EXPECT_EQ(entries(dir), 1u);
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  EXPECT_EQ(fs::status(dir / "a.png").permissions() & fs::perms::all, static_cast<fs::perms>(0666 & ~mask));
+  EXPECT_EQ(fs::status(dir / "a.png").permissions() & fs::perms::all,
+            static_cast<fs::perms>(0666 & ~mask));
 }
 
 TEST(OutputFilesTest, TemporaryNamesAreFreshAndLinksAreNeverFollowed) {
   const auto dir = folder("links");
   std::ofstream(dir / "victim") << "precious";
   // Every predictable name a temporary file could have had, planted as a link.
-  for (const char* name : {"out.png.partial.png", ".out.png", "out.partial.png"}) fs::create_symlink(dir / "victim", dir / name);
+  for (const char* name : {"out.png.partial.png", ".out.png", "out.partial.png"})
+    fs::create_symlink(dir / "victim", dir / name);
   OutputFiles out;
   const auto temp = out.write(dir / "out.png", "new");
   EXPECT_EQ(temp.parent_path(), dir);

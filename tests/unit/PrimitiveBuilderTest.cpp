@@ -1,7 +1,7 @@
 #include "scene/PrimitiveBuilder.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <limits>
 
 namespace illum {
@@ -16,7 +16,8 @@ PrimitiveInput quad() {
 TEST(PrimitiveBuilderTest, StripsKeepTheFirstTrianglesWinding) {
   EXPECT_EQ(triangulate({0, 1, 2, 3}, 5), (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}));
   EXPECT_EQ(triangulate({0, 1, 2, 3}, 6), (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
-  EXPECT_EQ(triangulate({0, 1, 2, 3}, 4), (std::vector<std::uint32_t>{0, 1, 2}));  // trailing partial dropped
+  EXPECT_EQ(triangulate({0, 1, 2, 3}, 4),
+            (std::vector<std::uint32_t>{0, 1, 2}));  // trailing partial dropped
 }
 
 TEST(PrimitiveBuilderTest, MissingNormalsBecomeFlatFaceNormals) {
@@ -27,7 +28,8 @@ TEST(PrimitiveBuilderTest, MissingNormalsBecomeFlatFaceNormals) {
   ASSERT_TRUE(buildPrimitive(in, out, report));
   ASSERT_EQ(out.triangleCount(), 2u);
   EXPECT_EQ(out.vertices.size(), 6u);  // one vertex per corner
-  for (const auto& v : out.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));  // both strip triangles face +z
+  for (const auto& v : out.vertices)
+    EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));  // both strip triangles face +z
 }
 
 TEST(PrimitiveBuilderTest, BrokenTrianglesAreDroppedAndCounted) {

@@ -2,8 +2,8 @@
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
 
-#include <fstream>
 #include <gtest/gtest.h>
+#include <fstream>
 
 namespace illum::test {
 namespace {
@@ -32,47 +32,68 @@ struct BadCase {
 const BadCase kBad[] = {
     {"typo", R"({"objetcs": []})", "objetcs: unknown key (expected one of:"},
     {"ambient", R"({"ambient": "grey"})", "ambient: expected [x, y, z]"},
-    {"intensity", R"({"lights": [{"type": "point", "intensity": "bright"}]})", "lights[0].intensity: expected a number"},
-    {"negative", R"({"lights": [{"type": "point", "intensity": -1}]})", "lights[0].intensity: expected a number in [0,"},
-    {"lighttype", R"({"lights": [{"type": "area"}]})", "lights[0].type: expected point|spot|directional"},
+    {"intensity", R"({"lights": [{"type": "point", "intensity": "bright"}]})",
+     "lights[0].intensity: expected a number"},
+    {"negative", R"({"lights": [{"type": "point", "intensity": -1}]})",
+     "lights[0].intensity: expected a number in [0,"},
+    {"lighttype", R"({"lights": [{"type": "area"}]})",
+     "lights[0].type: expected point|spot|directional"},
     {"shape", R"({"objects": [{"shape": "cone"}]})", "objects[0].shape: expected sphere|plane|box"},
     {"noshape", R"({"objects": [{"position": [0, 0, 0]}]})", "objects[0].shape: each object needs"},
-    {"material", R"({"objects": [{"shape": "box", "material": "nope"}]})", "objects[0].material: no material named \"nope\""},
+    {"material", R"({"objects": [{"shape": "box", "material": "nope"}]})",
+     "objects[0].material: no material named \"nope\""},
     {"kd", R"({"materials": {"red": {"kd": [1, 0]}}})", "materials.red.kd: expected [x, y, z]"},
-    {"inline", R"({"objects": [{"shape": "box", "material": {"kd": "red"}}]})", "objects[0].material.kd: expected [x, y, z]"},
-    {"matkey", R"({"materials": {"red": {"colour": [1, 0, 0]}}})", "materials.red.colour: unknown key"},
-    {"generator", R"({"lights": [{"generate": "spiral"}]})", "lights[0].generate: expected grid|random"},
-    {"count", R"({"lights": [{"generate": "random", "count": 2.5}]})", "lights[0].count: expected a whole number"},
-    {"orbit", R"({"lights": [{"generate": "random", "orbit": {"speed": 2}}]})", "lights[0].orbit.speed: unknown key"},
+    {"inline", R"({"objects": [{"shape": "box", "material": {"kd": "red"}}]})",
+     "objects[0].material.kd: expected [x, y, z]"},
+    {"matkey", R"({"materials": {"red": {"colour": [1, 0, 0]}}})",
+     "materials.red.colour: unknown key"},
+    {"generator", R"({"lights": [{"generate": "spiral"}]})",
+     "lights[0].generate: expected grid|random"},
+    {"count", R"({"lights": [{"generate": "random", "count": 2.5}]})",
+     "lights[0].count: expected a whole number"},
+    {"orbit", R"({"lights": [{"generate": "random", "orbit": {"speed": 2}}]})",
+     "lights[0].orbit.speed: unknown key"},
     {"sun", R"({"sun": {"period": 0}})", "sun.period: expected a number in [0.01,"},
-    {"camera", R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})", "camera.target: must differ"},
+    {"camera", R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})",
+     "camera.target: must differ"},
     {"path", R"({"path": "raytraced"})", "path: expected deferred|forward|gouraud|gouraud-flat"},
-    {"scale", R"({"objects": [{"shape": "box", "scale": 0}]})", "objects[0].scale: must not be zero"},
+    {"scale", R"({"objects": [{"shape": "box", "scale": 0}]})",
+     "objects[0].scale: must not be zero"},
     {"gltf", R"({"objects": [{"gltf": "missing.gltf"}]})", "missing.gltf': no such file"},
     {"notjson", R"({"objects": [)", "not valid JSON"},
     {"notobject", R"([1, 2])", "the scene must be an object"},
     // Hostile input: silently wrong before, now refused.
-    {"twice", R"({"ambient": [0, 0, 0], "ambient": [1, 1, 1]})", "key \"ambient\" is given twice in one object"},
-    {"repeat", R"({"objects": [{"shape": "box", "repeat": {"count": 1.9}}]})", "objects[0].repeat.count: expected whole numbers"},
+    {"twice", R"({"ambient": [0, 0, 0], "ambient": [1, 1, 1]})",
+     "key \"ambient\" is given twice in one object"},
+    {"repeat", R"({"objects": [{"shape": "box", "repeat": {"count": 1.9}}]})",
+     "objects[0].repeat.count: expected whole numbers"},
     {"sunaxis", R"({"sun": {"axis": [0, 0, 0]}})", "sun.axis: must not be zero"},
     {"sunrise", R"({"sun": {"sunrise": [0, 0, 0]}})", "sun.sunrise: must not be zero"},
-    {"sunparallel", R"({"sun": {"axis": [0, 0, 1], "sunrise": [0, 0, -1]}})", "sun.sunrise: must not be parallel to the axis"},
-    {"outside", R"({"objects": [{"gltf": "../elsewhere/x.gltf"}]})", "objects[0].gltf: '../elsewhere/x.gltf' is outside the scene file's folder"},
-    {"nulkey", "{\"a\\u0000b\": 1}", "a\\x00b: unknown key"},  // the NUL no longer cuts the message short
+    {"sunparallel", R"({"sun": {"axis": [0, 0, 1], "sunrise": [0, 0, -1]}})",
+     "sun.sunrise: must not be parallel to the axis"},
+    {"outside", R"({"objects": [{"gltf": "../elsewhere/x.gltf"}]})",
+     "objects[0].gltf: '../elsewhere/x.gltf' is outside the scene file's folder"},
+    {"nulkey", "{\"a\\u0000b\": 1}",
+     "a\\x00b: unknown key"},  // the NUL no longer cuts the message short
     {"nulpath", R"({"objects": [{"gltf": "x.gltf\u0000y"}]})", "the path holds a NUL byte"},
     {"overflow", R"({"time": 1e309})", "not valid JSON: number overflow"},
     // Bombs: bounded from the counts, before generating or building anything.
-    {"grid", R"({"lights": [{"generate": "grid", "count": 1048576}]})", "generated lights: 1099511627776 more would pass the limit of 65536"},
-    {"generators", R"({"lights": [{"generate": "random", "count": 40000}, {"generate": "random", "count": 40000}]})",
+    {"grid", R"({"lights": [{"generate": "grid", "count": 1048576}]})",
+     "generated lights: 1099511627776 more would pass the limit of 65536"},
+    {"generators",
+     R"({"lights": [{"generate": "random", "count": 40000}, {"generate": "random", "count": 40000}]})",
      "generated lights: 40000 more would pass the limit of 65536"},
-    {"triangles", R"({"objects": [{"shape": "sphere", "rings": 1024, "repeat": {"count": [1000, 1, 100]}}]})",
+    {"triangles",
+     R"({"objects": [{"shape": "sphere", "rings": 1024, "repeat": {"count": [1000, 1, 100]}}]})",
      "triangles drawn a frame (all instances): 4190208 more would pass the limit of 67108864"},
-    {"instances", R"({"objects": [)" R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
-                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
-                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
-                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
-                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
-                  R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}]})",
+    {"instances",
+     R"({"objects": [)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}, {"shape": "box", "repeat": {"count": [100, 100, 10]}},)"
+     R"({"shape": "box", "repeat": {"count": [100, 100, 10]}}]})",
      "objects[10] mesh instances: 100000 more would pass the limit of 1048576"},
 };
 
@@ -90,15 +111,18 @@ INSTANTIATE_TEST_SUITE_P(Cases, SceneFileErrorTest, ::testing::ValuesIn(kBad),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SceneFileTest, EverySampleLoads) {
-  const std::pair<const char*, std::size_t> samples[] = {
-      {"tp3.scene.json", 1}, {"many_lights.scene.json", 400}, {"sun.scene.json", 4}, {"spots.scene.json", 4}};
+  const std::pair<const char*, std::size_t> samples[] = {{"tp3.scene.json", 1},
+                                                         {"many_lights.scene.json", 400},
+                                                         {"sun.scene.json", 4},
+                                                         {"spots.scene.json", 4}};
   for (const auto& [name, lights] : samples) {
     const Scene s = loadScene(sample(name));
     EXPECT_EQ(s.lights.size(), lights) << name;
     EXPECT_TRUE(s.camera) << name;
     EXPECT_GT(s.triangleCount(), 1000u) << name;
   }
-  EXPECT_GT(loadScene(sample("many_lights.scene.json")).triangleCount(), 20000u);  // a field of objects
+  EXPECT_GT(loadScene(sample("many_lights.scene.json")).triangleCount(),
+            20000u);  // a field of objects
 }
 
 TEST(SceneFileTest, ObjectsLightsAndGeneratorsAreBuiltAsWritten) {

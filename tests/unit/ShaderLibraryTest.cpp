@@ -1,7 +1,7 @@
 #include "gpu/ShaderLibrary.hpp"
 
-#include <algorithm>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 namespace illum {
 namespace {
@@ -14,7 +14,9 @@ TEST(ShaderLibraryTest, IncludesExpandOnceWithLineDirectives) {
   EXPECT_EQ(stage.files.front(), "gbuffer.frag");
   EXPECT_EQ(std::count(stage.files.begin(), stage.files.end(), "shared/light_data.h"), 1);
   std::size_t structs = 0;
-  for (std::size_t pos = 0; (pos = stage.source.find("struct GpuLight", pos)) != std::string::npos; ++pos) ++structs;
+  for (std::size_t pos = 0; (pos = stage.source.find("struct GpuLight", pos)) != std::string::npos;
+       ++pos)
+    ++structs;
   EXPECT_EQ(structs, 1u);
   // Each file starts at its own line 1 and the includer resumes after the #include line.
   EXPECT_NE(stage.source.find("#line 1 1\n"), std::string::npos);

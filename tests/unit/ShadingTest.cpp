@@ -1,4 +1,5 @@
-// The double-precision reference itself follows docs/lighting.md: the GL tests are only as good as it is.
+// The double-precision reference itself follows docs/lighting.md: the GL tests are only as good as
+// it is.
 #include "shading/Shading.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ Surface facing(Model model, double shininess = 16.0) {
 }
 
 TEST(ShadingTest, AttenuationIsInverseSquareWindowedToZeroAtRange) {
-  EXPECT_NEAR(attenuation(0.5, 100.0), 4.0, 1e-6);   // window ~1 far inside the range
+  EXPECT_NEAR(attenuation(0.5, 100.0), 4.0, 1e-6);  // window ~1 far inside the range
   EXPECT_DOUBLE_EQ(attenuation(10.0, 10.0), 0.0);
   EXPECT_DOUBLE_EQ(attenuation(12.0, 10.0), 0.0);
   EXPECT_NEAR(attenuation(5.0, 10.0), (1.0 - 1.0 / 16.0) / 25.0, 1e-12);
@@ -48,7 +49,8 @@ TEST(ShadingTest, PhongPeaksWhereTheReflectionMeetsTheEye) {
   const Terms t = shade(s, {dvec3(0, 0, 1), dvec3(1.0)});
   EXPECT_NEAR(t.specular.x, 1.0, 1e-12);
   EXPECT_NEAR(t.diffuse.x, 0.5, 1e-12);
-  // Tilting the light 0.2 rad off the normal puts r 0.2 rad the other side, and e is the normal here.
+  // Tilting the light 0.2 rad off the normal puts r 0.2 rad the other side, and e is the normal
+  // here.
   const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
   EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.2), 16.0), 1e-12);
   EXPECT_NEAR(tilted.diffuse.x, 0.5 * std::cos(0.2), 1e-12);
@@ -57,7 +59,8 @@ TEST(ShadingTest, PhongPeaksWhereTheReflectionMeetsTheEye) {
 TEST(ShadingTest, BlinnPhongUsesTheHalfVector) {
   const Surface s = facing(Model::BlinnPhong);
   const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
-  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.1), 16.0), 1e-12);  // h is halfway: n·h = cos(0.1)
+  EXPECT_NEAR(tilted.specular.x, std::pow(std::cos(0.1), 16.0),
+              1e-12);  // h is halfway: n·h = cos(0.1)
 }
 
 TEST(ShadingTest, NothingBehindTheTerminator) {
@@ -90,22 +93,26 @@ bool finite(const Terms& t) {
   return true;
 }
 
-// h = normalize(l + e) is zero only for a light exactly behind the point as the eye sees it (l = -e), and
-// shade() computes h only when n·l > 0, so the normal must face away from the eye (n·e < 0): an
-// interpolated normal just past a smooth mesh's silhouette. There l + e is exactly zero, and only the
-// guard in safeNormalize keeps 0/0 out of n·h (Blinn-Phong's specular would be NaN without it).
+// h = normalize(l + e) is zero only for a light exactly behind the point as the eye sees it (l =
+// -e), and shade() computes h only when n·l > 0, so the normal must face away from the eye (n·e <
+// 0): an interpolated normal just past a smooth mesh's silhouette. There l + e is exactly zero, and
+// only the guard in safeNormalize keeps 0/0 out of n·h (Blinn-Phong's specular would be NaN without
+// it).
 TEST(ShadingTest, HalfVectorOfZeroLengthGivesNoNaN) {
   for (Model m : {Model::Phong, Model::BlinnPhong, Model::Toon}) {
     Surface s = facing(m);  // p = (0, 0, -2): e = (0, 0, 1)
     s.n = dvec3(0, 0, -1);  // facing away from the eye, toward the light behind p
     const Incident behind{dvec3(0, 0, -1), dvec3(1.0)};
-    ASSERT_EQ(behind.l + safeNormalize(-s.p), dvec3(0.0));  // the half vector's input is exactly zero
-    ASSERT_GT(glm::dot(s.n, behind.l), 0.0);                 // and shade() gets as far as computing it
+    ASSERT_EQ(behind.l + safeNormalize(-s.p),
+              dvec3(0.0));                    // the half vector's input is exactly zero
+    ASSERT_GT(glm::dot(s.n, behind.l), 0.0);  // and shade() gets as far as computing it
     const Terms t = shade(s, behind);
     EXPECT_TRUE(finite(t)) << static_cast<int>(m);
-    EXPECT_EQ(t.diffuse, s.kd);             // n·l = 1 (toon: ceil(4)/4 = 1)
-    EXPECT_EQ(t.specular, dvec3(0.0)) << static_cast<int>(m);  // no half vector, no reflection toward the eye
-    // A hair off l = -e, |l + e| = 1e-9 is under the guard's floor (1e-6): still finite, still no highlight.
+    EXPECT_EQ(t.diffuse, s.kd);  // n·l = 1 (toon: ceil(4)/4 = 1)
+    EXPECT_EQ(t.specular, dvec3(0.0))
+        << static_cast<int>(m);  // no half vector, no reflection toward the eye
+    // A hair off l = -e, |l + e| = 1e-9 is under the guard's floor (1e-6): still finite, still no
+    // highlight.
     const Incident nearly{glm::normalize(dvec3(1e-9, 0, -1)), dvec3(1.0)};
     const Terms u = shade(s, nearly);
     EXPECT_TRUE(finite(u)) << static_cast<int>(m);

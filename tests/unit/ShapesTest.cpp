@@ -1,7 +1,7 @@
 #include "scene/Shapes.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace illum {
 namespace {
@@ -9,9 +9,11 @@ namespace {
 // Every triangle is counter-clockwise seen from outside and its corner normals agree with its face.
 void expectOutward(const Primitive& p, const char* name) {
   for (std::size_t t = 0; t < p.indices.size(); t += 3) {
-    const Vertex &a = p.vertices[p.indices[t]], &b = p.vertices[p.indices[t + 1]], &c = p.vertices[p.indices[t + 2]];
+    const Vertex &a = p.vertices[p.indices[t]], &b = p.vertices[p.indices[t + 1]],
+                 &c = p.vertices[p.indices[t + 2]];
     const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-    ASSERT_GT(glm::dot(face, a.normal + b.normal + c.normal), 0.0f) << name << " triangle " << t / 3;
+    ASSERT_GT(glm::dot(face, a.normal + b.normal + c.normal), 0.0f)
+        << name << " triangle " << t / 3;
   }
 }
 

@@ -1,8 +1,8 @@
 #include "scene/SceneFile.hpp"
 #include "scene/Sun.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace illum {
 namespace {
@@ -14,10 +14,11 @@ void expectNear(const glm::vec3& a, const glm::vec3& b) {
 TEST(SunTest, RisesCulminatesAndSetsOverOnePeriod) {
   Sun sun;
   sun.period = 40.0f;
-  expectNear(sun.at(0.0f).toSun, sun.sunrise);                  // on the horizon at t = 0
-  expectNear(sun.at(10.0f).toSun, glm::vec3(0.0f, 1.0f, 0.0f));  // at the zenith a quarter period later
-  expectNear(sun.at(20.0f).toSun, -sun.sunrise);                 // setting opposite at half the period
-  expectNear(sun.at(40.0f).toSun, sun.at(0.0f).toSun);           // and round again
+  expectNear(sun.at(0.0f).toSun, sun.sunrise);  // on the horizon at t = 0
+  expectNear(sun.at(10.0f).toSun,
+             glm::vec3(0.0f, 1.0f, 0.0f));              // at the zenith a quarter period later
+  expectNear(sun.at(20.0f).toSun, -sun.sunrise);        // setting opposite at half the period
+  expectNear(sun.at(40.0f).toSun, sun.at(0.0f).toSun);  // and round again
   expectNear(sun.at(10.0f).direction, glm::vec3(0.0f, -1.0f, 0.0f));  // it shines down at noon
 }
 
@@ -29,9 +30,9 @@ TEST(SunTest, NoDirectLightBelowTheHorizonAndWarmNearIt) {
   }
   const auto noon = sun.at(6.0f), low = sun.at(0.5f);
   EXPECT_GT(noon.color.b / noon.color.r, 0.8f);
-  EXPECT_LT(low.color.b / low.color.r, 0.5f);  // warm near the horizon
+  EXPECT_LT(low.color.b / low.color.r, 0.5f);                  // warm near the horizon
   EXPECT_GT(glm::length(noon.color), glm::length(low.color));  // and brighter high up
-  EXPECT_GT(noon.ambient.b, sun.at(18.0f).ambient.b);  // night ambient is darker
+  EXPECT_GT(noon.ambient.b, sun.at(18.0f).ambient.b);          // night ambient is darker
   EXPECT_GT(noon.sky.b, sun.at(18.0f).sky.b);
 }
 
@@ -45,7 +46,8 @@ TEST(SunTest, AnimateMovesTheSunLightAndOrbits) {
   scene.animation.orbits.push_back({1, glm::vec3(0.0f), 2.0f, 8.0f, 0.0f});
   animate(scene, 2.0f);  // a quarter turn
   expectNear(std::get<PointLight>(scene.lights[1].kind).position, glm::vec3(0.0f, 0.0f, 2.0f));
-  expectNear(std::get<DirectionalLight>(scene.lights[0].kind).direction, scene.animation.sun->at(2.0f).direction);
+  expectNear(std::get<DirectionalLight>(scene.lights[0].kind).direction,
+             scene.animation.sun->at(2.0f).direction);
   EXPECT_TRUE(scene.ambient);
 }
 

@@ -1,9 +1,9 @@
 // Light volumes must enclose what the light reaches, or light is cut off at the volume's faces.
 #include "gpu/VolumeMeshes.hpp"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 #include <random>
 
 namespace illum {
@@ -41,7 +41,8 @@ TEST(VolumeMeshesTest, SphereVolumeEnclosesTheUnitSphereTightly) {
     const glm::vec3 p = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
     ASSERT_TRUE(inside(planes, p, 1e-5f)) << p.x << "," << p.y << "," << p.z;
   }
-  for (const auto& v : mesh.vertices) EXPECT_LT(glm::length(v), 1.1f);  // no more than 10% overdraw radius
+  for (const auto& v : mesh.vertices)
+    EXPECT_LT(glm::length(v), 1.1f);  // no more than 10% overdraw radius
 }
 
 TEST(VolumeMeshesTest, ConeVolumeEnclosesTheSpotsSphericalSector) {
@@ -54,9 +55,12 @@ TEST(VolumeMeshesTest, ConeVolumeEnclosesTheSpotsSphericalSector) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     for (int i = 0; i < 2000; ++i) {
-      const float theta = outer * std::sqrt(u(rng)), phi = 6.2831853f * u(rng), d = std::cbrt(u(rng));
-      const glm::vec3 p = d * glm::vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      ASSERT_TRUE(inside(planes, p, 1e-5f)) << "outer " << outer << " d " << d << " theta " << theta;
+      const float theta = outer * std::sqrt(u(rng)), phi = 6.2831853f * u(rng),
+                  d = std::cbrt(u(rng));
+      const glm::vec3 p = d * glm::vec3(std::sin(theta) * std::cos(phi),
+                                        std::sin(theta) * std::sin(phi), std::cos(theta));
+      ASSERT_TRUE(inside(planes, p, 1e-5f))
+          << "outer " << outer << " d " << d << " theta " << theta;
     }
   }
 }

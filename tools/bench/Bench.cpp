@@ -6,9 +6,9 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
-#include <fmt/format.h>
 
 namespace illum::bench {
 
@@ -20,13 +20,14 @@ struct Technique {
   Lighting lighting;
   bool reference = false;  // 32-bit float HDR and every light unbounded, whatever --cutoffs says
 };
-constexpr Technique kTechniques[] = {{"forward", RenderPath::Forward, Lighting::Volumes},
-                                     {"deferred-fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
-                                     {"deferred-volumes", RenderPath::Deferred, Lighting::Volumes},
-                                     {"deferred-tiled", RenderPath::Deferred, Lighting::Tiled},
-                                     {"default", RenderPath::Deferred, Lighting::Auto},  // what `illum render` does
-                                     {"gouraud", RenderPath::Gouraud, Lighting::Volumes},
-                                     {"reference", RenderPath::Forward, Lighting::Volumes, true}};
+constexpr Technique kTechniques[] = {
+    {"forward", RenderPath::Forward, Lighting::Volumes},
+    {"deferred-fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
+    {"deferred-volumes", RenderPath::Deferred, Lighting::Volumes},
+    {"deferred-tiled", RenderPath::Deferred, Lighting::Tiled},
+    {"default", RenderPath::Deferred, Lighting::Auto},  // what `illum render` does
+    {"gouraud", RenderPath::Gouraud, Lighting::Volumes},
+    {"reference", RenderPath::Forward, Lighting::Volumes, true}};
 
 constexpr float kUnbounded = 1e-9f;  // a cutoff so small that every light's range covers the scene
 
@@ -38,12 +39,15 @@ const Technique& technique(const std::string& name) {
 
 // The scene with N lights. A scene file's light generators are scaled to make them (its lights keep
 // their ranges and colours); otherwise N coloured point lights are scattered over the scene, each
-// reaching a fifth of it at the default cutoff (no explicit range, so the cutoff decides their reach).
+// reaching a fifth of it at the default cutoff (no explicit range, so the cutoff decides their
+// reach).
 Scene withLights(const Scene& base, int count) {
   Scene scene = base;
   const std::size_t generated = base.lights.size() - base.fixedLights;
   if (!base.generators.empty() && generated > 0) {
-    regenerateLights(scene, static_cast<float>(std::max(0, count - static_cast<int>(base.fixedLights))) / static_cast<float>(generated));
+    regenerateLights(scene,
+                     static_cast<float>(std::max(0, count - static_cast<int>(base.fixedLights))) /
+                         static_cast<float>(generated));
     return scene;
   }
   scene.lights.clear();
@@ -62,7 +66,9 @@ Scene withLights(const Scene& base, int count) {
 }
 
 nlohmann::json errorJson(const ErrorStats& e) {
-  return {{"psnr_db", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")}, {"max", e.maxAbs}, {"mean", e.meanAbs}};
+  return {{"psnr_db", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")},
+          {"max", e.maxAbs},
+          {"mean", e.meanAbs}};
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -83,7 +89,8 @@ const std::vector<std::string>& techniqueNames() {
 
 nlohmann::json run(const Scene& base, const Options& o, const std::string& renderer) {
   nlohmann::json results = nlohmann::json::array();
-  const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+  const bool software = renderer.find("llvmpipe") != std::string::npos ||
+                        renderer.find("softpipe") != std::string::npos;
   const bool timerQueries = o.clock == "timer" || (o.clock == "auto" && !software);
   const std::vector<int> counts = o.lights.empty() ? std::vector<int>{-1} : o.lights;
   for (const auto& [width, height] : o.sizes)
@@ -102,105 +109,142 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
       for (const auto& name : o.techniques)
         for (const float cutoff : o.cutoffs)
-        for (const GLenum hdrFormat : o.hdrFormats)
-        for (const NormalEncoding normals : o.normals)
-        for (const PositionEncoding positions : o.positions)
-        for (const bool fullLayout : o.fullLayouts) {
-          const Technique& t = technique(name);
-          RenderSettings s;
-          s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-          s.cutoff = t.reference ? kUnbounded : cutoff;
-          s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-          s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-          // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-          const bool gbufferKnobs = normals != o.normals.front() || positions != o.positions.front() || fullLayout != o.fullLayouts.front();
-          if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-          Renderer r(scene, s);
-          std::vector<double> ms;
-          for (int f = 0; f < o.warmup + o.frames; ++f) {
-            const auto start = std::chrono::steady_clock::now();
-            r.render();
-            glFinish();
-            if (f >= o.warmup) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-          }
-          r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery : Renderer::PassClock::Finish);
-          r.render();
-          nlohmann::json passes = nlohmann::json::object();
-          for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
-          const HdrImage hdr = r.readHdr();
-          const LdrImage ldr = r.readLdr();
-          // Pixel-light pairs: what the deferred techniques' light-count view counts (forward and the
-          // fullscreen pass shade every light at every covered pixel; per-vertex Gouraud has no such count).
-          nlohmann::json pairs = nullptr;
-          if (t.path != RenderPath::Gouraud) {
-            RenderSettings counting = s;
-            counting.path = RenderPath::Deferred;
-            counting.lighting = t.path == RenderPath::Forward ? Lighting::Fullscreen : r.lighting();
-            counting.view = View::LightCount;
-            counting.hdrFormat = GL_RGBA32F;
-            Renderer counter(scene, counting);
-            counter.render();
-            const HdrImage c = counter.readHdr();
-            double sum = 0.0;
-            for (std::size_t i = 0; i < c.rgb.size(); i += 3) sum += c.rgb[i];
-            pairs = sum;
-          }
-          const double median = percentile(ms, 0.5);
-          nlohmann::json entry = {
-              {"technique", name}, {"width", width}, {"height", height},
-              {"lights", static_cast<int>(scene.lights.size())}, {"cutoff", s.cutoff}, {"hdr", hdrFormatName(s.hdrFormat)},
-              {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
-              {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
-              {"layout", t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
-              {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
-              {"frame_ms", {{"median", median}, {"p95", percentile(ms, 0.95)}, {"max", percentile(ms, 1.0)}}},
-              {"passes_ms", passes},
-              {"gbuffer_bytes_per_pixel", t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
-              {"target_bytes", r.resources().bytes()},
-              {"pixel_light_pairs", pairs},
-              {"error", {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
-                         {"ldr", errorJson(compareImages(ldr, refLdr))},
-                         {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
-          if (!pairs.is_null() && pairs.get<double>() > 0) {
-            entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
-            // The passes that shade the pairs (those that read the lights) alone, without the fixed cost
-            // of the G-buffer and tone map; passTimes() follows the plan's steps.
-            double shading = 0.0;
-            for (std::size_t i = 0; i < r.passTimes().size(); ++i)
-              if (r.plan().steps()[i].io.uses(resource::kLights)) shading += r.passTimes()[i].ms;
-            entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
-          }
-          log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height, scene.lights.size(), cutoff, median);
-          results.push_back(entry);
-        }
+          for (const GLenum hdrFormat : o.hdrFormats)
+            for (const NormalEncoding normals : o.normals)
+              for (const PositionEncoding positions : o.positions)
+                for (const bool fullLayout : o.fullLayouts) {
+                  const Technique& t = technique(name);
+                  RenderSettings s;
+                  s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+                  s.cutoff = t.reference ? kUnbounded : cutoff;
+                  s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+                  s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+                  // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+                  const bool gbufferKnobs = normals != o.normals.front() ||
+                                            positions != o.positions.front() ||
+                                            fullLayout != o.fullLayouts.front();
+                  if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
+                  Renderer r(scene, s);
+                  std::vector<double> ms;
+                  for (int f = 0; f < o.warmup + o.frames; ++f) {
+                    const auto start = std::chrono::steady_clock::now();
+                    r.render();
+                    glFinish();
+                    if (f >= o.warmup)
+                      ms.push_back(std::chrono::duration<double, std::milli>(
+                                       std::chrono::steady_clock::now() - start)
+                                       .count());
+                  }
+                  r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery
+                                               : Renderer::PassClock::Finish);
+                  r.render();
+                  nlohmann::json passes = nlohmann::json::object();
+                  for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
+                  const HdrImage hdr = r.readHdr();
+                  const LdrImage ldr = r.readLdr();
+                  // Pixel-light pairs: what the deferred techniques' light-count view counts
+                  // (forward and the fullscreen pass shade every light at every covered pixel;
+                  // per-vertex Gouraud has no such count).
+                  nlohmann::json pairs = nullptr;
+                  if (t.path != RenderPath::Gouraud) {
+                    RenderSettings counting = s;
+                    counting.path = RenderPath::Deferred;
+                    counting.lighting =
+                        t.path == RenderPath::Forward ? Lighting::Fullscreen : r.lighting();
+                    counting.view = View::LightCount;
+                    counting.hdrFormat = GL_RGBA32F;
+                    Renderer counter(scene, counting);
+                    counter.render();
+                    const HdrImage c = counter.readHdr();
+                    double sum = 0.0;
+                    for (std::size_t i = 0; i < c.rgb.size(); i += 3) sum += c.rgb[i];
+                    pairs = sum;
+                  }
+                  const double median = percentile(ms, 0.5);
+                  nlohmann::json entry = {
+                      {"technique", name},
+                      {"width", width},
+                      {"height", height},
+                      {"lights", static_cast<int>(scene.lights.size())},
+                      {"cutoff", s.cutoff},
+                      {"hdr", hdrFormatName(s.hdrFormat)},
+                      {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
+                      {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
+                      {"layout",
+                       t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
+                      {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
+                      {"frame_ms",
+                       {{"median", median},
+                        {"p95", percentile(ms, 0.95)},
+                        {"max", percentile(ms, 1.0)}}},
+                      {"passes_ms", passes},
+                      {"gbuffer_bytes_per_pixel",
+                       t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
+                      {"target_bytes", r.resources().bytes()},
+                      {"pixel_light_pairs", pairs},
+                      {"error",
+                       {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
+                        {"ldr", errorJson(compareImages(ldr, refLdr))},
+                        {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
+                  if (!pairs.is_null() && pairs.get<double>() > 0) {
+                    entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
+                    // The passes that shade the pairs (those that read the lights) alone, without
+                    // the fixed cost of the G-buffer and tone map; passTimes() follows the plan's
+                    // steps.
+                    double shading = 0.0;
+                    for (std::size_t i = 0; i < r.passTimes().size(); ++i)
+                      if (r.plan().steps()[i].io.uses(resource::kLights))
+                        shading += r.passTimes()[i].ms;
+                    entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
+                  }
+                  log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height,
+                            scene.lights.size(), cutoff, median);
+                  results.push_back(entry);
+                }
     }
-  return {{"schema", "illum-bench/1"}, {"scene", base.source}, {"renderer", renderer},
-          {"clock", timerQueries ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
-                                 : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
-          {"frames", o.frames}, {"warmup", o.warmup},
-          {"reference", {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
-          {"results", results}};
+  return {
+      {"schema", "illum-bench/1"},
+      {"scene", base.source},
+      {"renderer", renderer},
+      {"clock", timerQueries
+                    ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
+                    : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
+      {"frames", o.frames},
+      {"warmup", o.warmup},
+      {"reference",
+       {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
+      {"results", results}};
 }
 
 std::string markdown(const nlohmann::json& run) {
-  std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n", run["scene"].get<std::string>(),
-                               run["renderer"].get<std::string>(), run["clock"].get<std::string>(), run["frames"].get<int>());
-  md += "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-        "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n",
+                               run["scene"].get<std::string>(), run["renderer"].get<std::string>(),
+                               run["clock"].get<std::string>(), run["frames"].get<int>());
+  md +=
+      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
-    const auto nsPerPair = [&](const char* key) { return r.contains(key) ? fmt::format("{:.1f}", r[key].get<double>()) : std::string("-"); };
+    const auto nsPerPair = [&](const char* key) {
+      return r.contains(key) ? fmt::format("{:.1f}", r[key].get<double>()) : std::string("-");
+    };
     std::string technique = r["technique"].get<std::string>();
     if (technique == "default") technique += " (" + r["lighting"].get<std::string>() + ")";
-    md += fmt::format("| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.4f}% |\n", technique,
-                      r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(), r["cutoff"].get<double>(),
-                      r["hdr"].get<std::string>(), r["normals"].get<std::string>(), r["positions"].get<std::string>(),
-                      r["layout"].get<std::string>(), r["gbuffer_bytes_per_pixel"].get<int>(),
-                      r["frame_ms"]["median"].get<double>(), r["frame_ms"]["p95"].get<double>(),
-                      r["pixel_light_pairs"].is_null() ? "-" : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
-                      nsPerPair("ns_per_pair"), nsPerPair("lighting_ns_per_pair"),
-                      e["ldr"]["psnr_db"].is_string() ? "inf" : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
-                      100.0 * e["ldr_fraction_over_1"].get<double>());
+    md += fmt::format(
+        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.4f}% |\n",
+        technique, r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(),
+        r["cutoff"].get<double>(), r["hdr"].get<std::string>(), r["normals"].get<std::string>(),
+        r["positions"].get<std::string>(), r["layout"].get<std::string>(),
+        r["gbuffer_bytes_per_pixel"].get<int>(), r["frame_ms"]["median"].get<double>(),
+        r["frame_ms"]["p95"].get<double>(),
+        r["pixel_light_pairs"].is_null()
+            ? "-"
+            : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
+        nsPerPair("ns_per_pair"), nsPerPair("lighting_ns_per_pair"),
+        e["ldr"]["psnr_db"].is_string()
+            ? "inf"
+            : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
+        100.0 * e["ldr_fraction_over_1"].get<double>());
   }
   return md;
 }

@@ -1,6 +1,6 @@
 #pragma once
-#include "gl/Gl.hpp"
 #include "frame/GBufferLayout.hpp"
+#include "gl/Gl.hpp"
 #include "scene/Scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -10,22 +10,24 @@
 namespace illum::bench {
 
 struct Options {
-  std::vector<std::string> techniques;   // forward, deferred-fullscreen, deferred-volumes, deferred-tiled, gouraud, reference
-  std::vector<int> lights;               // empty: the scene's own lights
+  std::vector<std::string> techniques;  // forward, deferred-fullscreen, deferred-volumes,
+                                        // deferred-tiled, gouraud, reference
+  std::vector<int> lights;              // empty: the scene's own lights
   std::vector<std::pair<int, int>> sizes;
   std::vector<float> cutoffs;
-  std::vector<GLenum> hdrFormats;       // the HDR accumulation target of each configuration
+  std::vector<GLenum> hdrFormats;  // the HDR accumulation target of each configuration
   std::vector<NormalEncoding> normals;
   std::vector<PositionEncoding> positions;
-  std::vector<bool> fullLayouts;        // false: the layout derived from the scene; true: every channel
+  std::vector<bool> fullLayouts;  // false: the layout derived from the scene; true: every channel
   int frames = 10, warmup = 2;
-  std::string clock = "auto";  // auto: timer queries on a GPU, glFinish + steady clock on a software renderer
+  std::string clock =
+      "auto";  // auto: timer queries on a GPU, glFinish + steady clock on a software renderer
 };
 
 const std::vector<std::string>& techniqueNames();
 
-// Runs every configuration in one process (a current GL context is needed) and returns the results in
-// the documented schema (docs/benchmarks.md): "illum-bench/1".
+// Runs every configuration in one process (a current GL context is needed) and returns the results
+// in the documented schema (docs/benchmarks.md): "illum-bench/1".
 nlohmann::json run(const Scene& scene, const Options& options, const std::string& renderer);
 
 // The Markdown table of a run's results.

@@ -7,17 +7,20 @@
 
 namespace illum::cli {
 
-// The strict parsers behind every numeric option: the whole text must be the number ("16abc", "1.9" for
-// a whole number and "1e9" past the range are refused), and each option states its range, so an absurd
-// value is a usage error naming the option instead of a black image or a run that never ends.
+// The strict parsers behind every numeric option: the whole text must be the number ("16abc", "1.9"
+// for a whole number and "1e9" past the range are refused), and each option states its range, so an
+// absurd value is a usage error naming the option instead of a black image or a run that never
+// ends.
 float parseNumber(const std::string& text, const std::string& option, double min, double max);
 int parseWhole(const std::string& text, const std::string& option, long long min, long long max);
-std::pair<int, int> parseSize(const std::string& text, const std::string& option);  // WxH, each 1..65536
+std::pair<int, int> parseSize(const std::string& text,
+                              const std::string& option);  // WxH, each 1..65536
 
 // `--name value` options and positional arguments, checked against the options a command accepts.
 class Arguments {
 public:
-  // `valued`: options that take a value; `flags`: options that do not. Unknown ones throw UsageError.
+  // `valued`: options that take a value; `flags`: options that do not. Unknown ones throw
+  // UsageError.
   Arguments(const std::vector<std::string>& args, const std::vector<std::string>& valued,
             const std::vector<std::string>& flags);
 

@@ -20,7 +20,7 @@ namespace {
 // "a,b,c" -> {a, b, c}; an empty item ("2," or "2,,3") stays, and is refused by its parser.
 std::vector<std::string> list(const std::string& text) {
   std::vector<std::string> out;
-  for (std::size_t start = 0;; ) {
+  for (std::size_t start = 0;;) {
     const auto comma = text.find(',', start);
     out.push_back(text.substr(start, comma - start));
     if (comma == std::string::npos) return out;
@@ -29,79 +29,102 @@ std::vector<std::string> list(const std::string& text) {
 }
 
 template <class T, class F>
-std::vector<T> parsed(const std::optional<std::string>& text, std::vector<T> fallback, const char* option, F parse) {
+std::vector<T> parsed(const std::optional<std::string>& text, std::vector<T> fallback,
+                      const char* option, F parse) {
   if (!text) return fallback;
   std::vector<T> out;
-  for (const auto& item : list(*text)) out.push_back(parse(item));  // each parser names the option in its UsageError
+  for (const auto& item : list(*text))
+    out.push_back(parse(item));  // each parser names the option in its UsageError
   if (out.empty()) throw UsageError(std::string(option) + " needs at least one value");
   return out;
 }
 
-// tools/plot_bench.py (Debian's python3-matplotlib) draws the plot from the JSON. Run without a shell:
-// the paths are arguments, never parsed.
+// tools/plot_bench.py (Debian's python3-matplotlib) draws the plot from the JSON. Run without a
+// shell: the paths are arguments, never parsed.
 void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
-  const std::string python = "/usr/bin/python3", script = std::string(ILLUM_TOOLS_DIR) + "/plot_bench.py";
+  const std::string python = "/usr/bin/python3",
+                    script = std::string(ILLUM_TOOLS_DIR) + "/plot_bench.py";
   std::vector<std::string> args = {python, script, json.string(), png.string()};
   std::vector<char*> argv;
   for (auto& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   int status = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 || waitpid(pid, &status, 0) != pid ||
-      !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
+      waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw Error("plotting failed: " + script + " could not draw '" + png.string() + "'");
 }
 
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs", "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"}, {"--unconfined"});
+  const Arguments a(
+      args,
+      {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs",
+       "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"},
+      {"--unconfined"});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");
   bench::Options o;
-  o.techniques = parsed<std::string>(a.value("--techniques"), bench::techniqueNames(), "--techniques", [](const std::string& s) {
-    const auto& names = bench::techniqueNames();
-    if (std::find(names.begin(), names.end(), s) == names.end()) throw UsageError("--techniques: unknown technique '" + s + "'");
-    return s;
-  });
+  o.techniques = parsed<std::string>(
+      a.value("--techniques"), bench::techniqueNames(), "--techniques", [](const std::string& s) {
+        const auto& names = bench::techniqueNames();
+        if (std::find(names.begin(), names.end(), s) == names.end())
+          throw UsageError("--techniques: unknown technique '" + s + "'");
+        return s;
+      });
   o.lights = parsed<int>(a.value("--lights"), {}, "--lights", [](const std::string& s) {
     return parseWhole(s, "--lights", 1, static_cast<long long>(limits::kLights));
   });
-  o.sizes = parsed<std::pair<int, int>>(a.value("--sizes"), {{1280, 720}}, "--sizes", [](const std::string& s) { return parseSize(s, "--sizes"); });
-  o.cutoffs = parsed<float>(a.value("--cutoffs"), {1.0f / 256.0f}, "--cutoffs", [](const std::string& s) {
-    const auto slash = s.find('/');
-    const float c = slash == std::string::npos ? parseNumber(s, "--cutoffs", 0.0, 1.0)
-                                               : parseNumber(s.substr(0, slash), "--cutoffs", 0.0, 1e9) /
-                                                     parseNumber(s.substr(slash + 1), "--cutoffs", 1e-9, 1e9);
-    if (!(c > 0.0f && c <= 1.0f)) throw UsageError("--cutoffs: '" + s + "' is outside (0, 1]");
-    return c;
-  });
-  o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs", [](const std::string& s) { return parseHdrFormat(s); });
-  o.normals = parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Rgba16f}, "--normals", [](const std::string& s) { return parseNormalEncoding(s); });
-  o.positions = parsed<PositionEncoding>(a.value("--positions"), {PositionEncoding::Rgba32f}, "--positions", [](const std::string& s) { return parsePositionEncoding(s); });
-  o.fullLayouts = parsed<bool>(a.value("--layouts"), {false}, "--layouts", [](const std::string& s) {
-    if (s != "derived" && s != "full") throw UsageError("--layouts must be derived or full, not '" + s + "'");
-    return s == "full";
-  });
+  o.sizes =
+      parsed<std::pair<int, int>>(a.value("--sizes"), {{1280, 720}}, "--sizes",
+                                  [](const std::string& s) { return parseSize(s, "--sizes"); });
+  o.cutoffs =
+      parsed<float>(a.value("--cutoffs"), {1.0f / 256.0f}, "--cutoffs", [](const std::string& s) {
+        const auto slash = s.find('/');
+        const float c = slash == std::string::npos
+                            ? parseNumber(s, "--cutoffs", 0.0, 1.0)
+                            : parseNumber(s.substr(0, slash), "--cutoffs", 0.0, 1e9) /
+                                  parseNumber(s.substr(slash + 1), "--cutoffs", 1e-9, 1e9);
+        if (!(c > 0.0f && c <= 1.0f)) throw UsageError("--cutoffs: '" + s + "' is outside (0, 1]");
+        return c;
+      });
+  o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs",
+                                [](const std::string& s) { return parseHdrFormat(s); });
+  o.normals = parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Rgba16f}, "--normals",
+                                     [](const std::string& s) { return parseNormalEncoding(s); });
+  o.positions =
+      parsed<PositionEncoding>(a.value("--positions"), {PositionEncoding::Rgba32f}, "--positions",
+                               [](const std::string& s) { return parsePositionEncoding(s); });
+  o.fullLayouts =
+      parsed<bool>(a.value("--layouts"), {false}, "--layouts", [](const std::string& s) {
+        if (s != "derived" && s != "full")
+          throw UsageError("--layouts must be derived or full, not '" + s + "'");
+        return s == "full";
+      });
   o.clock = a.value("--clock").value_or("auto");
-  if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer") throw UsageError("--clock must be auto|finish|timer");
+  if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer")
+    throw UsageError("--clock must be auto|finish|timer");
   o.frames = a.whole("--frames", 1, 10000).value_or(10);
   o.warmup = a.whole("--warmup", 0, 1000).value_or(2);
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
   const auto md = a.value("--md"), png = a.value("--plot");
-  if (png && std::filesystem::path(*png).extension() != ".png") throw UsageError("--plot must name a .png file, not '" + *png + "'");
+  if (png && std::filesystem::path(*png).extension() != ".png")
+    throw UsageError("--plot must name a .png file, not '" + *png + "'");
   std::vector<std::filesystem::path> files = {*json};
   if (md) files.push_back(*md);
   if (png) files.push_back(*png);
   OutputFiles outputs;
-  for (const auto& file : files) outputs.plan(file);  // before the configurations run, which takes minutes
+  for (const auto& file : files)
+    outputs.plan(file);  // before the configurations run, which takes minutes
 
   const Scene scene = loadScene(a);
   outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   const nlohmann::json results = bench::run(scene, o, context->renderer());
-  const auto jsonTemp = outputs.write(*json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  const auto jsonTemp = outputs.write(
+      *json, results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (md) outputs.write(*md, bench::markdown(results));
   if (png) plot(jsonTemp, outputs.reserve(*png));
   outputs.commit();

@@ -4,7 +4,8 @@
 
 namespace illum::cli {
 
-// Each returns the process exit code; errors are thrown (Error: 1, UsageError: 2) and reported by main.
+// Each returns the process exit code; errors are thrown (Error: 1, UsageError: 2) and reported by
+// main.
 int renderCommand(const std::vector<std::string>& args);
 int infoCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);

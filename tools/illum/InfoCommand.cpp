@@ -6,8 +6,8 @@
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
 
-#include <cstdio>
 #include <fmt/format.h>
+#include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -23,32 +23,43 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
     ++types[l.type()];
     ++volumes[static_cast<int>(LightList::volumeOf(l))];
   }
-  const json lights = {{"point", types[LIGHT_POINT]}, {"spot", types[LIGHT_SPOT]}, {"directional", types[LIGHT_DIRECTIONAL]}};
+  const json lights = {{"point", types[LIGHT_POINT]},
+                       {"spot", types[LIGHT_SPOT]},
+                       {"directional", types[LIGHT_DIRECTIONAL]}};
   json materials = json::array();
   std::set<std::string> models;
   for (const auto& m : scene.materials) {
     models.insert(toString(m.shadingModel()));
-    materials.push_back({{"name", m.name},
-                         {"model", toString(m.shadingModel())},
-                         {"shininess", m.specularExponent()},
-                         {"doubleSided", m.doubleSided},
-                         {"alphaMode", m.alphaMode == AlphaMode::Blend ? "BLEND (drawn opaque)"
-                                       : m.alphaMode == AlphaMode::Mask ? "MASK" : "OPAQUE"},
-                         {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
+    materials.push_back(
+        {{"name", m.name},
+         {"model", toString(m.shadingModel())},
+         {"shininess", m.specularExponent()},
+         {"doubleSided", m.doubleSided},
+         {"alphaMode", m.alphaMode == AlphaMode::Blend  ? "BLEND (drawn opaque)"
+                       : m.alphaMode == AlphaMode::Mask ? "MASK"
+                                                        : "OPAQUE"},
+         {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
   }
   if (scene.materials.empty()) models.insert("phong");
-  const auto model = settings.model ? std::optional<int>(static_cast<int>(*settings.model)) : std::nullopt;
+  const auto model =
+      settings.model ? std::optional<int>(static_cast<int>(*settings.model)) : std::nullopt;
   const FrameNeeds needs = settings.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model);
   const Frame frame = buildFrame(scene, settings);
   const GBufferLayout& layout = frame.layout;
-  const GBufferLayout full = GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
+  const GBufferLayout full =
+      GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
   json channels = json::array();
   for (const auto& c : layout.channels)
-    channels.push_back({{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
+    channels.push_back(
+        {{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
   const Bounds b = scene.bounds();
-  json camera = scene.camera ? json{{"source", "file"}, {"yfov", scene.camera->yfov}, {"znear", scene.camera->znear},
-                                    {"zfar", scene.camera->zfar ? json(*scene.camera->zfar) : json("infinite")}}
-                             : json{{"source", "framed from the scene bounds"}};
+  json camera =
+      scene.camera
+          ? json{{"source", "file"},
+                 {"yfov", scene.camera->yfov},
+                 {"znear", scene.camera->znear},
+                 {"zfar", scene.camera->zfar ? json(*scene.camera->zfar) : json("infinite")}}
+          : json{{"source", "framed from the scene bounds"}};
   std::size_t primitives = 0;
   for (const auto& m : scene.meshes) primitives += m.primitives.size();
   return {{"file", scene.source},
@@ -60,7 +71,9 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
           {"textures", scene.textures.size()},
           {"lights", lights},
           {"camera", camera},
-          {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}} : json()},
+          {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}},
+                                      {"max", {b.max.x, b.max.y, b.max.z}}}
+                               : json()},
           {"frame",
            {{"path", toString(settings.path)},
             {"lighting", settings.path == RenderPath::Deferred ? toString(frame.lighting) : "-"},
@@ -71,10 +84,13 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
             {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
             {"gbufferWhy", needs.reasons},
-            {"lightDraws", {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
+            {"lightDraws",
+             {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
 
-std::string mib(std::size_t bytes) { return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20)); }
+std::string mib(std::size_t bytes) {
+  return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20));
+}
 
 std::string joined(const nlohmann::json& names) {
   std::string out;
@@ -82,50 +98,60 @@ std::string joined(const nlohmann::json& names) {
   return out.empty() ? "-" : out;
 }
 
-// The frame graph: the passes in order with what each reads, writes and creates, then every resource
-// with its format, its bytes at the output size, its creator and its readers.
+// The frame graph: the passes in order with what each reads, writes and creates, then every
+// resource with its format, its bytes at the output size, its creator and its readers.
 void printGraph(const nlohmann::json& f) {
   const auto& g = f["graph"];
-  std::printf("  frame: %s path, %s lighting, %s view, %dx%d, %s of frame resources\n", f["path"].get<std::string>().c_str(),
-              f["lighting"].get<std::string>().c_str(), f["view"].get<std::string>().c_str(), g["size"][0].get<int>(),
+  std::printf("  frame: %s path, %s lighting, %s view, %dx%d, %s of frame resources\n",
+              f["path"].get<std::string>().c_str(), f["lighting"].get<std::string>().c_str(),
+              f["view"].get<std::string>().c_str(), g["size"][0].get<int>(),
               g["size"][1].get<int>(), mib(g["frameBytes"].get<std::size_t>()).c_str());
   for (const auto& p : g["passes"]) {
-    std::printf("    %-22s reads %s\n", p["name"].get<std::string>().c_str(), joined(p["reads"]).c_str());
+    std::printf("    %-22s reads %s\n", p["name"].get<std::string>().c_str(),
+                joined(p["reads"]).c_str());
     if (!p["writes"].empty()) std::printf("    %-22s writes %s\n", "", joined(p["writes"]).c_str());
     std::printf("    %-22s creates %s\n", "", joined(p["creates"]).c_str());
   }
-  if (!g["dropped"].empty()) std::printf("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
+  if (!g["dropped"].empty())
+    std::printf("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
   std::printf("  resources:\n");
   for (const auto& r : g["resources"])
     std::printf("    %-16s %-10s %10s  %s -> %s%s\n", r["name"].get<std::string>().c_str(),
-                r.contains("format") ? r["format"].get<std::string>().c_str() : r["kind"].get<std::string>().c_str(),
-                mib(r["bytes"].get<std::size_t>()).c_str(), r["createdBy"].get<std::string>().c_str(), joined(r["readBy"]).c_str(),
+                r.contains("format") ? r["format"].get<std::string>().c_str()
+                                     : r["kind"].get<std::string>().c_str(),
+                mib(r["bytes"].get<std::size_t>()).c_str(),
+                r["createdBy"].get<std::string>().c_str(), joined(r["readBy"]).c_str(),
                 r["output"].get<bool>() ? " (output)" : "");
 }
 
 void printText(const nlohmann::json& j) {
   std::printf("%s\n", j["file"].get<std::string>().c_str());
-  std::printf("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n", j["meshes"].get<std::size_t>(),
-              j["primitives"].get<std::size_t>(), j["instances"].get<std::size_t>(), j["triangles"].get<std::size_t>());
-  std::printf("  materials %zu, textures %zu\n", j["materials"].size(), j["textures"].get<std::size_t>());
+  std::printf("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n",
+              j["meshes"].get<std::size_t>(), j["primitives"].get<std::size_t>(),
+              j["instances"].get<std::size_t>(), j["triangles"].get<std::size_t>());
+  std::printf("  materials %zu, textures %zu\n", j["materials"].size(),
+              j["textures"].get<std::size_t>());
   for (const auto& m : j["materials"])
     std::printf("    %-24s %-12s shininess %-8.1f %s%s\n", m["name"].get<std::string>().c_str(),
                 m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
-                m["alphaMode"].get<std::string>().c_str(), m["doubleSided"].get<bool>() ? ", double-sided" : "");
+                m["alphaMode"].get<std::string>().c_str(),
+                m["doubleSided"].get<bool>() ? ", double-sided" : "");
   std::printf("  lights: %d point, %d spot, %d directional\n", j["lights"]["point"].get<int>(),
               j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>());
   std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
   const auto& f = j["frame"];
   printGraph(f);
   std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
-  std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n", f["lightDraws"]["fullscreen"].get<int>(),
-              f["lightDraws"]["spheres"].get<int>(), f["lightDraws"]["cones"].get<int>());
-  std::printf("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n", f["gbufferBytesPerPixel"].get<int>(),
-              f["fullGbufferBytesPerPixel"].get<int>());
-  for (const auto& why : f["gbufferWhy"]) std::printf("      - %s\n", why.get<std::string>().c_str());
+  std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n",
+              f["lightDraws"]["fullscreen"].get<int>(), f["lightDraws"]["spheres"].get<int>(),
+              f["lightDraws"]["cones"].get<int>());
+  std::printf("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n",
+              f["gbufferBytesPerPixel"].get<int>(), f["fullGbufferBytesPerPixel"].get<int>());
+  for (const auto& why : f["gbufferWhy"])
+    std::printf("      - %s\n", why.get<std::string>().c_str());
   for (const auto& c : f["gbuffer"])
-    std::printf("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(), c["bytesPerPixel"].get<int>(),
-                c["holds"].get<std::string>().c_str());
+    std::printf("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(),
+                c["bytesPerPixel"].get<int>(), c["holds"].get<std::string>().c_str());
 }
 
 }  // namespace
@@ -140,8 +166,10 @@ int infoCommand(const std::vector<std::string>& args) {
   applySceneDefaults(settings, scene, a);
   const auto j = describe(scene, settings);
   // File and material names need not be UTF-8: JSON gets U+FFFD for what is not.
-  if (a.flag("--json")) std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
-  else printText(j);
+  if (a.flag("--json"))
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  else
+    printText(j);
   return 0;
 }
 

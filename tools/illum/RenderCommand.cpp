@@ -6,9 +6,9 @@
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
 
+#include <fmt/format.h>
 #include <chrono>
 #include <filesystem>
-#include <fmt/format.h>
 
 namespace illum::cli {
 
@@ -17,7 +17,8 @@ namespace {
 // OUT.png for one frame; OUT_0000.png, OUT_0001.png, ... for a sequence.
 std::filesystem::path frameFile(const std::filesystem::path& output, int frame, int frames) {
   if (frames == 1) return output;
-  return output.parent_path() / fmt::format("{}_{:04d}{}", output.stem().string(), frame, output.extension().string());
+  return output.parent_path() /
+         fmt::format("{}_{:04d}{}", output.stem().string(), frame, output.extension().string());
 }
 
 }  // namespace
@@ -32,10 +33,12 @@ int renderCommand(const std::vector<std::string>& args) {
   if (!out) throw UsageError("render needs -o OUT.png or -o OUT.exr");
   const std::filesystem::path output(*out);
   const bool exr = output.extension() == ".exr";
-  if (!exr && output.extension() != ".png") throw UsageError("-o must name a .png or .exr file, not '" + *out + "'");
+  if (!exr && output.extension() != ".png")
+    throw UsageError("-o must name a .png or .exr file, not '" + *out + "'");
   RenderSettings settings = frameSettings(a);
   if (exr && settings.gbufferView())
-    throw UsageError("--view " + std::string(toString(settings.view)) + " is not radiance: write it to a .png");
+    throw UsageError("--view " + std::string(toString(settings.view)) +
+                     " is not radiance: write it to a .png");
   const float time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
   const int count = a.whole("--frames", 1, 100000).value_or(1);
   const float fps = a.number("--fps", 1e-3, 1e4).value_or(24.0f);
@@ -47,7 +50,8 @@ int renderCommand(const std::vector<std::string>& args) {
 
   Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
-  if (scene.lights.empty()) log::warn("{}: the scene has no lights; only emissive and ambient light it", scene.source);
+  if (scene.lights.empty())
+    log::warn("{}: the scene has no lights; only emissive and ambient light it", scene.source);
   outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   Renderer renderer(scene, settings);
@@ -56,15 +60,19 @@ int renderCommand(const std::vector<std::string>& args) {
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     outputs.write(files[f], exr ? encodeExr(renderer.readHdr()) : encodePng(renderer.readLdr()));
     if (f == 0)
-      log::info("{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}",
-                scene.source, settings.width, settings.height, toString(settings.path), toString(settings.view), ms,
-                static_cast<double>(renderer.resources().bytes()) / (1 << 20), files[f].string());
+      log::info(
+          "{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}",
+          scene.source, settings.width, settings.height, toString(settings.path),
+          toString(settings.view), ms,
+          static_cast<double>(renderer.resources().bytes()) / (1 << 20), files[f].string());
   }
   outputs.commit();
-  if (count > 1) log::info("wrote {} frames, {} to {}", count, files.front().string(), files.back().string());
+  if (count > 1)
+    log::info("wrote {} frames, {} to {}", count, files.front().string(), files.back().string());
   return 0;
 }
 

@@ -5,11 +5,15 @@
 
 namespace illum::cli {
 
-const std::vector<std::string> kFrameOptions = {"--size", "--path", "--lighting", "--model", "--view", "--exposure", "--tonemap",
-                                                "--ambient", "--cutoff", "--hdr", "--normals", "--positions", "--context", "--time"};
-const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose", "--unconfined"};
+const std::vector<std::string> kFrameOptions = {
+    "--size",    "--path",   "--lighting", "--model",   "--view",      "--exposure", "--tonemap",
+    "--ambient", "--cutoff", "--hdr",      "--normals", "--positions", "--context",  "--time"};
+const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose",
+                                              "--unconfined"};
 
-Scene loadScene(const Arguments& a) { return illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")}); }
+Scene loadScene(const Arguments& a) {
+  return illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")});
+}
 
 RenderSettings frameSettings(const Arguments& a) {
   RenderSettings s;
@@ -36,7 +40,8 @@ RenderSettings frameSettings(const Arguments& a) {
 
 void applySceneDefaults(RenderSettings& settings, const Scene& scene, const Arguments& a) {
   if (!a.value("--path") && scene.defaultPath) settings.path = parsePath(*scene.defaultPath);
-  if (!a.value("--model") && scene.defaultModel) settings.model = parseShadingModel(*scene.defaultModel);
+  if (!a.value("--model") && scene.defaultModel)
+    settings.model = parseShadingModel(*scene.defaultModel);
   Renderer::validate(settings, 1 << 30);
 }
 

@@ -12,19 +12,24 @@ namespace illum::cli {
 
 int reportCommand(const std::vector<std::string>& args) {
   const Arguments a(args, {"--samples", "--context"}, {});
-  if (a.positional().size() != 1 || a.positional()[0].empty()) throw UsageError("report takes one OUT_DIR");
+  if (a.positional().size() != 1 || a.positional()[0].empty())
+    throw UsageError("report takes one OUT_DIR");
   const std::filesystem::path samples = a.value("--samples").value_or("samples");
   const auto model = samples / "models/Duck/glTF/Duck.gltf", sun = samples / "sun.scene.json";
   for (const auto& file : {model, sun})
     if (!std::filesystem::is_regular_file(file))
-      throw Error("the report needs '" + file.string() + "' (run it from the repository root, or pass --samples DIR)");
-  const auto context = Context::create(Context::parseBackend(a.value("--context").value_or("osmesa")));
+      throw Error("the report needs '" + file.string() +
+                  "' (run it from the repository root, or pass --samples DIR)");
+  const auto context =
+      Context::create(Context::parseBackend(a.value("--context").value_or("osmesa")));
 
   report::Gallery g(a.positional()[0]);
-  g.text << "# The illumination report\n\n"
-         << "Every image and number below was produced by one run of `illum report` (on " << context->renderer()
-         << "), answering the exercises of the local-illumination course illum grew from. Regenerate it with "
-            "`tools/make-report.sh`.\n\n";
+  g.text
+      << "# The illumination report\n\n"
+      << "Every image and number below was produced by one run of `illum report` (on "
+      << context->renderer()
+      << "), answering the exercises of the local-illumination course illum grew from. Regenerate it with "
+         "`tools/make-report.sh`.\n\n";
   report::gouraudTermByTerm(g);
   report::phongAgainstGouraud(g, model);
   report::blinnPhongAgainstPhong(g);

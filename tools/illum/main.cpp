@@ -1,4 +1,5 @@
-// illum: a deferred-shading mini engine. `illum render`, `illum info`; `illum --help` for the reference.
+// illum: a deferred-shading mini engine. `illum render`, `illum info`; `illum --help` for the
+// reference.
 #include "Commands.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -52,7 +53,9 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stderr);
     return 2;
   } catch (const std::bad_alloc&) {
-    illum::log::error("out of memory running '{}' (the scene or the --size is too large for this machine)", command);
+    illum::log::error(
+        "out of memory running '{}' (the scene or the --size is too large for this machine)",
+        command);
     return 1;
   } catch (const std::exception& e) {
     illum::log::error("{}", e.what());

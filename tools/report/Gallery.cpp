@@ -11,8 +11,10 @@
 namespace illum::report {
 
 Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
-  // The folders it makes go again if the report fails (only when empty: nothing else is ever removed).
-  for (auto dir = outDir_ / "report"; !dir.empty() && !std::filesystem::exists(dir); dir = dir.parent_path())
+  // The folders it makes go again if the report fails (only when empty: nothing else is ever
+  // removed).
+  for (auto dir = outDir_ / "report"; !dir.empty() && !std::filesystem::exists(dir);
+       dir = dir.parent_path())
     createdDirs_.push_back(dir);
   try {
     std::error_code ec;
@@ -40,12 +42,16 @@ namespace {
 // File names from captions: lower case letters, digits, '-' and '_' only.
 std::string link(const std::string& name) {
   std::string file;
-  for (const char c : name) file += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? static_cast<char>(std::tolower(c)) : '_';
+  for (const char c : name)
+    file += std::isalnum(static_cast<unsigned char>(c)) || c == '-'
+                ? static_cast<char>(std::tolower(c))
+                : '_';
   return "report/" + file + ".png";
 }
 }  // namespace
 
-Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene, const RenderSettings& settings) {
+Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene,
+                            const RenderSettings& settings) {
   Renderer renderer(scene, settings);
   renderer.render();
   Shot s{renderer.readHdr(), renderer.readLdr(), link(name)};
@@ -54,10 +60,12 @@ Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene, const R
   return s;
 }
 
-std::string Gallery::difference(const std::string& name, const LdrImage& a, const LdrImage& b, int gain) {
+std::string Gallery::difference(const std::string& name, const LdrImage& a, const LdrImage& b,
+                                int gain) {
   LdrImage d{a.width, a.height, std::vector<std::uint8_t>(a.rgb.size())};
   for (std::size_t i = 0; i < a.rgb.size(); ++i)
-    d.rgb[i] = static_cast<std::uint8_t>(std::min(255, gain * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
+    d.rgb[i] =
+        static_cast<std::uint8_t>(std::min(255, gain * std::abs(int(a.rgb[i]) - int(b.rgb[i]))));
   const std::string file = link(name);
   outputs_.write(outDir_ / file, encodePng(d));
   written_.push_back(file);
@@ -73,7 +81,8 @@ double Gallery::medianMs(const Scene& scene, const RenderSettings& settings, int
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];

@@ -1,6 +1,6 @@
 #pragma once
-#include "image/Image.hpp"
 #include "frame/RenderSettings.hpp"
+#include "image/Image.hpp"
 #include "scene/Scene.hpp"
 #include "util/OutputFiles.hpp"
 
@@ -12,7 +12,8 @@
 namespace illum::report {
 
 // The report being written: its Markdown text and the images it renders into OUT_DIR/report/, all
-// written as one OutputFiles transaction that save() commits (a failure leaves no image and no folder).
+// written as one OutputFiles transaction that save() commits (a failure leaves no image and no
+// folder).
 class Gallery {
 public:
   explicit Gallery(std::filesystem::path outDir);

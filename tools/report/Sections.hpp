@@ -5,8 +5,8 @@
 
 namespace illum::report {
 
-// One function per exercise of the course (shared/seed/TP3-illumination-locale.txt); each renders its
-// images into the gallery and writes its section, with numbers measured in this run.
+// One function per exercise of the course (shared/seed/TP3-illumination-locale.txt); each renders
+// its images into the gallery and writes its section, with numbers measured in this run.
 void gouraudTermByTerm(Gallery& g);
 void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model);
 void blinnPhongAgainstPhong(Gallery& g);

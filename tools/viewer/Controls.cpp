@@ -4,8 +4,8 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 
 #define GLFW_INCLUDE_NONE
@@ -59,13 +59,16 @@ std::optional<Action> actionFor(int key, int mods) {
 
 namespace {
 
-constexpr View kViews[] = {View::Final, View::Albedo, View::Normal, View::Depth, View::Position, View::Material,
-                           View::Ambient, View::Diffuse, View::Specular, View::LightCount};
+constexpr View kViews[] = {View::Final,    View::Albedo,    View::Normal,  View::Depth,
+                           View::Position, View::Material,  View::Ambient, View::Diffuse,
+                           View::Specular, View::LightCount};
 
-// The next view in the cycle that the current path can show (G-buffer views need the deferred path).
+// The next view in the cycle that the current path can show (G-buffer views need the deferred
+// path).
 View cycleView(const RenderSettings& s, int direction) {
   const int n = static_cast<int>(std::size(kViews));
-  int i = static_cast<int>(std::find(std::begin(kViews), std::end(kViews), s.view) - std::begin(kViews));
+  int i = static_cast<int>(std::find(std::begin(kViews), std::end(kViews), s.view) -
+                           std::begin(kViews));
   for (int k = 0; k < n; ++k) {
     i = (i + direction + n) % n;
     RenderSettings candidate = s;
@@ -83,15 +86,20 @@ void setPath(RenderSettings& s, RenderPath path, std::optional<ShadingModel> mod
 
 void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta) {
   for (auto& orbit : scene.animation.orbits)
-    if (orbit.light == static_cast<int>(index)) orbit.centre += delta;  // an orbiting light moves its orbit
-  std::visit([&](auto& l) {
-    if constexpr (requires { l.position; }) {
-      l.position += delta;
-    } else {  // a directional light turns instead: left/right about y, forward/back about x
-      const glm::mat4 turn = glm::rotate(glm::rotate(glm::mat4(1.0f), delta.x, glm::vec3(0, 1, 0)), delta.z, glm::vec3(1, 0, 0));
-      l.direction = glm::normalize(glm::vec3(turn * glm::vec4(l.direction, 0.0f)));
-    }
-  }, scene.lights[index].kind);
+    if (orbit.light == static_cast<int>(index))
+      orbit.centre += delta;  // an orbiting light moves its orbit
+  std::visit(
+      [&](auto& l) {
+        if constexpr (requires { l.position; }) {
+          l.position += delta;
+        } else {  // a directional light turns instead: left/right about y, forward/back about x
+          const glm::mat4 turn =
+              glm::rotate(glm::rotate(glm::mat4(1.0f), delta.x, glm::vec3(0, 1, 0)), delta.z,
+                          glm::vec3(1, 0, 0));
+          l.direction = glm::normalize(glm::vec3(turn * glm::vec4(l.direction, 0.0f)));
+        }
+      },
+      scene.lights[index].kind);
 }
 
 template <class F>
@@ -114,22 +122,43 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
     case Action::ToggleToonSpecular: s.toonSpecular = !s.toonSpecular; break;
     case Action::NextView: s.view = cycleView(s, +1); break;
     case Action::PreviousView: s.view = cycleView(s, -1); break;
-    case Action::NextToneMap: s.tonemap = static_cast<ToneMap>((static_cast<int>(s.tonemap) + 1) % 3); break;
-    case Action::NextLight: state.light = scene.lights.empty() ? 0 : (state.light + 1) % scene.lights.size(); break;
-    case Action::LightLeft: if (haveLight) moveLight(scene, state.light, {-step, 0, 0}); break;
-    case Action::LightRight: if (haveLight) moveLight(scene, state.light, {step, 0, 0}); break;
-    case Action::LightForward: if (haveLight) moveLight(scene, state.light, {0, 0, -step}); break;
-    case Action::LightBack: if (haveLight) moveLight(scene, state.light, {0, 0, step}); break;
-    case Action::LightUp: if (haveLight) moveLight(scene, state.light, {0, step, 0}); break;
-    case Action::LightDown: if (haveLight) moveLight(scene, state.light, {0, -step, 0}); break;
-    case Action::Brighter: withLight(scene, state.light, [](auto& l) { l.intensity *= 1.25f; }); break;
-    case Action::Dimmer: withLight(scene, state.light, [](auto& l) { l.intensity /= 1.25f; }); break;
+    case Action::NextToneMap:
+      s.tonemap = static_cast<ToneMap>((static_cast<int>(s.tonemap) + 1) % 3);
+      break;
+    case Action::NextLight:
+      state.light = scene.lights.empty() ? 0 : (state.light + 1) % scene.lights.size();
+      break;
+    case Action::LightLeft:
+      if (haveLight) moveLight(scene, state.light, {-step, 0, 0});
+      break;
+    case Action::LightRight:
+      if (haveLight) moveLight(scene, state.light, {step, 0, 0});
+      break;
+    case Action::LightForward:
+      if (haveLight) moveLight(scene, state.light, {0, 0, -step});
+      break;
+    case Action::LightBack:
+      if (haveLight) moveLight(scene, state.light, {0, 0, step});
+      break;
+    case Action::LightUp:
+      if (haveLight) moveLight(scene, state.light, {0, step, 0});
+      break;
+    case Action::LightDown:
+      if (haveLight) moveLight(scene, state.light, {0, -step, 0});
+      break;
+    case Action::Brighter:
+      withLight(scene, state.light, [](auto& l) { l.intensity *= 1.25f; });
+      break;
+    case Action::Dimmer:
+      withLight(scene, state.light, [](auto& l) { l.intensity /= 1.25f; });
+      break;
     case Action::NarrowerSpot:
     case Action::WiderSpot:
       withLight(scene, state.light, [&](auto& l) {
         if constexpr (requires { l.outerCone; }) {
           const float ratio = l.outerCone > 0.0f ? l.innerCone / l.outerCone : 0.0f;
-          l.outerCone = std::clamp(l.outerCone + (action == Action::WiderSpot ? 0.05f : -0.05f), 0.02f, 1.5707963f);
+          l.outerCone = std::clamp(l.outerCone + (action == Action::WiderSpot ? 0.05f : -0.05f),
+                                   0.02f, 1.5707963f);
           l.innerCone = ratio * l.outerCone;
         }
       });
@@ -137,17 +166,22 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
     case Action::LowerExponent:
     case Action::HigherExponent:
       withLight(scene, state.light, [&](auto& l) {
-        if constexpr (requires { l.exponent; }) l.exponent = std::max(0.0f, l.exponent + (action == Action::HigherExponent ? 1.0f : -1.0f));
+        if constexpr (requires { l.exponent; })
+          l.exponent =
+              std::max(0.0f, l.exponent + (action == Action::HigherExponent ? 1.0f : -1.0f));
       });
       break;
     case Action::LessShiny:
     case Action::MoreShiny:
-      for (auto& m : scene.materials) m.shininess = clampShininess(m.specularExponent() * (action == Action::MoreShiny ? 2.0f : 0.5f));
+      for (auto& m : scene.materials)
+        m.shininess =
+            clampShininess(m.specularExponent() * (action == Action::MoreShiny ? 2.0f : 0.5f));
       break;
     case Action::MoreLights:
     case Action::FewerLights:
       if (!scene.generators.empty()) {
-        const float scale = std::clamp(state.lightScale * (action == Action::MoreLights ? 2.0f : 0.5f), 1.0f / 64.0f, 64.0f);
+        const float scale = std::clamp(
+            state.lightScale * (action == Action::MoreLights ? 2.0f : 0.5f), 1.0f / 64.0f, 64.0f);
         try {
           regenerateLights(scene, scale);
           state.lightScale = scale;
@@ -197,10 +231,13 @@ std::string describe(const ViewerState& state, const Scene& scene) {
   if (state.light < scene.lights.size()) {
     const int type = scene.lights[state.light].type();
     light = fmt::format("light {}/{} ({})", state.light + 1, scene.lights.size(),
-                        type == LIGHT_POINT ? "point" : type == LIGHT_SPOT ? "spot" : "directional");
+                        type == LIGHT_POINT  ? "point"
+                        : type == LIGHT_SPOT ? "spot"
+                                             : "directional");
   }
-  return fmt::format("{}, {}, {}, {} - {}", toString(s.path), s.model ? toString(*s.model) : "per material",
-                     toString(s.view), toString(s.tonemap), light);
+  return fmt::format("{}, {}, {}, {} - {}", toString(s.path),
+                     s.model ? toString(*s.model) : "per material", toString(s.view),
+                     toString(s.tonemap), light);
 }
 
 }  // namespace illum::viewer

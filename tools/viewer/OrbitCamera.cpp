@@ -17,7 +17,8 @@ OrbitCamera OrbitCamera::from(const Camera& camera, float distance) {
   o.lens = camera;
   o.distance = std::max(distance, 1e-3f);
   const glm::vec3 eye(camera.world[3]);
-  const glm::vec3 back = glm::normalize(glm::vec3(camera.world[2]));  // the camera looks down its -z
+  const glm::vec3 back =
+      glm::normalize(glm::vec3(camera.world[2]));  // the camera looks down its -z
   o.target = eye - back * o.distance;
   o.pitch = std::asin(std::clamp(back.y, -1.0f, 1.0f));
   o.yaw = std::atan2(back.x, back.z);
@@ -33,10 +34,13 @@ Camera OrbitCamera::camera() const {
 
 void OrbitCamera::orbit(float dx, float dy) {
   yaw -= dx;
-  pitch = std::clamp(pitch + dy, -1.55f, 1.55f);  // short of the poles, where lookAt's up degenerates
+  pitch =
+      std::clamp(pitch + dy, -1.55f, 1.55f);  // short of the poles, where lookAt's up degenerates
 }
 
-void OrbitCamera::zoom(float steps) { distance = std::clamp(distance * std::pow(0.9f, steps), 1e-3f, 1e7f); }
+void OrbitCamera::zoom(float steps) {
+  distance = std::clamp(distance * std::pow(0.9f, steps), 1e-3f, 1e7f);
+}
 
 void OrbitCamera::fly(const glm::vec3& local) {
   const glm::vec3 forward = -towardEye(yaw, pitch);

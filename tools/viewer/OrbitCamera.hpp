@@ -3,7 +3,8 @@
 
 namespace illum::viewer {
 
-// The viewer's camera: orbits a target (mouse drag), zooms toward it (wheel), flies with it (WASD/QE).
+// The viewer's camera: orbits a target (mouse drag), zooms toward it (wheel), flies with it
+// (WASD/QE).
 struct OrbitCamera {
   glm::vec3 target{0.0f};
   float distance = 5.0f;
@@ -14,8 +15,8 @@ struct OrbitCamera {
   static OrbitCamera from(const Camera& camera, float distance);
   Camera camera() const;
 
-  void orbit(float dx, float dy);  // radians
-  void zoom(float steps);          // positive: closer
+  void orbit(float dx, float dy);    // radians
+  void zoom(float steps);            // positive: closer
   void fly(const glm::vec3& local);  // x right, y up, z forward, in scene units
 };
 
