@@ -22,7 +22,10 @@ int shaderView(View v) {
 void DebugViewPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   for (const auto& c : setup.layout.channels) io.read(resource::gbuffer(c.name));
   io.read(resource::kDepth);
-  if (setup.settings.view == View::LightCount) io.read(resource::kHdr);
+  if (setup.settings.view == View::LightCount) {
+    io.read(resource::kHdr);
+    io.read(resource::kLights);  // their number tops the heat ramp
+  }
   io.createTexture(resource::kLdr, GL_RGBA8);
 }
 
@@ -30,13 +33,15 @@ void DebugViewPass::execute(const FrameContext& frame) {
   frame.target({resource::kLdr}).bind();
   gl::RenderState{}.apply();
   frame.bindGBuffer();
-  if (frame.settings.view == View::LightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
+  const bool lightCount = frame.settings.view == View::LightCount;
+  if (lightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
   const auto& program = frame.shaders.program("fullscreen.vert", "debug_view.frag");
   program.use();
   program.set("uView", shaderView(frame.settings.view));
   program.set("uDepthRange", frame.depthRange);
   program.set("uExtent", frame.extent);
-  program.set("uMaxCount", static_cast<float>(std::max(frame.lights.size(), 1)));
+  program.set("uMaxCount",
+              lightCount ? static_cast<float>(std::max(frame.lights().size(), 1)) : 1.0f);
   frame.drawFullscreen();
 }
 

@@ -19,7 +19,7 @@ void drawForward(const FrameContext& frame, const gl::Program& program) {
   glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, &frame.background.r);
   glClearNamedFramebufferfi(target.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
   frame.bindLights();
-  program.set("uLightCount", frame.lights.size());
+  program.set("uLightCount", frame.lights().size());
   drawScene(frame, program);
 }
 

@@ -12,7 +12,7 @@ void FullscreenLightingPass::execute(const FrameContext& frame) {
   beginDeferredLighting(frame).apply();
   const auto& program =
       frame.shaders.program("fullscreen.vert", "lighting_all.frag", frame.viewDefines());
-  program.set("uLightCount", frame.lights.size());
+  program.set("uLightCount", frame.lights().size());
   program.use();
   frame.drawFullscreen();
 }

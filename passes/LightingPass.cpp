@@ -26,20 +26,21 @@ void LightingPass::execute(const FrameContext& frame) {
   program.use();
   state.blend = gl::RenderState::kAdditive;
   state.apply();
+  const LightList& lights = frame.lights();
   auto volume = [&](const LightList::Range& range, int kind) {
     program.set("uLightBase", range.first);
     program.set("uVolume", kind);
   };
-  if (frame.lights.directional.count > 0) {
-    volume(frame.lights.directional, VOLUME_FULLSCREEN);
-    frame.drawFullscreen(frame.lights.directional.count);
+  if (lights.directional.count > 0) {
+    volume(lights.directional, VOLUME_FULLSCREEN);
+    frame.drawFullscreen(lights.directional.count);
   }
   state.cull = gl::RenderState::Cull::Front;
   state.apply();
-  volume(frame.lights.spheres, VOLUME_SPHERE);
-  sphere_->drawInstanced(frame.lights.spheres.count);
-  volume(frame.lights.cones, VOLUME_CONE);
-  cone_->drawInstanced(frame.lights.cones.count);
+  volume(lights.spheres, VOLUME_SPHERE);
+  sphere_->drawInstanced(lights.spheres.count);
+  volume(lights.cones, VOLUME_CONE);
+  cone_->drawInstanced(lights.cones.count);
 }
 
 }  // namespace illum

@@ -4,7 +4,7 @@ namespace illum {
 
 void drawScene(const FrameContext& frame, const gl::Program& program) {
   for (const DrawQueue queue : {DrawQueue::Opaque, DrawQueue::Mask, DrawQueue::Blend})
-    frame.scene.draw(program, frame.view, queue, frame.settings.modelViewNormals);
+    frame.scene().draw(program, frame.view, queue, frame.settings.modelViewNormals);
 }
 
 }  // namespace illum

@@ -70,8 +70,8 @@ int main(int argc, char** argv) try {
     std::sort(ms.begin(), ms.end());
     // The light-count view counts the pixel-light pairs the volumes make the lighting pass shade.
     RenderSettings counting = settings;
-    counting.path =
-        RenderPath::Deferred;  // what the volumes cover; forward shades every pixel-light pair
+    // what the volumes cover; forward shades every pixel-light pair
+    counting.path = RenderPath::Deferred;
     counting.lighting = Lighting::Volumes;
     counting.view = View::LightCount;
     Renderer counter(scene, counting);

@@ -6,7 +6,7 @@ in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vTexcoord;
 
-// Only the channels the layout holds are written (engine/render/GBufferLayout.cpp).
+// Only the channels the layout holds are written (engine/frame/GBufferLayout.cpp).
 layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
 layout(location = GBUFFER_NORMAL) out vec4 outNormal;
 #ifdef GBUFFER_SPECULAR

@@ -11,16 +11,31 @@ void FrameContext::check(const std::string& name) const {
     throw std::logic_error("a pass used the frame resource '" + name + "' without declaring it");
 }
 
+const GpuScene& FrameContext::scene() const {
+  check(resource::kScene);
+  return scene_;
+}
+
+const LightList& FrameContext::lights() const {
+  check(resource::kLights);
+  return lights_;
+}
+
 const gl::Texture2D& FrameContext::texture(const std::string& name) const {
   check(name);
-  return resources.texture(name);
+  return resources_.texture(name);
+}
+
+const gl::Buffer& FrameContext::buffer(const std::string& name) const {
+  check(name);
+  return resources_.buffer(name);
 }
 
 const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors,
                                             const std::string& depth) const {
   for (const auto& c : colors) check(c);
   if (!depth.empty()) check(depth);
-  return resources.framebuffer(colors, depth);
+  return resources_.framebuffer(colors, depth);
 }
 
 void FrameContext::drawFullscreen(int instances) const {
@@ -35,8 +50,7 @@ void FrameContext::bindGBuffer() const {
 }
 
 void FrameContext::bindLights() const {
-  check(resource::kLights);
-  lights.buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
+  lights().buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
 }
 
 void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access) const {

@@ -14,26 +14,38 @@
 namespace illum {
 
 // What a pass sees while it executes: built by the frame runner, which sets `io` to the executing
-// pass's declaration. Frame resources are reached through it, and only those the pass declared.
-struct FrameContext {
+// pass's declaration. The scene, the lights and the frame resources are reached through it, and
+// only those the pass declared.
+class FrameContext {
+public:
+  FrameContext(const RenderSettings& settings, const GBufferLayout& layout, const GpuScene& scene,
+               const LightList& lights, const FrameResources& resources, ShaderLibrary& shaders)
+      : settings(settings),
+        layout(layout),
+        shaders(shaders),
+        scene_(scene),
+        lights_(lights),
+        resources_(resources) {}
+
   const RenderSettings& settings;
   const GBufferLayout& layout;
-  const GpuScene& scene;
-  const LightList& lights;
-  const FrameResources& resources;
   ShaderLibrary& shaders;
-  glm::dmat4 view;
-  glm::mat4 projection;
-  glm::vec4 background;  // the HDR clear colour: the scene's sky in the final view, else 0
-  glm::vec2 depthRange;  // nearest and farthest view distance of the scene bounds (debug views)
-  float extent;          // scene radius (debug views)
-  GLuint emptyVao;       // core profile needs a VAO bound even for attribute-less draws
+  glm::dmat4 view{1.0};
+  glm::mat4 projection{1.0f};
+  glm::vec4 background{0.0f};  // the HDR clear colour: the scene's sky in the final view, else 0
+  glm::vec2 depthRange{
+      0.0f};            // nearest and farthest view distance of the scene bounds (debug views)
+  float extent = 1.0f;  // scene radius (debug views)
+  GLuint emptyVao = 0;  // core profile needs a VAO bound even for attribute-less draws
   const PassBuilder* io = nullptr;
 
-  int width() const { return resources.width(); }
-  int height() const { return resources.height(); }
-  const gl::Texture2D& texture(
-      const std::string& name) const;  // throws if the pass did not declare it
+  // Each throws if the executing pass did not declare what it reaches.
+  const GpuScene& scene() const;
+  const LightList& lights() const;
+  const gl::Texture2D& texture(const std::string& name) const;
+  const gl::Buffer& buffer(const std::string& name) const;
+  int width() const { return resources_.width(); }
+  int height() const { return resources_.height(); }
   const gl::Framebuffer& target(const std::vector<std::string>& colors,
                                 const std::string& depth = {}) const;
   void drawFullscreen(int instances = 1) const;
@@ -53,6 +65,9 @@ struct FrameContext {
 
 private:
   void check(const std::string& name) const;
+  const GpuScene& scene_;
+  const LightList& lights_;
+  const FrameResources& resources_;
 };
 
 }  // namespace illum

@@ -33,12 +33,10 @@ public:
             const std::vector<std::string>& outputs);
 
   const std::vector<Step>& steps() const { return steps_; }  // the passes that run, in order
-  const std::vector<std::string>& dropped() const {
-    return dropped_;
-  }  // passes whose results nobody reads
-  const std::vector<Resource>& resources() const {
-    return resources_;
-  }  // imported, then in creation order
+  // The passes whose results nobody reads.
+  const std::vector<std::string>& dropped() const { return dropped_; }
+  // Imported resources, then the others in creation order.
+  const std::vector<Resource>& resources() const { return resources_; }
   const Resource* find(const std::string& name) const;
   std::size_t frameBytes(int width,
                          int height) const;  // what the frame allocates (imports excluded)

@@ -9,39 +9,46 @@ namespace illum {
 
 void FrameResources::allocate(const FramePlan& plan, int width, int height) {
   const bool resized = width != width_ || height != height_;
-  width_ = width, height_ = height;
-  std::map<std::string, Entry> textures;
-  std::map<std::string, std::pair<ResourceDesc, gl::Buffer>> buffers;
-  bool changed = resized;
+  const auto unchanged = [&](const auto& entries, const FramePlan::Resource& r) {
+    const auto it = entries.find(r.name);
+    return !resized && it != entries.end() && it->second.desc.format == r.desc.format &&
+           it->second.desc.bytes == r.desc.bytes;
+  };
+  // What is new is made first; only once all of it exists are the old objects given up, so a
+  // failure leaves the frame as it was.
+  std::map<std::string, Texture> textures;
+  std::map<std::string, Buffer> buffers;
   while (glGetError() != GL_NO_ERROR) {
   }
   try {
     for (const auto& r : plan.resources()) {
-      if (r.desc.kind == ResourceDesc::Kind::Texture) {
-        auto old = textures_.find(r.name);
-        const bool keep =
-            !resized && old != textures_.end() && old->second.desc.format == r.desc.format;
-        changed = changed || !keep;
-        textures.emplace(r.name, keep ? std::move(old->second)
-                                      : Entry{r.desc, gl::Texture2D::renderTarget(r.desc.format,
-                                                                                  width, height)});
-      } else if (r.desc.kind == ResourceDesc::Kind::Buffer) {
-        auto& [desc, buffer] = buffers[r.name];
-        desc = r.desc;
+      if (r.desc.kind == ResourceDesc::Kind::Texture && !unchanged(textures_, r))
+        textures.emplace(
+            r.name, Texture{r.desc, gl::Texture2D::renderTarget(r.desc.format, width, height)});
+      if (r.desc.kind == ResourceDesc::Kind::Buffer && !unchanged(buffers_, r)) {
+        gl::Buffer buffer;
         buffer.upload(nullptr, r.desc.bytes);
+        buffers.emplace(r.name, Buffer{r.desc, std::move(buffer)});
       }
     }
-    // Texture storage fails without throwing: the GL records GL_OUT_OF_MEMORY (logged as it
-    // happens).
+    // Storage fails without throwing: the GL records GL_OUT_OF_MEMORY (logged as it happens).
     if (glGetError() == GL_OUT_OF_MEMORY) throw Error("the GL is out of memory");
   } catch (const Error& e) {
     throw Error(fmt::format("cannot make the {}x{} frame resources ({:.0f} MiB): {}", width, height,
                             static_cast<double>(plan.frameBytes(width, height)) / (1 << 20),
                             e.what()));
   }
+  bool changed = !textures.empty() || !buffers.empty();
+  for (const auto& r : plan.resources()) {
+    if (r.desc.kind == ResourceDesc::Kind::Texture && !textures.count(r.name))
+      textures.emplace(r.name, std::move(textures_.at(r.name)));
+    if (r.desc.kind == ResourceDesc::Kind::Buffer && !buffers.count(r.name))
+      buffers.emplace(r.name, std::move(buffers_.at(r.name)));
+  }
   changed = changed || textures.size() != textures_.size();
   textures_ = std::move(textures);
   buffers_ = std::move(buffers);
+  width_ = width, height_ = height;
   if (changed) framebuffers_.clear();
 }
 
@@ -54,7 +61,7 @@ const gl::Texture2D& FrameResources::texture(const std::string& name) const {
 const gl::Buffer& FrameResources::buffer(const std::string& name) const {
   const auto it = buffers_.find(name);
   if (it == buffers_.end()) throw std::logic_error("the frame has no buffer '" + name + "'");
-  return it->second.second;
+  return it->second.buffer;
 }
 
 const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string>& colors,
@@ -76,7 +83,7 @@ const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string
 std::size_t FrameResources::bytes() const {
   std::size_t total = 0;
   for (const auto& [name, e] : textures_) total += e.desc.size(width_, height_);
-  for (const auto& [name, b] : buffers_) total += b.first.bytes;
+  for (const auto& [name, b] : buffers_) total += b.desc.bytes;
   return total;
 }
 

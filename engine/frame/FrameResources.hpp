@@ -29,13 +29,17 @@ public:
   std::size_t bytes() const;  // GPU memory of everything allocated
 
 private:
-  struct Entry {
+  struct Texture {
     ResourceDesc desc;
     gl::Texture2D texture;
   };
+  struct Buffer {
+    ResourceDesc desc;
+    gl::Buffer buffer;
+  };
   int width_ = 0, height_ = 0;
-  std::map<std::string, Entry> textures_;
-  std::map<std::string, std::pair<ResourceDesc, gl::Buffer>> buffers_;
+  std::map<std::string, Texture> textures_;
+  std::map<std::string, Buffer> buffers_;
   mutable std::map<std::string, gl::Framebuffer> framebuffers_;  // by "colour,colour|depth"
 };
 

@@ -1,9 +1,11 @@
 #include "frame/GBufferLayout.hpp"
 
 #include "scene/Scene.hpp"
+#include "shared/bindings.h"
 #include "util/EnumNames.hpp"
 
 #include <set>
+#include <stdexcept>
 
 namespace illum {
 
@@ -103,6 +105,9 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
     l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"});
   l.depthFormat =
       position == PositionEncoding::Depth24 ? GL_DEPTH_COMPONENT24 : GL_DEPTH_COMPONENT32F;
+  static_assert(UNIT_GBUFFER_END <= UNIT_DEPTH, "the G-buffer's units run into the depth's");
+  if (l.channels.size() > UNIT_GBUFFER_END - UNIT_GBUFFER)
+    throw std::logic_error("the G-buffer layout has more channels than texture units");
   return l;
 }
 

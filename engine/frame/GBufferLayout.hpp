@@ -54,8 +54,8 @@ struct GBufferLayout {
 
   static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
                             const FrameNeeds& needs);
-  std::string defines()
-      const;                  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
+  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
+  std::string defines() const;
   int bytesPerPixel() const;  // colour channels and depth
   bool positionFromDepth() const {
     return position == PositionEncoding::Depth24 || position == PositionEncoding::Depth32;
@@ -63,8 +63,8 @@ struct GBufferLayout {
 };
 
 NormalEncoding parseNormalEncoding(const std::string&);  // rgba8 | oct16 | rgba16f | rgba32f
-PositionEncoding parsePositionEncoding(
-    const std::string&);  // rgba16f | rgba32f | depth24 | depth32
+// rgba16f | rgba32f | depth24 | depth32
+PositionEncoding parsePositionEncoding(const std::string&);
 const char* toString(NormalEncoding);
 const char* toString(PositionEncoding);
 

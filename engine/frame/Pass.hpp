@@ -16,16 +16,14 @@ struct FrameContext;
 struct FrameSetup {
   const RenderSettings& settings;
   const GBufferLayout& layout;
-  std::size_t boundedLights;  // point and spot lights
 };
 
 // The resources one pass reads, writes and creates, recorded by Pass::declare (Filament's
 // FrameGraph::Builder, reduced to what this engine needs).
 struct PassBuilder {
   void read(const std::string& name) { reads.push_back(name); }
-  void write(const std::string& name) {
-    writes.push_back(name);
-  }  // changes what an earlier pass made
+  // Changes what an earlier pass made.
+  void write(const std::string& name) { writes.push_back(name); }
   void createTexture(const std::string& name, GLenum format) {
     creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0}});
   }
@@ -46,8 +44,8 @@ struct PassBuilder {
 class Pass {
 public:
   virtual ~Pass() = default;
-  virtual const char* name()
-      const = 0;  // shown by debug groups, `illum info`, bench JSON and the docs
+  // shown by debug groups, `illum info`, bench JSON and the docs
+  virtual const char* name() const = 0;
   virtual void declare(const FrameSetup& setup, PassBuilder& io) const = 0;
   virtual void execute(const FrameContext& frame) = 0;
 };

@@ -40,14 +40,15 @@ struct RenderSettings {
   std::optional<glm::vec3> ambient;  // overrides the scene's ambient
   float cutoff = 1.0f / 256.0f;      // tau: light volumes end where I·max(c)/d^2 falls to it
   bool toonSpecular = true;
-  GLenum hdrFormat =
-      GL_RGBA16F;  // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
+  // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
+  GLenum hdrFormat = GL_RGBA16F;
   NormalEncoding normals = NormalEncoding::Rgba16f;
   PositionEncoding positions = PositionEncoding::Rgba32f;
   bool fullGBuffer = false;       // every channel, even those the scene's materials never read
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
 
   bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
+  bool operator==(const RenderSettings&) const = default;
 };
 
 RenderPath parsePath(const std::string&);

@@ -7,7 +7,7 @@
 
 namespace illum::gl {
 
-// A framebuffer over textures owned elsewhere (the frame's targets); colour i goes to draw buffer
+// A framebuffer over textures owned elsewhere (the frame's resources); colour i goes to draw buffer
 // i.
 class Framebuffer {
 public:

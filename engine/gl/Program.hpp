@@ -39,8 +39,8 @@ public:
   void set(const char* name, const glm::mat4& v) const;
 
 private:
-  GLint location(
-      const char* name) const;  // -1 for a declared but inactive uniform; throws if undeclared
+  // -1 for a declared but inactive uniform; throws if undeclared
+  GLint location(const char* name) const;
   ProgramHandle handle_;
   std::vector<std::pair<std::string, GLint>> uniforms_;  // every uniform the sources declare
   std::string files_;                                    // the stages' files, for the error

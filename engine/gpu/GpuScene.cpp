@@ -88,9 +88,12 @@ void GpuScene::sort(const glm::dmat4& view) {
                .z;
   }
   const auto nearFirst = [](const Draw& a, const Draw& b) { return a.distance < b.distance; };
-  std::stable_sort(queues_[0].begin(), queues_[0].end(), nearFirst);
-  std::stable_sort(queues_[1].begin(), queues_[1].end(), nearFirst);
-  std::stable_sort(queues_[2].begin(), queues_[2].end(),
+  auto& opaque = queues_[static_cast<int>(DrawQueue::Opaque)];
+  auto& mask = queues_[static_cast<int>(DrawQueue::Mask)];
+  auto& blend = queues_[static_cast<int>(DrawQueue::Blend)];
+  std::stable_sort(opaque.begin(), opaque.end(), nearFirst);
+  std::stable_sort(mask.begin(), mask.end(), nearFirst);
+  std::stable_sort(blend.begin(), blend.end(),
                    [](const Draw& a, const Draw& b) { return a.distance > b.distance; });
 }
 

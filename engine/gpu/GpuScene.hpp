@@ -14,6 +14,10 @@ namespace illum {
 // back (hidden fragments fail the depth test early), blended ones back to front (over what is
 // behind them).
 enum class DrawQueue { Opaque, Mask, Blend };
+// A draw's queue is its material's alpha mode.
+static_assert(static_cast<int>(DrawQueue::Opaque) == static_cast<int>(AlphaMode::Opaque) &&
+              static_cast<int>(DrawQueue::Mask) == static_cast<int>(AlphaMode::Mask) &&
+              static_cast<int>(DrawQueue::Blend) == static_cast<int>(AlphaMode::Blend));
 
 // The scene's meshes and textures on the GPU, and the one way to draw them: every pass that draws
 // geometry (G-buffer, forward) goes through draw(), so they set the same uniforms and cull the same

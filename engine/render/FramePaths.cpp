@@ -83,8 +83,7 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings) {
       {resource::kScene, {ResourceDesc::Kind::Imported, 0, sceneBytes(scene)}},
       {resource::kLights,
        {ResourceDesc::Kind::Imported, 0, scene.lights.size() * sizeof(gpu::GpuLight)}}};
-  f.plan =
-      FramePlan(f.passes, FrameSetup{settings, f.layout, boundedLights(scene)}, imports, outputs);
+  f.plan = FramePlan(f.passes, FrameSetup{settings, f.layout}, imports, outputs);
   return f;
 }
 

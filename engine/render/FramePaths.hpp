@@ -17,7 +17,7 @@ struct Frame {
 };
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings);
-std::size_t boundedLights(
-    const Scene& scene);  // point and spot lights, which the volumes and tiles bound
+// point and spot lights, which the volumes and tiles bound
+std::size_t boundedLights(const Scene& scene);
 
 }  // namespace illum

@@ -83,7 +83,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       shaders_(""),
       gpuScene_(scene),
       emptyVao_(makeEmptyVao()) {
-  rebuildFrame();
+  rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Bounds bounds = scene.bounds();
   camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
@@ -100,19 +100,23 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const RenderSettings& settings) {
-  settings_ = checked(settings);
-  rebuildFrame();
+  if (settings == settings_) return;  // the viewer sets them every frame
+  rebuildFrame(checked(settings));
 }
 
-void Renderer::rebuildFrame() {
-  frame_ = buildFrame(scene_, settings_);
+// All or nothing: where the new resources cannot be made, the renderer keeps its frame and
+// settings.
+void Renderer::rebuildFrame(const RenderSettings& settings) {
+  Frame frame = buildFrame(scene_, settings);
+  resources_.allocate(frame.plan, settings.width, settings.height);
+  settings_ = settings;
+  frame_ = std::move(frame);
+  // New variants: the programs built so far are for another layout.
   const std::string defines = frame_.layout.defines();
-  if (defines !=
-      shaderDefines_) {  // new variants: the programs built so far are for another layout
+  if (defines != shaderDefines_) {
     shaders_ = ShaderLibrary(defines);
     shaderDefines_ = defines;
   }
-  resources_.allocate(frame_.plan, settings_.width, settings_.height);
 }
 
 glm::vec3 Renderer::ambient() const {
@@ -126,7 +130,7 @@ void Renderer::render() {
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if ((types & ~frame_.layout.lightTypes) ||
       lightingFor(settings_.lighting, boundedLights(scene_)) != frame_.lighting)
-    rebuildFrame();
+    rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();
   const glm::mat4 projection = camera_.projection(aspect);
@@ -145,8 +149,13 @@ void Renderer::render() {
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f),
                              0.0f);
-  FrameContext frame{settings_, frame_.layout, gpuScene_,  lights_,     resources_, shaders_,
-                     view,      projection,    background, depthRange_, extent_,    emptyVao_.id()};
+  FrameContext frame(settings_, frame_.layout, gpuScene_, lights_, resources_, shaders_);
+  frame.view = view;
+  frame.projection = projection;
+  frame.background = background;
+  frame.depthRange = depthRange_;
+  frame.extent = extent_;
+  frame.emptyVao = emptyVao_.id();
 
   passTimes_.clear();
   for (const auto& step : frame_.plan.steps()) {
@@ -168,8 +177,8 @@ void Renderer::render() {
       glBeginQuery(GL_TIME_ELAPSED, queries_[passTimes_.size()].id());
       execute();
       glEndQuery(GL_TIME_ELAPSED);
-      passTimes_.push_back(
-          {name, 0.0});  // read back after the frame, without stalling between passes
+      // read back after the frame, without stalling between passes
+      passTimes_.push_back({name, 0.0});
     } else {
       glFinish();
       const auto start = std::chrono::steady_clock::now();

@@ -31,12 +31,12 @@ public:
   void setPassTiming(PassClock clock) { passClock_ = clock; }
   const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
-  void setSettings(const RenderSettings&
-                       settings);  // new resources only where the plan's size or formats change
+  // new resources only where the plan's size or formats change
+  void setSettings(const RenderSettings& settings);
   const RenderSettings& settings() const { return settings_; }
   const Camera& camera() const { return camera_; }
-  HdrImage readHdr()
-      const;  // linear radiance of the last frame (throws for a G-buffer channel view)
+  // linear radiance of the last frame (throws for a G-buffer channel view)
+  HdrImage readHdr() const;
   LdrImage readLdr() const;  // what a PNG holds
   const gl::Framebuffer& ldrFramebuffer() const;
 
@@ -57,7 +57,8 @@ public:
   static constexpr std::size_t kHalfFloatVolumesLimit = 1024;
 
 private:
-  void rebuildFrame();  // passes, plan, shader variants and resources, from the scene and settings
+  void rebuildFrame(const RenderSettings& settings);  // passes, plan, shader variants and
+                                                      // resources, from the scene and settings
   const Scene& scene_;
   RenderSettings settings_;
   Camera camera_;

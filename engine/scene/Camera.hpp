@@ -13,8 +13,8 @@ struct Camera {
   float znear = 0.1f;
   std::optional<float> zfar;  // absent: infinite far plane
 
-  glm::dmat4 view()
-      const;  // double: composed with model transforms before the result goes to float
+  // double: composed with model transforms before the result goes to float
+  glm::dmat4 view() const;
   glm::mat4 projection(float aspect) const;
 
   // Frames `bounds` from the front (+Z), a little above, so the whole box fits the vertical field

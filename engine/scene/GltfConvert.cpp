@@ -94,8 +94,8 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   m.ka = extras.color("ka");
   m.kd = extras.color("kd");
   m.ks = extras.color("ks");
-  if (auto s = extras.number("shininess"))
-    m.shininess = static_cast<float>(*s);  // clamped when used
+  // clamped when used
+  if (auto s = extras.number("shininess")) m.shininess = static_cast<float>(*s);
   if (auto bands = extras.number("toonBands")) {
     if (*bands < 1 || *bands > 256 || *bands != std::floor(*bands))
       throw Error(where + ": extras.illum.toonBands must be an integer in [1, 256]");

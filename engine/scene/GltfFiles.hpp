@@ -39,8 +39,8 @@ public:
 private:
   std::filesystem::path folder_;
   bool confine_;
-  std::map<std::filesystem::path, std::uint64_t>
-      bufferBytes_;  // canonical path -> its buffer's byteLength
+  // canonical path -> its buffer's byteLength
+  std::map<std::filesystem::path, std::uint64_t> bufferBytes_;
   SceneBudget& budget_;
   std::vector<std::filesystem::path>& inputs_;
   std::string refusal_;

@@ -8,8 +8,8 @@ namespace illum {
 
 std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t maxBytes,
                              std::uint64_t& size) {
-  if (file.native().find('\0') != std::string::npos)
-    return "the path holds a NUL byte";  // the system would cut it there
+  // the system would cut it there
+  if (file.native().find('\0') != std::string::npos) return "the path holds a NUL byte";
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (!std::filesystem::exists(status)) return "no such file";

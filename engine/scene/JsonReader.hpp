@@ -25,8 +25,8 @@ public:
                                 float max = 1e30f) const;
   std::optional<JsonObject> object(const std::string& key) const;
   std::vector<JsonObject> objects(const std::string& key) const;  // an array of objects
-  std::vector<std::pair<std::string, JsonObject>> members(
-      const std::string& key) const;  // an object of objects
+  // an object of objects
+  std::vector<std::pair<std::string, JsonObject>> members(const std::string& key) const;
   // A number or [x, y, z]: a uniform or per-axis scale, count, etc.
   std::optional<glm::vec3> scalarOrVec3(const std::string& key, float min, float max) const;
 

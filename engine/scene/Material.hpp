@@ -14,8 +14,8 @@ enum class ShadingModel {
 enum class AlphaMode { Opaque, Mask, Blend };
 
 const char* toString(ShadingModel);
-std::optional<ShadingModel> parseShadingModel(
-    const std::string& name);  // "phong" | "blinn-phong" | "toon"
+// "phong" | "blinn-phong" | "toon"
+std::optional<ShadingModel> parseShadingModel(const std::string& name);
 
 // A glTF material with the `extras.illum` overrides, mapped as docs/lighting.md says.
 struct Material {

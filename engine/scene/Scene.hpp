@@ -53,8 +53,8 @@ struct TextureImage {
 
 struct Scene {
   std::string source;  // the file it came from, for messages
-  std::vector<std::filesystem::path>
-      inputs;  // every file it read (canonical): an output never replaces one
+  // every file it read (canonical): an output never replaces one
+  std::vector<std::filesystem::path> inputs;
   std::vector<Mesh> meshes;
   std::vector<MeshInstance> instances;
   std::vector<Material> materials;

@@ -41,8 +41,8 @@ Material materialOf(const JsonObject& o, const std::string& name) {
   m.emissive = o.vec3("emissive", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   m.metallic = static_cast<float>(o.number("metallic", 0.0, 1.0).value_or(0.0));
   m.roughness = static_cast<float>(o.number("roughness", 0.0, 1.0).value_or(0.5));
-  if (auto s = o.number("shininess", -1e9, 1e9))
-    m.shininess = static_cast<float>(*s);  // clamped when used
+  // clamped when used
+  if (auto s = o.number("shininess", -1e9, 1e9)) m.shininess = static_cast<float>(*s);
   if (auto model = o.string("model", {"phong", "blinn-phong", "toon"}))
     m.model = parseShadingModel(*model);
   m.toonBands = o.integer("toonBands", 1, 256).value_or(4);

@@ -15,12 +15,12 @@ inline constexpr std::uint64_t kJsonBytes = 256u << 20;               // the JSO
 inline constexpr int kJsonDepth = 64;                                 // nesting of any JSON text
 inline constexpr std::uint64_t kVertices = 1u << 24;                  // vertices stored, all meshes
 inline constexpr std::uint64_t kTriangles = 1u << 24;  // triangles stored, all meshes
-inline constexpr std::uint64_t kDrawnTriangles = 1u
-                                                 << 26;  // triangles drawn a frame, all instances
-inline constexpr std::uint64_t kInstances = 1u << 20;    // mesh instances
-inline constexpr std::uint64_t kLights = 1u << 16;       // lights, fixed and generated
-inline constexpr std::uint64_t kTextureSide = 16384;     // texels along one side of an image
-inline constexpr std::uint64_t kTexels = 1u << 28;       // texels of all images (1 GiB as RGBA8)
+// triangles drawn a frame, all instances
+inline constexpr std::uint64_t kDrawnTriangles = 1u << 26;
+inline constexpr std::uint64_t kInstances = 1u << 20;  // mesh instances
+inline constexpr std::uint64_t kLights = 1u << 16;     // lights, fixed and generated
+inline constexpr std::uint64_t kTextureSide = 16384;   // texels along one side of an image
+inline constexpr std::uint64_t kTexels = 1u << 28;     // texels of all images (1 GiB as RGBA8)
 }  // namespace limits
 
 // The running totals of one scene load, each charged before the thing it counts is allocated.

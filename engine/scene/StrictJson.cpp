@@ -59,8 +59,8 @@ nlohmann::json parseStrictJson(const std::string& text) {
   try {
     return json::parse(text, noKeyTwice);
   } catch (const json::exception& e) {
-    const std::string what =
-        e.what();  // "[json.exception.parse_error.101] parse error at line 1, ..."
+    // "[json.exception.parse_error.101] parse error at line 1, ..."
+    const std::string what = e.what();
     throw Error("not valid JSON: " +
                 what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
   }

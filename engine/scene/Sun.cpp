@@ -20,8 +20,8 @@ Sun::State Sun::at(float seconds) const {
   // circle.
   const glm::vec3 a = glm::normalize(axis), s = glm::normalize(sunrise - glm::dot(sunrise, a) * a);
   const glm::vec3 toSun = std::cos(angle) * s + std::sin(angle) * glm::cross(s, a);
-  const float elevation =
-      glm::clamp(toSun.y, -1.0f, 1.0f);  // rounding can overshoot 1, and asin(1.0000001) is NaN
+  // rounding can overshoot 1, and asin(1.0000001) is NaN
+  const float elevation = glm::clamp(toSun.y, -1.0f, 1.0f);
   // White at height, orange-red near the horizon, fading to nothing at it.
   const glm::vec3 warm(1.0f, 0.42f, 0.18f), noon(1.0f, 0.96f, 0.9f);
   const glm::vec3 color = glm::mix(warm, noon, smoothstep(0.0f, 0.4f, elevation)) * intensity *

@@ -44,8 +44,8 @@ private:
   std::pair<int, std::filesystem::path> create(const std::filesystem::path& target);
   std::vector<std::filesystem::path> inputs_;
   std::set<std::filesystem::path> planned_, written_;  // canonical
-  std::vector<std::pair<std::filesystem::path, std::filesystem::path>>
-      pending_;  // temporary, target
+  // temporary, target
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;
 };
 
 }  // namespace illum

@@ -1,7 +1,8 @@
 // Reading the G-buffer back into a Surface. The channel locations (GBUFFER_*) and encodings come from the
-// layout (engine/render/GBufferLayout.cpp); a channel the scene does not need is absent, and its value
+// layout (engine/frame/GBufferLayout.cpp); a channel the scene does not need is absent, and its value
 // is what every material has (no specular, rho_a = rho_d, no emission).
 #include "common/gbuffer_encoding.glsl"
+#include "shared/bindings.h"
 #include "common/lighting.glsl"
 
 layout(binding = UNIT_GBUFFER + GBUFFER_ALBEDO) uniform sampler2D gAlbedo;  // kd.rgb, model + 4 x toon bands

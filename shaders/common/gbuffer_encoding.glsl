@@ -1,5 +1,5 @@
 // How normals and the material word are packed into the G-buffer; the encoding is chosen by the
-// layout's NORMAL_* define (engine/render/GBufferLayout.cpp).
+// layout's NORMAL_* define (engine/frame/GBufferLayout.cpp).
 
 vec2 signNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
 

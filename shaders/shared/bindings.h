@@ -9,18 +9,18 @@
 #define BINDING_FRAME 0   // uniform block: FrameData, once per frame
 #define BINDING_LIGHTS 0  // storage buffer: GpuLight[], the frame's light list
 
-// Texture units. Mesh passes and fullscreen passes never bind both sets, so their units may
-// overlap.
-#define UNIT_BASE_COLOR 0  // material textures, drawn by GpuScene
-#define UNIT_EMISSIVE 1
+// Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
+// a texture the pass is drawing into.
 #define UNIT_GBUFFER 0  // G-buffer channel i at UNIT_GBUFFER + i (GBUFFER_* defines, GBufferLayout)
 #define UNIT_GBUFFER_END 6  // one past the last channel unit: the layout holds at most 6 channels
 #define UNIT_DEPTH 7        // the G-buffer depth, sampled
 #define UNIT_HDR 8          // the HDR target, sampled (the light-count view)
+#define UNIT_BASE_COLOR 9   // material textures, drawn by GpuScene
+#define UNIT_EMISSIVE 10
 
-// Image units.
-#define IMAGE_HDR \
-  0  // the HDR target, loaded and stored (tiled lighting writes it, the tone map saturates it)
+// Image units: the HDR target, loaded and stored (tiled lighting writes it, the tone map saturates
+// it).
+#define IMAGE_HDR 0
 
 // Tiled lighting: the compute work group is one TILE_SIZE x TILE_SIZE screen tile.
 #define TILE_SIZE 16

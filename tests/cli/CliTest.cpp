@@ -116,8 +116,8 @@ TEST(CliTest, RendersPngOfTheRequestedSize) {
   EXPECT_EQ(image.height, 64);
   EXPECT_GT(*std::max_element(image.rgb.begin(), image.rgb.end()), 150);
   for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
-    EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos)
-        << entry.path();  // no temporary file left
+    // no temporary file left
+    EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos) << entry.path();
 }
 
 TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {

@@ -89,8 +89,8 @@ TEST(HostileCliTest, ReadOnlyFilesAndDirectoriesAreNotReplaced) {
   fs::create_directories(dir / "folder.png");
   r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "folder.png").string()));
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(says(r, "folder.png': it is a directory"))
-      << r.output;  // was "cannot write 'dir.png': Success"
+  // was "cannot write 'dir.png': Success"
+  EXPECT_TRUE(says(r, "folder.png': it is a directory")) << r.output;
 }
 
 // -o naming a texture of the scene replaced the texture with the render.

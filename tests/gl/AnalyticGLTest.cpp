@@ -107,8 +107,8 @@ TEST_F(AnalyticPlaneGLTest, NonUniformScaleUsesTheNormalMatrix) {
   }
   prim.bounds = Bounds{};
   for (const auto& vert : prim.vertices) prim.bounds.add(vert.position);
-  scene.materials[0].doubleSided =
-      true;  // which winding faces the camera is not what this test is about
+  // which winding faces the camera is not what this test is about
+  scene.materials[0].doubleSided = true;
   scene.instances[0].world = glm::mat4(glm::scale(glm::dmat4(1.0), scale));
   scene.lights.push_back(standardLight(LIGHT_POINT));
   expectBothPathsMatch(scene, exactSettings(64, 48),

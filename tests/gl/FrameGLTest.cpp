@@ -1,7 +1,9 @@
 // The frame's contract with its passes: whole render states, declared uniforms, sorted draw queues.
+#include "frame/FrameResources.hpp"
 #include "gl/RenderState.hpp"
 #include "gpu/GpuScene.hpp"
 #include "gpu/ShaderLibrary.hpp"
+#include "render/FramePaths.hpp"
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "scene/Shapes.hpp"
@@ -85,6 +87,58 @@ TEST_F(FrameGLTest, DrawQueuesAreSortedByDistance) {
   EXPECT_EQ(order(DrawQueue::Blend), (std::vector<double>{9.0, 5.0, 3.0}));
   EXPECT_TRUE(gpu.queue(DrawQueue::Mask).empty());
   for (const auto& draw : gpu.queue(DrawQueue::Blend)) EXPECT_EQ(draw.mesh, 1);
+}
+
+// A pass with a buffer of its own, as a light-culling pass would have.
+class TileListPass : public Pass {
+public:
+  const char* name() const override { return "TileListPass"; }
+  void declare(const FrameSetup&, PassBuilder& io) const override {
+    io.createBuffer("tiles", 4096);
+    io.read("tiles");
+    io.createTexture(resource::kLdr, GL_RGBA8);
+  }
+  void execute(const FrameContext&) override {}
+};
+
+// The frame's resources follow its plan: what is unchanged is kept, a resize or a new format makes
+// new ones, what the plan drops is freed, and a pass's own buffer is made at its size.
+TEST_F(FrameGLTest, ResourcesFollowThePlan) {
+  const Scene scene =
+      loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
+  RenderSettings s;
+  const Frame lit = buildFrame(scene, s);
+  FrameResources resources;
+  resources.allocate(lit.plan, 32, 16);
+  const GLuint hdr = resources.texture(resource::kHdr).id(),
+               depth = resources.texture(resource::kDepth).id();
+  EXPECT_EQ(resources.bytes(), lit.plan.frameBytes(32, 16));
+  EXPECT_EQ(resources.texture(resource::kHdr).width(), 32);
+
+  resources.allocate(lit.plan, 32, 16);
+  EXPECT_EQ(resources.texture(resource::kHdr).id(), hdr);  // kept
+
+  s.view = View::Albedo;  // no radiance: the lighting pass is dropped, the HDR target freed
+  const Frame albedo = buildFrame(scene, s);
+  resources.allocate(albedo.plan, 32, 16);
+  EXPECT_FALSE(resources.has(resource::kHdr));
+  EXPECT_EQ(resources.texture(resource::kDepth).id(), depth);
+
+  resources.allocate(albedo.plan, 64, 16);
+  EXPECT_EQ(resources.texture(resource::kDepth).width(), 64);
+
+  s.view = View::Final;
+  s.hdrFormat = GL_RGBA32F;
+  const Frame wide = buildFrame(scene, s);
+  resources.allocate(wide.plan, 64, 16);
+  EXPECT_EQ(resources.texture(resource::kHdr).format(), static_cast<GLenum>(GL_RGBA32F));
+
+  std::vector<std::unique_ptr<Pass>> passes;
+  passes.push_back(std::make_unique<TileListPass>());
+  const FramePlan tiles(passes, FrameSetup{s, wide.layout}, {}, {resource::kLdr});
+  resources.allocate(tiles, 64, 16);
+  EXPECT_EQ(resources.buffer("tiles").size(), 4096u);
+  EXPECT_EQ(resources.bytes(), 4096u + 64u * 16u * 4u);
 }
 
 }  // namespace

@@ -202,8 +202,8 @@ TEST_F(ShadingExtremesGLTest, HalfFloatTargetSaturatesInsteadOfOverflowing) {
         const double expected = std::min(static_cast<double>(ref.rgb[i]), 65504.0);
         // Half-float rounding of each summed term (2^-11 relative) and of the G-buffer inputs.
         if (p.lighting == Lighting::Volumes && scene == &many)
-          ASSERT_LE(gl.rgb[i], expected * (1.0 + 4e-3) + 1e-3)
-              << "value " << i;  // stalled sums only lose
+          // stalled sums only lose
+          ASSERT_LE(gl.rgb[i], expected * (1.0 + 4e-3) + 1e-3) << "value " << i;
         else
           ASSERT_NEAR(gl.rgb[i], expected, 4e-3 * expected + 1e-3) << "value " << i;
         saturated += gl.rgb[i] == 65504.0f;

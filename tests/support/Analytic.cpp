@@ -60,8 +60,8 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
       const double along = glm::dot(plane.normal, plane.point) / glm::dot(plane.normal, ray);
       if (!(along > 0.0)) continue;
       const dvec3 p = ray * along;
-      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal
-                                                      : -plane.normal;  // the side facing the eye
+      // the side facing the eye
+      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal : -plane.normal;
       const dvec3 L = referenceRadiance(scene, settings, p, n);
       for (int c = 0; c < 3; ++c) image.at(x, y)[c] = static_cast<float>(L[c]);
     }

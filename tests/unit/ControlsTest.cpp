@@ -71,8 +71,8 @@ const Documented kDocumented[] = {
 };
 
 using Binding = std::pair<int, int>;  // GLFW key, modifier bits
-using Keys =
-    std::vector<std::vector<Binding>>;  // each key a token names, with the bindings that press it
+// each key a token names, with the bindings that press it
+using Keys = std::vector<std::vector<Binding>>;
 
 std::optional<int> namedKey(const std::string& name) {
   if (name.size() == 1) {

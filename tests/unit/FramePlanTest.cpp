@@ -43,7 +43,7 @@ struct Plan {
     const RenderSettings settings;
     const GBufferLayout layout =
         GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
-    return FramePlan(passes, FrameSetup{settings, layout, 0},
+    return FramePlan(passes, FrameSetup{settings, layout},
                      {{"lights", {ResourceDesc::Kind::Imported, 0, 64}}}, outputs);
   }
 };
@@ -142,8 +142,8 @@ TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
             RenderSettings s;
             s.path = path, s.lighting = lighting, s.view = view, s.positions = positions,
             s.fullGBuffer = full;
-            if (path != RenderPath::Deferred && s.gbufferView())
-              continue;  // refused by Renderer::validate
+            // refused by Renderer::validate
+            if (path != RenderPath::Deferred && s.gbufferView()) continue;
             SCOPED_TRACE(std::string(toString(path)) + " " + toString(lighting) + " " +
                          toString(view));
             const Frame frame = buildFrame(scene, s);

@@ -109,8 +109,8 @@ TEST(ShadingTest, HalfVectorOfZeroLengthGivesNoNaN) {
     const Terms t = shade(s, behind);
     EXPECT_TRUE(finite(t)) << static_cast<int>(m);
     EXPECT_EQ(t.diffuse, s.kd);  // n·l = 1 (toon: ceil(4)/4 = 1)
-    EXPECT_EQ(t.specular, dvec3(0.0))
-        << static_cast<int>(m);  // no half vector, no reflection toward the eye
+    // no half vector, no reflection toward the eye
+    EXPECT_EQ(t.specular, dvec3(0.0)) << static_cast<int>(m);
     // A hair off l = -e, |l + e| = 1e-9 is under the guard's floor (1e-6): still finite, still no
     // highlight.
     const Incident nearly{glm::normalize(dvec3(1e-9, 0, -1)), dvec3(1.0)};

@@ -41,8 +41,8 @@ TEST(VolumeMeshesTest, SphereVolumeEnclosesTheUnitSphereTightly) {
     const glm::vec3 p = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
     ASSERT_TRUE(inside(planes, p, 1e-5f)) << p.x << "," << p.y << "," << p.z;
   }
-  for (const auto& v : mesh.vertices)
-    EXPECT_LT(glm::length(v), 1.1f);  // no more than 10% overdraw radius
+  // no more than 10% overdraw radius
+  for (const auto& v : mesh.vertices) EXPECT_LT(glm::length(v), 1.1f);
 }
 
 TEST(VolumeMeshesTest, ConeVolumeEnclosesTheSpotsSphericalSector) {

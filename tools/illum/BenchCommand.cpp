@@ -33,8 +33,8 @@ std::vector<T> parsed(const std::optional<std::string>& text, std::vector<T> fal
                       const char* option, F parse) {
   if (!text) return fallback;
   std::vector<T> out;
-  for (const auto& item : list(*text))
-    out.push_back(parse(item));  // each parser names the option in its UsageError
+  // each parser names the option in its UsageError
+  for (const auto& item : list(*text)) out.push_back(parse(item));
   if (out.empty()) throw UsageError(std::string(option) + " needs at least one value");
   return out;
 }
@@ -116,8 +116,8 @@ int benchCommand(const std::vector<std::string>& args) {
   if (md) files.push_back(*md);
   if (png) files.push_back(*png);
   OutputFiles outputs;
-  for (const auto& file : files)
-    outputs.plan(file);  // before the configurations run, which takes minutes
+  // before the configurations run, which takes minutes
+  for (const auto& file : files) outputs.plan(file);
 
   const Scene scene = loadScene(a);
   outputs.protect(scene.inputs);

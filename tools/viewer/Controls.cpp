@@ -86,8 +86,8 @@ void setPath(RenderSettings& s, RenderPath path, std::optional<ShadingModel> mod
 
 void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta) {
   for (auto& orbit : scene.animation.orbits)
-    if (orbit.light == static_cast<int>(index))
-      orbit.centre += delta;  // an orbiting light moves its orbit
+    // an orbiting light moves its orbit
+    if (orbit.light == static_cast<int>(index)) orbit.centre += delta;
   std::visit(
       [&](auto& l) {
         if constexpr (requires { l.position; }) {

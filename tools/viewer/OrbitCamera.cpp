@@ -34,8 +34,8 @@ Camera OrbitCamera::camera() const {
 
 void OrbitCamera::orbit(float dx, float dy) {
   yaw -= dx;
-  pitch =
-      std::clamp(pitch + dy, -1.55f, 1.55f);  // short of the poles, where lookAt's up degenerates
+  // short of the poles, where lookAt's up degenerates
+  pitch = std::clamp(pitch + dy, -1.55f, 1.55f);
 }
 
 void OrbitCamera::zoom(float steps) {

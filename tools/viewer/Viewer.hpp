@@ -10,8 +10,8 @@ namespace illum::viewer {
 struct ViewOptions {
   float time = 0.0f;  // the scene's clock at the start
   int frames = 0;     // > 0: render this many frames at `time`, then close
-  std::optional<std::filesystem::path>
-      screenshot;  // with `frames`: the last frame, as shown (.png) or as radiance (.exr)
+  // with `frames`: the last frame, as shown (.png) or as radiance (.exr)
+  std::optional<std::filesystem::path> screenshot;
 };
 
 // Opens a window on `scene` and runs it until closed (or for `frames` frames).
