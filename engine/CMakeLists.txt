@@ -9,13 +9,11 @@ add_library(illum_engine STATIC
   gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
   frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
   render/FramePaths.cpp render/Renderer.cpp
-  image/Image.cpp image/ImageMetrics.cpp
-  ${CMAKE_SOURCE_DIR}/passes/SceneDraw.cpp ${CMAKE_SOURCE_DIR}/passes/GBufferPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/DeferredLighting.cpp ${CMAKE_SOURCE_DIR}/passes/LightingPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/FullscreenLightingPass.cpp ${CMAKE_SOURCE_DIR}/passes/TiledLightingPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/ForwardPass.cpp ${CMAKE_SOURCE_DIR}/passes/ForwardPhongPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/ForwardGouraudPass.cpp ${CMAKE_SOURCE_DIR}/passes/ToneMapPass.cpp
-  ${CMAKE_SOURCE_DIR}/passes/DebugViewPass.cpp)
+  image/Image.cpp image/ImageMetrics.cpp)
+
+# A pass is a file pair in passes/: found here, so adding one needs no edit of this file.
+file(GLOB ILLUM_PASSES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/passes/*.cpp)
+target_sources(illum_engine PRIVATE ${ILLUM_PASSES})
 
 file(GLOB_RECURSE ILLUM_SHADERS CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.comp
