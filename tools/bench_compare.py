@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Pairs the configurations of alternating `illum bench` runs of two builds (tools/bench-compare.sh):
+median over the rounds of each build's median frame time, and their ratio base / current."""
+import json
+import statistics
+import sys
+
+KEY = ("technique", "width", "height", "lights", "cutoff", "hdr", "normals", "positions", "layout")
+
+
+def main(base_name, md_path, json_path, *runs):
+    times = {}  # configuration -> side -> [median ms per round]
+    for run in runs:
+        side, path = run.split("=", 1)
+        with open(path) as f:
+            for r in json.load(f)["results"]:
+                key = tuple(r[k] for k in KEY)
+                times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
+    rows = []
+    for key, sides in times.items():
+        if "base" not in sides or "current" not in sides:
+            continue  # a configuration only one build knows
+        base, current = statistics.median(sides["base"]), statistics.median(sides["current"])
+        rows.append(dict(zip(KEY, key), base_ms=base, current_ms=current, speedup=base / current,
+                         rounds=min(len(sides["base"]), len(sides["current"]))))
+    with open(json_path, "w") as f:
+        json.dump({"schema": "illum-bench-compare/1", "base": base_name, "results": rows}, f, indent=2)
+    lines = [f"base {base_name} against the current tree, alternating runs, median of each build's medians\n",
+             "| technique | size | lights | base ms | current ms | speed-up |", "|---|---|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['technique']} | {r['width']}x{r['height']} | {r['lights']} | {r['base_ms']:.1f} | "
+                     f"{r['current_ms']:.1f} | {r['speedup']:.2f}x |")
+    with open(md_path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
