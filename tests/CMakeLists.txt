@@ -50,3 +50,8 @@ add_executable(illum_cli_tests cli/CliTest.cpp cli/HostileCliTest.cpp)
 target_link_libraries(illum_cli_tests PRIVATE illum_test_support GTest::gtest_main)
 add_dependencies(illum_cli_tests illum)
 gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The compare script's arithmetic (tools/bench-compare.sh runs it on real benches).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME BenchCompareTest COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_compare.py
+         ${CMAKE_SOURCE_DIR}/tools/bench_compare.py)

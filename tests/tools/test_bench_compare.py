@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""tools/bench_compare.py pairs the same configuration across alternating runs of two builds: the
+median over each build's rounds, and the ratio base / current. Run by ctest (BenchCompareTest)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+script, = sys.argv[1:]
+
+
+def bench(path, medians):  # one `illum bench` JSON: configuration (technique, lights) -> median ms
+    results = [{"technique": t, "width": 64, "height": 32, "lights": n, "cutoff": 0.004, "hdr": "rgba16f",
+                "normals": "rgba16f", "positions": "rgba32f", "layout": "derived", "frame_ms": {"median": ms}}
+               for (t, n), ms in medians.items()]
+    with open(path, "w") as f:
+        json.dump({"results": results}, f)
+
+
+with tempfile.TemporaryDirectory() as d:
+    runs = []
+    # Three rounds; "forward" only in the base build (a technique the current tree dropped).
+    for i, (base, current) in enumerate([(10.0, 5.0), (30.0, 6.0), (12.0, 4.0)]):
+        bench(f"{d}/b{i}.json", {("default", 8): base, ("forward", 8): 99.0})
+        bench(f"{d}/c{i}.json", {("default", 8): current})
+        runs += [f"base={d}/b{i}.json", f"current={d}/c{i}.json"]
+    subprocess.run([sys.executable, script, "abc123", f"{d}/c.md", f"{d}/c.json", *runs], check=True)
+    with open(f"{d}/c.json") as f:
+        rows = json.load(f)["results"]
+    assert len(rows) == 1, rows  # a configuration only one build ran is not compared
+    row = rows[0]
+    assert row["technique"] == "default" and row["rounds"] == 3, row
+    assert row["base_ms"] == 12.0 and row["current_ms"] == 5.0, row  # medians, not means (30 is an outlier)
+    assert abs(row["speedup"] - 2.4) < 1e-12, row
+    with open(f"{d}/c.md") as f:
+        assert "| default | 64x32 | 8 | 12.0 | 5.0 | 2.40x |" in f.read()
+print("ok")
