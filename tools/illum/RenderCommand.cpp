@@ -65,7 +65,7 @@ int renderCommand(const std::vector<std::string>& args) {
     outputs.write(files[f], exr ? encodeExr(renderer.readHdr()) : encodePng(renderer.readLdr()));
     if (f == 0)
       log::info(
-          "{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of render targets -> {}",
+          "{}: {}x{} {} {}, first frame {:.1f} ms with shader compilation, {:.1f} MiB of frame resources -> {}",
           scene.source, settings.width, settings.height, toString(settings.path),
           toString(settings.view), ms,
           static_cast<double>(renderer.resources().bytes()) / (1 << 20), files[f].string());
