@@ -1,5 +1,6 @@
 #include "frame/GBufferLayout.hpp"
 
+#include "frame/Resource.hpp"
 #include "scene/Scene.hpp"
 #include "shared/bindings.h"
 #include "util/EnumNames.hpp"
@@ -77,32 +78,30 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
   l.normal = normal;
   l.position = position;
   l.channels.push_back(
-      {"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, 8, "rho_d.rgb, model + 4 x toon bands"});
+      {"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, "rho_d.rgb, model + 4 x toon bands"});
   switch (normal) {
     case NormalEncoding::Rgba8:
-      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, 4, "n.xyz x 0.5 + 0.5 (8-bit)"});
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, "n.xyz x 0.5 + 0.5 (8-bit)"});
       break;
     case NormalEncoding::Octahedral16:
-      l.channels.push_back(
-          {"normal", "GBUFFER_NORMAL", GL_RG16, 4, "n, octahedral in 2 x 16 bits"});
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RG16, "n, octahedral in 2 x 16 bits"});
       break;
     case NormalEncoding::Rgba16f:
-      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA16F, 8, "view-space n.xyz"});
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA16F, "view-space n.xyz"});
       break;
     case NormalEncoding::Rgba32f:
-      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA32F, 16, "view-space n.xyz"});
+      l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA32F, "view-space n.xyz"});
       break;
   }
   if (needs.specular)
-    l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, 8, "rho_s.rgb, shininess"});
-  if (needs.ambient)
-    l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, 8, "rho_a.rgb"});
+    l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, "rho_s.rgb, shininess"});
+  if (needs.ambient) l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, "rho_a.rgb"});
   if (needs.emissive)
-    l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, 8, "emissive.rgb"});
+    l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, "emissive.rgb"});
   if (position == PositionEncoding::Rgba16f)
-    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA16F, 8, "view-space p.xyz"});
+    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA16F, "view-space p.xyz"});
   if (position == PositionEncoding::Rgba32f)
-    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, 16, "view-space p.xyz"});
+    l.channels.push_back({"position", "GBUFFER_POSITION", GL_RGBA32F, "view-space p.xyz"});
   l.depthFormat =
       position == PositionEncoding::Depth24 ? GL_DEPTH_COMPONENT24 : GL_DEPTH_COMPONENT32F;
   static_assert(UNIT_GBUFFER_END <= UNIT_DEPTH, "the G-buffer's units run into the depth's");
@@ -129,7 +128,7 @@ std::string GBufferLayout::defines() const {
 
 int GBufferLayout::bytesPerPixel() const {
   int bytes = 4;  // depth, 24 or 32 bits
-  for (const auto& c : channels) bytes += c.bytesPerPixel;
+  for (const auto& c : channels) bytes += bytesPerTexel(c.format);
   return bytes;
 }
 

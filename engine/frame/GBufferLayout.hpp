@@ -40,7 +40,6 @@ struct GBufferChannel {
   std::string name;    // also the debug view that shows it
   std::string define;  // GLSL macro holding the location
   GLenum format;
-  int bytesPerPixel;
   std::string contents;  // what gbuffer.frag packs into it
 };
 

@@ -45,10 +45,9 @@ Passes passesOf(const RenderSettings& s, Lighting lighting) {
   return frame;
 }
 
-GBufferLayout layoutFor(const Scene& scene, const RenderSettings& s) {
+FrameNeeds needsOf(const Scene& scene, const RenderSettings& s) {
   const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
-  return GBufferLayout::make(s.normals, s.positions,
-                             s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model));
+  return s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model);
 }
 
 std::size_t sceneBytes(const Scene& scene) {
@@ -69,10 +68,12 @@ std::size_t boundedLights(const Scene& scene) {
 }
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings) {
-  Frame f{layoutFor(scene, settings),
+  Frame f{needsOf(scene, settings),
+          {},
           Renderer::lightingFor(settings.lighting, boundedLights(scene)),
           {},
           {}};
+  f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);
   f.passes = passesOf(settings, f.lighting);
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
   // them.

@@ -10,6 +10,7 @@ namespace illum {
 // One frame as data: its G-buffer layout, its passes in order, and the plan they make. Built
 // without a GL context, so `illum info` shows the same frame the renderer runs.
 struct Frame {
+  FrameNeeds needs;  // what the scene uses, and why (`illum info`)
   GBufferLayout layout;
   Lighting lighting;  // the deferred technique, Auto resolved
   std::vector<std::unique_ptr<Pass>> passes;

@@ -65,18 +65,6 @@ INSTANTIATE_TEST_SUITE_P(Samples, LightingTechniquesGLTest,
 
 class LightingTechniquesAutoGLTest : public GLTest {};
 
-TEST_F(LightingTechniquesAutoGLTest, VolumesBelowTheThresholdTilesFromItOthersKept) {
-  constexpr std::size_t k = Renderer::kTiledFromLights;
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 0), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k - 1), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k), Lighting::Tiled);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
-  for (const Lighting requested : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
-    for (const std::size_t lights : {std::size_t{0}, k - 1, k, 32 * k})
-      EXPECT_EQ(Renderer::lightingFor(requested, lights), requested)
-          << toString(requested) << " " << lights;
-}
-
 // A frame with Auto runs the pass of the technique it picked, counting point and spot lights only
 // (a directional light has no volume to bound it).
 TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {

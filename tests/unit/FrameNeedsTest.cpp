@@ -32,12 +32,15 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
 // The default technique follows the light count: volumes for a few lights, tiles for many; a
 // technique asked for by name is kept.
 TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
+  constexpr std::size_t k = Renderer::kTiledFromLights;
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 0), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights - 1),
-            Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, Renderer::kTiledFromLights), Lighting::Tiled);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Volumes, 5000), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Fullscreen, 1), Lighting::Fullscreen);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k - 1), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k), Lighting::Tiled);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
+  for (const Lighting requested : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
+    for (const std::size_t lights : {std::size_t{0}, k - 1, k, 32 * k})
+      EXPECT_EQ(Renderer::lightingFor(requested, lights), requested)
+          << toString(requested) << " " << lights;
 }
 
 // Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and

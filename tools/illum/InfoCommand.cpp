@@ -41,9 +41,6 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
          {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
   }
   if (scene.materials.empty()) models.insert("phong");
-  const auto model =
-      settings.model ? std::optional<int>(static_cast<int>(*settings.model)) : std::nullopt;
-  const FrameNeeds needs = settings.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model);
   const Frame frame = buildFrame(scene, settings);
   const GBufferLayout& layout = frame.layout;
   const GBufferLayout full =
@@ -51,7 +48,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
   json channels = json::array();
   for (const auto& c : layout.channels)
     channels.push_back(
-        {{"name", c.name}, {"bytesPerPixel", c.bytesPerPixel}, {"holds", c.contents}});
+        {{"name", c.name}, {"bytesPerPixel", bytesPerTexel(c.format)}, {"holds", c.contents}});
   const Bounds b = scene.bounds();
   json camera =
       scene.camera
@@ -83,7 +80,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
             {"gbuffer", channels},
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
             {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
-            {"gbufferWhy", needs.reasons},
+            {"gbufferWhy", frame.needs.reasons},
             {"lightDraws",
              {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
