@@ -21,6 +21,7 @@ void TiledLightingPass::execute(const FrameContext& frame) {
               glm::vec2(1.0f / frame.projection[0][0], 1.0f / frame.projection[1][1]));
   program.set("uSize", glm::vec2(frame.width(), frame.height()));
   program.set("uBackground", glm::vec3(frame.background));
+  program.set("uDirectionalCount", frame.lights().directional.count);
   program.set("uLightCount", frame.lights().size());
   frame.bindImage(IMAGE_HDR, resource::kHdr, GL_WRITE_ONLY);
   const auto tiles = [](int pixels) {

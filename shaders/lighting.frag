@@ -7,15 +7,16 @@ flat in int vLight;
 layout(location = 0) out vec4 outRadiance;
 
 void main() {
-#ifdef LIGHT_COUNT
-  outRadiance = vec4(1.0);  // the light-count view: one per pixel-light pair shaded
-#else
   ivec2 pixel = ivec2(gl_FragCoord.xy);
 #ifdef POSITION_FROM_DEPTH
   if (!hasGeometry(pixel)) discard;  // no depth test when the depth buffer is being read
 #endif
   Surface s = readGBuffer(pixel);
-  Terms t = shade(s, incident(lights[vLight], s.p), frame.options.y != 0);
+  Incident light = incident(lights[vLight], s.p);
+#ifdef LIGHT_COUNT
+  outRadiance = vec4(1.0, reaches(light) ? 1.0 : 0.0, 0.0, 0.0);  // the pair shaded; lit or not
+#else
+  Terms t = shade(s, light, frame.options.y != 0);
   outRadiance = vec4(frame.terms.z * t.diffuse + frame.terms.w * t.specular, 0.0);
 #endif
 }

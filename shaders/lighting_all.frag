@@ -14,12 +14,15 @@ void main() {
 #endif
   Surface s = readGBuffer(pixel);
   vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+  float lit = 0.0;
   for (int i = 0; i < uLightCount; ++i) {
-    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
+    Incident light = incident(lights[i], s.p);
+    if (reaches(light)) lit += 1.0;
+    Terms t = shade(s, light, frame.options.y != 0);
     radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
   }
 #ifdef LIGHT_COUNT
-  radiance = vec3(float(uLightCount));
+  radiance = vec3(float(uLightCount), lit, 0.0);  // pairs shaded, pairs the light reaches
 #endif
   outRadiance = vec4(radiance, 1.0);
 }

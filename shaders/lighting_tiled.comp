@@ -1,91 +1,140 @@
-// deferred-tiled: a compute pass per 16x16 tile. The tile's depth bounds and pixel corners give a
-// view-space box; every light whose sphere (centre, range) touches it joins the tile's list; each pixel
-// is then shaded once from that list. Directional lights join every tile.
+#extension GL_ARB_shader_ballot : require
+// deferred-tiled: a compute work group per TILE_SIZE square tile, split into four SUBTILE squares.
+// Each sub-tile's depth bounds and pixel corners give a view-space box; every point or spot light
+// whose sphere (centre, range) touches it joins the sub-tile's list; each pixel is then shaded
+// once from its sub-tile's list. Directional lights (LightList puts them first) light every pixel.
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
 
-#define MAX_TILE_LIGHTS 1024
+#define SUBTILE (TILE_SIZE / 2)
+#define SUBTILE_PIXELS (SUBTILE * SUBTILE)
+#define MAX_SUBTILE_LIGHTS 1024
 
-layout(local_size_x = TILE_SIZE, local_size_y = TILE_SIZE) in;
+layout(local_size_x = TILE_SIZE * TILE_SIZE) in;
 layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
+uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional
 uniform int uLightCount;
 uniform vec2 uTanHalfFov;  // tan(fov / 2) horizontally and vertically: view rays from pixel positions
 uniform vec2 uSize;
 uniform vec3 uBackground;  // where no geometry is
 
-shared uint sNear, sFar;   // the tile's nearest and farthest view distance (float bits: ordered for >= 0)
-shared uint sCount;
-shared uint sLights[MAX_TILE_LIGHTS];
-shared bool sOverflow;
+// Per sub-tile: the nearest and farthest view distance (float bits: ordered for >= 0), the list.
+shared uint sNear[4], sFar[4];
+shared uint sCount[4];
+shared uint sLights[4][MAX_SUBTILE_LIGHTS];
+
+// Invocations run sub-tile by sub-tile, each sub-tile row by row: a subgroup (up to SUBTILE_PIXELS
+// invocations on every GPU and on llvmpipe) then lies inside one sub-tile and walks one list.
+uint subtileOf(uint invocation) { return invocation / uint(SUBTILE_PIXELS); }
+
+ivec2 subtileOrigin(uint subtile) {
+  return ivec2(gl_WorkGroupID.xy) * TILE_SIZE + ivec2(subtile % 2u, subtile / 2u) * SUBTILE;
+}
+
+ivec2 pixelOf(uint invocation) {
+  uint i = invocation % uint(SUBTILE_PIXELS);
+  return subtileOrigin(subtileOf(invocation)) + ivec2(i % uint(SUBTILE), i / uint(SUBTILE));
+}
 
 vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
   vec2 ndc = pixel / uSize * 2.0 - 1.0;
   return vec3(ndc * uTanHalfFov, -1.0);
 }
 
-bool touches(GpuLight light, vec3 boxMin, vec3 boxMax) {
-  if (int(light.directionType.w) == LIGHT_DIRECTIONAL) return true;
-  vec3 c = light.positionRange.xyz;
-  vec3 nearest = clamp(c, boxMin, boxMax);
-  vec3 d = c - nearest;
-  return dot(d, d) <= light.positionRange.w * light.positionRange.w;
+struct Box {
+  vec3 lo, hi;
+};
+
+// The box around a sub-tile's slice of the view frustum between its nearest and farthest surface.
+Box subtileBox(uint subtile) {
+  float near = uintBitsToFloat(sNear[subtile]), far = uintBitsToFloat(sFar[subtile]);
+  vec2 lo = vec2(subtileOrigin(subtile)), hi = lo + vec2(SUBTILE);
+  Box box = Box(vec3(3.0e38), vec3(-3.0e38));
+  for (int k = 0; k < 4; ++k) {
+    vec3 ray = viewRay(vec2(k % 2 == 0 ? lo.x : hi.x, k < 2 ? lo.y : hi.y));
+    box.lo = min(box.lo, min(ray * near, ray * far));
+    box.hi = max(box.hi, max(ray * near, ray * far));
+  }
+  return box;
+}
+
+bool touches(vec4 sphere, Box box) {
+  vec3 d = sphere.xyz - clamp(sphere.xyz, box.lo, box.hi);
+  return dot(d, d) <= sphere.w * sphere.w;
+}
+
+// A light of a list fetched by one invocation, then handed to every invocation of the subgroup in
+// turn: one storage-buffer fetch per SUBGROUP lights instead of one per light (llvmpipe gathers a
+// per-lane fetch lane by lane; a broadcast is a register move).
+GpuLight fromLane(GpuLight light, uint lane) {
+  GpuLight l;
+  l.positionRange = readInvocationARB(light.positionRange, lane);
+  l.radiance = readInvocationARB(light.radiance, lane);
+#ifdef HAS_SPOT
+  l.directionType = readInvocationARB(light.directionType, lane);
+  l.spot = readInvocationARB(light.spot, lane);
+#endif
+  return l;
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  uint invocation = gl_LocalInvocationIndex, subtile = subtileOf(invocation);
+  ivec2 pixel = pixelOf(invocation);
+  // Every invocation runs to the end, those outside the image or the geometry too: the subgroup
+  // broadcasts below read from every lane.
   bool inside = all(lessThan(pixel, ivec2(uSize)));
-  bool geometry = inside && hasGeometry(pixel);
-  vec3 p = geometry ? readPosition(pixel) : vec3(0.0);
-  if (gl_LocalInvocationIndex == 0u) {
-    sNear = floatBitsToUint(3.0e38);
-    sFar = 0u;
-    sCount = 0u;
-    sOverflow = false;
+  ivec2 texel = min(pixel, ivec2(uSize) - 1);
+  bool geometry = inside && hasGeometry(texel);
+  Surface s = readGBuffer(texel);
+  if (invocation < 4u) {
+    sNear[invocation] = floatBitsToUint(3.0e38);
+    sFar[invocation] = 0u;
+    sCount[invocation] = 0u;
   }
   barrier();
   if (geometry) {
-    atomicMin(sNear, floatBitsToUint(-p.z));
-    atomicMax(sFar, floatBitsToUint(-p.z));
+    atomicMin(sNear[subtile], floatBitsToUint(-s.p.z));
+    atomicMax(sFar[subtile], floatBitsToUint(-s.p.z));
   }
   barrier();
 
-  float near = uintBitsToFloat(sNear), far = uintBitsToFloat(sFar);
-  if (far > 0.0) {
-    // The box around the tile's slice of the view frustum between its nearest and farthest surface.
-    vec2 lo = vec2(gl_WorkGroupID.xy * uint(TILE_SIZE)), hi = lo + vec2(TILE_SIZE);
-    vec3 boxMin = vec3(3.0e38), boxMax = vec3(-3.0e38);
-    for (int k = 0; k < 4; ++k) {
-      vec3 ray = viewRay(vec2(k % 2 == 0 ? lo.x : hi.x, k < 2 ? lo.y : hi.y));
-      boxMin = min(boxMin, min(ray * near, ray * far));
-      boxMax = max(boxMax, max(ray * near, ray * far));
-    }
-    for (uint i = gl_LocalInvocationIndex; i < uint(uLightCount); i += uint(TILE_SIZE * TILE_SIZE)) {
-      if (!touches(lights[i], boxMin, boxMax)) continue;
-      uint slot = atomicAdd(sCount, 1u);
-      if (slot < uint(MAX_TILE_LIGHTS)) sLights[slot] = i;
-      else sOverflow = true;
+  Box boxes[4];
+  for (uint t = 0u; t < 4u; ++t) boxes[t] = subtileBox(t);
+  for (uint i = uint(uDirectionalCount) + invocation; i < uint(uLightCount);
+       i += uint(TILE_SIZE * TILE_SIZE)) {
+    vec4 sphere = lights[i].positionRange;
+    for (uint t = 0u; t < 4u; ++t) {
+      if (sFar[t] == 0u || !touches(sphere, boxes[t])) continue;
+      // A full list keeps counting: its sub-tile then shades every light, slower, never wrong.
+      uint slot = atomicAdd(sCount[t], 1u);
+      if (slot < uint(MAX_SUBTILE_LIGHTS)) sLights[t][slot] = i;
     }
   }
   barrier();
-  if (!inside) return;
-  if (!geometry) {
-    imageStore(uHdr, pixel, vec4(uBackground, 0.0));
-    return;
-  }
 
-  Surface s = readGBuffer(pixel);
   vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
-  // A tile with more lights than its list holds shades them all: slower, never wrong.
-  uint count = sOverflow ? uint(uLightCount) : sCount;
-  for (uint k = 0u; k < count; ++k) {
-    Incident light = incident(lights[sOverflow ? k : sLights[k]], s.p);
-    if (all(equal(light.radiance, vec3(0.0)))) continue;  // the tile's box reaches further than the light
-    Terms t = shade(s, light, frame.options.y != 0);
+  float lit = 0.0;
+  for (int i = 0; i < uDirectionalCount; ++i) {
+    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
     radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
   }
+  bool overflow = sCount[subtile] > uint(MAX_SUBTILE_LIGHTS);
+  uint count = overflow ? uint(uLightCount - uDirectionalCount) : sCount[subtile];
+  for (uint first = 0u; first < count; first += gl_SubGroupSizeARB) {
+    uint k = first + gl_SubGroupInvocationARB;
+    uint index = min(k, count - 1u);
+    GpuLight mine = lights[overflow ? uint(uDirectionalCount) + index : sLights[subtile][index]];
+    for (uint lane = 0u, lanes = min(gl_SubGroupSizeARB, count - first); lane < lanes; ++lane) {
+      Incident light = incidentPunctual(fromLane(mine, lane), s.p);
+      if (reaches(light)) lit += 1.0;
+      Terms t = shade(s, light, frame.options.y != 0);
+      radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
+    }
+  }
 #ifdef LIGHT_COUNT
-  radiance = vec3(float(count));
+  // Pairs listed (directional lights included) and pairs the light reaches.
+  radiance = vec3(float(uDirectionalCount + int(count)), float(uDirectionalCount) + lit, 0.0);
 #endif
-  imageStore(uHdr, pixel, vec4(radiance, 1.0));
+  if (inside) imageStore(uHdr, pixel, geometry ? vec4(radiance, 1.0) : vec4(uBackground, 0.0));
 }

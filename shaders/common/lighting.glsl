@@ -47,19 +47,28 @@ struct Incident {
   vec3 radiance;
 };
 
-Incident incident(GpuLight light, vec3 p) {
-  int type = int(light.directionType.w);
-#ifdef HAS_DIRECTIONAL
-  if (type == LIGHT_DIRECTIONAL) return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb);
-#endif
+// A point or spot light (the light volumes and tiles hold no directional light).
+Incident incidentPunctual(GpuLight light, vec3 p) {
   vec3 toLight = light.positionRange.xyz - p;
   float d = length(toLight);
   Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w));
 #ifdef HAS_SPOT
-  if (type == LIGHT_SPOT) result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);
+  if (int(light.directionType.w) == LIGHT_SPOT)
+    result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);
 #endif
   return result;
 }
+
+Incident incident(GpuLight light, vec3 p) {
+#ifdef HAS_DIRECTIONAL
+  if (int(light.directionType.w) == LIGHT_DIRECTIONAL)
+    return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb);
+#endif
+  return incidentPunctual(light, p);
+}
+
+// The light-count view's second number: a pair is lit where the light reaches the pixel at all.
+bool reaches(Incident light) { return any(greaterThan(light.radiance, vec3(0.0))); }
 
 struct Terms {
   vec3 diffuse;
@@ -71,21 +80,20 @@ Terms shade(Surface s, Incident light, bool toonSpecular) {
   float ndotl = dot(s.n, light.l);
   if (ndotl <= 0.0) return Terms(vec3(0.0), vec3(0.0));  // no light and no highlight behind the terminator
   float k = ndotl;
-  float spec = 0.0;
-  vec3 h = safeNormalize(light.l + e);
+  // One pow per light whatever the models in the variant: each model picks its base (SIMD shaders
+  // evaluate every model's branch, so separate pows would all be paid).
+  float base = 0.0;
 #ifdef HAS_PHONG
-  if (s.model == MODEL_PHONG) {
-    vec3 r = 2.0 * ndotl * s.n - light.l;
-    spec = safePow(dot(r, e), s.shininess);
-  }
+  if (s.model == MODEL_PHONG) base = dot(2.0 * ndotl * s.n - light.l, e);
 #endif
-#ifdef HAS_BLINN_PHONG
-  if (s.model == MODEL_BLINN_PHONG) spec = safePow(dot(s.n, h), s.shininess);
+#if defined(HAS_BLINN_PHONG) || defined(HAS_TOON)
+  if (s.model != MODEL_PHONG) base = dot(s.n, safeNormalize(light.l + e));
 #endif
+  float spec = safePow(base, s.shininess);
 #ifdef HAS_TOON
   if (s.model == MODEL_TOON) {
     k = ceil(k * s.toonBands) / s.toonBands;
-    spec = toonSpecular && safePow(dot(s.n, h), s.shininess) >= 0.5 ? 1.0 : 0.0;
+    spec = toonSpecular && spec >= 0.5 ? 1.0 : 0.0;
   }
 #endif
   return Terms(light.radiance * s.kd * k, light.radiance * s.ks * spec);

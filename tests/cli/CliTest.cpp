@@ -237,7 +237,7 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_GT(readPng(plot).width, 100);
   EXPECT_FALSE(j["renderer"].get<std::string>().empty());
   ASSERT_EQ(j["results"].size(), 2u * 7u * 2u);  // light counts x techniques x cutoffs
-  std::map<std::string, double> pairs;
+  std::map<std::string, double> pairs, lit;
   for (const auto& e : j["results"]) {
     for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms",
                             "passes_ms", "target_bytes", "error"})
@@ -249,8 +249,18 @@ TEST(CliTest, BenchWritesItsSchema) {
       EXPECT_EQ(e["error"]["hdr"]["max"], 0.0);
       EXPECT_EQ(e["error"]["ldr_fraction_over_1"], 0.0);
     }
-    if (e["lights"] == 32 && e["cutoff"] == 1.0 / 256 && !e["pixel_light_pairs"].is_null())
+    if (e["lights"] == 32 && e["cutoff"] == 1.0 / 256 && !e["pixel_light_pairs"].is_null()) {
       pairs[e["technique"]] = e["pixel_light_pairs"].get<double>();
+      lit[e["technique"]] = e["pixel_light_pairs_lit"].get<double>();
+    }
+  }
+  // Which pixels a light reaches is the scene's, not the technique's: a culling that dropped a
+  // light where it reaches would count fewer.
+  EXPECT_GT(lit["deferred-fullscreen"], 0.0);
+  EXPECT_LT(lit["deferred-fullscreen"], pairs["deferred-fullscreen"]);
+  for (const char* t : {"deferred-volumes", "deferred-tiled", "forward"}) {
+    EXPECT_EQ(lit[t], lit["deferred-fullscreen"]) << t;
+    EXPECT_LE(lit[t], pairs[t]) << t;
   }
   EXPECT_LT(pairs["deferred-volumes"],
             pairs["deferred-fullscreen"] / 4);  // volumes shade a fraction

@@ -142,10 +142,11 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                   for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
                   const HdrImage hdr = r.readHdr();
                   const LdrImage ldr = r.readLdr();
-                  // Pixel-light pairs: what the deferred techniques' light-count view counts
-                  // (forward and the fullscreen pass shade every light at every covered pixel;
-                  // per-vertex Gouraud has no such count).
-                  nlohmann::json pairs = nullptr;
+                  // Pixel-light pairs: what the deferred techniques' light-count view counts,
+                  // those shaded (red) and those the light reaches (green); forward and the
+                  // fullscreen pass shade every light at every covered pixel; per-vertex Gouraud
+                  // has no such count.
+                  nlohmann::json pairs = nullptr, lit = nullptr;
                   if (t.path != RenderPath::Gouraud) {
                     RenderSettings counting = s;
                     counting.path = RenderPath::Deferred;
@@ -156,9 +157,10 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                     Renderer counter(scene, counting);
                     counter.render();
                     const HdrImage c = counter.readHdr();
-                    double sum = 0.0;
-                    for (std::size_t i = 0; i < c.rgb.size(); i += 3) sum += c.rgb[i];
-                    pairs = sum;
+                    double shaded = 0.0, reached = 0.0;
+                    for (std::size_t i = 0; i < c.rgb.size(); i += 3)
+                      shaded += c.rgb[i], reached += c.rgb[i + 1];
+                    pairs = shaded, lit = reached;
                   }
                   const double median = percentile(ms, 0.5);
                   nlohmann::json entry = {
@@ -182,11 +184,13 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                        t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
                       {"target_bytes", r.resources().bytes()},
                       {"pixel_light_pairs", pairs},
+                      {"pixel_light_pairs_lit", lit},
                       {"error",
                        {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
                         {"ldr", errorJson(compareImages(ldr, refLdr))},
                         {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
                   if (!pairs.is_null() && pairs.get<double>() > 0) {
+                    entry["empty_pair_fraction"] = 1.0 - lit.get<double>() / pairs.get<double>();
                     entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
                     // The passes that shade the pairs (those that read the lights) alone, without
                     // the fixed cost of the G-buffer and tone map; passTimes() follows the plan's
@@ -221,8 +225,8 @@ std::string markdown(const nlohmann::json& run) {
                                run["scene"].get<std::string>(), run["renderer"].get<std::string>(),
                                run["clock"].get<std::string>(), run["frames"].get<int>());
   md +=
-      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
     const auto nsPerPair = [&](const char* key) {
@@ -231,7 +235,7 @@ std::string markdown(const nlohmann::json& run) {
     std::string technique = r["technique"].get<std::string>();
     if (technique == "default") technique += " (" + r["lighting"].get<std::string>() + ")";
     md += fmt::format(
-        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.4f}% |\n",
+        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {} | {:.4f}% |\n",
         technique, r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(),
         r["cutoff"].get<double>(), r["hdr"].get<std::string>(), r["normals"].get<std::string>(),
         r["positions"].get<std::string>(), r["layout"].get<std::string>(),
@@ -240,6 +244,9 @@ std::string markdown(const nlohmann::json& run) {
         r["pixel_light_pairs"].is_null()
             ? "-"
             : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),
+        r.contains("empty_pair_fraction")
+            ? fmt::format("{:.1f}%", 100.0 * r["empty_pair_fraction"].get<double>())
+            : std::string("-"),
         nsPerPair("ns_per_pair"), nsPerPair("lighting_ns_per_pair"),
         e["ldr"]["psnr_db"].is_string()
             ? "inf"
