@@ -1,5 +1,7 @@
 #include "passes/DeferredLighting.hpp"
 
+#include "shared/bindings.h"
+
 namespace illum {
 
 void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io) {
@@ -18,6 +20,31 @@ gl::RenderState beginDeferredLighting(const FrameContext& frame) {
   frame.bindGBuffer();
   frame.bindLights();
   return {.depthTest = depthTest, .depthFunc = GL_GREATER, .depthWrite = false, .depthClamp = true};
+}
+
+void dispatchComputeLighting(const FrameContext& frame, const std::string& shader,
+                             const LightBins& bins,
+                             const std::function<void(const gl::Program&)>& setUniforms) {
+  frame.bindGBuffer();
+  frame.bindLights();
+  std::vector<std::string> defines = frame.viewDefines();
+  defines.push_back(frame.hdrImageFormat().define);
+  for (auto& d : bins.defines()) defines.push_back(std::move(d));
+  const auto& program = frame.shaders.compute(shader, defines);
+  program.use();
+  bins.bind(frame, program);
+  program.set("uSize", glm::vec2(frame.width(), frame.height()));
+  program.set("uBackground", glm::vec3(frame.background));
+  program.set("uDirectionalCount", frame.lights().directional.count);
+  program.set("uLightCount", frame.lights().size());
+  if (setUniforms) setUniforms(program);
+  frame.bindImage(IMAGE_HDR, resource::kHdr, GL_WRITE_ONLY);
+  const auto tiles = [](int pixels) {
+    return static_cast<GLuint>((pixels + TILE_SIZE - 1) / TILE_SIZE);
+  };
+  glDispatchCompute(tiles(frame.width()), tiles(frame.height()), 1);
+  // The tone map reads the HDR target next, through a sampler.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
 }  // namespace illum

@@ -1,5 +1,8 @@
 #pragma once
 #include "frame/FrameContext.hpp"
+#include "passes/LightBins.hpp"
+
+#include <functional>
 
 namespace illum {
 
@@ -12,5 +15,11 @@ void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io);
 // (a far-plane triangle, or a volume's back faces) reaches exactly the pixels with geometry inside
 // the volume's depth span; without it the shaders skip the background themselves.
 gl::RenderState beginDeferredLighting(const FrameContext& frame);
+// Runs a compute lighting shader that reads light bins of the shape `bins` (TiledLightingPass,
+// ClusteredLightingPass): one work group per TILE_SIZE tile, writing the HDR target as an image;
+// `setUniforms` sets what that shader alone needs.
+void dispatchComputeLighting(const FrameContext& frame, const std::string& shader,
+                             const LightBins& bins,
+                             const std::function<void(const gl::Program&)>& setUniforms = {});
 
 }  // namespace illum

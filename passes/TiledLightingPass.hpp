@@ -3,9 +3,9 @@
 
 namespace illum {
 
-// gbuffer + lights -> hdr with --lighting tiled: a compute shader culls the lights per screen tile
-// (TILE_SIZE pixels square, against the tile's depth bounds) and shades each pixel once from its
-// list.
+// gbuffer + lights + lightBins -> hdr with --lighting tiled: a compute shader culls the lights of
+// each TILE_SIZE tile's coarse bin against the depth bounds of its four sub-tiles and shades each
+// pixel once from its sub-tile's list.
 class TiledLightingPass : public Pass {
 public:
   const char* name() const override { return "TiledLightingPass"; }

@@ -1,10 +1,13 @@
 #extension GL_ARB_shader_ballot : require
 // deferred-tiled: a compute work group per TILE_SIZE square tile, split into four SUBTILE squares.
 // Each sub-tile's depth bounds and pixel corners give a view-space box; every point or spot light
-// whose sphere (centre, range) touches it joins the sub-tile's list; each pixel is then shaded
-// once from its sub-tile's list. Directional lights (LightList puts them first) light every pixel.
+// of the tile's coarse bin (LightBinPass) whose sphere (centre, range) touches it joins the
+// sub-tile's list; each pixel is then shaded once from its sub-tile's list. Directional lights
+// (LightList puts them first) light every pixel.
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/light_bins.glsl"
+#include "common/light_batch.glsl"
 
 #define SUBTILE (TILE_SIZE / 2)
 #define SUBTILE_PIXELS (SUBTILE * SUBTILE)
@@ -64,20 +67,6 @@ bool touches(vec4 sphere, Box box) {
   return dot(d, d) <= sphere.w * sphere.w;
 }
 
-// A light of a list fetched by one invocation, then handed to every invocation of the subgroup in
-// turn: one storage-buffer fetch per SUBGROUP lights instead of one per light (llvmpipe gathers a
-// per-lane fetch lane by lane; a broadcast is a register move).
-GpuLight fromLane(GpuLight light, uint lane) {
-  GpuLight l;
-  l.positionRange = readInvocationARB(light.positionRange, lane);
-  l.radiance = readInvocationARB(light.radiance, lane);
-#ifdef HAS_SPOT
-  l.directionType = readInvocationARB(light.directionType, lane);
-  l.spot = readInvocationARB(light.spot, lane);
-#endif
-  return l;
-}
-
 void main() {
   uint invocation = gl_LocalInvocationIndex, subtile = subtileOf(invocation);
   ivec2 pixel = pixelOf(invocation);
@@ -101,8 +90,12 @@ void main() {
 
   Box boxes[4];
   for (uint t = 0u; t < 4u; ++t) boxes[t] = subtileBox(t);
-  for (uint i = uint(uDirectionalCount) + invocation; i < uint(uLightCount);
-       i += uint(TILE_SIZE * TILE_SIZE)) {
+  // The candidates: the coarse bin's lights, or all of them where it is full.
+  uint bin = binOffset(gl_WorkGroupID.xy * uint(TILE_SIZE) / uint(BIN_TILE), 0u);
+  bool full = lightBins[bin] > uint(BIN_CAPACITY);
+  uint candidates = full ? uint(uLightCount - uDirectionalCount) : lightBins[bin];
+  for (uint k = invocation; k < candidates; k += uint(TILE_SIZE * TILE_SIZE)) {
+    uint i = full ? uint(uDirectionalCount) + k : lightBins[bin + 1u + k];
     vec4 sphere = lights[i].positionRange;
     for (uint t = 0u; t < 4u; ++t) {
       if (sFar[t] == 0u || !touches(sphere, boxes[t])) continue;
@@ -113,24 +106,14 @@ void main() {
   }
   barrier();
 
-  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+  vec3 radiance = unlistedRadiance(s, uDirectionalCount);
   float lit = 0.0;
-  for (int i = 0; i < uDirectionalCount; ++i) {
-    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
-    radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
-  }
   bool overflow = sCount[subtile] > uint(MAX_SUBTILE_LIGHTS);
   uint count = overflow ? uint(uLightCount - uDirectionalCount) : sCount[subtile];
   for (uint first = 0u; first < count; first += gl_SubGroupSizeARB) {
-    uint k = first + gl_SubGroupInvocationARB;
-    uint index = min(k, count - 1u);
+    uint index = min(first + gl_SubGroupInvocationARB, count - 1u);
     GpuLight mine = lights[overflow ? uint(uDirectionalCount) + index : sLights[subtile][index]];
-    for (uint lane = 0u, lanes = min(gl_SubGroupSizeARB, count - first); lane < lanes; ++lane) {
-      Incident light = incidentPunctual(fromLane(mine, lane), s.p);
-      if (reaches(light)) lit += 1.0;
-      Terms t = shade(s, light, frame.options.y != 0);
-      radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
-    }
+    shadeBatch(s, mine, min(gl_SubGroupSizeARB, count - first), true, radiance, lit);
   }
 #ifdef LIGHT_COUNT
   // Pairs listed (directional lights included) and pairs the light reaches.

@@ -21,11 +21,12 @@ constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::F
                                                                {"diffuse", View::Diffuse},
                                                                {"specular", View::Specular},
                                                                {"light-count", View::LightCount}}};
-constexpr std::array<std::pair<const char*, Lighting>, 4> kLightings{
+constexpr std::array<std::pair<const char*, Lighting>, 5> kLightings{
     {{"auto", Lighting::Auto},
      {"volumes", Lighting::Volumes},
      {"fullscreen", Lighting::Fullscreen},
-     {"tiled", Lighting::Tiled}}};
+     {"tiled", Lighting::Tiled},
+     {"clustered", Lighting::Clustered}}};
 constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{
     {{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
 

@@ -11,6 +11,7 @@ namespace resource {
 inline const std::string kScene = "scene";  // imported: the scene's meshes and textures (GpuScene)
 inline const std::string kLights =
     "lights";  // imported: the light list, uploaded before the passes (LightList)
+inline const std::string kLightBins = "lightBins";  // per screen tile or cluster (LightBinPass)
 inline const std::string kDepth = "depth";
 inline const std::string kHdr = "hdr";  // linear radiance
 inline const std::string kLdr = "ldr";  // 8-bit sRGB, what a PNG holds

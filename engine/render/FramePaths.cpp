@@ -1,11 +1,13 @@
 #include "render/FramePaths.hpp"
 
 #include "gpu/LightList.hpp"
+#include "passes/ClusteredLightingPass.hpp"
 #include "passes/DebugViewPass.hpp"
 #include "passes/ForwardGouraudPass.hpp"
 #include "passes/ForwardPhongPass.hpp"
 #include "passes/FullscreenLightingPass.hpp"
 #include "passes/GBufferPass.hpp"
+#include "passes/LightBinPass.hpp"
 #include "passes/LightingPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
@@ -27,9 +29,15 @@ Passes passesOf(const RenderSettings& s, Lighting lighting) {
   Passes frame;
   switch (s.path) {
     case RenderPath::Deferred:
-      if (lighting == Lighting::Tiled)
-        append<GBufferPass, TiledLightingPass>(frame);
-      else if (lighting == Lighting::Fullscreen)
+      if (lighting == Lighting::Tiled || lighting == Lighting::Clustered) {
+        const bool tiled = lighting == Lighting::Tiled;
+        append<GBufferPass>(frame);
+        frame.push_back(std::make_unique<LightBinPass>(tiled ? kTileBins : kClusterBins));
+        if (tiled)
+          append<TiledLightingPass>(frame);
+        else
+          append<ClusteredLightingPass>(frame);
+      } else if (lighting == Lighting::Fullscreen)
         append<GBufferPass, FullscreenLightingPass>(frame);
       else
         append<GBufferPass, LightingPass>(frame);

@@ -6,8 +6,9 @@
 #endif
 
 // Buffer binding points.
-#define BINDING_FRAME 0   // uniform block: FrameData, once per frame
-#define BINDING_LIGHTS 0  // storage buffer: GpuLight[], the frame's light list
+#define BINDING_FRAME 0       // uniform block: FrameData, once per frame
+#define BINDING_LIGHTS 0      // storage buffer: GpuLight[], the frame's light list
+#define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
 
 // Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
 // a texture the pass is drawing into.

@@ -42,7 +42,7 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --context vulkan", "--context"},
       {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
       {"render BOX -o x.png --lighting clustered",
-       "--lighting must be auto|volumes|fullscreen|tiled"},
+       "--lighting must be auto|volumes|fullscreen|tiled|clustered"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
       {"render BOX -o x.png --size 32768x32768", "largest texture"},
@@ -236,7 +236,7 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_EQ(j["schema"], "illum-bench/1");
   EXPECT_GT(readPng(plot).width, 100);
   EXPECT_FALSE(j["renderer"].get<std::string>().empty());
-  ASSERT_EQ(j["results"].size(), 2u * 7u * 2u);  // light counts x techniques x cutoffs
+  ASSERT_EQ(j["results"].size(), 2u * 8u * 2u);  // light counts x techniques x cutoffs
   std::map<std::string, double> pairs, lit;
   for (const auto& e : j["results"]) {
     for (const char* key : {"technique", "width", "height", "lights", "cutoff", "frame_ms",
@@ -258,7 +258,7 @@ TEST(CliTest, BenchWritesItsSchema) {
   // light where it reaches would count fewer.
   EXPECT_GT(lit["deferred-fullscreen"], 0.0);
   EXPECT_LT(lit["deferred-fullscreen"], pairs["deferred-fullscreen"]);
-  for (const char* t : {"deferred-volumes", "deferred-tiled", "forward"}) {
+  for (const char* t : {"deferred-volumes", "deferred-tiled", "deferred-clustered", "forward"}) {
     EXPECT_EQ(lit[t], lit["deferred-fullscreen"]) << t;
     EXPECT_LE(lit[t], pairs[t]) << t;
   }

@@ -151,7 +151,7 @@ TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
   Scene scene = litPlane(glowingMaterial());
   for (const auto& [format, tolerance] :
        {std::pair{GL_RGBA32F, 2.5e-3}, {GL_RGBA16F, 3e-3}, {GL_R11F_G11F_B10F, 5e-2}})
-    for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled}) {
+    for (const Lighting lighting : {Lighting::Volumes, Lighting::Tiled, Lighting::Clustered}) {
       RenderSettings settings = exactSettings(64, 48);
       settings.hdrFormat = format;
       settings.lighting = lighting;

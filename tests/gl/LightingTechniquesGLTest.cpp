@@ -1,4 +1,4 @@
-// The three deferred lighting techniques read the same G-buffer and call the same shade(): they
+// The four deferred lighting techniques read the same G-buffer and call the same shade(): they
 // differ only in which lights each pixel sums and in what order, so their HDR images agree to float
 // rounding. The forward path is the reference they all answer to: it sums every light per fragment,
 // from fp32 inputs instead of the G-buffer's. Auto is none of them: it picks one
@@ -17,6 +17,7 @@ namespace {
 
 class LightingTechniquesGLTest : public GLTest,
                                  public ::testing::WithParamInterface<const char*> {};
+class LightingTechniquesCullingGLTest : public GLTest {};
 
 TEST_P(LightingTechniquesGLTest, VolumesFullscreenAndTilesAgree) {
   Scene scene = loadScene(sample(GetParam()));
@@ -24,7 +25,7 @@ TEST_P(LightingTechniquesGLTest, VolumesFullscreenAndTilesAgree) {
   settings.lighting = Lighting::Volumes;
   const HdrImage volumes = renderHdr(scene, settings);
   EXPECT_GT(*std::max_element(volumes.rgb.begin(), volumes.rgb.end()), 0.1f);  // lit, not all black
-  for (const Lighting technique : {Lighting::Fullscreen, Lighting::Tiled}) {
+  for (const Lighting technique : {Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered}) {
     settings.lighting = technique;
     // fp32 sums of up to a few hundred terms in another order: relative 1e-5 (measured: a few
     // 1e-7); a light cut off by its volume or missing from a tile would be off by its whole
@@ -46,12 +47,43 @@ TEST_P(LightingTechniquesGLTest, EachTechniqueMatchesTheForwardPath) {
   settings.path = RenderPath::Forward;
   const HdrImage forward = renderHdr(scene, settings);
   settings.path = RenderPath::Deferred;
-  for (const Lighting technique : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled}) {
+  for (const Lighting technique :
+       {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered}) {
     settings.lighting = technique;
     const RelativeError e = relativeError(renderHdr(scene, settings), forward, 1e-3);
     RecordProperty(std::string(toString(technique)) + "_worst", std::to_string(e.worst));
     EXPECT_LE(e.worst, 2.5e-3) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl
                                << " vs " << e.ref;
+  }
+}
+
+// Thin poles before a far wall, lights between them: every tile and cluster spans a depth
+// discontinuity, where a loose culling test lists too much and a wrong one drops a light. Every
+// technique must give the fullscreen loop's image (which culls nothing), and reach the same pairs.
+TEST_F(LightingTechniquesCullingGLTest, DepthDiscontinuitiesDropNoLight) {
+  const Scene scene = polesBeforeAWall();
+  RenderSettings settings = exactSettings(200, 120);
+  settings.lighting = Lighting::Fullscreen;
+  const HdrImage fullscreen = renderHdr(scene, settings);
+  settings.view = View::LightCount;
+  const HdrImage reached = renderHdr(scene, settings);
+  for (const Lighting technique : {Lighting::Volumes, Lighting::Tiled, Lighting::Clustered}) {
+    SCOPED_TRACE(toString(technique));
+    settings.lighting = technique;
+    settings.view = View::Final;
+    const RelativeError e = relativeError(renderHdr(scene, settings), fullscreen, 1e-3);
+    EXPECT_LE(e.worst, 1e-5) << " at " << e.x << "," << e.y << ": " << e.gl << " vs " << e.ref;
+    settings.view = View::LightCount;
+    const HdrImage counts = renderHdr(scene, settings);
+    double listed = 0.0, lit = 0.0, full = 0.0;
+    int short_ = 0;  // pixels where fewer lights reach than do
+    for (std::size_t i = 0; i < counts.rgb.size(); i += 3) {
+      short_ += counts.rgb[i + 1] != reached.rgb[i + 1];
+      listed += counts.rgb[i], lit += counts.rgb[i + 1], full += reached.rgb[i];
+    }
+    EXPECT_EQ(short_, 0);
+    EXPECT_GT(lit, 0.0);
+    EXPECT_LT(listed, full / 2);  // and culls: a list of every light would pass the rest
   }
 }
 
@@ -72,13 +104,15 @@ TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
   struct Case {
     std::size_t points, spots, directionals;
     Lighting picked;
-    const char* pass;
+    std::vector<std::string> passes;
   };
-  const Case cases[] = {{0, 0, 1, Lighting::Volumes, "LightingPass"},
-                        {k - 1, 0, 8, Lighting::Volumes, "LightingPass"},
-                        {k - 2, 1, 0, Lighting::Volumes, "LightingPass"},
-                        {k - 1, 1, 0, Lighting::Tiled, "TiledLightingPass"},
-                        {k, 0, 0, Lighting::Tiled, "TiledLightingPass"}};
+  const std::vector<std::string> volumes{"GBufferPass", "LightingPass", "ToneMapPass"},
+      tiled{"GBufferPass", "LightBinPass", "TiledLightingPass", "ToneMapPass"};
+  const Case cases[] = {{0, 0, 1, Lighting::Volumes, volumes},
+                        {k - 1, 0, 8, Lighting::Volumes, volumes},
+                        {k - 2, 1, 0, Lighting::Volumes, volumes},
+                        {k - 1, 1, 0, Lighting::Tiled, tiled},
+                        {k, 0, 0, Lighting::Tiled, tiled}};
   for (const Case& c : cases) {
     Scene scene = facingPlane(shinyMaterial(), kPlaneDistance);
     for (std::size_t i = 0; i < c.points; ++i)
@@ -102,7 +136,7 @@ TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
     EXPECT_EQ(renderer.lighting(), c.picked) << toString(renderer.lighting());
     std::vector<std::string> passes;
     for (const auto& t : renderer.passTimes()) passes.push_back(t.pass);
-    EXPECT_EQ(passes, (std::vector<std::string>{"GBufferPass", c.pass, "ToneMapPass"}));
+    EXPECT_EQ(passes, c.passes);
   }
 }
 

@@ -28,6 +28,7 @@ struct Path {
 constexpr Path kPaths[] = {{"forward", RenderPath::Forward, Lighting::Auto},
                            {"volumes", RenderPath::Deferred, Lighting::Volumes},
                            {"tiled", RenderPath::Deferred, Lighting::Tiled},
+                           {"clustered", RenderPath::Deferred, Lighting::Clustered},
                            {"fullscreen", RenderPath::Deferred, Lighting::Fullscreen}};
 
 RenderSettings on(const Path& p, RenderSettings s) {

@@ -1,6 +1,11 @@
 #include "support/Scenes.hpp"
 
+#include "scene/Shapes.hpp"
+
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
 
 namespace illum::test {
 
@@ -86,6 +91,34 @@ Light standardLight(int type) {
 Scene litPlane(const Material& material) {
   Scene scene = facingPlane(material, kPlaneDistance);
   scene.lights.push_back(standardLight(LIGHT_POINT));
+  return scene;
+}
+
+Scene polesBeforeAWall() {
+  Scene scene = facingPlane(shinyMaterial(), 20.0f, 30.0f);
+  scene.source = "(poles before a wall)";
+  const int box = static_cast<int>(scene.meshes.size());
+  scene.meshes.push_back({"pole", {makeBox(0)}});
+  for (int i = 0; i < 20; ++i) {
+    const float x = -4.0f + 0.4f * static_cast<float>(i), z = -3.0f - 0.15f * static_cast<float>(i);
+    scene.instances.push_back(
+        {box, glm::scale(glm::translate(glm::mat4(1.0f), {x, 0.0f, z}), {0.03f, 4.0f, 0.03f})});
+  }
+  // Half the lights among the poles (short reach), half just before the wall.
+  for (int i = 0; i < 96; ++i) {
+    const float t = static_cast<float>(i / 2), wall = static_cast<float>(i % 2);
+    const glm::vec3 p(-4.5f + 0.19f * t, 1.5f * std::sin(t * 0.7f),
+                      wall > 0.0f ? -19.0f + 0.5f * std::sin(t) : -3.0f - 0.07f * t);
+    const float range = wall > 0.0f ? 2.5f + 0.02f * t : 0.6f + 0.02f * t;
+    if (i % 4 == 3) {
+      SpotLight s = spotLight(0.3f, 0.7f, 2.0f, 2.0f, range);
+      s.position = p;
+      s.direction = glm::normalize(glm::vec3(0.3f * std::sin(t), 0.3f * std::cos(t), -1.0f));
+      scene.lights.push_back({"spot", s});
+    } else {
+      scene.lights.push_back({"point", pointLight(p, 0.5f, range)});
+    }
+  }
   return scene;
 }
 

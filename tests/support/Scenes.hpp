@@ -30,6 +30,11 @@ SpotLight spotLight(float inner, float outer, float exponent, float intensity, f
 // from the upper right.
 Light standardLight(int type);
 
+// Thin poles (boxes 0.06 wide, 0.4 apart, 3 to 6 units away) before a wall 20 units away, with 96
+// short-range point and spot lights among them and in front of the wall: a depth discontinuity in
+// every 16-pixel tile at 200 x 120.
+Scene polesBeforeAWall();
+
 // facingPlane(material, kPlaneDistance) lit by standardLight(LIGHT_POINT).
 Scene litPlane(const Material& material = shinyMaterial());
 

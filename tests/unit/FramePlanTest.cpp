@@ -131,8 +131,8 @@ TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
   int frames = 0;
   for (const RenderPath path :
        {RenderPath::Deferred, RenderPath::Forward, RenderPath::Gouraud, RenderPath::GouraudFlat})
-    for (const Lighting lighting :
-         {Lighting::Auto, Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
+    for (const Lighting lighting : {Lighting::Auto, Lighting::Volumes, Lighting::Fullscreen,
+                                    Lighting::Tiled, Lighting::Clustered})
       for (const View view :
            {View::Final, View::Albedo, View::Normal, View::Depth, View::Position, View::Material,
             View::Ambient, View::Diffuse, View::Specular, View::LightCount})
@@ -156,7 +156,7 @@ TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
               EXPECT_EQ(frame.plan.find(resource::gbuffer(c.name)) != nullptr,
                         path == RenderPath::Deferred);
           }
-  EXPECT_EQ(frames, 4 * 10 * 2 * 2 + 3 * 4 * 4 * 2 * 2);
+  EXPECT_EQ(frames, 5 * 10 * 2 * 2 + 3 * 5 * 4 * 2 * 2);
 }
 
 }  // namespace

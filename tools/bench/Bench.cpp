@@ -25,6 +25,7 @@ constexpr Technique kTechniques[] = {
     {"deferred-fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
     {"deferred-volumes", RenderPath::Deferred, Lighting::Volumes},
     {"deferred-tiled", RenderPath::Deferred, Lighting::Tiled},
+    {"deferred-clustered", RenderPath::Deferred, Lighting::Clustered},
     {"default", RenderPath::Deferred, Lighting::Auto},  // what `illum render` does
     {"gouraud", RenderPath::Gouraud, Lighting::Volumes},
     {"reference", RenderPath::Forward, Lighting::Volumes, true}};

@@ -17,7 +17,7 @@ constexpr const char* kUsage = R"(usage:
                [--model phong|blinn-phong|toon]
                [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
-               [--lighting auto|volumes|fullscreen|tiled] [--hdr rgba16f|rgba32f|r11g11b10f]
+               [--lighting auto|volumes|fullscreen|tiled|clustered] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
                [--unconfined]

@@ -1,0 +1,28 @@
+#include "passes/LightBinPass.hpp"
+
+#include "shared/bindings.h"
+
+namespace illum {
+
+void LightBinPass::declare(const FrameSetup& setup, PassBuilder& io) const {
+  io.read(resource::kLights);
+  io.createBuffer(resource::kLightBins, bins_.bytes(setup.settings.width, setup.settings.height));
+}
+
+void LightBinPass::execute(const FrameContext& frame) {
+  frame.bindLights();
+  const auto& program = frame.shaders.compute("light_bins.comp", bins_.defines());
+  program.use();
+  bins_.bind(frame, program);
+  program.set("uTanHalfFov",
+              glm::vec2(1.0f / frame.projection[0][0], 1.0f / frame.projection[1][1]));
+  program.set("uSize", glm::vec2(frame.width(), frame.height()));
+  program.set("uDirectionalCount", frame.lights().directional.count);
+  program.set("uLightCount", frame.lights().size());
+  glDispatchCompute(static_cast<GLuint>(bins_.columns(frame.width())),
+                    static_cast<GLuint>(bins_.rows(frame.height())), 1);
+  // The lighting pass reads the lists next.
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+}  // namespace illum
