@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots an `illum bench` JSON file (schema illum-bench/1): frame time against light count per technique
-(log-log), and, at the largest light count, 8-bit error against frame time with the Pareto front marked.
+(log-log), or against pixels for a resolution sweep (several sizes, one light count), and, at the
+largest light count and size, 8-bit error against frame time with the Pareto front marked.
 Uses Debian's python3 and python3-matplotlib (hence /usr/bin/python3).
 
     tools/plot_bench.py BENCH.json OUT.png
@@ -24,16 +25,20 @@ def main(path, out):
     results = run["results"]
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
     colour = {}
+    sweep = len({(r["width"], r["height"]) for r in results}) > 1 and len({r["lights"] for r in results}) == 1
+    x = (lambda r: r["width"] * r["height"]) if sweep else (lambda r: r["lights"])
     for name in sorted({r["technique"] for r in results}):
-        rows = sorted((r for r in results if r["technique"] == name), key=lambda r: r["lights"])
-        line, = left.plot([r["lights"] for r in rows], [r["frame_ms"]["median"] for r in rows], marker="o", label=name)
+        rows = sorted((r for r in results if r["technique"] == name), key=x)
+        line, = left.plot([x(r) for r in rows], [r["frame_ms"]["median"] for r in rows], marker="o", label=name)
         colour[name] = line.get_color()
-    left.set(xscale="log", yscale="log", xlabel="lights", ylabel="frame time (ms, median)", title="Frame time")
+    left.set(xscale="log", yscale="log", xlabel="pixels" if sweep else "lights", ylabel="frame time (ms, median)",
+             title=f"Frame time at {results[0]['lights']} lights" if sweep else "Frame time")
     left.grid(True, which="both", alpha=0.3)
     left.legend()
     most = max(r["lights"] for r in results)
+    biggest = max(r["width"] * r["height"] for r in results)
     points = [(r["frame_ms"]["median"], 100.0 * r["error"]["ldr_fraction_over_1"], r["technique"]) for r in results
-              if r["lights"] == most]
+              if r["lights"] == most and r["width"] * r["height"] == biggest]
     for t, e, name in points:
         right.scatter(t, e, color=colour[name], label=name)
     front = sorted(pareto([(t, e) for t, e, _ in points]))

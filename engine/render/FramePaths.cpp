@@ -69,16 +69,23 @@ std::size_t sceneBytes(const Scene& scene) {
 
 }  // namespace
 
+Crossovers crossoversOn(std::string_view renderer) {
+  Crossovers c = kLlvmpipeCrossovers;
+  c.measured = renderer.find("llvmpipe") != std::string_view::npos;
+  return c;
+}
+
 std::size_t boundedLights(const Scene& scene) {
   std::size_t n = 0;
   for (const auto& l : scene.lights) n += LightList::volumeOf(l) != LightList::Volume::Fullscreen;
   return n;
 }
 
-Frame buildFrame(const Scene& scene, const RenderSettings& settings) {
+Frame buildFrame(const Scene& scene, const RenderSettings& settings,
+                 const Crossovers& crossovers) {
   Frame f{needsOf(scene, settings),
           {},
-          Renderer::lightingFor(settings.lighting, boundedLights(scene)),
+          Renderer::lightingFor(settings.lighting, boundedLights(scene), crossovers),
           {},
           {}};
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);

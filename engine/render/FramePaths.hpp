@@ -2,7 +2,9 @@
 #include "frame/FramePlan.hpp"
 #include "scene/Scene.hpp"
 
+#include <limits>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 namespace illum {
@@ -17,7 +19,21 @@ struct Frame {
   FramePlan plan;
 };
 
-Frame buildFrame(const Scene& scene, const RenderSettings& settings);
+// Where Auto changes technique, by point and spot light count, on one renderer (GL_RENDERER).
+struct Crossovers {
+  std::size_t tiledFrom, clusteredFrom;
+  bool measured;  // on this renderer; else another's numbers stand in
+};
+// Measured on llvmpipe: volumes below 128 lights, tiles from there; clustered never won (its
+// depth-free bins list 2-3x the pairs of the tiles' depth-bounded ones on many_lights).
+inline constexpr Crossovers kLlvmpipeCrossovers{128, std::numeric_limits<std::size_t>::max(), true};
+// Any renderer but llvmpipe gets llvmpipe's numbers, marked unmeasured: a GPU's are not known yet.
+Crossovers crossoversOn(std::string_view renderer);
+
+// Auto picks by `crossovers` (the context's renderer's; llvmpipe's where there is no context, as
+// for `illum info`).
+Frame buildFrame(const Scene& scene, const RenderSettings& settings,
+                 const Crossovers& crossovers = kLlvmpipeCrossovers);
 // point and spot lights, which the volumes and tiles bound
 std::size_t boundedLights(const Scene& scene);
 

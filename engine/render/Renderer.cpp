@@ -41,11 +41,12 @@ RenderSettings checked(const RenderSettings& settings) {
 
 }  // namespace
 
-// The crossover is measured by `illum bench --lights` (docs/benchmarks.md): volumes win with a few
-// lights, tiles once their fixed cost (depth bounds, culling) is repaid.
-Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights) {
+// Volumes win with a few lights, tiles once their fixed cost (depth bounds, culling) is repaid.
+Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights,
+                               const Crossovers& at) {
   if (requested != Lighting::Auto) return requested;
-  return boundedLights >= kTiledFromLights ? Lighting::Tiled : Lighting::Volumes;
+  if (boundedLights >= at.clusteredFrom) return Lighting::Clustered;
+  return boundedLights >= at.tiledFrom ? Lighting::Tiled : Lighting::Volumes;
 }
 
 Lighting Renderer::lighting() const { return frame_.lighting; }
@@ -79,10 +80,14 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene),
+      crossovers_(crossoversOn(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))),
       settings_(checked(settings)),
       shaders_(""),
       gpuScene_(scene),
       emptyVao_(makeEmptyVao()) {
+  if (!crossovers_.measured && settings.lighting == Lighting::Auto)
+    log::info("--lighting auto: no crossovers measured on {}; using llvmpipe's",
+              reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Bounds bounds = scene.bounds();
@@ -107,7 +112,7 @@ void Renderer::setSettings(const RenderSettings& settings) {
 // All or nothing: where the new resources cannot be made, the renderer keeps its frame and
 // settings.
 void Renderer::rebuildFrame(const RenderSettings& settings) {
-  Frame frame = buildFrame(scene_, settings);
+  Frame frame = buildFrame(scene_, settings, crossovers_);
   resources_.allocate(frame.plan, settings.width, settings.height);
   settings_ = settings;
   frame_ = std::move(frame);
@@ -129,7 +134,7 @@ void Renderer::render() {
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if ((types & ~frame_.layout.lightTypes) ||
-      lightingFor(settings_.lighting, boundedLights(scene_)) != frame_.lighting)
+      lightingFor(settings_.lighting, boundedLights(scene_), crossovers_) != frame_.lighting)
     rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();

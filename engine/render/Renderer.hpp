@@ -47,8 +47,11 @@ public:
 
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
   // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
-  static Lighting lightingFor(Lighting requested, std::size_t boundedLights);
-  static constexpr std::size_t kTiledFromLights = 128;
+  static Lighting lightingFor(Lighting requested, std::size_t boundedLights,
+                              const Crossovers& at = kLlvmpipeCrossovers);
+  // Where Auto changes technique on llvmpipe (measured by `illum bench --lights`,
+  // docs/benchmarks.md).
+  static constexpr std::size_t kTiledFromLights = kLlvmpipeCrossovers.tiledFrom;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
   // Why these settings may give a visibly wrong image with this many point and spot lights, or
   // null: light volumes blending many lights into a half-float target (partial sums round to 11
@@ -60,6 +63,7 @@ private:
   void rebuildFrame(const RenderSettings& settings);  // passes, plan, shader variants and
                                                       // resources, from the scene and settings
   const Scene& scene_;
+  Crossovers crossovers_;  // of this context's renderer
   RenderSettings settings_;
   Camera camera_;
   glm::vec2 depthRange_{0.0f};  // debug views: nearest and farthest view distance of the scene

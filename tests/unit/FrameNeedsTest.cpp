@@ -37,10 +37,25 @@ TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k - 1), Lighting::Volumes);
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k), Lighting::Tiled);
   EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
-  for (const Lighting requested : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled})
+  for (const Lighting requested :
+       {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered})
     for (const std::size_t lights : {std::size_t{0}, k - 1, k, 32 * k})
       EXPECT_EQ(Renderer::lightingFor(requested, lights), requested)
           << toString(requested) << " " << lights;
+}
+
+// The crossovers are the renderer's: llvmpipe's are measured, another's are llvmpipe's, said to be
+// unmeasured; where a renderer's clustered crossover is set, Auto picks it from there.
+TEST(FrameNeedsTest, AutoLightingFollowsTheRenderersCrossovers) {
+  const Crossovers llvmpipe = crossoversOn("llvmpipe (LLVM 15.0.6, 256 bits)");
+  EXPECT_TRUE(llvmpipe.measured);
+  const Crossovers gpu = crossoversOn("NVIDIA H100/PCIe/SSE2");
+  EXPECT_FALSE(gpu.measured);
+  EXPECT_EQ(gpu.tiledFrom, llvmpipe.tiledFrom);
+  const Crossovers clustered{16, 512, true};
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 15, clustered), Lighting::Volumes);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 16, clustered), Lighting::Tiled);
+  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 512, clustered), Lighting::Clustered);
 }
 
 // Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and
