@@ -45,26 +45,33 @@ vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
   return vec3(ndc * uTanHalfFov, -1.0);
 }
 
-struct Box {
+// A sub-tile's slice of the view frustum between its nearest and farthest surface, bounded twice:
+// by its box (tight in depth) and by its four side planes (tight across: the box of a slice deep in
+// view is as wide as its far end all along).
+struct Bounds {
   vec3 lo, hi;
+  vec3 planes[4];  // through the eye, normals pointing in
 };
 
-// The box around a sub-tile's slice of the view frustum between its nearest and farthest surface.
-Box subtileBox(uint subtile) {
+Bounds subtileBounds(uint subtile) {
   float near = uintBitsToFloat(sNear[subtile]), far = uintBitsToFloat(sFar[subtile]);
   vec2 lo = vec2(subtileOrigin(subtile)), hi = lo + vec2(SUBTILE);
-  Box box = Box(vec3(3.0e38), vec3(-3.0e38));
+  vec3 rays[4] = vec3[4](viewRay(lo), viewRay(vec2(hi.x, lo.y)), viewRay(hi), viewRay(vec2(lo.x, hi.y)));
+  Bounds b;
+  b.lo = vec3(3.0e38), b.hi = vec3(-3.0e38);
   for (int k = 0; k < 4; ++k) {
-    vec3 ray = viewRay(vec2(k % 2 == 0 ? lo.x : hi.x, k < 2 ? lo.y : hi.y));
-    box.lo = min(box.lo, min(ray * near, ray * far));
-    box.hi = max(box.hi, max(ray * near, ray * far));
+    b.lo = min(b.lo, min(rays[k] * near, rays[k] * far));
+    b.hi = max(b.hi, max(rays[k] * near, rays[k] * far));
+    b.planes[k] = normalize(cross(rays[(k + 1) % 4], rays[k]));
   }
-  return box;
+  return b;
 }
 
-bool touches(vec4 sphere, Box box) {
-  vec3 d = sphere.xyz - clamp(sphere.xyz, box.lo, box.hi);
-  return dot(d, d) <= sphere.w * sphere.w;
+bool touches(vec4 sphere, Bounds b) {
+  vec3 d = sphere.xyz - clamp(sphere.xyz, b.lo, b.hi);
+  bool inside = dot(d, d) <= sphere.w * sphere.w;
+  for (int k = 0; k < 4; ++k) inside = inside && dot(b.planes[k], sphere.xyz) >= -sphere.w;
+  return inside;
 }
 
 void main() {
@@ -88,8 +95,8 @@ void main() {
   }
   barrier();
 
-  Box boxes[4];
-  for (uint t = 0u; t < 4u; ++t) boxes[t] = subtileBox(t);
+  Bounds bounds[4];
+  for (uint t = 0u; t < 4u; ++t) bounds[t] = subtileBounds(t);
   // The candidates: the coarse bin's lights, or all of them where it is full.
   uint bin = binOffset(gl_WorkGroupID.xy * uint(TILE_SIZE) / uint(BIN_TILE), 0u);
   bool full = lightBins[bin] > uint(BIN_CAPACITY);
@@ -98,7 +105,7 @@ void main() {
     uint i = full ? uint(uDirectionalCount) + k : lightBins[bin + 1u + k];
     vec4 sphere = lights[i].positionRange;
     for (uint t = 0u; t < 4u; ++t) {
-      if (sFar[t] == 0u || !touches(sphere, boxes[t])) continue;
+      if (sFar[t] == 0u || !touches(sphere, bounds[t])) continue;
       // A full list keeps counting: its sub-tile then shades every light, slower, never wrong.
       uint slot = atomicAdd(sCount[t], 1u);
       if (slot < uint(MAX_SUBTILE_LIGHTS)) sLights[t][slot] = i;

@@ -81,8 +81,7 @@ std::size_t boundedLights(const Scene& scene) {
   return n;
 }
 
-Frame buildFrame(const Scene& scene, const RenderSettings& settings,
-                 const Crossovers& crossovers) {
+Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
   Frame f{needsOf(scene, settings),
           {},
           Renderer::lightingFor(settings.lighting, boundedLights(scene), crossovers),
