@@ -41,7 +41,7 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --ambient 1,2", "R,G,B"},
       {"render BOX -o x.png --context vulkan", "--context"},
       {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
-      {"render BOX -o x.png --lighting clustered",
+      {"render BOX -o x.png --lighting forward+",
        "--lighting must be auto|volumes|fullscreen|tiled|clustered"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
@@ -296,8 +296,9 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   r = illum("info " + quote(sample("many_lights.scene.json").string()) + " --json");
   const auto many = nlohmann::json::parse(r.output);
   EXPECT_EQ(many["lights"]["point"], 400);
-  EXPECT_EQ(many["frame"]["graph"]["passes"][1]["name"],
-            "TiledLightingPass");  // the default for hundreds of lights
+  // the default for hundreds of lights: tiles, from the coarse light bins
+  EXPECT_EQ(many["frame"]["graph"]["passes"][1]["name"], "LightBinPass");
+  EXPECT_EQ(many["frame"]["graph"]["passes"][2]["name"], "TiledLightingPass");
   EXPECT_EQ(j["frame"]["graph"]["passes"][1]["name"], "LightingPass");
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
