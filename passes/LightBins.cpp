@@ -9,7 +9,7 @@ namespace illum {
 
 std::size_t LightBins::bytes(int width, int height) const {
   return static_cast<std::size_t>(columns(width)) * static_cast<std::size_t>(rows(height)) *
-         static_cast<std::size_t>(slices) * static_cast<std::size_t>(capacity + 1) * sizeof(GLuint);
+         static_cast<std::size_t>(2 * slices + capacity) * sizeof(GLuint);
 }
 
 std::vector<std::string> LightBins::defines() const {

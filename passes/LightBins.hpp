@@ -8,8 +8,9 @@ namespace illum {
 
 // The shape of the light lists LightBinPass makes and a lighting pass reads: screen tiles of `tile`
 // pixels, each cut into `slices` view-depth slices (exponential between the near plane and the
-// scene's far side), each bin a count and up to `capacity` light indices. A bin whose count passes
-// its capacity is full: its readers shade every light there, slower, never wrong.
+// scene's far side). A tile's lists lie packed in its region, `capacity` light indices for all its
+// slices (shaders/common/light_bins.glsl); a tile whose lists would not fit is full: its readers
+// shade every light there, slower, never wrong.
 struct LightBins {
   int tile, slices, capacity;
 
@@ -25,6 +26,6 @@ struct LightBins {
 // deferred-tiled: coarse 2D lists (no slices) that each tile's compute group refines by its depth.
 inline constexpr LightBins kTileBins{64, 1, 1024};
 // deferred-clustered: 3D clusters read per pixel, no depth bounds needed.
-inline constexpr LightBins kClusterBins{32, 16, 256};
+inline constexpr LightBins kClusterBins{32, 16, 4096};
 
 }  // namespace illum

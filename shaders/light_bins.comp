@@ -1,8 +1,11 @@
 // LightBinPass: one compute group per BIN_TILE screen tile. Every point or spot light whose sphere
-// is on the inner side of the tile's four side planes joins the bins of the depth slices its
-// sphere spans.
+// is on the inner side of the tile's four side planes joins the bins of the depth slices its sphere
+// spans. Two steps, so the tile's lists lie packed in its region: the lights that join are counted
+// per slice, then written at each slice's offset.
 #include "common/frame.glsl"
 #include "common/light_bins.glsl"
+
+#define MAX_JOINING 4096
 
 layout(local_size_x = 256) in;
 
@@ -11,6 +14,10 @@ uniform int uLightCount;
 uniform vec2 uTanHalfFov;
 uniform vec2 uSize;
 
+shared uint sJoining[MAX_JOINING];  // light index | first slice << 16 | last slice << 24
+shared uint sJoined;
+shared uint sCount[BIN_SLICES], sOffset[BIN_SLICES], sCursor[BIN_SLICES];
+
 vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
   vec2 ndc = pixel / uSize * 2.0 - 1.0;
   return vec3(ndc * uTanHalfFov, -1.0);
@@ -18,14 +25,16 @@ vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
 
 void main() {
   uvec2 tile = gl_WorkGroupID.xy;
+  uint region = binRegion(tile);
+  if (gl_LocalInvocationIndex == 0u) sJoined = 0u;
   for (uint s = gl_LocalInvocationIndex; s < uint(BIN_SLICES); s += gl_WorkGroupSize.x)
-    lightBins[binOffset(tile, s)] = 0u;
-  memoryBarrierBuffer();
+    sCount[s] = 0u, sCursor[s] = 0u;
   barrier();
 
   // The side planes through the eye and two corner rays, normals pointing into the tile.
   vec2 lo = vec2(tile * uint(BIN_TILE)), hi = min(lo + vec2(BIN_TILE), uSize);
-  vec3 corners[4] = vec3[4](viewRay(lo), viewRay(vec2(hi.x, lo.y)), viewRay(hi), viewRay(vec2(lo.x, hi.y)));
+  vec3 corners[4] =
+      vec3[4](viewRay(lo), viewRay(vec2(hi.x, lo.y)), viewRay(hi), viewRay(vec2(lo.x, hi.y)));
   vec3 centre = viewRay((lo + hi) * 0.5);
   vec3 planes[4];
   for (int k = 0; k < 4; ++k) {
@@ -39,11 +48,29 @@ void main() {
     bool inside = -sphere.z + sphere.w > 0.0;  // not wholly behind the eye
     for (int k = 0; k < 4; ++k) inside = inside && dot(planes[k], sphere.xyz) >= -sphere.w;
     if (!inside) continue;
-    for (uint s = sliceOf(-sphere.z - sphere.w), last = sliceOf(-sphere.z + sphere.w); s <= last;
-         ++s) {
-      uint bin = binOffset(tile, s);
-      uint slot = atomicAdd(lightBins[bin], 1u);
-      if (slot < uint(BIN_CAPACITY)) lightBins[bin + 1u + slot] = i;
+    uint first = sliceOf(-sphere.z - sphere.w), last = sliceOf(-sphere.z + sphere.w);
+    uint slot = atomicAdd(sJoined, 1u);
+    if (slot < uint(MAX_JOINING)) sJoining[slot] = i | first << 16 | last << 24;
+    for (uint s = first; s <= last; ++s) atomicAdd(sCount[s], 1u);
+  }
+  barrier();
+
+  if (gl_LocalInvocationIndex == 0u) {
+    uint total = 0u;
+    for (uint s = 0u; s < uint(BIN_SLICES); ++s) sOffset[s] = total, total += sCount[s];
+    bool full = sJoined > uint(MAX_JOINING) || total > uint(BIN_CAPACITY);
+    for (uint s = 0u; s < uint(BIN_SLICES); ++s) {
+      lightBins[region + s] = full ? BIN_FULL : sCount[s];
+      lightBins[region + uint(BIN_SLICES) + s] = sOffset[s];
     }
+    if (full) sJoined = 0u;  // nothing to write
+  }
+  barrier();
+
+  uint indices = region + uint(2 * BIN_SLICES);
+  for (uint j = gl_LocalInvocationIndex; j < min(sJoined, uint(MAX_JOINING)); j += gl_WorkGroupSize.x) {
+    uint entry = sJoining[j], i = entry & 0xffffu;
+    for (uint s = (entry >> 16) & 0xffu; s <= entry >> 24; ++s)
+      lightBins[indices + sOffset[s] + atomicAdd(sCursor[s], 1u)] = i;
   }
 }

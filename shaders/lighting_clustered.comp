@@ -16,6 +16,17 @@ uniform int uLightCount;
 uniform vec2 uSize;
 uniform vec3 uBackground;  // where no geometry is
 
+uint clusterOf(ivec2 texel, float distance) {
+  uvec2 tile = uvec2(texel) / uint(BIN_TILE);
+  return (tile.y * uint(uBinColumns) + tile.x) * uint(BIN_SLICES) + sliceOf(distance);
+}
+
+BinList clusterList(uint cluster) {
+  uint tile = cluster / uint(BIN_SLICES);
+  return binList(uvec2(tile % uint(uBinColumns), tile / uint(uBinColumns)),
+                 cluster % uint(BIN_SLICES), uDirectionalCount, uLightCount);
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   // Every invocation runs to the end, those outside the image or the geometry too: the subgroup
@@ -24,7 +35,7 @@ void main() {
   ivec2 texel = min(pixel, ivec2(uSize) - 1);
   bool geometry = inside && hasGeometry(texel);
   Surface s = readGBuffer(texel);
-  uint cluster = binOffset(uvec2(texel) / uint(BIN_TILE), sliceOf(-s.p.z));
+  uint cluster = clusterOf(texel, -s.p.z);
 
   vec3 radiance = unlistedRadiance(s, uDirectionalCount);
   float lit = 0.0, listed = 0.0;
@@ -32,16 +43,15 @@ void main() {
   for (uint64_t waiting = ballotARB(!done); waiting != 0ul; waiting = ballotARB(!done)) {
     // The cluster of the first invocation still waiting, walked by all; it counts where it is theirs.
     uvec2 bits = unpackUint2x32(waiting);
-    uint bin = readInvocationARB(cluster, uint(bits.x != 0u ? findLSB(bits.x) : 32 + findLSB(bits.y)));
-    bool mine = cluster == bin;
-    bool full = lightBins[bin] > uint(BIN_CAPACITY);
-    uint count = full ? uint(uLightCount - uDirectionalCount) : lightBins[bin];
-    for (uint first = 0u; first < count; first += gl_SubGroupSizeARB) {
-      uint index = min(first + gl_SubGroupInvocationARB, count - 1u);
-      GpuLight light = lights[full ? uint(uDirectionalCount) + index : lightBins[bin + 1u + index]];
-      shadeBatch(s, light, min(gl_SubGroupSizeARB, count - first), mine, radiance, lit);
+    uint walked = readInvocationARB(cluster, uint(bits.x != 0u ? findLSB(bits.x) : 32 + findLSB(bits.y)));
+    bool mine = cluster == walked;
+    BinList list = clusterList(walked);
+    for (uint first = 0u; first < list.count; first += gl_SubGroupSizeARB) {
+      uint index = min(first + gl_SubGroupInvocationARB, list.count - 1u);
+      GpuLight light = lights[binLight(list, index, uDirectionalCount)];
+      shadeBatch(s, light, min(gl_SubGroupSizeARB, list.count - first), mine, radiance, lit);
     }
-    if (mine) listed = float(count);
+    if (mine) listed = float(list.count);
     done = done || mine;
   }
 #ifdef LIGHT_COUNT

@@ -98,11 +98,10 @@ void main() {
   Bounds bounds[4];
   for (uint t = 0u; t < 4u; ++t) bounds[t] = subtileBounds(t);
   // The candidates: the coarse bin's lights, or all of them where it is full.
-  uint bin = binOffset(gl_WorkGroupID.xy * uint(TILE_SIZE) / uint(BIN_TILE), 0u);
-  bool full = lightBins[bin] > uint(BIN_CAPACITY);
-  uint candidates = full ? uint(uLightCount - uDirectionalCount) : lightBins[bin];
-  for (uint k = invocation; k < candidates; k += uint(TILE_SIZE * TILE_SIZE)) {
-    uint i = full ? uint(uDirectionalCount) + k : lightBins[bin + 1u + k];
+  BinList candidates = binList(gl_WorkGroupID.xy * uint(TILE_SIZE) / uint(BIN_TILE), 0u,
+                               uDirectionalCount, uLightCount);
+  for (uint k = invocation; k < candidates.count; k += uint(TILE_SIZE * TILE_SIZE)) {
+    uint i = binLight(candidates, k, uDirectionalCount);
     vec4 sphere = lights[i].positionRange;
     for (uint t = 0u; t < 4u; ++t) {
       if (sFar[t] == 0u || !touches(sphere, bounds[t])) continue;

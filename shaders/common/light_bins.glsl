@@ -1,16 +1,38 @@
-// The light bins of passes/LightBins.hpp: bin (column, row, slice) holds a count, then up to
-// BIN_CAPACITY light indices. LightBinPass writes them, the tiled and clustered lighting read them.
+// The light bins of passes/LightBins.hpp. Each screen tile owns a region: BIN_SLICES counts, then
+// BIN_SLICES offsets, then its slices' light indices one after the other, BIN_CAPACITY in all.
+// LightBinPass writes them, the tiled and clustered lighting read them. A tile whose lists would
+// overflow its region is marked full: its readers shade every light there, slower, never wrong.
 layout(std430, binding = BINDING_LIGHT_BINS) buffer LightBinData { uint lightBins[]; };
 
 uniform vec2 uBinDepth;  // the view distances the slices cut exponentially: near, far
 uniform int uBinColumns;
 
-uint binOffset(uvec2 tile, uint slice) {
-  return ((tile.y * uint(uBinColumns) + tile.x) * uint(BIN_SLICES) + slice) * uint(BIN_CAPACITY + 1);
+#define BIN_FULL 0xffffffffu  // a count: the tile's lists did not fit
+
+uint binRegion(uvec2 tile) {
+  return (tile.y * uint(uBinColumns) + tile.x) * uint(2 * BIN_SLICES + BIN_CAPACITY);
 }
 
 // The slice of a view distance; distances outside the range fall into the end slices.
 uint sliceOf(float distance) {
   float t = log(max(distance, uBinDepth.x) / uBinDepth.x) / log(uBinDepth.y / uBinDepth.x);
   return uint(clamp(t * float(BIN_SLICES), 0.0, float(BIN_SLICES - 1)));
+}
+
+// One bin's list as a reader walks it: lights[index(k)] for k < count.
+struct BinList {
+  uint first;  // where its indices start in lightBins; unused when full
+  uint count;
+  bool full;
+};
+
+BinList binList(uvec2 tile, uint slice, int directionalCount, int lightCount) {
+  uint region = binRegion(tile), count = lightBins[region + slice];
+  if (count == BIN_FULL) return BinList(0u, uint(lightCount - directionalCount), true);
+  return BinList(region + uint(2 * BIN_SLICES) + lightBins[region + uint(BIN_SLICES) + slice], count,
+                 false);
+}
+
+uint binLight(BinList list, uint k, int directionalCount) {
+  return list.full ? uint(directionalCount) + k : lightBins[list.first + k];
 }

@@ -11,6 +11,7 @@
 #include "support/Scenes.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace illum::test {
 namespace {
@@ -84,6 +85,27 @@ TEST_F(LightingTechniquesCullingGLTest, DepthDiscontinuitiesDropNoLight) {
     EXPECT_EQ(short_, 0);
     EXPECT_GT(lit, 0.0);
     EXPECT_LT(listed, full / 2);  // and culls: a list of every light would pass the rest
+  }
+}
+
+// More lights over one screen tile than its bins hold (1100 long-range lights over a 32 x 24 image,
+// past the tiles' 1024 and, at 16 slices each, the clusters' 4096): the full tile shades every
+// light, and the image is still the fullscreen loop's.
+TEST_F(LightingTechniquesCullingGLTest, FullBinsShadeEveryLight) {
+  Scene scene = facingPlane(shinyMaterial(), kPlaneDistance);
+  for (int i = 0; i < 1100; ++i) {
+    const float t = static_cast<float>(i);
+    scene.lights.push_back(
+        {"point", pointLight({std::sin(t), std::cos(t * 1.3f), -0.5f - 0.002f * t}, 1e-3f, 50.0f)});
+  }
+  RenderSettings settings = exactSettings(32, 24);
+  settings.lighting = Lighting::Fullscreen;
+  const HdrImage fullscreen = renderHdr(scene, settings);
+  for (const Lighting technique : {Lighting::Tiled, Lighting::Clustered}) {
+    settings.lighting = technique;
+    const RelativeError e = relativeError(renderHdr(scene, settings), fullscreen, 1e-3);
+    EXPECT_LE(e.worst, 1e-5) << toString(technique) << " at " << e.x << "," << e.y << ": " << e.gl
+                             << " vs " << e.ref;
   }
 }
 
