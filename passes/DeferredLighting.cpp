@@ -23,8 +23,7 @@ gl::RenderState beginDeferredLighting(const FrameContext& frame) {
 }
 
 void dispatchComputeLighting(const FrameContext& frame, const std::string& shader,
-                             const LightBins& bins,
-                             const std::function<void(const gl::Program&)>& setUniforms) {
+                             const LightBins& bins) {
   frame.bindGBuffer();
   frame.bindLights();
   std::vector<std::string> defines = frame.viewDefines();
@@ -33,11 +32,9 @@ void dispatchComputeLighting(const FrameContext& frame, const std::string& shade
   const auto& program = frame.shaders.compute(shader, defines);
   program.use();
   bins.bind(frame, program);
-  program.set("uSize", glm::vec2(frame.width(), frame.height()));
   program.set("uBackground", glm::vec3(frame.background));
   program.set("uDirectionalCount", frame.lights().directional.count);
   program.set("uLightCount", frame.lights().size());
-  if (setUniforms) setUniforms(program);
   frame.bindImage(IMAGE_HDR, resource::kHdr, GL_WRITE_ONLY);
   const auto tiles = [](int pixels) {
     return static_cast<GLuint>((pixels + TILE_SIZE - 1) / TILE_SIZE);

@@ -2,8 +2,6 @@
 #include "frame/FrameContext.hpp"
 #include "passes/LightBins.hpp"
 
-#include <functional>
-
 namespace illum {
 
 // What every deferred lighting pass shares. Reads the G-buffer (every channel of the layout and the
@@ -16,10 +14,8 @@ void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io);
 // the volume's depth span; without it the shaders skip the background themselves.
 gl::RenderState beginDeferredLighting(const FrameContext& frame);
 // Runs a compute lighting shader that reads light bins of the shape `bins` (TiledLightingPass,
-// ClusteredLightingPass): one work group per TILE_SIZE tile, writing the HDR target as an image;
-// `setUniforms` sets what that shader alone needs.
+// ClusteredLightingPass): one work group per TILE_SIZE tile, writing the HDR target as an image.
 void dispatchComputeLighting(const FrameContext& frame, const std::string& shader,
-                             const LightBins& bins,
-                             const std::function<void(const gl::Program&)>& setUniforms = {});
+                             const LightBins& bins);
 
 }  // namespace illum

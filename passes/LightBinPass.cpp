@@ -14,9 +14,6 @@ void LightBinPass::execute(const FrameContext& frame) {
   const auto& program = frame.shaders.compute("light_bins.comp", bins_.defines());
   program.use();
   bins_.bind(frame, program);
-  program.set("uTanHalfFov",
-              glm::vec2(1.0f / frame.projection[0][0], 1.0f / frame.projection[1][1]));
-  program.set("uSize", glm::vec2(frame.width(), frame.height()));
   program.set("uDirectionalCount", frame.lights().directional.count);
   program.set("uLightCount", frame.lights().size());
   glDispatchCompute(static_cast<GLuint>(bins_.columns(frame.width())),

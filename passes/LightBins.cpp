@@ -23,7 +23,10 @@ void LightBins::bind(const FrameContext& frame, const gl::Program& program) cons
   // scene's far side: depths beyond either end fall into the end slices on both sides.
   const float near = frame.projection[3][2] / (frame.projection[2][2] - 1.0f);
   program.set("uBinDepth", glm::vec2(near, std::max(frame.depthRange.y, near * 2.0f)));
-  program.set("uBinColumns", columns(frame.width()));
+  program.set("uSize", glm::vec2(frame.width(), frame.height()));
+  // The projection's diagonal gives the half-angle tangents of a symmetric frustum.
+  program.set("uTanHalfFov",
+              glm::vec2(1.0f / frame.projection[0][0], 1.0f / frame.projection[1][1]));
 }
 
 }  // namespace illum

@@ -19,7 +19,8 @@ struct LightBins {
   std::size_t bytes(int width, int height) const;
   std::vector<std::string> defines() const;  // BIN_TILE, BIN_SLICES, BIN_CAPACITY
   // Binds the bins at BINDING_LIGHT_BINS and sets what both sides must agree on: the slicing depth
-  // range (uBinDepth) and the bin grid's width (uBinColumns).
+  // range (uBinDepth) and the screen's tiles (uSize, uTanHalfFov:
+  // shaders/common/screen_tiles.glsl).
   void bind(const FrameContext& frame, const class gl::Program& program) const;
 };
 

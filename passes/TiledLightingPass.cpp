@@ -14,10 +14,7 @@ void TiledLightingPass::declare(const FrameSetup& setup, PassBuilder& io) const 
 }
 
 void TiledLightingPass::execute(const FrameContext& frame) {
-  dispatchComputeLighting(frame, "lighting_tiled.comp", kTileBins, [&](const gl::Program& p) {
-    // The projection's diagonal gives the half-angle tangents of a symmetric frustum.
-    p.set("uTanHalfFov", glm::vec2(1.0f / frame.projection[0][0], 1.0f / frame.projection[1][1]));
-  });
+  dispatchComputeLighting(frame, "lighting_tiled.comp", kTileBins);
 }
 
 }  // namespace illum

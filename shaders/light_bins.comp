@@ -11,17 +11,10 @@ layout(local_size_x = 256) in;
 
 uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional: no bin holds them
 uniform int uLightCount;
-uniform vec2 uTanHalfFov;
-uniform vec2 uSize;
 
 shared uint sJoining[MAX_JOINING];  // light index | first slice << 16 | last slice << 24
 shared uint sJoined;
 shared uint sCount[BIN_SLICES], sOffset[BIN_SLICES], sCursor[BIN_SLICES];
-
-vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
-  vec2 ndc = pixel / uSize * 2.0 - 1.0;
-  return vec3(ndc * uTanHalfFov, -1.0);
-}
 
 void main() {
   uvec2 tile = gl_WorkGroupID.xy;
@@ -31,23 +24,16 @@ void main() {
     sCount[s] = 0u, sCursor[s] = 0u;
   barrier();
 
-  // The side planes through the eye and two corner rays, normals pointing into the tile.
-  vec2 lo = vec2(tile * uint(BIN_TILE)), hi = min(lo + vec2(BIN_TILE), uSize);
-  vec3 corners[4] =
-      vec3[4](viewRay(lo), viewRay(vec2(hi.x, lo.y)), viewRay(hi), viewRay(vec2(lo.x, hi.y)));
-  vec3 centre = viewRay((lo + hi) * 0.5);
-  vec3 planes[4];
-  for (int k = 0; k < 4; ++k) {
-    vec3 n = normalize(cross(corners[k], corners[(k + 1) % 4]));
-    planes[k] = dot(n, centre) < 0.0 ? -n : n;
-  }
+  vec2 lo = vec2(tile * uint(BIN_TILE));
+  vec3 rays[4], planes[4];
+  cornerRays(lo, min(lo + vec2(BIN_TILE), uSize), rays);
+  sidePlanes(rays, planes);
 
   for (uint i = uint(uDirectionalCount) + gl_LocalInvocationIndex; i < uint(uLightCount);
        i += gl_WorkGroupSize.x) {
     vec4 sphere = lights[i].positionRange;
-    bool inside = -sphere.z + sphere.w > 0.0;  // not wholly behind the eye
-    for (int k = 0; k < 4; ++k) inside = inside && dot(planes[k], sphere.xyz) >= -sphere.w;
-    if (!inside) continue;
+    // Not wholly behind the eye, and inside the tile's planes.
+    if (-sphere.z + sphere.w <= 0.0 || !withinPlanes(sphere, planes)) continue;
     uint first = sliceOf(-sphere.z - sphere.w), last = sliceOf(-sphere.z + sphere.w);
     uint slot = atomicAdd(sJoined, 1u);
     if (slot < uint(MAX_JOINING)) sJoining[slot] = i | first << 16 | last << 24;

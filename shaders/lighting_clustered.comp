@@ -13,17 +13,16 @@ layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
 uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional
 uniform int uLightCount;
-uniform vec2 uSize;
 uniform vec3 uBackground;  // where no geometry is
 
 uint clusterOf(ivec2 texel, float distance) {
   uvec2 tile = uvec2(texel) / uint(BIN_TILE);
-  return (tile.y * uint(uBinColumns) + tile.x) * uint(BIN_SLICES) + sliceOf(distance);
+  return (tile.y * binColumns() + tile.x) * uint(BIN_SLICES) + sliceOf(distance);
 }
 
 BinList clusterList(uint cluster) {
   uint tile = cluster / uint(BIN_SLICES);
-  return binList(uvec2(tile % uint(uBinColumns), tile / uint(uBinColumns)),
+  return binList(uvec2(tile % binColumns(), tile / binColumns()),
                  cluster % uint(BIN_SLICES), uDirectionalCount, uLightCount);
 }
 

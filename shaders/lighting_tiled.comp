@@ -18,8 +18,6 @@ layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
 uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional
 uniform int uLightCount;
-uniform vec2 uTanHalfFov;  // tan(fov / 2) horizontally and vertically: view rays from pixel positions
-uniform vec2 uSize;
 uniform vec3 uBackground;  // where no geometry is
 
 // Per sub-tile: the nearest and farthest view distance (float bits: ordered for >= 0), the list.
@@ -40,11 +38,6 @@ ivec2 pixelOf(uint invocation) {
   return subtileOrigin(subtileOf(invocation)) + ivec2(i % uint(SUBTILE), i / uint(SUBTILE));
 }
 
-vec3 viewRay(vec2 pixel) {  // through a pixel corner, to depth 1 along -z
-  vec2 ndc = pixel / uSize * 2.0 - 1.0;
-  return vec3(ndc * uTanHalfFov, -1.0);
-}
-
 // A sub-tile's slice of the view frustum between its nearest and farthest surface, bounded twice:
 // by its box (tight in depth) and by its four side planes (tight across: the box of a slice deep in
 // view is as wide as its far end all along).
@@ -56,22 +49,21 @@ struct Bounds {
 Bounds subtileBounds(uint subtile) {
   float near = uintBitsToFloat(sNear[subtile]), far = uintBitsToFloat(sFar[subtile]);
   vec2 lo = vec2(subtileOrigin(subtile)), hi = lo + vec2(SUBTILE);
-  vec3 rays[4] = vec3[4](viewRay(lo), viewRay(vec2(hi.x, lo.y)), viewRay(hi), viewRay(vec2(lo.x, hi.y)));
+  vec3 rays[4];
+  cornerRays(lo, hi, rays);
   Bounds b;
+  sidePlanes(rays, b.planes);
   b.lo = vec3(3.0e38), b.hi = vec3(-3.0e38);
   for (int k = 0; k < 4; ++k) {
     b.lo = min(b.lo, min(rays[k] * near, rays[k] * far));
     b.hi = max(b.hi, max(rays[k] * near, rays[k] * far));
-    b.planes[k] = normalize(cross(rays[(k + 1) % 4], rays[k]));
   }
   return b;
 }
 
 bool touches(vec4 sphere, Bounds b) {
   vec3 d = sphere.xyz - clamp(sphere.xyz, b.lo, b.hi);
-  bool inside = dot(d, d) <= sphere.w * sphere.w;
-  for (int k = 0; k < 4; ++k) inside = inside && dot(b.planes[k], sphere.xyz) >= -sphere.w;
-  return inside;
+  return dot(d, d) <= sphere.w * sphere.w && withinPlanes(sphere, b.planes);
 }
 
 void main() {

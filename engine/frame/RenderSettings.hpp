@@ -25,7 +25,7 @@ enum class View {
 enum class ToneMap { Clamp, Reinhard, Aces };
 // How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
 // tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few
-// lights and tiles for many (Renderer::lightingFor).
+// lights and tiles for many (lightingFor, render/FramePaths.hpp).
 enum class Lighting { Auto, Volumes, Fullscreen, Tiled, Clustered };
 
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.

@@ -121,7 +121,9 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
 void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue,
                     bool modelViewNormals) const {
   program.use();
-  int current = -1;
+  // Transforms and materials are set where they change from the draw before.
+  int current = -1, material = -1;
+  bool texcoords = false;
   for (const Draw& d : queues_[static_cast<int>(queue)]) {
     const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
     if (d.instance != current) {
@@ -134,13 +136,15 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
     }
     const GpuPrimitive& primitive =
         meshes_[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
-    // Single-sided back faces are culled (glTF); a mirroring transform reverses which winding is
-    // front.
+    // Single-sided back faces are culled (glTF; the pass's state leaves the cull face at the back);
+    // a mirroring transform reverses which winding is front.
     glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
     scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE)
                                                     : glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    setMaterial(program, primitive);
+    if (primitive.material != material || primitive.hasTexcoords != texcoords) {
+      material = primitive.material, texcoords = primitive.hasTexcoords;
+      setMaterial(program, primitive);
+    }
     glBindVertexArray(primitive.vao.id());
     glDrawElements(GL_TRIANGLES, primitive.indexCount, GL_UNSIGNED_INT, nullptr);
   }

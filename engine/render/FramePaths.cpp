@@ -11,7 +11,6 @@
 #include "passes/LightingPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
-#include "render/Renderer.hpp"
 
 namespace illum {
 
@@ -75,6 +74,13 @@ Crossovers crossoversOn(std::string_view renderer) {
   return c;
 }
 
+// Volumes win with a few lights, tiles once their fixed cost (depth bounds, culling) is repaid.
+Lighting lightingFor(Lighting requested, std::size_t boundedLights, const Crossovers& at) {
+  if (requested != Lighting::Auto) return requested;
+  if (boundedLights >= at.clusteredFrom) return Lighting::Clustered;
+  return boundedLights >= at.tiledFrom ? Lighting::Tiled : Lighting::Volumes;
+}
+
 std::size_t boundedLights(const Scene& scene) {
   std::size_t n = 0;
   for (const auto& l : scene.lights) n += LightList::volumeOf(l) != LightList::Volume::Fullscreen;
@@ -84,7 +90,7 @@ std::size_t boundedLights(const Scene& scene) {
 Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
   Frame f{needsOf(scene, settings),
           {},
-          Renderer::lightingFor(settings.lighting, boundedLights(scene), crossovers),
+          lightingFor(settings.lighting, boundedLights(scene), crossovers),
           {},
           {}};
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);

@@ -29,6 +29,9 @@ struct Crossovers {
 inline constexpr Crossovers kLlvmpipeCrossovers{128, std::numeric_limits<std::size_t>::max(), true};
 // Any renderer but llvmpipe gets llvmpipe's numbers, marked unmeasured: a GPU's are not known yet.
 Crossovers crossoversOn(std::string_view renderer);
+// The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
+Lighting lightingFor(Lighting requested, std::size_t boundedLights,
+                     const Crossovers& at = kLlvmpipeCrossovers);
 
 // Auto picks by `crossovers` (the context's renderer's; llvmpipe's where there is no context, as
 // for `illum info`).

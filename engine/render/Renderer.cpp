@@ -41,14 +41,6 @@ RenderSettings checked(const RenderSettings& settings) {
 
 }  // namespace
 
-// Volumes win with a few lights, tiles once their fixed cost (depth bounds, culling) is repaid.
-Lighting Renderer::lightingFor(Lighting requested, std::size_t boundedLights,
-                               const Crossovers& at) {
-  if (requested != Lighting::Auto) return requested;
-  if (boundedLights >= at.clusteredFrom) return Lighting::Clustered;
-  return boundedLights >= at.tiledFrom ? Lighting::Tiled : Lighting::Volumes;
-}
-
 Lighting Renderer::lighting() const { return frame_.lighting; }
 
 const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t boundedLights) {

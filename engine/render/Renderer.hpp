@@ -46,12 +46,6 @@ public:
   glm::vec3 ambient() const;  // La as docs/lighting.md resolves it
 
   static void validate(const RenderSettings& settings, int maxTextureSize);  // throws UsageError
-  // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
-  static Lighting lightingFor(Lighting requested, std::size_t boundedLights,
-                              const Crossovers& at = kLlvmpipeCrossovers);
-  // Where Auto changes technique on llvmpipe (measured by `illum bench --lights`,
-  // docs/benchmarks.md).
-  static constexpr std::size_t kTiledFromLights = kLlvmpipeCrossovers.tiledFrom;
   Lighting lighting() const;  // the deferred technique of the last frame, Auto resolved
   // Why these settings may give a visibly wrong image with this many point and spot lights, or
   // null: light volumes blending many lights into a half-float target (partial sums round to 11

@@ -2,15 +2,18 @@
 // BIN_SLICES offsets, then its slices' light indices one after the other, BIN_CAPACITY in all.
 // LightBinPass writes them, the tiled and clustered lighting read them. A tile whose lists would
 // overflow its region is marked full: its readers shade every light there, slower, never wrong.
+#include "common/screen_tiles.glsl"
+
 layout(std430, binding = BINDING_LIGHT_BINS) buffer LightBinData { uint lightBins[]; };
 
 uniform vec2 uBinDepth;  // the view distances the slices cut exponentially: near, far
-uniform int uBinColumns;
+
+uint binColumns() { return (uint(uSize.x) + uint(BIN_TILE) - 1u) / uint(BIN_TILE); }
 
 #define BIN_FULL 0xffffffffu  // a count: the tile's lists did not fit
 
 uint binRegion(uvec2 tile) {
-  return (tile.y * uint(uBinColumns) + tile.x) * uint(2 * BIN_SLICES + BIN_CAPACITY);
+  return (tile.y * binColumns() + tile.x) * uint(2 * BIN_SLICES + BIN_CAPACITY);
 }
 
 // The slice of a view distance; distances outside the range fall into the end slices.

@@ -2,7 +2,7 @@
 // differ only in which lights each pixel sums and in what order, so their HDR images agree to float
 // rounding. The forward path is the reference they all answer to: it sums every light per fragment,
 // from fp32 inputs instead of the G-buffer's. Auto is none of them: it picks one
-// (Renderer::lightingFor).
+// (lightingFor).
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "support/Analytic.hpp"
@@ -122,7 +122,7 @@ class LightingTechniquesAutoGLTest : public GLTest {};
 // A frame with Auto runs the pass of the technique it picked, counting point and spot lights only
 // (a directional light has no volume to bound it).
 TEST_F(LightingTechniquesAutoGLTest, AFrameRunsThePickedTechnique) {
-  constexpr std::size_t k = Renderer::kTiledFromLights;
+  constexpr std::size_t k = kLlvmpipeCrossovers.tiledFrom;
   struct Case {
     std::size_t points, spots, directionals;
     Lighting picked;

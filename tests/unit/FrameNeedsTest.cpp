@@ -32,16 +32,15 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
 // The default technique follows the light count: volumes for a few lights, tiles for many; a
 // technique asked for by name is kept.
 TEST(FrameNeedsTest, AutoLightingPicksTilesForManyLights) {
-  constexpr std::size_t k = Renderer::kTiledFromLights;
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 0), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k - 1), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, k), Lighting::Tiled);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
+  constexpr std::size_t k = kLlvmpipeCrossovers.tiledFrom;
+  EXPECT_EQ(lightingFor(Lighting::Auto, 0), Lighting::Volumes);
+  EXPECT_EQ(lightingFor(Lighting::Auto, k - 1), Lighting::Volumes);
+  EXPECT_EQ(lightingFor(Lighting::Auto, k), Lighting::Tiled);
+  EXPECT_EQ(lightingFor(Lighting::Auto, 32 * k), Lighting::Tiled);
   for (const Lighting requested :
        {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered})
     for (const std::size_t lights : {std::size_t{0}, k - 1, k, 32 * k})
-      EXPECT_EQ(Renderer::lightingFor(requested, lights), requested)
-          << toString(requested) << " " << lights;
+      EXPECT_EQ(lightingFor(requested, lights), requested) << toString(requested) << " " << lights;
 }
 
 // The crossovers are the renderer's: llvmpipe's are measured, another's are llvmpipe's, said to be
@@ -53,9 +52,9 @@ TEST(FrameNeedsTest, AutoLightingFollowsTheRenderersCrossovers) {
   EXPECT_FALSE(gpu.measured);
   EXPECT_EQ(gpu.tiledFrom, llvmpipe.tiledFrom);
   const Crossovers clustered{16, 512, true};
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 15, clustered), Lighting::Volumes);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 16, clustered), Lighting::Tiled);
-  EXPECT_EQ(Renderer::lightingFor(Lighting::Auto, 512, clustered), Lighting::Clustered);
+  EXPECT_EQ(lightingFor(Lighting::Auto, 15, clustered), Lighting::Volumes);
+  EXPECT_EQ(lightingFor(Lighting::Auto, 16, clustered), Lighting::Tiled);
+  EXPECT_EQ(lightingFor(Lighting::Auto, 512, clustered), Lighting::Clustered);
 }
 
 // Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and
