@@ -1,10 +1,8 @@
 // Per-pixel forward shading, all lights in one loop: the reference path for the deferred image.
 #include "common/frame.glsl"
 #include "common/material.glsl"
+#include "common/mesh_fragment.glsl"
 
-in vec3 vPosition;
-in vec3 vNormal;
-in vec2 vTexcoord;
 
 uniform int uLightCount;
 
@@ -12,7 +10,7 @@ layout(location = 0) out vec4 outRadiance;
 
 void main() {
   Surface s;
-  if (!materialSurface(vPosition, vNormal, vTexcoord, s)) discard;
+  if (!materialSurface(meshFragment(), s)) discard;
   vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
   for (int i = 0; i < uLightCount; ++i) {
     Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);

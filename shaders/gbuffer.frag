@@ -1,10 +1,8 @@
 #include "common/frame.glsl"
 #include "common/gbuffer_encoding.glsl"
 #include "common/material.glsl"
+#include "common/mesh_fragment.glsl"
 
-in vec3 vPosition;
-in vec3 vNormal;
-in vec2 vTexcoord;
 
 // Only the channels the layout holds are written (engine/frame/GBufferLayout.cpp).
 layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
@@ -24,7 +22,7 @@ layout(location = GBUFFER_POSITION) out vec4 outPosition;
 
 void main() {
   Surface s;
-  if (!materialSurface(vPosition, vNormal, vTexcoord, s)) discard;
+  if (!materialSurface(meshFragment(), s)) discard;
   outAlbedo = vec4(s.kd, encodeModel(s.model, s.toonBands));
   outNormal = encodeNormal(s.n);
 #ifdef GBUFFER_SPECULAR

@@ -11,13 +11,30 @@
 INTERPOLATION in vec3 vDiffuse[2];
 INTERPOLATION in vec3 vSpecular[2];
 in vec2 vTexcoord;
+#ifdef HAS_VERTEX_COLORS
+in vec4 vColor;
+#endif
 
 layout(location = 0) out vec4 outRadiance;
 
 void main() {
+  // Only the material's colours are used: the position and normal did their work per vertex (so
+  // a normal map, which has no texel per vertex, does nothing here).
+  MeshFragment f;
+  f.p = vec3(0.0);
+  f.normal = vec3(0.0, 0.0, 1.0);
+  f.uv = vTexcoord;
+#ifdef HAS_VERTEX_COLORS
+  f.color = uVertexColors != 0 ? vColor : vec4(1.0);
+#else
+  f.color = vec4(1.0);
+#endif
+#ifdef HAS_NORMAL_MAPS
+  f.localNormal = vec3(0.0, 0.0, 1.0);
+  f.localTangent = vec4(1.0, 0.0, 0.0, 1.0);
+#endif
   Surface s;
-  // Only the material's colours are used: the position and normal did their work per vertex.
-  if (!materialSurface(vec3(0.0), vec3(0.0, 0.0, 1.0), vTexcoord, s)) discard;
+  if (!materialSurface(f, s)) discard;
   int side = (uDoubleSided != 0 && !gl_FrontFacing) ? 1 : 0;
   vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb +
                   frame.terms.z * s.kd * vDiffuse[side] + frame.terms.w * s.ks * vSpecular[side];

@@ -11,9 +11,13 @@
 #define INTERPOLATION smooth
 #endif
 
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec2 aTexcoord;
+layout(location = ATTRIB_POSITION) in vec3 aPosition;
+layout(location = ATTRIB_NORMAL) in vec3 aNormal;
+layout(location = ATTRIB_TEXCOORD) in vec2 aTexcoord;
+#ifdef HAS_VERTEX_COLORS
+layout(location = ATTRIB_COLOR) in vec4 aColor;
+out vec4 vColor;
+#endif
 
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;
@@ -53,5 +57,8 @@ void main() {
     sumLights(s, vDiffuse[1], vSpecular[1]);
   }
   vTexcoord = aTexcoord;
+#ifdef HAS_VERTEX_COLORS
+  vColor = aColor;
+#endif
   gl_Position = frame.projection * p;
 }

@@ -1,9 +1,18 @@
 // Shared by every pass that draws the scene's meshes, so they all rasterise the same pixels.
 #include "common/frame.glsl"
 
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec2 aTexcoord;
+layout(location = ATTRIB_POSITION) in vec3 aPosition;
+layout(location = ATTRIB_NORMAL) in vec3 aNormal;
+layout(location = ATTRIB_TEXCOORD) in vec2 aTexcoord;
+#ifdef HAS_VERTEX_COLORS
+layout(location = ATTRIB_COLOR) in vec4 aColor;
+out vec4 vColor;
+#endif
+#ifdef HAS_NORMAL_MAPS
+layout(location = ATTRIB_TANGENT) in vec4 aTangent;
+out vec3 vLocalNormal;  // the tangent frame is built per fragment, in the node's space
+out vec4 vLocalTangent;
+#endif
 
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;  // transpose(inverse(mat3(modelView)))
@@ -18,5 +27,12 @@ void main() {
   vPosition = p.xyz;
   vNormal = uNormalMatrix * aNormal;
   vTexcoord = aTexcoord;
+#ifdef HAS_VERTEX_COLORS
+  vColor = aColor;
+#endif
+#ifdef HAS_NORMAL_MAPS
+  vLocalNormal = aNormal;
+  vLocalTangent = aTangent;
+#endif
   gl_Position = frame.projection * p;
 }

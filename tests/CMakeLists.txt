@@ -31,7 +31,7 @@ target_compile_definitions(illum_test_support PUBLIC
 # *Test: no GL context. *GLTest: an OSMesa context per process (GL errors fail the test).
 add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
-  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp
+  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp unit/DefaultLightTest.cpp
   unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/FramePlanTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp unit/OutputFilesTest.cpp
   ${CMAKE_SOURCE_DIR}/tools/illum/Arguments.cpp ${CMAKE_SOURCE_DIR}/tools/viewer/Controls.cpp
   ${CMAKE_SOURCE_DIR}/tools/viewer/OrbitCamera.cpp)

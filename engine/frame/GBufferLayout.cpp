@@ -35,19 +35,26 @@ const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
 const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
 
 FrameNeeds FrameNeeds::all() {
-  return {true, true, true, 7, 7, {"full layout: every channel and shader variant"}};
+  return {true, true, true, 7, 7, true, true, {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, {}};
+  FrameNeeds n{false, false, false, 0, 0, false, false, {}};
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
+  bool occlusion = false;
   for (const auto& mesh : scene.meshes)
-    for (const auto& p : mesh.primitives) used.insert(p.material);
+    for (const auto& p : mesh.primitives) {
+      used.insert(p.material);
+      const Material& m = scene.material(p.material);
+      n.normalMaps = n.normalMaps || (m.normalTexture >= 0 && !p.tangents.empty());
+      n.vertexColors = n.vertexColors || !p.colors.empty();
+      occlusion = occlusion || (m.occlusionTexture >= 0 && p.hasTexcoords);
+    }
   for (const int index : used) {
     const Material& m = scene.material(index);
     n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
-    n.ambient = n.ambient || m.ka.has_value();
+    n.ambient = n.ambient || m.ka.has_value() || occlusion;
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
     n.models |= 1u << (modelOverride ? *modelOverride : static_cast<int>(m.shadingModel()));
   }
@@ -63,8 +70,14 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
                       (lights.empty() ? "(none)" : lights));
   n.reasons.push_back(n.specular ? "specular: some material has a specular colour"
                                  : "no specular channel: every ks is 0");
-  n.reasons.push_back(n.ambient ? "ambient: some material sets ka"
+  n.reasons.push_back(n.ambient ? (occlusion ? "ambient: some material has an occlusion texture"
+                                             : "ambient: some material sets ka")
                                 : "no ambient channel: rho_a = rho_d everywhere");
+  n.reasons.push_back(n.normalMaps
+                          ? "normal maps: some primitive has one, with tangents"
+                          : "no normal maps: no material has one (on a primitive with UVs)");
+  n.reasons.push_back(n.vertexColors ? "vertex colours: some primitive has COLOR_0"
+                                     : "no vertex colours: no primitive has COLOR_0");
   n.reasons.push_back(n.emissive ? "emissive: some material emits"
                                  : "no emissive channel: nothing emits");
   return n;
@@ -75,6 +88,8 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
   GBufferLayout l;
   l.models = needs.models;
   l.lightTypes = needs.lightTypes;
+  l.normalMaps = needs.normalMaps;
+  l.vertexColors = needs.vertexColors;
   l.normal = normal;
   l.position = position;
   l.channels.push_back(
@@ -123,6 +138,8 @@ std::string GBufferLayout::defines() const {
     if (this->models & (1u << i)) out += std::string("#define ") + models[i] + "\n";
     if (lightTypes & (1u << i)) out += std::string("#define ") + lights[i] + "\n";
   }
+  if (normalMaps) out += "#define HAS_NORMAL_MAPS\n";
+  if (vertexColors) out += "#define HAS_VERTEX_COLORS\n";
   return out;
 }
 

@@ -22,11 +22,13 @@ enum class PositionEncoding {
 // What the scene uses: a G-buffer channel nothing reads is left out, and the shaders are compiled
 // only for the shading models and light types present (the reasons go to `illum info`).
 struct FrameNeeds {
-  bool specular = true;     // some material has a non-zero specular colour
-  bool ambient = true;      // some material's rho_a differs from rho_d (extras.illum.ka)
-  bool emissive = true;     // some material emits
-  unsigned models = 7;      // bit MODEL_*: the shading models in use
-  unsigned lightTypes = 7;  // bit LIGHT_*: the light types in the scene
+  bool specular = true;      // some material has a non-zero specular colour
+  bool ambient = true;       // some material's rho_a differs from rho_d (extras.illum.ka)
+  bool emissive = true;      // some material emits
+  unsigned models = 7;       // bit MODEL_*: the shading models in use
+  unsigned lightTypes = 7;   // bit LIGHT_*: the light types in the scene
+  bool normalMaps = true;    // some primitive has a normal map and the tangents to orient it
+  bool vertexColors = true;  // some primitive has COLOR_0
   std::vector<std::string> reasons;
   // `modelOverride`: --model, which replaces every material's model.
   static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);
@@ -50,6 +52,7 @@ struct GBufferLayout {
   PositionEncoding position = PositionEncoding::Rgba32f;
 
   unsigned models = 7, lightTypes = 7;  // the shader variants (FrameNeeds)
+  bool normalMaps = true, vertexColors = true;
 
   static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
                             const FrameNeeds& needs);

@@ -19,19 +19,28 @@ GLenum orDefault(int value, GLenum fallback) {
 GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
-  for (const auto& t : scene.textures) {
+  std::vector<bool> asColor(scene.textures.size()), asData(scene.textures.size());
+  for (const Material& m : scene.materials) {
+    for (const int t : {m.baseColorTexture, m.emissiveTexture})
+      if (t >= 0) asColor[static_cast<std::size_t>(t)] = true;
+    for (const int t : {m.normalTexture, m.occlusionTexture})
+      if (t >= 0) asData[static_cast<std::size_t>(t)] = true;
+  }
+  for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+    const TextureImage& t = scene.textures[i];
+    srgb_.emplace_back();
+    linear_.emplace_back();
     if (t.width > maxSize || t.height > maxSize)
       log::warn("{}: texture '{}' is {}x{}, over this context's {}; it is ignored", scene.source,
                 t.name, t.width, t.height, maxSize);
-    if (t.rgba.empty() || t.width > maxSize || t.height > maxSize) {
-      textures_.emplace_back();
-      continue;
-    }
+    if (t.rgba.empty() || t.width > maxSize || t.height > maxSize) continue;
     const gl::SamplerDesc sampler{orDefault(t.minFilter, GL_LINEAR_MIPMAP_LINEAR),
                                   orDefault(t.magFilter, GL_LINEAR), orDefault(t.wrapS, GL_REPEAT),
                                   orDefault(t.wrapT, GL_REPEAT)};
-    // Base colour and emissive are the only textures read, and both are sRGB.
-    textures_.push_back(gl::Texture2D::image(t.rgba.data(), t.width, t.height, true, sampler));
+    if (asColor[i])
+      srgb_.back() = gl::Texture2D::image(t.rgba.data(), t.width, t.height, true, sampler);
+    if (asData[i])
+      linear_.back() = gl::Texture2D::image(t.rgba.data(), t.width, t.height, false, sampler);
   }
   for (const auto& mesh : scene.meshes) {
     auto& out = meshes_.emplace_back();
@@ -42,6 +51,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       g.indexCount = static_cast<GLsizei>(p.indices.size());
       g.material = p.material;
       g.hasTexcoords = p.hasTexcoords;
+      g.hasTangents = !p.tangents.empty();
+      g.hasColors = !p.colors.empty();
       GLuint vao = 0;
       glCreateVertexArrays(1, &vao);
       g.vao = gl::VertexArrayHandle(vao);
@@ -55,6 +66,18 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
         glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
         glVertexArrayAttribBinding(vao, a, 0);
       }
+      // The streams only some primitives have, each in a buffer and binding of its own; where
+      // one is missing its attribute is off and unread (uVertexColors, TEXTURE_NORMAL).
+      auto stream = [&](gl::Buffer& buffer, const std::vector<glm::vec4>& values, GLuint a) {
+        if (values.empty()) return;
+        buffer.upload(std::span<const glm::vec4>(values));
+        glVertexArrayVertexBuffer(vao, a, buffer.id(), 0, sizeof(glm::vec4));
+        glEnableVertexArrayAttrib(vao, a);
+        glVertexArrayAttribFormat(vao, a, 4, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(vao, a, a);
+      };
+      stream(g.tangents, p.tangents, ATTRIB_TANGENT);
+      stream(g.colors, p.colors, ATTRIB_COLOR);
       out.push_back(std::move(g));
     }
   }
@@ -99,11 +122,22 @@ void GpuScene::sort(const glm::dmat4& view) {
 
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
-  auto usable = [&](int t) { return primitive.hasTexcoords && t >= 0 && textures_[t].id() != 0; };
   int textures = 0;
-  if (usable(m.baseColorTexture))
-    textures |= 1, textures_[m.baseColorTexture].bind(UNIT_BASE_COLOR);
-  if (usable(m.emissiveTexture)) textures |= 2, textures_[m.emissiveTexture].bind(UNIT_EMISSIVE);
+  // Binds texture `t` of `set` to `unit` and sets `bit` where the primitive can sample it.
+  auto use = [&](int t, const std::vector<gl::Texture2D>& set, int unit, int bit) {
+    if (!primitive.hasTexcoords || t < 0 || set[static_cast<std::size_t>(t)].id() == 0) return;
+    set[static_cast<std::size_t>(t)].bind(unit);
+    textures |= bit;
+  };
+  use(m.baseColorTexture, srgb_, UNIT_BASE_COLOR, TEXTURE_BASE_COLOR);
+  use(m.emissiveTexture, srgb_, UNIT_EMISSIVE, TEXTURE_EMISSIVE);
+  if (primitive.hasTangents) use(m.normalTexture, linear_, UNIT_NORMAL_MAP, TEXTURE_NORMAL);
+  use(m.occlusionTexture, linear_, UNIT_OCCLUSION, TEXTURE_OCCLUSION);
+  // Not a constant 1 interpolated where it has none: perspective-correct interpolation of a
+  // constant is not exact.
+  program.set("uVertexColors", primitive.hasColors ? 1 : 0);
+  program.set("uNormalScale", m.normalScale);
+  program.set("uOcclusionStrength", m.occlusionStrength);
   program.set("uBaseColor", glm::vec4(m.diffuseFactor(), m.baseColor.a));
   program.set("uEmissive", m.emissive);
   program.set("uMetallic", m.metallic);
@@ -122,8 +156,8 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
                     bool modelViewNormals) const {
   program.use();
   // Transforms and materials are set where they change from the draw before.
-  int current = -1, material = -1;
-  bool texcoords = false;
+  int current = -1;
+  const GpuPrimitive* last = nullptr;  // the one whose material is set
   for (const Draw& d : queues_[static_cast<int>(queue)]) {
     const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
     if (d.instance != current) {
@@ -141,8 +175,8 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
     glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
     scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE)
                                                     : glEnable(GL_CULL_FACE);
-    if (primitive.material != material || primitive.hasTexcoords != texcoords) {
-      material = primitive.material, texcoords = primitive.hasTexcoords;
+    if (!last || primitive.materialKey() != last->materialKey()) {
+      last = &primitive;
       setMaterial(program, primitive);
     }
     glBindVertexArray(primitive.vao.id());

@@ -6,6 +6,7 @@
 #include "scene/Scene.hpp"
 
 #include <glm/vec3.hpp>
+#include <tuple>
 #include <vector>
 
 namespace illum {
@@ -46,17 +47,21 @@ public:
 private:
   struct GpuPrimitive {
     gl::VertexArrayHandle vao;
-    gl::Buffer vertices, indices;
+    gl::Buffer vertices, indices, colors, tangents;  // colors, tangents: where it has them
     GLsizei indexCount = 0;
     int material = -1;
-    bool hasTexcoords = false;
+    bool hasTexcoords = false, hasTangents = false, hasColors = false;
+    // What setMaterial reads: a draw with the same needs no new material uniforms.
+    auto materialKey() const { return std::tuple(material, hasTexcoords, hasTangents, hasColors); }
   };
   void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
 
   const Scene& scene_;
   std::vector<Draw> queues_[3];                    // by DrawQueue
   std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
-  std::vector<gl::Texture2D> textures_;            // per Scene::textures; id 0: no usable image
+  // Per Scene::textures, decoded as colour (sRGB: base colour, emissive) and as data (linear:
+  // normal, occlusion), each only where a material reads it so; id 0: none, or no usable image.
+  std::vector<gl::Texture2D> srgb_, linear_;
 };
 
 }  // namespace illum

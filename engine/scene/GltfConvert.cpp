@@ -69,15 +69,30 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
                   m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
     if (!finiteNonNegative(v))
       throw Error(where + ": colour and factor values must be finite and >= 0");
-  for (const int unused :
-       {src.normalTexture.index, src.occlusionTexture.index, pbr.metallicRoughnessTexture.index})
-    if (unused >= static_cast<int>(model.textures.size()))
-      throw Error(where + ": texture " + std::to_string(unused) +
-                  " does not exist");  // not drawn yet, but a broken file
+  if (pbr.metallicRoughnessTexture.index >= static_cast<int>(model.textures.size()))
+    throw Error(where + ": texture " + std::to_string(pbr.metallicRoughnessTexture.index) +
+                " does not exist");  // not drawn, but a broken file
   m.baseColorTexture =
       textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
   m.emissiveTexture =
       textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
+  m.normalTexture = textureIndex(model, src.normalTexture.index, src.normalTexture.texCoord, where);
+  m.occlusionTexture =
+      textureIndex(model, src.occlusionTexture.index, src.occlusionTexture.texCoord, where);
+  m.normalScale = static_cast<float>(src.normalTexture.scale);
+  m.occlusionStrength = static_cast<float>(src.occlusionTexture.strength);
+  if (!std::isfinite(m.normalScale) || std::abs(m.normalScale) > 1e3f)
+    throw Error(where + ": normalTexture.scale must be finite, in [-1000, 1000]");
+  if (!(m.occlusionStrength >= 0.0f && m.occlusionStrength <= 1.0f))
+    throw Error(where + ": occlusionTexture.strength must be in [0, 1]");
+  if (const auto ext = src.extensions.find("KHR_materials_emissive_strength");
+      ext != src.extensions.end() && ext->second.Has("emissiveStrength")) {
+    const auto& v = ext->second.Get("emissiveStrength");
+    const double strength = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+    if (!(strength >= 0.0 && strength <= 1e6))
+      throw Error(where + ": KHR_materials_emissive_strength.emissiveStrength must be in [0, 1e6]");
+    m.emissive *= static_cast<float>(strength);
+  }
   m.alphaMode = src.alphaMode == "MASK"    ? AlphaMode::Mask
                 : src.alphaMode == "BLEND" ? AlphaMode::Blend
                                            : AlphaMode::Opaque;

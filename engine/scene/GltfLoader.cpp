@@ -7,6 +7,7 @@
 #include "scene/InputFile.hpp"
 #include "scene/PrimitiveBuilder.hpp"
 #include "scene/StrictJson.hpp"
+#include "scene/Tangents.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/Paths.hpp"
@@ -110,7 +111,21 @@ void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int p
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
 }
 
-Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
+// COLOR_0 as RGBA: a VEC3 colour is opaque.
+std::vector<float> readColors(const tinygltf::Model& model, int accessor) {
+  if (accessor >= static_cast<int>(model.accessors.size()) ||
+      model.accessors[accessor].type != TINYGLTF_TYPE_VEC3)
+    return readFloats(model, accessor, 4);
+  const std::vector<float> rgb = readFloats(model, accessor, 3);
+  std::vector<float> rgba;
+  rgba.reserve(rgb.size() / 3 * 4);
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+    rgba.insert(rgba.end(), {rgb[i], rgb[i + 1], rgb[i + 2], 1.0f});
+  return rgba;
+}
+
+Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Material>& materials,
+                 SceneBudget& budget) {
   const auto& src = model.meshes[index];
   Mesh mesh{src.name.empty() ? "mesh " + std::to_string(index) : src.name, {}};
   for (std::size_t p = 0; p < src.primitives.size(); ++p) {
@@ -136,18 +151,30 @@ Mesh convertMesh(const tinygltf::Model& model, int index, SceneBudget& budget) {
       in.mode = prim.mode;
       in.positions = readFloats(model, attribute("POSITION"), 3);
       // Other attributes have POSITION's count (glTF 3.7.2.1), compared before they are read.
-      auto sized = [&](const char* name, int components) {
+      auto sameCount = [&](const char* name) {
         if (countOf(model, attribute(name)) != countOf(model, attribute("POSITION")))
           throw Error(std::string(name) + " has a different count than POSITION");
-        return readFloats(model, attribute(name), components);
+        return attribute(name);
+      };
+      auto sized = [&](const char* name, int components) {
+        return readFloats(model, sameCount(name), components);
       };
       if (attribute("NORMAL") >= 0) in.normals = sized("NORMAL", 3);
       if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized("TEXCOORD_0", 2);
+      if (attribute("COLOR_0") >= 0) in.colors = readColors(model, sameCount("COLOR_0"));
+      // Tangents only serve a normal map, and only with the UVs that orient it.
+      const Material& material = prim.material >= 0 ? materials[prim.material] : Material{};
+      const bool normalMapped = material.normalTexture >= 0 && !in.texcoords.empty();
+      if (material.normalTexture >= 0 && in.texcoords.empty())
+        log::warn("{}: no TEXCOORD_0 to orient its material's normal map; the map is ignored",
+                  where);
+      if (normalMapped && attribute("TANGENT") >= 0) in.tangents = sized("TANGENT", 4);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);
       Primitive out;
       out.material = prim.material;
       BuildReport report;
       buildPrimitive(in, out, report);
+      if (normalMapped && out.tangents.empty()) generateTangents(out);
       if (report.droppedTriangles > 0)
         log::warn("{}: dropped {} triangles with out-of-range indices or non-finite positions",
                   where, report.droppedTriangles);
@@ -201,7 +228,7 @@ struct Traversal {
     } else if (node.mesh >= 0) {
       if (meshSlot[node.mesh] < 0) {
         meshSlot[node.mesh] = static_cast<int>(scene.meshes.size());
-        scene.meshes.push_back(convertMesh(model, node.mesh, budget));
+        scene.meshes.push_back(convertMesh(model, node.mesh, scene.materials, budget));
       }
       scene.instances.push_back({meshSlot[node.mesh], world});
     }

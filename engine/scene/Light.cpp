@@ -43,8 +43,9 @@ gpu::GpuLight SpotLight::pack(const glm::dmat4& view, float cutoff) const {
 }
 
 gpu::GpuLight DirectionalLight::pack(const glm::dmat4& view, float) const {
-  return {glm::vec4(0.0f), glm::vec4(directionToView(view, direction), LIGHT_DIRECTIONAL),
-          glm::vec4(color * intensity, 0.0f), glm::vec4(0.0f)};
+  const glm::vec3 d = fixedToCamera ? direction : directionToView(view, direction);
+  return {glm::vec4(0.0f), glm::vec4(d, LIGHT_DIRECTIONAL), glm::vec4(color * intensity, 0.0f),
+          glm::vec4(0.0f)};
 }
 
 int Light::type() const {

@@ -44,6 +44,7 @@ public:
 class DirectionalLight : public LightColor {
 public:
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world space, unit: the direction it shines along
+  bool fixedToCamera = false;  // direction in view space: it turns with the camera (default light)
   gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const;
 };
 

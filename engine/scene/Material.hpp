@@ -22,8 +22,12 @@ struct Material {
   std::string name;
   glm::vec4 baseColor{1.0f};
   int baseColorTexture = -1;  // index into Scene::textures, sRGB
-  glm::vec3 emissive{0.0f};
-  int emissiveTexture = -1;  // sRGB
+  glm::vec3 emissive{0.0f};   // emissiveFactor x KHR_materials_emissive_strength
+  int emissiveTexture = -1;   // sRGB
+  int normalTexture = -1;     // linear, tangent space
+  float normalScale = 1.0f;
+  int occlusionTexture = -1;  // linear, red channel
+  float occlusionStrength = 1.0f;
   float metallic = 1.0f;
   float roughness = 1.0f;
   AlphaMode alphaMode = AlphaMode::Opaque;

@@ -1,5 +1,6 @@
 #include "scene/PrimitiveBuilder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numeric>
@@ -16,6 +17,19 @@ bool finite(const glm::vec3& v) {
 
 glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   return glm::cross(b - a, c - a);  // counter-clockwise front side, length = twice the area
+}
+
+// Four components per vertex of `values` (empty: none), in the output's vertex order.
+template <typename Repair>
+std::vector<glm::vec4> gather(const std::vector<float>& values,
+                              const std::vector<std::uint32_t>& source, Repair repair) {
+  std::vector<glm::vec4> out;
+  if (values.empty()) return out;
+  out.reserve(source.size());
+  for (const std::uint32_t i : source)
+    out.emplace_back(repair(values[4 * i]), repair(values[4 * i + 1]), repair(values[4 * i + 2]),
+                     repair(values[4 * i + 3]));
+  return out;
 }
 
 }  // namespace
@@ -73,6 +87,7 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
 
   out.vertices.clear();
   out.indices.clear();
+  std::vector<std::uint32_t> source;  // the input vertex of each output vertex
   out.hasTexcoords = !in.texcoords.empty();
   const bool flat = in.normals.empty();
   if (flat) {
@@ -85,6 +100,7 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
       for (int k = 0; k < 3; ++k) {
         out.indices.push_back(static_cast<std::uint32_t>(out.vertices.size()));
         out.vertices.push_back({position(kept[t + k]), unit, texcoord(kept[t + k])});
+        source.push_back(kept[t + k]);
       }
     }
   } else {
@@ -112,7 +128,12 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
                          texcoord(static_cast<std::uint32_t>(i))};
     }
     out.indices = std::move(kept);
+    source.resize(vertexCount);
+    std::iota(source.begin(), source.end(), 0u);
   }
+  out.colors = gather(in.colors, source,
+                      [](float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f; });
+  out.tangents = gather(in.tangents, source, [](float v) { return std::isfinite(v) ? v : 0.0f; });
   out.bounds = Bounds{};
   for (const std::uint32_t i : out.indices) out.bounds.add(out.vertices[i].position);
   return true;

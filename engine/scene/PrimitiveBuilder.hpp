@@ -12,6 +12,8 @@ struct PrimitiveInput {
   std::vector<float> positions;        // xyz per vertex
   std::vector<float> normals;          // xyz per vertex, or empty
   std::vector<float> texcoords;        // uv per vertex, or empty
+  std::vector<float> colors;           // rgba per vertex, or empty
+  std::vector<float> tangents;         // xyzw per vertex, or empty
   std::vector<std::uint32_t> indices;  // empty: non-indexed
   int mode = 4;                        // glTF primitive mode
 };
@@ -23,7 +25,8 @@ struct BuildReport {
 
 // Turns triangles, strips and fans into an indexed triangle list; generates flat normals when the
 // input has none (glTF rule), normalises given normals, repairs unusable ones, drops broken
-// triangles. Returns false (with nothing built) for point and line modes, which the engine does not
+// triangles; colours are clamped to [0, 1] and a non-finite colour or tangent component becomes 1
+// and 0. Returns false (with nothing built) for point and line modes, which the engine does not
 // draw.
 bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& report);
 

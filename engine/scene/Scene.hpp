@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +24,12 @@ struct Vertex {
 };
 
 // Indexed triangles with one material; flat-normal primitives are stored unindexed-by-corner.
+// The attributes only some primitives have are separate streams, per vertex or empty.
 struct Primitive {
   std::vector<Vertex> vertices;
+  std::vector<glm::vec4> colors;    // COLOR_0, linear RGBA in [0, 1]
+  std::vector<glm::vec4> tangents;  // TANGENT (local xyz, w the bitangent sign), given or
+                                    // generated; only where the material has a normal map
   std::vector<std::uint32_t> indices;
   int material = -1;  // -1: the glTF default material
   bool hasTexcoords = false;
@@ -66,6 +71,7 @@ struct Scene {
   Animation animation;
   std::vector<LightGenerator> generators;  // a scene file's; their lights follow the fixed ones
   std::size_t fixedLights = 0;             // lights before the generated ones
+  bool defaultLight = true;  // lit by the default light if it has none (scene file "defaultLight")
   std::optional<std::string> defaultPath,
       defaultModel;  // a scene file's preferred --path and --model
 

@@ -303,6 +303,7 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   scene.fixedLights = scene.lights.size();
   regenerateLights(scene, 1.0f);
   scene.ambient = root.vec3("ambient", 0.0f, 1e3f);
+  scene.defaultLight = root.boolean("defaultLight").value_or(true);
   scene.background = root.vec3("background", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
   scene.defaultModel = root.string("model", {"phong", "blinn-phong", "toon"});

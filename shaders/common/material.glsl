@@ -3,20 +3,58 @@
 
 #include "common/material_params.glsl"
 
+// What a fragment of a mesh brings to its material, interpolated.
+struct MeshFragment {
+  vec3 p;        // view space
+  vec3 normal;   // view space, not normalised
+  vec2 uv;
+  vec4 color;    // COLOR_0, 1 where the primitive has none
+#ifdef HAS_NORMAL_MAPS
+  vec3 localNormal;   // the node's local space, where the tangent frame is built
+  vec4 localTangent;  // xyz, w the bitangent sign
+#endif
+};
+
+bool sampled(int texture) { return (uTextures & texture) != 0; }
+
+#ifdef HAS_NORMAL_MAPS
+uniform mat4 uModelView;
+uniform mat3 uNormalMatrix;
+
+// docs/lighting.md, "Normal maps": the texel's tangent-space normal in the frame of the local
+// normal and tangent, the tangent made orthogonal to the normal before both go to view space.
+vec3 mappedNormal(MeshFragment f) {
+  vec3 c = texture(uNormalTexture, f.uv).rgb;
+  vec3 m = safeNormalize(vec3((2.0 * c.xy - 1.0) * uNormalScale, 2.0 * c.z - 1.0));
+  vec3 n0 = safeNormalize(f.localNormal);
+  vec3 t = safeNormalize(f.localTangent.xyz - dot(n0, f.localTangent.xyz) * n0);
+  vec3 b = cross(n0, t) * (f.localTangent.w < 0.0 ? -1.0 : 1.0);
+  mat3 toView = mat3(uModelView);
+  return safeNormalize(m.x * safeNormalize(toView * t) + m.y * safeNormalize(toView * b) +
+                       m.z * safeNormalize(uNormalMatrix * n0));
+}
+#endif
+
 // Returns false where MASK alpha discards the fragment.
-bool materialSurface(vec3 p, vec3 normal, vec2 uv, out Surface s) {
-  vec4 base = uBaseColor;
-  if ((uTextures & 1) != 0) base *= texture(uBaseColorTexture, uv);
+bool materialSurface(MeshFragment f, out Surface s) {
+  vec4 base = uBaseColor * f.color;
+  if (sampled(TEXTURE_BASE_COLOR)) base *= texture(uBaseColorTexture, f.uv);
   if (uAlphaCutoff >= 0.0 && base.a < uAlphaCutoff) return false;
-  s.p = p;
-  s.n = safeNormalize(normal);
+  s.p = f.p;
+  s.n = safeNormalize(f.normal);
+#ifdef HAS_NORMAL_MAPS
+  if (sampled(TEXTURE_NORMAL)) s.n = mappedNormal(f);
+#endif
   if (uDoubleSided != 0 && !gl_FrontFacing) s.n = -s.n;
   s.kd = base.rgb;
   // Defaults are derived from the final rho_d, after texturing (docs/lighting.md).
   s.ka = (uGiven & 1) != 0 ? uKa : s.kd;
+  // Occlusion darkens the ambient term only.
+  if (sampled(TEXTURE_OCCLUSION))
+    s.ka *= 1.0 + uOcclusionStrength * (texture(uOcclusionTexture, f.uv).r - 1.0);
   s.ks = (uGiven & 2) != 0 ? uKs : mix(vec3(0.04), s.kd, uMetallic);
   s.emissive = uEmissive;
-  if ((uTextures & 2) != 0) s.emissive *= texture(uEmissiveTexture, uv).rgb;
+  if (sampled(TEXTURE_EMISSIVE)) s.emissive *= texture(uEmissiveTexture, f.uv).rgb;
   s.shininess = uShininess;
   s.model = shadingModel();
   s.toonBands = uToonBands;

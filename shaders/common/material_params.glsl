@@ -10,12 +10,17 @@ uniform int uGiven;            // bit 0: ka given, bit 1: ks given
 uniform float uShininess;      // clamped to [1, 10000]
 uniform int uModel;
 uniform float uToonBands;
-uniform int uTextures;         // bit 0: base colour, bit 1: emissive (only with texcoords)
+uniform int uTextures;         // TEXTURE_* bits: what the draw samples (only with texcoords)
+uniform int uVertexColors;     // the primitive has COLOR_0
+uniform float uNormalScale;    // normalTexture.scale
+uniform float uOcclusionStrength;
 uniform float uAlphaCutoff;    // < 0: no alpha test
 uniform int uDoubleSided;
 
 layout(binding = UNIT_BASE_COLOR) uniform sampler2D uBaseColorTexture;
 layout(binding = UNIT_EMISSIVE) uniform sampler2D uEmissiveTexture;
+layout(binding = UNIT_NORMAL_MAP) uniform sampler2D uNormalTexture;
+layout(binding = UNIT_OCCLUSION) uniform sampler2D uOcclusionTexture;
 
 // The material's shading model, unless the command line overrides it for the whole scene.
 int shadingModel() { return frame.options.x >= 0 ? frame.options.x : uModel; }

@@ -18,6 +18,22 @@
 #define UNIT_HDR 8          // the HDR target, sampled (the light-count view)
 #define UNIT_BASE_COLOR 9   // material textures, drawn by GpuScene
 #define UNIT_EMISSIVE 10
+#define UNIT_NORMAL_MAP 11
+#define UNIT_OCCLUSION 12
+
+// The material textures a draw samples (uTextures, GpuScene::setMaterial), a bit each.
+#define TEXTURE_BASE_COLOR 1
+#define TEXTURE_EMISSIVE 2
+#define TEXTURE_NORMAL 4
+#define TEXTURE_OCCLUSION 8
+
+// Vertex attribute locations (GpuScene, mesh.vert, gouraud.vert); tangents and colours are
+// separate streams, declared only where the scene has them (HAS_NORMAL_MAPS, HAS_VERTEX_COLORS).
+#define ATTRIB_POSITION 0
+#define ATTRIB_NORMAL 1
+#define ATTRIB_TEXCOORD 2
+#define ATTRIB_TANGENT 3
+#define ATTRIB_COLOR 4
 
 // Image units: the HDR target, loaded and stored (tiled lighting writes it, the tone map saturates
 // it).

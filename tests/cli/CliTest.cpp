@@ -305,6 +305,31 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
 }
 
+// A glTF file without lights (most of them) is lit by the default light, named in the log and in
+// info; --no-default-light leaves it to its ambient term.
+TEST(CliTest, AFileWithoutLightsGetsTheDefaultLightUnlessTurnedOff) {
+  Outcome r = illum("info " + kBox + " --json 2>/dev/null");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["lights"]["directional"], 1);
+  EXPECT_EQ(j["lights"]["default"], true);
+  r = illum("info " + kBox + " --json --no-default-light 2>/dev/null");
+  j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["lights"]["directional"], 0);
+  EXPECT_EQ(j["lights"]["default"], false);
+  const auto lit = out("default_light.png"), unlit = out("no_default_light.png");
+  r = illum("render " + kBox + " -o " + lit.string() + " --size 64x48");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("default light"), std::string::npos) << r.output;
+  r = illum("render " + kBox + " -o " + unlit.string() + " --size 64x48 --no-default-light");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("no lights"), std::string::npos) << r.output;
+  const LdrImage a = readPng(lit), b = readPng(unlit);
+  long sumLit = 0, sumUnlit = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) sumLit += a.rgb[i], sumUnlit += b.rgb[i];
+  EXPECT_GT(sumLit, 4 * sumUnlit) << "the default light must light the box";
+}
+
 // The frame graph at the output size: every resource's bytes, who makes and reads it, and what is
 // not run.
 TEST(CliTest, InfoPrintsTheFrameGraphWithItsBytes) {

@@ -62,7 +62,7 @@ int benchCommand(const std::vector<std::string>& args) {
       args,
       {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs",
        "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"},
-      {"--unconfined"});
+      {"--unconfined", "--no-default-light"});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");

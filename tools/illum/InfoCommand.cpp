@@ -23,9 +23,13 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
     ++types[l.type()];
     ++volumes[static_cast<int>(LightList::volumeOf(l))];
   }
+  bool defaultLight = false;  // only the default light is fixed to the camera
+  for (const auto& l : scene.lights)
+    if (const auto* d = std::get_if<DirectionalLight>(&l.kind)) defaultLight |= d->fixedToCamera;
   const json lights = {{"point", types[LIGHT_POINT]},
                        {"spot", types[LIGHT_SPOT]},
-                       {"directional", types[LIGHT_DIRECTIONAL]}};
+                       {"directional", types[LIGHT_DIRECTIONAL]},
+                       {"default", defaultLight}};
   json materials = json::array();
   std::set<std::string> models;
   for (const auto& m : scene.materials) {
@@ -133,8 +137,9 @@ void printText(const nlohmann::json& j) {
                 m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
                 m["alphaMode"].get<std::string>().c_str(),
                 m["doubleSided"].get<bool>() ? ", double-sided" : "");
-  std::printf("  lights: %d point, %d spot, %d directional\n", j["lights"]["point"].get<int>(),
-              j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>());
+  std::printf("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
+              j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
+              j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
   std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
   const auto& f = j["frame"];
   printGraph(f);

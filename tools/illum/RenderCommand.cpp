@@ -51,7 +51,9 @@ int renderCommand(const std::vector<std::string>& args) {
   Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
   if (scene.lights.empty())
-    log::warn("{}: the scene has no lights; only emissive and ambient light it", scene.source);
+    log::warn(
+        "{}: the scene has no lights (--no-default-light); only emissive and ambient light it",
+        scene.source);
   outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   Renderer renderer(scene, settings);

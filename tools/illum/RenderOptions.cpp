@@ -1,7 +1,9 @@
 #include "RenderOptions.hpp"
 
 #include "render/Renderer.hpp"
+#include "scene/DefaultLight.hpp"
 #include "util/Errors.hpp"
+#include "util/Log.hpp"
 
 namespace illum::cli {
 
@@ -9,10 +11,18 @@ const std::vector<std::string> kFrameOptions = {
     "--size",    "--path",   "--lighting", "--model",   "--view",      "--exposure", "--tonemap",
     "--ambient", "--cutoff", "--hdr",      "--normals", "--positions", "--context",  "--time"};
 const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose",
-                                              "--unconfined"};
+                                              "--unconfined", "--no-default-light"};
 
 Scene loadScene(const Arguments& a) {
-  return illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")});
+  Scene scene = illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")});
+  if (a.flag("--no-default-light")) scene.defaultLight = false;
+  // info --json reports it in its JSON, the one thing it prints
+  if (addDefaultLight(scene) && !a.flag("--json"))
+    log::info(
+        "{}: no lights; lit by the default light (directional, fixed to the camera; "
+        "--no-default-light turns it off)",
+        scene.source);
+  return scene;
 }
 
 RenderSettings frameSettings(const Arguments& a) {

@@ -20,12 +20,13 @@ constexpr const char* kUsage = R"(usage:
                [--lighting auto|volumes|fullscreen|tiled|clustered] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
-               [--unconfined]
+               [--unconfined] [--no-default-light]
   illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot OUT.png|OUT.exr]
   illum info SCENE [the frame options of render] [--json]: the scene, and the frame graph with its bytes
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
               [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N] [--unconfined]
+              [--no-default-light]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); it reads files only from its own folder
 unless --unconfined. Exit status: 0 success, 1 error, 2 usage error.
