@@ -31,7 +31,7 @@ target_compile_definitions(illum_test_support PUBLIC
 # *Test: no GL context. *GLTest: an OSMesa context per process (GL errors fail the test).
 add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
-  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp unit/DefaultLightTest.cpp
+  unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp unit/DefaultLightTest.cpp unit/TangentsTest.cpp
   unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/FramePlanTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp unit/OutputFilesTest.cpp
   ${CMAKE_SOURCE_DIR}/tools/illum/Arguments.cpp ${CMAKE_SOURCE_DIR}/tools/viewer/Controls.cpp
   ${CMAKE_SOURCE_DIR}/tools/viewer/OrbitCamera.cpp)
@@ -42,7 +42,7 @@ gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(illum_gl_tests
   gl/AnalyticGLTest.cpp gl/LightVolumeGLTest.cpp gl/DeferredForwardGLTest.cpp gl/ModelsGLTest.cpp
   gl/GoldenGLTest.cpp gl/DebugViewGLTest.cpp gl/GouraudGLTest.cpp gl/LightingTechniquesGLTest.cpp gl/GBufferLayoutGLTest.cpp gl/ContextGLTest.cpp
-  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/FrameGLTest.cpp gl/GlMain.cpp)
+  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/MaterialFeaturesGLTest.cpp gl/FrameGLTest.cpp gl/GlMain.cpp)
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -61,7 +61,9 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
       if (!(along > 0.0)) continue;
       const dvec3 p = ray * along;
       // the side facing the eye
-      const dvec3 n = glm::dot(plane.normal, p) < 0.0 ? plane.normal : -plane.normal;
+      const dvec3 n = plane.shading ? *plane.shading
+                      : glm::dot(plane.normal, p) < 0.0 ? plane.normal
+                                                        : -plane.normal;
       const dvec3 L = referenceRadiance(scene, settings, p, n);
       for (int c = 0; c < 3; ++c) image.at(x, y)[c] = static_cast<float>(L[c]);
     }

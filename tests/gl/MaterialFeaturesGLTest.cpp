@@ -1,0 +1,114 @@
+// The glTF material features beyond colour factors (normal maps, vertex colours, occlusion), each
+// against the double-precision reference of docs/lighting.md on a plane facing the camera.
+#include "support/Analytic.hpp"
+#include "support/GlEnvironment.hpp"
+#include "support/ImageCompare.hpp"
+#include "support/Scenes.hpp"
+
+#include <glm/geometric.hpp>
+
+namespace illum::test {
+namespace {
+
+const PlaneGeometry kFacing{glm::dvec3(0, 0, -kPlaneDistance), glm::dvec3(0, 0, 1)};
+
+// A 4x4 texture of one texel value.
+TextureImage constantTexture(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  TextureImage t{"constant", 4, 4, {}, 0, 0, 0, 0};
+  for (int i = 0; i < 16; ++i) t.rgba.insert(t.rgba.end(), {r, g, b, 255});
+  return t;
+}
+
+double worstError(const Scene& scene, RenderSettings settings, const PlaneGeometry& plane,
+                  RenderPath path) {
+  settings.path = path;
+  return relativeError(renderHdr(scene, settings), referenceImage(scene, settings, plane), 1e-3)
+      .worst;
+}
+
+class MaterialFeaturesGLTest : public GLTest {};
+
+// A flat quad whose normal map holds one tilted normal shades like a quad tilted that way: the
+// texel is linear (not sRGB), the scale tilts x and y, and the tangent's w flips the bitangent.
+TEST_F(MaterialFeaturesGLTest, ConstantNormalMapEqualsATiltedPlane) {
+  const std::uint8_t r = 170, g = 90, b = 220;
+  for (const float w : {1.0f, -1.0f})
+    for (const float scale : {0.5f, 1.0f}) {
+      Material m = shinyMaterial();
+      m.normalTexture = 0;
+      m.normalScale = scale;
+      Scene scene = facingPlane(m, kPlaneDistance);
+      Primitive& p = scene.meshes[0].primitives[0];
+      p.hasTexcoords = true;
+      p.tangents.assign(p.vertices.size(), glm::vec4(1, 0, 0, w));
+      scene.textures.push_back(constantTexture(r, g, b));
+      scene.lights.push_back(standardLight(LIGHT_POINT));
+      scene.lights.push_back({"key", directionalLight(glm::normalize(glm::vec3(0.4f, -0.3f, -1.0f)), 0.8f)});
+      // m in tangent space, then t = +x, b = cross(n0, t) w = +y w, n0 = +z (the view is the world)
+      const glm::dvec3 c = glm::dvec3(r, g, b) / 255.0;
+      const glm::dvec3 mapped = glm::normalize(
+          glm::dvec3((2.0 * c.x - 1.0) * scale, (2.0 * c.y - 1.0) * scale, 2.0 * c.z - 1.0));
+      PlaneGeometry tilted = kFacing;
+      tilted.shading = glm::normalize(glm::dvec3(mapped.x, mapped.y * w, mapped.z));
+      const RenderSettings settings = exactSettings(64, 48);
+      for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward})
+        EXPECT_LE(worstError(scene, settings, tilted, path), 2.5e-3)
+            << toString(path) << " w " << w << " scale " << scale;
+      // Not vacuous: the untilted plane is far from this image.
+      EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05);
+    }
+}
+
+// COLOR_0 multiplies the base colour (and so rho_a and the derived rho_s with it).
+TEST_F(MaterialFeaturesGLTest, VertexColoursMultiplyTheBaseColour) {
+  Material m = shinyMaterial();
+  m.kd.reset();  // rho_d from the base colour, and rho_s derived from it
+  m.ks.reset();
+  m.baseColor = glm::vec4(0.8f, 0.6f, 0.5f, 1.0f);
+  Scene scene = facingPlane(m, kPlaneDistance);
+  const glm::vec4 color(0.25f, 0.5f, 0.9f, 1.0f);
+  Primitive& p = scene.meshes[0].primitives[0];
+  p.colors.assign(p.vertices.size(), color);
+  scene.lights.push_back(standardLight(LIGHT_SPOT));
+  Scene expected = scene;
+  expected.materials[0].baseColor *= color;
+  RenderSettings settings = exactSettings(64, 48);
+  settings.ambient = glm::vec3(0.2f);
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    const RelativeError e = relativeError(renderHdr(scene, settings),
+                                          referenceImage(expected, settings, kFacing), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y;
+  }
+  EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
+      << "the colour must change the image";
+}
+
+// Occlusion (red channel o, strength k) scales the ambient term only: rho_a (1 + k (o - 1)).
+TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
+  const std::uint8_t o = 64;
+  const float strength = 0.75f;
+  Material m = shinyMaterial();
+  m.occlusionTexture = 0;
+  m.occlusionStrength = strength;
+  Scene scene = facingPlane(m, kPlaneDistance);
+  scene.meshes[0].primitives[0].hasTexcoords = true;
+  scene.textures.push_back(constantTexture(o, 255, 255));
+  scene.lights.push_back(standardLight(LIGHT_POINT));
+  Scene expected = scene;
+  const float factor = 1.0f + strength * (static_cast<float>(o) / 255.0f - 1.0f);
+  expected.materials[0].ka = m.diffuseFactor() * factor;
+  RenderSettings settings = exactSettings(64, 48);
+  settings.ambient = glm::vec3(0.5f);
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    const RelativeError e = relativeError(renderHdr(scene, settings),
+                                          referenceImage(expected, settings, kFacing), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y;
+  }
+  EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
+      << "occlusion must darken the ambient term";
+}
+
+}  // namespace
+}  // namespace illum::test
