@@ -4,11 +4,14 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <stb/stb_image.h>
 #include <tiny_gltf.h>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 namespace illum {
 
@@ -20,8 +23,21 @@ glm::vec3 toVec3(const std::vector<double>& v, glm::vec3 fallback) {
 
 bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
-// Decodes an image to RGBA8 whatever tinygltf gave (1-4 components, 8 or 16 bits).
+// An image as RGBA8: decoded from its encoded bytes (GltfFiles keeps them), or converted from what
+// tinygltf decoded (1-4 components, 8 or 16 bits). Empty where it cannot be decoded.
 std::vector<std::uint8_t> toRgba8(const tinygltf::Image& image) {
+  if (image.as_is) {
+    // stb_image expands grey to RGB, adds an opaque alpha and keeps 16-bit channels' high bytes.
+    int w = 0, h = 0, c = 0;
+    unsigned char* pixels = stbi_load_from_memory(
+        image.image.data(), static_cast<int>(image.image.size()), &w, &h, &c, 4);
+    if (!pixels) return {};
+    std::vector<std::uint8_t> out;
+    if (w == image.width && h == image.height)
+      out.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    stbi_image_free(pixels);
+    return out;
+  }
   const int c = image.component, bytes = image.bits / 8;
   const std::size_t pixels =
       static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
@@ -119,21 +135,45 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   return m;
 }
 
-std::vector<TextureImage> convertTextures(const tinygltf::Model& model) {
+std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
+                                          const std::vector<Material>& materials, bool pixels) {
+  // The images a material reads, through any of its textures.
+  std::vector<bool> read(model.images.size());
+  for (const Material& m : materials)
+    for (const int t : {m.baseColorTexture, m.emissiveTexture, m.normalTexture, m.occlusionTexture})
+      if (t >= 0 && model.textures[t].source >= 0 &&
+          model.textures[t].source < static_cast<int>(model.images.size()))
+        read[model.textures[t].source] = true;
+  std::vector<std::vector<std::uint8_t>> decoded(model.images.size());
+  if (pixels) {
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < read.size(); ++i)
+      if (read[i]) todo.push_back(i);
+    const std::size_t batch = std::max(1u, std::thread::hardware_concurrency());
+    for (std::size_t first = 0; first < todo.size(); first += batch) {
+      std::vector<std::future<std::vector<std::uint8_t>>> running;
+      for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
+        running.push_back(std::async(std::launch::async,
+                                     [&image = model.images[todo[k]]] { return toRgba8(image); }));
+      for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
+        decoded[todo[k]] = running[k - first].get();
+    }
+  }
   std::vector<TextureImage> out;
   for (std::size_t i = 0; i < model.textures.size(); ++i) {
     const auto& t = model.textures[i];
     TextureImage image;
     image.name = "texture " + std::to_string(i);
-    if (t.source >= 0 && t.source < static_cast<int>(model.images.size())) {
+    const bool valid = t.source >= 0 && t.source < static_cast<int>(model.images.size());
+    if (valid) {
       const auto& src = model.images[t.source];
       image.name = src.uri.empty() ? src.name : src.uri;
-      image.rgba = toRgba8(src);
-      image.width = image.rgba.empty() ? 0 : src.width;
-      image.height = image.rgba.empty() ? 0 : src.height;
+      image.rgba = decoded[t.source];  // textures may share an image, decoded once
+      image.width = src.width;
+      image.height = src.height;
     }
     // A texture that silently went missing would render a plausible, wrong image.
-    if (image.rgba.empty())
+    if ((!valid || (pixels && read[t.source])) && image.rgba.empty())
       throw Error("texture " + std::to_string(i) + " ('" + image.name +
                   "') has no usable image (missing or undecodable)");
     if (t.sampler >= static_cast<int>(model.samplers.size()))

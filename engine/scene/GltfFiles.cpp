@@ -66,7 +66,8 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
   return false;
 }
 
-// The image's size from its header, charged to the budget before tinygltf decodes it.
+// The image's size from its header, charged to the budget; what stb_image cannot size is left to
+// tinygltf to decode (or refuse) now.
 bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width,
                int height, const unsigned char* bytes, int size, void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
@@ -86,6 +87,11 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
       why = e.what();
     }
     if (!why.empty()) return files.refuse(why, err);
+    // Decoded later, and only if a material reads it (convertTextures): the encoded bytes for now.
+    image->image.assign(bytes, bytes + size);
+    image->width = w, image->height = h, image->component = components, image->bits = 8;
+    image->as_is = true;
+    return true;
   }
   return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
 }

@@ -287,7 +287,7 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
       throw Error("default scene " + std::to_string(sceneIndex) + " does not exist");
     for (std::size_t i = 0; i < model.materials.size(); ++i)
       scene.materials.push_back(convertMaterial(model, static_cast<int>(i)));
-    scene.textures = convertTextures(model);
+    scene.textures = convertTextures(model, scene.materials, load.options.pixels);
     for (auto& m : scene.materials)
       if (m.alphaMode == AlphaMode::Blend)
         log::warn("material '{}': alphaMode BLEND is drawn opaque", m.name);

@@ -43,7 +43,8 @@ TEST_F(MaterialFeaturesGLTest, ConstantNormalMapEqualsATiltedPlane) {
       p.tangents.assign(p.vertices.size(), glm::vec4(1, 0, 0, w));
       scene.textures.push_back(constantTexture(r, g, b));
       scene.lights.push_back(standardLight(LIGHT_POINT));
-      scene.lights.push_back({"key", directionalLight(glm::normalize(glm::vec3(0.4f, -0.3f, -1.0f)), 0.8f)});
+      scene.lights.push_back(
+          {"key", directionalLight(glm::normalize(glm::vec3(0.4f, -0.3f, -1.0f)), 0.8f)});
       // m in tangent space, then t = +x, b = cross(n0, t) w = +y w, n0 = +z (the view is the world)
       const glm::dvec3 c = glm::dvec3(r, g, b) / 255.0;
       const glm::dvec3 mapped = glm::normalize(

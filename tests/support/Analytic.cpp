@@ -61,7 +61,7 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
       if (!(along > 0.0)) continue;
       const dvec3 p = ray * along;
       // the side facing the eye
-      const dvec3 n = plane.shading ? *plane.shading
+      const dvec3 n = plane.shading                     ? *plane.shading
                       : glm::dot(plane.normal, p) < 0.0 ? plane.normal
                                                         : -plane.normal;
       const dvec3 L = referenceRadiance(scene, settings, p, n);

@@ -10,7 +10,8 @@
 namespace illum::test {
 
 // A plane through `point` with unit normal `normal` (world = view space), as the reference sees it;
-// `shading`, where set, is the normal it is shaded with (a normal map's), on the side facing the eye.
+// `shading`, where set, is the normal it is shaded with (a normal map's), on the side facing the
+// eye.
 struct PlaneGeometry {
   glm::dvec3 point, normal;
   std::optional<glm::dvec3> shading = std::nullopt;

@@ -137,6 +137,61 @@ TEST(GltfLoaderTest, IllumExtrasOverrideTheMaterial) {
   EXPECT_EQ(m.toonBands, 3);
 }
 
+// BoxTextured with its material replaced by `material` (JSON), beside copies of its files.
+std::filesystem::path boxTexturedWith(const std::string& name, const std::string& material) {
+  const auto from = testData("gltf/BoxTextured/glTF");
+  const auto dir = std::filesystem::temp_directory_path() / ("illum_box_" + name);
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
+    std::filesystem::copy_file(from / f, dir / f,
+                               std::filesystem::copy_options::overwrite_existing);
+  std::ifstream in(from / "BoxTextured.gltf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"materials\"");
+  const auto open = text.find('[', at), close = text.find(']', open);
+  text.replace(open, close - open + 1, "[" + material + "]");
+  std::ofstream(dir / "Box.gltf") << text;
+  return dir / "Box.gltf";
+}
+
+TEST(GltfLoaderTest, ImagesAreDecodedOnlyWhereAMaterialReadsThem) {
+  const auto textured =
+      boxTexturedWith("read", R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}})");
+  const Scene decoded = loadGltf(textured);
+  ASSERT_EQ(decoded.textures.size(), 1u);
+  const TextureImage& t = decoded.textures[0];
+  EXPECT_GT(t.width, 0);
+  EXPECT_EQ(t.rgba.size(), static_cast<std::size_t>(t.width) * t.height * 4);
+  // info reads headers only: the size, no pixels
+  const Scene sized = loadGltf(textured, {.pixels = false});
+  EXPECT_EQ(sized.textures[0].width, t.width);
+  EXPECT_TRUE(sized.textures[0].rgba.empty());
+  // a texture no material reads is never decoded
+  const Scene unread = loadGltf(boxTexturedWith("unread", R"({"name": "plain"})"));
+  ASSERT_EQ(unread.textures.size(), 1u);
+  EXPECT_TRUE(unread.textures[0].rgba.empty());
+  EXPECT_GT(unread.textures[0].width, 0);
+}
+
+TEST(GltfLoaderTest, NormalMapsGetTangentsAndEmissiveStrengthScalesTheEmission) {
+  const Scene mapped =
+      loadGltf(boxTexturedWith("normal", R"({"normalTexture": {"index": 0, "scale": 0.5},
+      "occlusionTexture": {"index": 0, "strength": 0.25}, "emissiveFactor": [0.5, 0.25, 1],
+      "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}})"));
+  const Material& m = mapped.materials[0];
+  EXPECT_EQ(m.normalTexture, 0);
+  EXPECT_EQ(m.normalScale, 0.5f);
+  EXPECT_EQ(m.occlusionTexture, 0);
+  EXPECT_EQ(m.occlusionStrength, 0.25f);
+  EXPECT_EQ(m.emissive, glm::vec3(2.0f, 1.0f, 4.0f));
+  const Primitive& p = mapped.meshes[0].primitives[0];
+  ASSERT_EQ(p.tangents.size(), p.vertices.size()) << "generated: the box has no TANGENT";
+  for (std::size_t i = 0; i < p.vertices.size(); ++i)
+    EXPECT_NEAR(glm::dot(glm::vec3(p.tangents[i]), p.vertices[i].normal), 0.0f, 1e-5f);
+  const Scene plain = loadGltf(boxTexturedWith("plain", R"({"name": "plain"})"));
+  EXPECT_TRUE(plain.meshes[0].primitives[0].tangents.empty()) << "no normal map, no tangents";
+}
+
 TEST(GltfLoaderTest, BadExtrasAndLightsAreErrorsNamingTheFileAndField) {
   auto failure = [](const std::filesystem::path& file) {
     try {

@@ -31,7 +31,7 @@ void expectTangents(const Primitive& p, glm::vec3 t, float w) {
 TEST(TangentsTest, FollowIncreasingUAndTheMapsUpAlongDecreasingV) {
   Primitive p = quad([](glm::vec2 xy) { return glm::vec2(xy.x, 1.0f - xy.y); });  // v down
   generateTangents(p);
-  expectTangents(p, {1, 0, 0}, 1.0f);  // cross(+z, +x) = +y: up the quad, where v decreases
+  expectTangents(p, {1, 0, 0}, 1.0f);         // cross(+z, +x) = +y: up the quad, where v decreases
   p = quad([](glm::vec2 xy) { return xy; });  // v up: the map's +Y points down the quad
   generateTangents(p);
   expectTangents(p, {1, 0, 0}, -1.0f);

@@ -164,7 +164,7 @@ int infoCommand(const std::vector<std::string>& args) {
   const Arguments a(args, kFrameOptions, flags);
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
   RenderSettings settings = frameSettings(a);
-  const Scene scene = loadScene(a);
+  const Scene scene = loadScene(a, false);  // nothing here needs a texel
   applySceneDefaults(settings, scene, a);
   const auto j = describe(scene, settings);
   // File and material names need not be UTF-8: JSON gets U+FFFD for what is not.

@@ -5,6 +5,8 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <chrono>
+
 namespace illum::cli {
 
 const std::vector<std::string> kFrameOptions = {
@@ -13,8 +15,14 @@ const std::vector<std::string> kFrameOptions = {
 const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose",
                                               "--unconfined", "--no-default-light"};
 
-Scene loadScene(const Arguments& a) {
-  Scene scene = illum::loadScene(a.positional().at(0), {.confine = !a.flag("--unconfined")});
+Scene loadScene(const Arguments& a, bool pixels) {
+  const auto start = std::chrono::steady_clock::now();
+  Scene scene = illum::loadScene(a.positional().at(0),
+                                 {.confine = !a.flag("--unconfined"), .pixels = pixels});
+  log::debug(
+      "{}: loaded in {:.0f} ms{}", scene.source,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+      pixels ? "" : " (image headers only)");
   if (a.flag("--no-default-light")) scene.defaultLight = false;
   // info --json reports it in its JSON, the one thing it prints
   if (addDefaultLight(scene) && !a.flag("--json"))

@@ -14,7 +14,7 @@ extern const std::vector<std::string> kFrameFlags;
 
 RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
 // --unconfined: a scene may read files outside its own folder.
-Scene loadScene(const Arguments& a);
+Scene loadScene(const Arguments& a, bool pixels = true);
 // The time of a frame (--time T, as a scene file's "time").
 inline constexpr double kLargestTime = 1e9;
 // A scene file's "path" and "model" apply where the command line gave none.
