@@ -3,7 +3,7 @@
 namespace illum {
 
 void drawScene(const FrameContext& frame, const gl::Program& program) {
-  for (const DrawQueue queue : {DrawQueue::Opaque, DrawQueue::Mask, DrawQueue::Blend})
+  for (const DrawQueue queue : {DrawQueue::Opaque, DrawQueue::Mask})
     frame.scene().draw(program, frame.view, queue, frame.settings.modelViewNormals);
 }
 

@@ -3,8 +3,8 @@
 
 namespace illum {
 
-// Every queue of the scene drawn opaque, opaque and alpha-mask draws first: what the G-buffer and
-// forward passes draw until blended surfaces have a pass of their own.
+// The scene's opaque and alpha-mask queues, what the G-buffer and forward passes draw (the blended
+// queue is TransparentPass's).
 void drawScene(const FrameContext& frame, const gl::Program& program);
 
 }  // namespace illum

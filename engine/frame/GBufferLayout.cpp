@@ -35,11 +35,12 @@ const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
 const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
 
 FrameNeeds FrameNeeds::all() {
-  return {true, true, true, 7, 7, true, true, {"full layout: every channel and shader variant"}};
+  return {
+      true, true, true, 7, 7, true, true, true, {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, false, false, {}};
+  FrameNeeds n{false, false, false, 0, 0, false, false, false, {}};
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
   bool occlusion = false;
@@ -49,6 +50,7 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
       const Material& m = scene.material(p.material);
       n.normalMaps = n.normalMaps || (m.normalTexture >= 0 && !p.tangents.empty());
       n.vertexColors = n.vertexColors || !p.colors.empty();
+      n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
       occlusion = occlusion || (m.occlusionTexture >= 0 && p.hasTexcoords);
     }
   for (const int index : used) {
@@ -78,6 +80,8 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
                           : "no normal maps: no material has one (on a primitive with UVs)");
   n.reasons.push_back(n.vertexColors ? "vertex colours: some primitive has COLOR_0"
                                      : "no vertex colours: no primitive has COLOR_0");
+  n.reasons.push_back(n.transparent ? "TransparentPass: some material is BLEND"
+                                    : "no TransparentPass: no material is BLEND");
   n.reasons.push_back(n.emissive ? "emissive: some material emits"
                                  : "no emissive channel: nothing emits");
   return n;

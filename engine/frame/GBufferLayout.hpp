@@ -29,6 +29,8 @@ struct FrameNeeds {
   unsigned lightTypes = 7;   // bit LIGHT_*: the light types in the scene
   bool normalMaps = true;    // some primitive has a normal map and the tangents to orient it
   bool vertexColors = true;  // some primitive has COLOR_0
+  bool transparent = true;   // some primitive's material is BLEND: a TransparentPass, not a layout
+                             // matter (so the full layout keeps the scene's)
   std::vector<std::string> reasons;
   // `modelOverride`: --model, which replaces every material's model.
   static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);

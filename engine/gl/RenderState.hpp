@@ -15,6 +15,8 @@ struct RenderState {
     GLenum equation = GL_FUNC_ADD;
   };
   static constexpr Blend kAdditive{true, GL_ONE, GL_ONE, GL_FUNC_ADD};  // light accumulation
+  // premultiplied colour over what is behind it (transparency)
+  static constexpr Blend kPremultipliedOver{true, GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD};
 
   bool depthTest = false;
   GLenum depthFunc = GL_LESS;

@@ -81,23 +81,22 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       out.push_back(std::move(g));
     }
   }
-  // One draw per instance and primitive, in the queue of its material's alpha mode.
-  std::vector<std::vector<glm::vec3>> centers;  // per mesh, per primitive
+  // One draw per instance and primitive, in the queue of its material's alpha mode, sorted by
+  // the centre of its node's bounds (docs/lighting.md, "Transparency"): a node's primitives keep
+  // their order.
+  std::vector<glm::vec3> centers;  // per mesh
   for (const auto& mesh : scene.meshes) {
-    auto& out = centers.emplace_back();
-    for (const auto& p : mesh.primitives) {
-      Bounds bounds;
-      for (const auto& v : p.vertices) bounds.add(v.position);
-      out.push_back(bounds.valid() ? bounds.center() : glm::vec3(0.0f));
-    }
+    Bounds bounds;
+    for (const auto& p : mesh.primitives) bounds.add(p.bounds);
+    centers.push_back(bounds.valid() ? bounds.center() : glm::vec3(0.0f));
   }
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const auto mesh = static_cast<std::size_t>(scene.instances[i].mesh);
-    for (std::size_t p = 0; p < centers[mesh].size(); ++p) {
+    for (std::size_t p = 0; p < scene.meshes[mesh].primitives.size(); ++p) {
       const auto queue = static_cast<std::size_t>(
           scene.material(scene.meshes[mesh].primitives[p].material).alphaMode);
       queues_[queue].push_back(
-          {static_cast<int>(i), static_cast<int>(mesh), static_cast<int>(p), centers[mesh][p]});
+          {static_cast<int>(i), static_cast<int>(mesh), static_cast<int>(p), centers[mesh]});
     }
   }
 }

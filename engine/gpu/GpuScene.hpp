@@ -30,7 +30,7 @@ public:
   // One primitive of one instance.
   struct Draw {
     int instance, mesh, primitive;
-    glm::vec3 center;       // of the primitive's bounds, in the mesh's space
+    glm::vec3 center;       // of its mesh's bounds (its node's), in the mesh's space
     double distance = 0.0;  // from the camera, set by sort()
   };
   // Orders the queues for this view, by the distance of each draw's bounds centre (once per frame).

@@ -11,6 +11,7 @@
 #include "passes/LightingPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
+#include "passes/TransparentPass.hpp"
 
 namespace illum {
 
@@ -24,14 +25,16 @@ void append(Passes& frame) {
 }
 
 // The frame of every path, in execution order: the one place a pass joins a frame.
-Passes passesOf(const RenderSettings& s, Lighting lighting) {
+Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
   Passes frame;
+  std::optional<LightBins> bins;
   switch (s.path) {
     case RenderPath::Deferred:
       if (lighting == Lighting::Tiled || lighting == Lighting::Clustered) {
         const bool tiled = lighting == Lighting::Tiled;
+        bins = tiled ? kTileBins : kClusterBins;
         append<GBufferPass>(frame);
-        frame.push_back(std::make_unique<LightBinPass>(tiled ? kTileBins : kClusterBins));
+        frame.push_back(std::make_unique<LightBinPass>(*bins));
         if (tiled)
           append<TiledLightingPass>(frame);
         else
@@ -45,6 +48,8 @@ Passes passesOf(const RenderSettings& s, Lighting lighting) {
     case RenderPath::Gouraud:
     case RenderPath::GouraudFlat: append<ForwardGouraudPass>(frame); break;
   }
+  // Blended surfaces are radiance over the lit image: not in the G-buffer, so in no channel view.
+  if (transparent && !s.gbufferView()) frame.push_back(std::make_unique<TransparentPass>(bins));
   if (s.gbufferView())
     append<DebugViewPass>(frame);
   else
@@ -54,7 +59,12 @@ Passes passesOf(const RenderSettings& s, Lighting lighting) {
 
 FrameNeeds needsOf(const Scene& scene, const RenderSettings& s) {
   const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
-  return s.fullGBuffer ? FrameNeeds::all() : FrameNeeds::of(scene, model);
+  FrameNeeds needs = FrameNeeds::of(scene, model);
+  if (!s.fullGBuffer) return needs;
+  // Every channel and variant, but a pass only for what the scene draws.
+  FrameNeeds all = FrameNeeds::all();
+  all.transparent = needs.transparent;
+  return all;
 }
 
 std::size_t sceneBytes(const Scene& scene) {
@@ -94,7 +104,7 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Cross
           {},
           {}};
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);
-  f.passes = passesOf(settings, f.lighting);
+  f.passes = passesOf(settings, f.lighting, f.needs.transparent);
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
   // them.
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;

@@ -288,9 +288,6 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
     for (std::size_t i = 0; i < model.materials.size(); ++i)
       scene.materials.push_back(convertMaterial(model, static_cast<int>(i)));
     scene.textures = convertTextures(model, scene.materials, load.options.pixels);
-    for (auto& m : scene.materials)
-      if (m.alphaMode == AlphaMode::Blend)
-        log::warn("material '{}': alphaMode BLEND is drawn opaque", m.name);
     const auto& gltfScene = model.scenes[sceneIndex];
     scene.ambient = sceneAmbient(gltfScene);
     Traversal traversal{model, scene, load.budget};

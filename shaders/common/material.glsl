@@ -35,10 +35,16 @@ vec3 mappedNormal(MeshFragment f) {
 }
 #endif
 
-// Returns false where MASK alpha discards the fragment.
-bool materialSurface(MeshFragment f, out Surface s) {
+// rho_d and alpha: baseColorFactor (rgb: kd where given) x texture x COLOR_0.
+vec4 baseColor(MeshFragment f) {
   vec4 base = uBaseColor * f.color;
   if (sampled(TEXTURE_BASE_COLOR)) base *= texture(uBaseColorTexture, f.uv);
+  return base;
+}
+
+// Returns false where MASK alpha discards the fragment.
+bool materialSurface(MeshFragment f, out Surface s) {
+  vec4 base = baseColor(f);
   if (uAlphaCutoff >= 0.0 && base.a < uAlphaCutoff) return false;
   s.p = f.p;
   s.n = safeNormalize(f.normal);

@@ -1,0 +1,35 @@
+#include "passes/TransparentPass.hpp"
+
+namespace illum {
+
+void TransparentPass::declare(const FrameSetup&, PassBuilder& io) const {
+  io.read(resource::kScene);
+  io.read(resource::kLights);
+  io.read(resource::kDepth);
+  if (bins_) io.read(resource::kLightBins);
+  io.write(resource::kHdr);
+}
+
+void TransparentPass::execute(const FrameContext& frame) {
+  const gl::Framebuffer& target = frame.target({resource::kHdr}, resource::kDepth);
+  target.bind();
+  gl::RenderState{.depthTest = true,
+                  .depthFunc = GL_LESS,
+                  .depthWrite = false,
+                  .cull = gl::RenderState::Cull::Back,
+                  .blend = gl::RenderState::kPremultipliedOver}
+      .apply();
+  frame.bindLights();
+  std::vector<std::string> defines;
+  if (bins_) {
+    defines = bins_->defines();
+    defines.push_back("LIGHT_BINS");
+  }
+  const gl::Program& program = frame.shaders.program("mesh.vert", "transparent.frag", defines);
+  if (bins_) bins_->bind(frame, program);
+  program.set("uDirectionalCount", frame.lights().directional.count);
+  program.set("uLightCount", frame.lights().size());
+  frame.scene().draw(program, frame.view, DrawQueue::Blend, frame.settings.modelViewNormals);
+}
+
+}  // namespace illum
