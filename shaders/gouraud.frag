@@ -11,6 +11,9 @@
 INTERPOLATION in vec3 vDiffuse[2];
 INTERPOLATION in vec3 vSpecular[2];
 in vec2 vTexcoord;
+#ifdef HAS_TEXCOORD_1
+in vec2 vTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
 in vec4 vColor;
 #endif
@@ -24,6 +27,9 @@ void main() {
   f.p = vec3(0.0);
   f.normal = vec3(0.0, 0.0, 1.0);
   f.uv = vTexcoord;
+#ifdef HAS_TEXCOORD_1
+  f.uv1 = vTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
   f.color = uVertexColors != 0 ? vColor : vec4(1.0);
 #else

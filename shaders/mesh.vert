@@ -4,6 +4,10 @@
 layout(location = ATTRIB_POSITION) in vec3 aPosition;
 layout(location = ATTRIB_NORMAL) in vec3 aNormal;
 layout(location = ATTRIB_TEXCOORD) in vec2 aTexcoord;
+#ifdef HAS_TEXCOORD_1
+layout(location = ATTRIB_TEXCOORD_1) in vec2 aTexcoord1;
+out vec2 vTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
 layout(location = ATTRIB_COLOR) in vec4 aColor;
 out vec4 vColor;
@@ -27,6 +31,9 @@ void main() {
   vPosition = p.xyz;
   vNormal = uNormalMatrix * aNormal;
   vTexcoord = aTexcoord;
+#ifdef HAS_TEXCOORD_1
+  vTexcoord1 = aTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
   vColor = aColor;
 #endif

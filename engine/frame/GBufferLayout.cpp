@@ -35,12 +35,21 @@ const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
 const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
 
 FrameNeeds FrameNeeds::all() {
-  return {
-      true, true, true, 7, 7, true, true, true, {"full layout: every channel and shader variant"}};
+  return {true,
+          true,
+          true,
+          7,
+          7,
+          true,
+          true,
+          true,
+          true,
+          true,
+          {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, false, false, false, {}};
+  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, {}};
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
   bool occlusion = false;
@@ -48,10 +57,15 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
     for (const auto& p : mesh.primitives) {
       used.insert(p.material);
       const Material& m = scene.material(p.material);
-      n.normalMaps = n.normalMaps || (m.normalTexture >= 0 && !p.tangents.empty());
+      n.normalMaps = n.normalMaps || (m.normalTexture.used() && !p.tangents.empty());
       n.vertexColors = n.vertexColors || !p.colors.empty();
+      n.texcoords1 = n.texcoords1 || !p.texcoords1.empty();
+      for (const TextureSlot* t :
+           {&m.baseColorTexture, &m.emissiveTexture, &m.normalTexture, &m.occlusionTexture})
+        n.textureTransforms =
+            n.textureTransforms || (t->used() && t->uvTransform != glm::mat3(1.0f));
       n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
-      occlusion = occlusion || (m.occlusionTexture >= 0 && p.hasTexcoords);
+      occlusion = occlusion || (m.occlusionTexture.used() && p.hasTexcoords);
     }
   for (const int index : used) {
     const Material& m = scene.material(index);
@@ -80,6 +94,10 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
                           : "no normal maps: no material has one (on a primitive with UVs)");
   n.reasons.push_back(n.vertexColors ? "vertex colours: some primitive has COLOR_0"
                                      : "no vertex colours: no primitive has COLOR_0");
+  n.reasons.push_back(n.texcoords1 ? "TEXCOORD_1: some texture reads it"
+                                   : "no TEXCOORD_1: no texture reads it");
+  n.reasons.push_back(n.textureTransforms ? "texture transforms: some texture has one"
+                                          : "no texture transforms");
   n.reasons.push_back(n.transparent ? "TransparentPass: some material is BLEND"
                                     : "no TransparentPass: no material is BLEND");
   n.reasons.push_back(n.emissive ? "emissive: some material emits"
@@ -94,6 +112,8 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
   l.lightTypes = needs.lightTypes;
   l.normalMaps = needs.normalMaps;
   l.vertexColors = needs.vertexColors;
+  l.texcoords1 = needs.texcoords1;
+  l.textureTransforms = needs.textureTransforms;
   l.normal = normal;
   l.position = position;
   l.channels.push_back(
@@ -144,6 +164,8 @@ std::string GBufferLayout::defines() const {
   }
   if (normalMaps) out += "#define HAS_NORMAL_MAPS\n";
   if (vertexColors) out += "#define HAS_VERTEX_COLORS\n";
+  if (texcoords1) out += "#define HAS_TEXCOORD_1\n";
+  if (textureTransforms) out += "#define HAS_TEXTURE_TRANSFORMS\n";
   return out;
 }
 

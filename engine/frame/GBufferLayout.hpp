@@ -29,8 +29,10 @@ struct FrameNeeds {
   unsigned lightTypes = 7;   // bit LIGHT_*: the light types in the scene
   bool normalMaps = true;    // some primitive has a normal map and the tangents to orient it
   bool vertexColors = true;  // some primitive has COLOR_0
-  bool transparent = true;   // some primitive's material is BLEND: a TransparentPass, not a layout
-                             // matter (so the full layout keeps the scene's)
+  bool texcoords1 = true;    // some primitive has TEXCOORD_1 (kept only where a material reads it)
+  bool textureTransforms = true;  // some material's texture has a KHR_texture_transform
+  bool transparent = true;  // some primitive's material is BLEND: a TransparentPass, not a layout
+                            // matter (so the full layout keeps the scene's)
   std::vector<std::string> reasons;
   // `modelOverride`: --model, which replaces every material's model.
   static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);
@@ -54,7 +56,7 @@ struct GBufferLayout {
   PositionEncoding position = PositionEncoding::Rgba32f;
 
   unsigned models = 7, lightTypes = 7;  // the shader variants (FrameNeeds)
-  bool normalMaps = true, vertexColors = true;
+  bool normalMaps = true, vertexColors = true, texcoords1 = true, textureTransforms = true;
 
   static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
                             const FrameNeeds& needs);

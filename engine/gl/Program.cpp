@@ -100,6 +100,10 @@ void Program::set(const char* name, const glm::vec4& v) const {
 void Program::set(const char* name, const glm::mat3& v) const {
   glProgramUniformMatrix3fv(id(), location(name), 1, GL_FALSE, glm::value_ptr(v));
 }
+void Program::set(const char* name, std::span<const glm::mat3> v) const {
+  glProgramUniformMatrix3fv(id(), location(name), static_cast<GLsizei>(v.size()), GL_FALSE,
+                            glm::value_ptr(v.front()));
+}
 void Program::set(const char* name, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(id(), location(name), 1, GL_FALSE, glm::value_ptr(v));
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <glm/matrix.hpp>
+#include <type_traits>
 
 namespace illum {
 
@@ -21,10 +22,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   std::vector<bool> asColor(scene.textures.size()), asData(scene.textures.size());
   for (const Material& m : scene.materials) {
-    for (const int t : {m.baseColorTexture, m.emissiveTexture})
-      if (t >= 0) asColor[static_cast<std::size_t>(t)] = true;
-    for (const int t : {m.normalTexture, m.occlusionTexture})
-      if (t >= 0) asData[static_cast<std::size_t>(t)] = true;
+    for (const TextureSlot& t : {m.baseColorTexture, m.emissiveTexture})
+      if (t.used()) asColor[static_cast<std::size_t>(t.texture)] = true;
+    for (const TextureSlot& t : {m.normalTexture, m.occlusionTexture})
+      if (t.used()) asData[static_cast<std::size_t>(t.texture)] = true;
   }
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const TextureImage& t = scene.textures[i];
@@ -53,6 +54,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       g.hasTexcoords = p.hasTexcoords;
       g.hasTangents = !p.tangents.empty();
       g.hasColors = !p.colors.empty();
+      g.hasTexcoords1 = !p.texcoords1.empty();
       GLuint vao = 0;
       glCreateVertexArrays(1, &vao);
       g.vao = gl::VertexArrayHandle(vao);
@@ -68,16 +70,18 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       }
       // The streams only some primitives have, each in a buffer and binding of its own; where
       // one is missing its attribute is off and unread (uVertexColors, TEXTURE_NORMAL).
-      auto stream = [&](gl::Buffer& buffer, const std::vector<glm::vec4>& values, GLuint a) {
+      auto stream = [&](gl::Buffer& buffer, const auto& values, GLuint a) {
         if (values.empty()) return;
-        buffer.upload(std::span<const glm::vec4>(values));
-        glVertexArrayVertexBuffer(vao, a, buffer.id(), 0, sizeof(glm::vec4));
+        using Value = typename std::decay_t<decltype(values)>::value_type;
+        buffer.upload(std::span<const Value>(values));
+        glVertexArrayVertexBuffer(vao, a, buffer.id(), 0, sizeof(Value));
         glEnableVertexArrayAttrib(vao, a);
-        glVertexArrayAttribFormat(vao, a, 4, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribFormat(vao, a, Value::length(), GL_FLOAT, GL_FALSE, 0);
         glVertexArrayAttribBinding(vao, a, a);
       };
       stream(g.tangents, p.tangents, ATTRIB_TANGENT);
       stream(g.colors, p.colors, ATTRIB_COLOR);
+      stream(g.texcoords1, p.texcoords1, ATTRIB_TEXCOORD_1);
       out.push_back(std::move(g));
     }
   }
@@ -121,17 +125,23 @@ void GpuScene::sort(const glm::dmat4& view) {
 
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
-  int textures = 0;
-  // Binds texture `t` of `set` to `unit` and sets `bit` where the primitive can sample it.
-  auto use = [&](int t, const std::vector<gl::Texture2D>& set, int unit, int bit) {
-    if (!primitive.hasTexcoords || t < 0 || set[static_cast<std::size_t>(t)].id() == 0) return;
-    set[static_cast<std::size_t>(t)].bind(unit);
-    textures |= bit;
+  int textures = 0, uvSets = 0;
+  glm::mat3 uvTransforms[4];
+  // Binds the slot's texture of `set` to `unit` where the primitive has the UVs it reads.
+  auto use = [&](const TextureSlot& t, const std::vector<gl::Texture2D>& set, int unit, int slot) {
+    const bool uvs = t.texCoord == 0 ? primitive.hasTexcoords : primitive.hasTexcoords1;
+    if (!uvs || !t.used() || set[static_cast<std::size_t>(t.texture)].id() == 0) return;
+    set[static_cast<std::size_t>(t.texture)].bind(unit);
+    textures |= 1 << slot;
+    uvSets |= t.texCoord << slot;
+    uvTransforms[slot] = t.uvTransform;
   };
-  use(m.baseColorTexture, srgb_, UNIT_BASE_COLOR, TEXTURE_BASE_COLOR);
-  use(m.emissiveTexture, srgb_, UNIT_EMISSIVE, TEXTURE_EMISSIVE);
-  if (primitive.hasTangents) use(m.normalTexture, linear_, UNIT_NORMAL_MAP, TEXTURE_NORMAL);
-  use(m.occlusionTexture, linear_, UNIT_OCCLUSION, TEXTURE_OCCLUSION);
+  use(m.baseColorTexture, srgb_, UNIT_BASE_COLOR, SLOT_BASE_COLOR);
+  use(m.emissiveTexture, srgb_, UNIT_EMISSIVE, SLOT_EMISSIVE);
+  if (primitive.hasTangents) use(m.normalTexture, linear_, UNIT_NORMAL_MAP, SLOT_NORMAL);
+  use(m.occlusionTexture, linear_, UNIT_OCCLUSION, SLOT_OCCLUSION);
+  program.set("uUvSets", uvSets);
+  program.set("uUvTransforms", std::span<const glm::mat3>(uvTransforms));
   // Not a constant 1 interpolated where it has none: perspective-correct interpolation of a
   // constant is not exact.
   program.set("uVertexColors", primitive.hasColors ? 1 : 0);

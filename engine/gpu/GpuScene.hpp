@@ -47,12 +47,14 @@ public:
 private:
   struct GpuPrimitive {
     gl::VertexArrayHandle vao;
-    gl::Buffer vertices, indices, colors, tangents;  // colors, tangents: where it has them
+    gl::Buffer vertices, indices, colors, tangents, texcoords1;  // streams: where it has them
     GLsizei indexCount = 0;
     int material = -1;
-    bool hasTexcoords = false, hasTangents = false, hasColors = false;
+    bool hasTexcoords = false, hasTexcoords1 = false, hasTangents = false, hasColors = false;
     // What setMaterial reads: a draw with the same needs no new material uniforms.
-    auto materialKey() const { return std::tuple(material, hasTexcoords, hasTangents, hasColors); }
+    auto materialKey() const {
+      return std::tuple(material, hasTexcoords, hasTexcoords1, hasTangents, hasColors);
+    }
   };
   void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
 

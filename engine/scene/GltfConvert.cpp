@@ -55,16 +55,54 @@ std::vector<std::uint8_t> toRgba8(const tinygltf::Image& image) {
   return out;
 }
 
-int textureIndex(const tinygltf::Model& model, int index, int texCoord, const std::string& where) {
-  if (index < 0) return -1;
-  if (index >= static_cast<int>(model.textures.size()))
-    throw Error(where + ": texture " + std::to_string(index) + " does not exist");
-  if (texCoord != 0) {
-    log::warn("{}: texture uses TEXCOORD_{}, only TEXCOORD_0 is supported; the texture is ignored",
-              where, texCoord);
-    return -1;
+double number(const tinygltf::Value& object, const char* key, double fallback) {
+  if (!object.Has(key)) return fallback;
+  const auto& v = object.Get(key);
+  return v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+}
+
+// KHR_texture_transform: uv' = offset x rotation x scale x uv, the rotation turning the UVs
+// counter-clockwise; its texCoord replaces the textureInfo's.
+glm::mat3 uvTransform(const tinygltf::Value& t, int& texCoord, const std::string& where) {
+  double v[5] = {number(t, "rotation", 0.0), 0.0, 0.0, 1.0, 1.0};  // rotation, offset, scale
+  for (int k = 0; k < 2; ++k) {
+    const char* key = k == 0 ? "offset" : "scale";
+    if (!t.Has(key)) continue;
+    const auto& pair = t.Get(key);
+    if (!pair.IsArray() || pair.ArrayLen() != 2)
+      throw Error(where + ": KHR_texture_transform." + key + " must be [x, y]");
+    for (int c = 0; c < 2; ++c)
+      v[1 + 2 * k + c] = pair.Get(c).IsNumber() ? pair.Get(c).GetNumberAsDouble() : std::nan("");
   }
-  return index;
+  for (const double x : v)
+    if (!(std::abs(x) <= 1e6)) throw Error(where + ": KHR_texture_transform values must be finite");
+  texCoord = static_cast<int>(number(t, "texCoord", texCoord));
+  const float c = static_cast<float>(std::cos(v[0])), s = static_cast<float>(std::sin(v[0]));
+  const glm::mat3 offset(1, 0, 0, 0, 1, 0, static_cast<float>(v[1]), static_cast<float>(v[2]), 1);
+  const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);
+  const glm::mat3 scale(static_cast<float>(v[3]), 0, 0, 0, static_cast<float>(v[4]), 0, 0, 0, 1);
+  return offset * rotation * scale;
+}
+
+// A textureInfo (any of glTF's three kinds) as the slot the material samples.
+template <typename Info>
+TextureSlot textureSlot(const tinygltf::Model& model, const Info& info, const std::string& where) {
+  TextureSlot slot;
+  if (info.index < 0) return slot;
+  if (info.index >= static_cast<int>(model.textures.size()))
+    throw Error(where + ": texture " + std::to_string(info.index) + " does not exist");
+  slot.texCoord = info.texCoord;
+  if (const auto t = info.extensions.find("KHR_texture_transform"); t != info.extensions.end())
+    slot.uvTransform = uvTransform(t->second, slot.texCoord, where);
+  if (slot.texCoord != 0 && slot.texCoord != 1) {
+    log::warn(
+        "{}: texture uses TEXCOORD_{}, only TEXCOORD_0 and TEXCOORD_1 are read; the texture "
+        "is ignored",
+        where, slot.texCoord);
+    return {};
+  }
+  slot.texture = info.index;
+  return slot;
 }
 
 }  // namespace
@@ -88,13 +126,10 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   if (pbr.metallicRoughnessTexture.index >= static_cast<int>(model.textures.size()))
     throw Error(where + ": texture " + std::to_string(pbr.metallicRoughnessTexture.index) +
                 " does not exist");  // not drawn, but a broken file
-  m.baseColorTexture =
-      textureIndex(model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, where);
-  m.emissiveTexture =
-      textureIndex(model, src.emissiveTexture.index, src.emissiveTexture.texCoord, where);
-  m.normalTexture = textureIndex(model, src.normalTexture.index, src.normalTexture.texCoord, where);
-  m.occlusionTexture =
-      textureIndex(model, src.occlusionTexture.index, src.occlusionTexture.texCoord, where);
+  m.baseColorTexture = textureSlot(model, pbr.baseColorTexture, where);
+  m.emissiveTexture = textureSlot(model, src.emissiveTexture, where);
+  m.normalTexture = textureSlot(model, src.normalTexture, where);
+  m.occlusionTexture = textureSlot(model, src.occlusionTexture, where);
   m.normalScale = static_cast<float>(src.normalTexture.scale);
   m.occlusionStrength = static_cast<float>(src.occlusionTexture.strength);
   if (!std::isfinite(m.normalScale) || std::abs(m.normalScale) > 1e3f)
@@ -140,7 +175,8 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
   // The images a material reads, through any of its textures.
   std::vector<bool> read(model.images.size());
   for (const Material& m : materials)
-    for (const int t : {m.baseColorTexture, m.emissiveTexture, m.normalTexture, m.occlusionTexture})
+    for (const int t : {m.baseColorTexture.texture, m.emissiveTexture.texture,
+                        m.normalTexture.texture, m.occlusionTexture.texture})
       if (t >= 0 && model.textures[t].source >= 0 &&
           model.textures[t].source < static_cast<int>(model.images.size()))
         read[model.textures[t].source] = true;

@@ -164,11 +164,15 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (attribute("COLOR_0") >= 0) in.colors = readColors(model, sameCount("COLOR_0"));
       // Tangents only serve a normal map, and only with the UVs that orient it.
       const Material& material = prim.material >= 0 ? materials[prim.material] : Material{};
-      const bool normalMapped = material.normalTexture >= 0 && !in.texcoords.empty();
-      if (material.normalTexture >= 0 && in.texcoords.empty())
+      const bool normalMapped = material.normalTexture.used() && !in.texcoords.empty();
+      if (material.normalTexture.used() && in.texcoords.empty())
         log::warn("{}: no TEXCOORD_0 to orient its material's normal map; the map is ignored",
                   where);
       if (normalMapped && attribute("TANGENT") >= 0) in.tangents = sized("TANGENT", 4);
+      const bool secondSet =
+          material.baseColorTexture.texCoord == 1 || material.emissiveTexture.texCoord == 1 ||
+          material.normalTexture.texCoord == 1 || material.occlusionTexture.texCoord == 1;
+      if (secondSet && attribute("TEXCOORD_1") >= 0) in.texcoords1 = sized("TEXCOORD_1", 2);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);
       Primitive out;
       out.material = prim.material;

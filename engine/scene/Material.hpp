@@ -1,4 +1,5 @@
 #pragma once
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <optional>
@@ -17,16 +18,25 @@ const char* toString(ShadingModel);
 // "phong" | "blinn-phong" | "toon"
 std::optional<ShadingModel> parseShadingModel(const std::string& name);
 
+// A material's use of a texture (glTF textureInfo): which one, read through which UV set, after
+// KHR_texture_transform (uv' = offset x rotation x scale x uv).
+struct TextureSlot {
+  int texture = -1;  // index into Scene::textures; -1: none
+  int texCoord = 0;  // TEXCOORD_0 or TEXCOORD_1
+  glm::mat3 uvTransform{1.0f};
+  bool used() const { return texture >= 0; }
+};
+
 // A glTF material with the `extras.illum` overrides, mapped as docs/lighting.md says.
 struct Material {
   std::string name;
   glm::vec4 baseColor{1.0f};
-  int baseColorTexture = -1;  // index into Scene::textures, sRGB
-  glm::vec3 emissive{0.0f};   // emissiveFactor x KHR_materials_emissive_strength
-  int emissiveTexture = -1;   // sRGB
-  int normalTexture = -1;     // linear, tangent space
+  TextureSlot baseColorTexture;  // sRGB
+  glm::vec3 emissive{0.0f};      // emissiveFactor x KHR_materials_emissive_strength
+  TextureSlot emissiveTexture;   // sRGB
+  TextureSlot normalTexture;     // linear, tangent space
   float normalScale = 1.0f;
-  int occlusionTexture = -1;  // linear, red channel
+  TextureSlot occlusionTexture;  // linear, red channel
   float occlusionStrength = 1.0f;
   float metallic = 1.0f;
   float roughness = 1.0f;

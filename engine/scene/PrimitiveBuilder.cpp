@@ -19,16 +19,18 @@ glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
   return glm::cross(b - a, c - a);  // counter-clockwise front side, length = twice the area
 }
 
-// Four components per vertex of `values` (empty: none), in the output's vertex order.
-template <typename Repair>
-std::vector<glm::vec4> gather(const std::vector<float>& values,
-                              const std::vector<std::uint32_t>& source, Repair repair) {
-  std::vector<glm::vec4> out;
+// N components per vertex of `values` (empty: none), in the output's vertex order.
+template <int N, typename Repair>
+std::vector<glm::vec<N, float>> gather(const std::vector<float>& values,
+                                       const std::vector<std::uint32_t>& source, Repair repair) {
+  std::vector<glm::vec<N, float>> out;
   if (values.empty()) return out;
   out.reserve(source.size());
-  for (const std::uint32_t i : source)
-    out.emplace_back(repair(values[4 * i]), repair(values[4 * i + 1]), repair(values[4 * i + 2]),
-                     repair(values[4 * i + 3]));
+  for (const std::uint32_t i : source) {
+    glm::vec<N, float> v;
+    for (int c = 0; c < N; ++c) v[c] = repair(values[N * i + c]);
+    out.push_back(v);
+  }
   return out;
 }
 
@@ -131,9 +133,12 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
     source.resize(vertexCount);
     std::iota(source.begin(), source.end(), 0u);
   }
-  out.colors = gather(in.colors, source,
-                      [](float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f; });
-  out.tangents = gather(in.tangents, source, [](float v) { return std::isfinite(v) ? v : 0.0f; });
+  const auto finiteOr0 = [](float v) { return std::isfinite(v) ? v : 0.0f; };
+  out.colors = gather<4>(in.colors, source, [](float v) {
+    return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+  });
+  out.tangents = gather<4>(in.tangents, source, finiteOr0);
+  out.texcoords1 = gather<2>(in.texcoords1, source, finiteOr0);
   out.bounds = Bounds{};
   for (const std::uint32_t i : out.indices) out.bounds.add(out.vertices[i].position);
   return true;

@@ -12,6 +12,7 @@ struct PrimitiveInput {
   std::vector<float> positions;        // xyz per vertex
   std::vector<float> normals;          // xyz per vertex, or empty
   std::vector<float> texcoords;        // uv per vertex, or empty
+  std::vector<float> texcoords1;       // TEXCOORD_1, uv per vertex, or empty
   std::vector<float> colors;           // rgba per vertex, or empty
   std::vector<float> tangents;         // xyzw per vertex, or empty
   std::vector<std::uint32_t> indices;  // empty: non-indexed

@@ -27,9 +27,10 @@ struct Vertex {
 // The attributes only some primitives have are separate streams, per vertex or empty.
 struct Primitive {
   std::vector<Vertex> vertices;
-  std::vector<glm::vec4> colors;    // COLOR_0, linear RGBA in [0, 1]
-  std::vector<glm::vec4> tangents;  // TANGENT (local xyz, w the bitangent sign), given or
-                                    // generated; only where the material has a normal map
+  std::vector<glm::vec4> colors;      // COLOR_0, linear RGBA in [0, 1]
+  std::vector<glm::vec2> texcoords1;  // TEXCOORD_1, where a material reads it
+  std::vector<glm::vec4> tangents;    // TANGENT (local xyz, w the bitangent sign), given or
+                                      // generated; only where the material has a normal map
   std::vector<std::uint32_t> indices;
   int material = -1;  // -1: the glTF default material
   bool hasTexcoords = false;

@@ -62,10 +62,10 @@ GltfPart append(Scene& into, Scene part) {
   const int meshes = static_cast<int>(into.meshes.size()),
             materials = static_cast<int>(into.materials.size()),
             textures = static_cast<int>(into.textures.size());
-  for (auto& m : part.materials) {
-    if (m.baseColorTexture >= 0) m.baseColorTexture += textures;
-    if (m.emissiveTexture >= 0) m.emissiveTexture += textures;
-  }
+  for (auto& m : part.materials)
+    for (TextureSlot* t :
+         {&m.baseColorTexture, &m.emissiveTexture, &m.normalTexture, &m.occlusionTexture})
+      if (t->used()) t->texture += textures;
   for (auto& mesh : part.meshes)
     for (auto& p : mesh.primitives) p.material = p.material >= 0 ? p.material + materials : -1;
   for (auto& i : part.instances) i.mesh += meshes;

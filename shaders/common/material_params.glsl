@@ -12,6 +12,8 @@ uniform int uModel;
 uniform float uToonBands;
 uniform int uTextures;         // TEXTURE_* bits: what the draw samples (only with texcoords)
 uniform int uVertexColors;     // the primitive has COLOR_0
+uniform int uUvSets;           // TEXTURE_* bits: the slots that read TEXCOORD_1
+uniform mat3 uUvTransforms[4];  // per SLOT_*: KHR_texture_transform
 uniform float uNormalScale;    // normalTexture.scale
 uniform float uOcclusionStrength;
 uniform float uAlphaCutoff;    // < 0: no alpha test

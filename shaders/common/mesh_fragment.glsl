@@ -2,6 +2,9 @@
 in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vTexcoord;
+#ifdef HAS_TEXCOORD_1
+in vec2 vTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
 in vec4 vColor;
 #endif
@@ -15,6 +18,9 @@ MeshFragment meshFragment() {
   f.p = vPosition;
   f.normal = vNormal;
   f.uv = vTexcoord;
+#ifdef HAS_TEXCOORD_1
+  f.uv1 = vTexcoord1;
+#endif
 #ifdef HAS_VERTEX_COLORS
   f.color = uVertexColors != 0 ? vColor : vec4(1.0);
 #else

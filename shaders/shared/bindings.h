@@ -21,19 +21,26 @@
 #define UNIT_NORMAL_MAP 11
 #define UNIT_OCCLUSION 12
 
-// The material textures a draw samples (uTextures, GpuScene::setMaterial), a bit each.
-#define TEXTURE_BASE_COLOR 1
-#define TEXTURE_EMISSIVE 2
-#define TEXTURE_NORMAL 4
-#define TEXTURE_OCCLUSION 8
+// A material's texture slots (uUvTransforms[SLOT_*]), and the bit of each in uTextures (what a
+// draw samples, GpuScene::setMaterial) and uUvSets (which read TEXCOORD_1).
+#define SLOT_BASE_COLOR 0
+#define SLOT_EMISSIVE 1
+#define SLOT_NORMAL 2
+#define SLOT_OCCLUSION 3
+#define TEXTURE_BASE_COLOR (1 << SLOT_BASE_COLOR)
+#define TEXTURE_EMISSIVE (1 << SLOT_EMISSIVE)
+#define TEXTURE_NORMAL (1 << SLOT_NORMAL)
+#define TEXTURE_OCCLUSION (1 << SLOT_OCCLUSION)
 
 // Vertex attribute locations (GpuScene, mesh.vert, gouraud.vert); tangents and colours are
-// separate streams, declared only where the scene has them (HAS_NORMAL_MAPS, HAS_VERTEX_COLORS).
+// separate streams, declared only where the scene has them (HAS_NORMAL_MAPS, HAS_VERTEX_COLORS,
+// HAS_TEXCOORD_1).
 #define ATTRIB_POSITION 0
 #define ATTRIB_NORMAL 1
 #define ATTRIB_TEXCOORD 2
 #define ATTRIB_TANGENT 3
 #define ATTRIB_COLOR 4
+#define ATTRIB_TEXCOORD_1 5
 
 // Image units: the HDR target, loaded and stored (tiled lighting writes it, the tone map saturates
 // it).

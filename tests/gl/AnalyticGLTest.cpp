@@ -165,8 +165,8 @@ TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
 // Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
 TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   Material m;
-  m.baseColorTexture = 0;
-  m.emissiveTexture = 0;
+  m.baseColorTexture.texture = 0;
+  m.emissiveTexture.texture = 0;
   m.emissive = glm::vec3(1.0f);
   m.ks = glm::vec3(0.0f);
   Scene scene = facingPlane(m, kPlaneDistance);

@@ -35,7 +35,7 @@ TEST_F(MaterialFeaturesGLTest, ConstantNormalMapEqualsATiltedPlane) {
   for (const float w : {1.0f, -1.0f})
     for (const float scale : {0.5f, 1.0f}) {
       Material m = shinyMaterial();
-      m.normalTexture = 0;
+      m.normalTexture.texture = 0;
       m.normalScale = scale;
       Scene scene = facingPlane(m, kPlaneDistance);
       Primitive& p = scene.meshes[0].primitives[0];
@@ -90,7 +90,7 @@ TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
   const std::uint8_t o = 64;
   const float strength = 0.75f;
   Material m = shinyMaterial();
-  m.occlusionTexture = 0;
+  m.occlusionTexture.texture = 0;
   m.occlusionStrength = strength;
   Scene scene = facingPlane(m, kPlaneDistance);
   scene.meshes[0].primitives[0].hasTexcoords = true;
@@ -109,6 +109,47 @@ TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
   }
   EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
       << "occlusion must darken the ambient term";
+}
+
+// A 2x2 texture (nearest) of four values, linear (an occlusion map); texel (1, 0), the top
+// right, holds 120 in red, the others 250, 20 and 200.
+TextureImage quadrants() {
+  TextureImage t{"quadrants", 2, 2, {}, GL_NEAREST, GL_NEAREST, 0, 0};
+  t.rgba = {250, 0, 0, 255, 120, 0, 0, 255, 20, 0, 0, 255, 200, 0, 0, 255};
+  return t;
+}
+
+// The UVs a texture reads, after KHR_texture_transform or from TEXCOORD_1: each case maps the whole
+// quad onto texel (1, 0), so the ambient term is occluded by exactly that texel.
+TEST_F(MaterialFeaturesGLTest, TextureTransformsAndTheSecondUvSetChooseTheTexel) {
+  Material m = shinyMaterial();
+  m.occlusionTexture.texture = 0;
+  Scene expected = facingPlane(m, kPlaneDistance);
+  expected.materials[0].occlusionTexture = {};
+  expected.materials[0].ka = m.diffuseFactor() * (120.0f / 255.0f);
+  expected.lights.push_back(standardLight(LIGHT_POINT));
+  RenderSettings settings = exactSettings(48, 32);
+  settings.ambient = glm::vec3(0.6f);
+  for (const bool secondSet : {false, true}) {
+    Material textured = m;
+    if (secondSet)
+      textured.occlusionTexture.texCoord = 1;
+    else  // scale 0, then an offset into the texel
+      textured.occlusionTexture.uvTransform = glm::mat3(0, 0, 0, 0, 0, 0, 0.75f, 0.25f, 1);
+    Scene scene = facingPlane(textured, kPlaneDistance);
+    Primitive& p = scene.meshes[0].primitives[0];
+    p.hasTexcoords = true;
+    if (secondSet) p.texcoords1.assign(p.vertices.size(), glm::vec2(0.75f, 0.25f));
+    scene.textures.push_back(quadrants());
+    scene.lights = expected.lights;
+    for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+      settings.path = path;
+      const RelativeError e = relativeError(renderHdr(scene, settings),
+                                            referenceImage(expected, settings, kFacing), 1e-3);
+      EXPECT_LE(e.worst, 2.5e-3) << toString(path) << (secondSet ? " TEXCOORD_1" : " transform")
+                                 << " at " << e.x << "," << e.y;
+    }
+  }
 }
 
 }  // namespace

@@ -179,9 +179,9 @@ TEST(GltfLoaderTest, NormalMapsGetTangentsAndEmissiveStrengthScalesTheEmission) 
       "occlusionTexture": {"index": 0, "strength": 0.25}, "emissiveFactor": [0.5, 0.25, 1],
       "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}})"));
   const Material& m = mapped.materials[0];
-  EXPECT_EQ(m.normalTexture, 0);
+  EXPECT_EQ(m.normalTexture.texture, 0);
   EXPECT_EQ(m.normalScale, 0.5f);
-  EXPECT_EQ(m.occlusionTexture, 0);
+  EXPECT_EQ(m.occlusionTexture.texture, 0);
   EXPECT_EQ(m.occlusionStrength, 0.25f);
   EXPECT_EQ(m.emissive, glm::vec3(2.0f, 1.0f, 4.0f));
   const Primitive& p = mapped.meshes[0].primitives[0];
@@ -190,6 +190,23 @@ TEST(GltfLoaderTest, NormalMapsGetTangentsAndEmissiveStrengthScalesTheEmission) 
     EXPECT_NEAR(glm::dot(glm::vec3(p.tangents[i]), p.vertices[i].normal), 0.0f, 1e-5f);
   const Scene plain = loadGltf(boxTexturedWith("plain", R"({"name": "plain"})"));
   EXPECT_TRUE(plain.meshes[0].primitives[0].tangents.empty()) << "no normal map, no tangents";
+}
+
+// KHR_texture_transform as its specification writes it: uv' = T(offset) R(rotation) S(scale) uv,
+// with R = [cos sin; -sin cos]; its texCoord overrides the textureInfo's.
+TEST(GltfLoaderTest, TextureTransformsFollowTheExtension) {
+  const Scene s = loadGltf(boxTexturedWith("transform", R"({"pbrMetallicRoughness": {
+      "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
+      {"offset": [0.25, -0.5], "rotation": 0.5, "scale": [2, 3], "texCoord": 1}}}}})"));
+  const TextureSlot& t = s.materials[0].baseColorTexture;
+  EXPECT_EQ(t.texCoord, 1);
+  const glm::vec2 uv(0.3f, 0.7f), scaled(uv.x * 2.0f, uv.y * 3.0f);
+  const float c = std::cos(0.5f), sn = std::sin(0.5f);
+  const glm::vec2 expected(c * scaled.x + sn * scaled.y + 0.25f,
+                           -sn * scaled.x + c * scaled.y - 0.5f);
+  const glm::vec3 got = t.uvTransform * glm::vec3(uv, 1.0f);
+  EXPECT_NEAR(got.x, expected.x, 1e-6f);
+  EXPECT_NEAR(got.y, expected.y, 1e-6f);
 }
 
 TEST(GltfLoaderTest, BadExtrasAndLightsAreErrorsNamingTheFileAndField) {

@@ -42,7 +42,8 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
          {"alphaMode", m.alphaMode == AlphaMode::Blend  ? "BLEND (drawn opaque)"
                        : m.alphaMode == AlphaMode::Mask ? "MASK"
                                                         : "OPAQUE"},
-         {"textures", (m.baseColorTexture >= 0 ? 1 : 0) + (m.emissiveTexture >= 0 ? 1 : 0)}});
+         {"textures", int(m.baseColorTexture.used()) + int(m.emissiveTexture.used()) +
+                          int(m.normalTexture.used()) + int(m.occlusionTexture.used())}});
   }
   if (scene.materials.empty()) models.insert("phong");
   const Frame frame = buildFrame(scene, settings);
