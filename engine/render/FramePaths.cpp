@@ -97,12 +97,14 @@ std::size_t boundedLights(const Scene& scene) {
   return n;
 }
 
+Lighting sceneLighting(const Scene& scene, const RenderSettings& settings, const Crossovers& at) {
+  const Lighting l = lightingFor(settings.lighting, boundedLights(scene), at);
+  const bool orthographic = scene.camera && scene.camera->ymag;
+  return orthographic && (l == Lighting::Tiled || l == Lighting::Clustered) ? Lighting::Volumes : l;
+}
+
 Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
-  Frame f{needsOf(scene, settings),
-          {},
-          lightingFor(settings.lighting, boundedLights(scene), crossovers),
-          {},
-          {}};
+  Frame f{needsOf(scene, settings), {}, sceneLighting(scene, settings, crossovers), {}, {}};
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);
   f.passes = passesOf(settings, f.lighting, f.needs.transparent);
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows

@@ -30,6 +30,11 @@ inline constexpr Crossovers kLlvmpipeCrossovers{128, std::numeric_limits<std::si
 // Any renderer but llvmpipe gets llvmpipe's numbers, marked unmeasured: a GPU's are not known yet.
 Crossovers crossoversOn(std::string_view renderer);
 // The technique Lighting::Auto stands for with this many point and spot lights; others are kept.
+// What a scene's frame lights with: lightingFor its bounded lights, except that the screen-tile
+// techniques (tiled, clustered) need a perspective camera, their tile frusta meeting at the eye:
+// under an orthographic one the frame lights by volumes.
+Lighting sceneLighting(const Scene& scene, const RenderSettings& settings,
+                       const Crossovers& at = kLlvmpipeCrossovers);
 Lighting lightingFor(Lighting requested, std::size_t boundedLights,
                      const Crossovers& at = kLlvmpipeCrossovers);
 

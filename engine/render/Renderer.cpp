@@ -81,6 +81,9 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     log::info("--lighting auto: no crossovers measured on {}; using llvmpipe's",
               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   rebuildFrame(settings_);
+  if (settings.lighting != Lighting::Auto && frame_.lighting != settings.lighting)
+    log::warn("{}: --lighting {} needs a perspective camera; the orthographic one lights by {}",
+              scene.source, toString(settings.lighting), toString(frame_.lighting));
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Bounds bounds = scene.bounds();
   camera_ = scene.camera ? *scene.camera : Camera::framing(bounds, aspect);
@@ -126,7 +129,7 @@ void Renderer::render() {
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if ((types & ~frame_.layout.lightTypes) ||
-      lightingFor(settings_.lighting, boundedLights(scene_), crossovers_) != frame_.lighting)
+      sceneLighting(scene_, settings_, crossovers_) != frame_.lighting)
     rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();

@@ -9,6 +9,7 @@ namespace illum {
 glm::dmat4 Camera::view() const { return glm::inverse(glm::dmat4(world)); }
 
 glm::mat4 Camera::projection(float aspect) const {
+  if (ymag) return glm::ortho(-*ymag * aspect, *ymag * aspect, -*ymag, *ymag, znear, zfar.value());
   return zfar ? glm::perspective(yfov, aspect, znear, *zfar)
               : glm::infinitePerspective(yfov, aspect, znear);
 }

@@ -6,12 +6,15 @@
 
 namespace illum {
 
-// A perspective camera: the world transform of its node and the glTF projection parameters.
+// A perspective or orthographic camera: the world transform of its node and the glTF projection
+// parameters.
 struct Camera {
   glm::mat4 world{1.0f};      // camera-to-world; looks down its local -Z
-  float yfov = 0.785398163f;  // radians
+  float yfov = 0.785398163f;  // radians (perspective)
+  std::optional<float> ymag;  // orthographic: the view's half-height (the half-width is ymag x
+                              // the output's aspect ratio; glTF's xmag is ignored)
   float znear = 0.1f;
-  std::optional<float> zfar;  // absent: infinite far plane
+  std::optional<float> zfar;  // absent: infinite far plane (perspective only)
 
   // double: composed with model transforms before the result goes to float
   glm::dmat4 view() const;

@@ -238,15 +238,23 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
 
 Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int index) {
   const std::string where = "camera " + std::to_string(index);
-  if (camera.type != "perspective")
-    throw Error(where + ": type '" + camera.type + "' is not supported (perspective only)");
+  if (camera.type != "perspective" && camera.type != "orthographic")
+    throw Error(where + ": type '" + camera.type +
+                "' is not supported (perspective or orthographic)");
+  const bool orthographic = camera.type == "orthographic";
   const auto& p = camera.perspective;
-  if (!(p.yfov >= 1e-4 && p.yfov <= 3.14)) throw Error(where + ": yfov must be in [1e-4, 3.14]");
+  const auto& o = camera.orthographic;
+  if (!orthographic && !(p.yfov >= 1e-4 && p.yfov <= 3.14))
+    throw Error(where + ": yfov must be in [1e-4, 3.14]");
+  if (orthographic && !(o.ymag >= 1e-6 && o.ymag <= 1e6))
+    throw Error(where + ": orthographic.ymag must be in [1e-6, 1e6]");
   // The scene file's bounds: a nearer plane leaves no depth precision; a farther one beyond float
-  // range is the infinite projection it would become anyway.
-  if (!(p.znear >= 1e-6 && p.znear <= 1e6)) throw Error(where + ": znear must be in [1e-6, 1e6]");
-  if (p.zfar != 0.0 && !(p.zfar >= p.znear * 1.0001))
-    throw Error(where + ": zfar must be at least 1.0001 x znear");
+  // range is the infinite projection it would become anyway (an orthographic one needs its far).
+  const double znear = orthographic ? o.znear : p.znear, zfar = orthographic ? o.zfar : p.zfar;
+  if (orthographic ? !(znear >= 0.0 && znear <= 1e6) : !(znear >= 1e-6 && znear <= 1e6))
+    throw Error(where + ": znear must be in [" + (orthographic ? "0" : "1e-6") + ", 1e6]");
+  if ((orthographic || zfar != 0.0) && !(zfar >= znear * 1.0001 + 1e-6 && zfar <= 1e12))
+    throw Error(where + ": zfar must be at least 1.0001 x znear, at most 1e12");
   const glm::vec3 up(world[1]), back(world[2]);
   if (!(glm::length(back) > 1e-12f &&
         glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
@@ -261,10 +269,12 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(world[1]), z));
   c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f),
                       world[3]);
-  c.yfov = static_cast<float>(p.yfov);
-  c.znear = static_cast<float>(p.znear);
-  if (p.zfar != 0.0 && p.zfar <= std::numeric_limits<float>::max())
-    c.zfar = static_cast<float>(p.zfar);
+  if (orthographic)
+    c.ymag = static_cast<float>(o.ymag);
+  else
+    c.yfov = static_cast<float>(p.yfov);
+  c.znear = static_cast<float>(znear);
+  if (zfar != 0.0) c.zfar = static_cast<float>(zfar);
   return c;
 }
 

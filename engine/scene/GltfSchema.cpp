@@ -54,7 +54,8 @@ const std::map<std::string, Shape>& shapes() {
         {"byteStride", Kind::Size},
         {"target", Kind::Index}}},
       {"buffers", {{"byteLength", Kind::Size}, {"uri", Kind::String}}},
-      {"cameras", {{"type", Kind::String}, {"perspective", Kind::Object}}},
+      {"cameras",
+       {{"type", Kind::String}, {"perspective", Kind::Object}, {"orthographic", Kind::Object}}},
       {"images", {{"uri", Kind::String}, {"bufferView", Kind::Index}, {"mimeType", Kind::String}}},
       {"materials",
        {{"pbrMetallicRoughness", Kind::Object},
@@ -107,6 +108,10 @@ const Shape kPerspective = {{"yfov", Kind::Number},
                             {"znear", Kind::Number},
                             {"zfar", Kind::Number},
                             {"aspectRatio", Kind::Number}};
+const Shape kOrthographic = {{"xmag", Kind::Number},
+                             {"ymag", Kind::Number},
+                             {"znear", Kind::Number},
+                             {"zfar", Kind::Number}};
 const Shape kSparse = {{"count", Kind::Size}, {"indices", Kind::Object}, {"values", Kind::Object}};
 const Shape kSparseView = {
     {"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
@@ -259,7 +264,10 @@ void checkGltfSchema(const json& root) {
           checkObject(element["primitives"][p], kPrimitive,
                       where + ".primitives[" + std::to_string(p) + "]");
       if (key == "materials") checkMember(element, "pbrMetallicRoughness", kPbr, where);
-      if (key == "cameras") checkMember(element, "perspective", kPerspective, where);
+      if (key == "cameras") {
+        checkMember(element, "perspective", kPerspective, where);
+        checkMember(element, "orthographic", kOrthographic, where);
+      }
       if (key == "accessors" && element.contains("sparse")) {
         checkObject(element["sparse"], kSparse, where + ".sparse");
         checkMember(element["sparse"], "indices", kSparseView, where + ".sparse");

@@ -162,6 +162,27 @@ TEST_F(AnalyticPlaneGLTest, HdrFormatsKeepTheirPrecision) {
     }
 }
 
+// An orthographic camera (glTF's ymag, the width from the aspect ratio): parallel rays, the same
+// local model; the screen-tile techniques, whose tile frusta meet at an eye, give way to volumes.
+TEST_F(AnalyticPlaneGLTest, OrthographicCameraMatchesTheReference) {
+  Scene scene = facingPlane(shinyMaterial(), kPlaneDistance);
+  scene.camera->ymag = 1.5f;
+  for (const int type : {LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL})
+    scene.lights.push_back(standardLight(type));
+  RenderSettings settings = exactSettings(64, 48);
+  const HdrImage ref = referenceImage(scene, settings, kFacing);
+  for (const Lighting lighting : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled}) {
+    settings.lighting = lighting;
+    const RelativeError e = relativeError(renderHdr(scene, settings), ref, 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << toString(lighting) << " at " << e.x << "," << e.y;
+  }
+  settings.path = RenderPath::Forward;
+  EXPECT_LE(relativeError(renderHdr(scene, settings), ref, 1e-3).worst, 5e-5);
+  // Not vacuous: the perspective image of the same scene differs.
+  scene.camera->ymag.reset();
+  EXPECT_GT(relativeError(renderHdr(scene, settings), ref, 1e-3).worst, 0.05);
+}
+
 // Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
 TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   Material m;

@@ -51,15 +51,19 @@ HdrImage referenceImage(const Scene& scene, const RenderSettings& settings,
       std::vector<float>(static_cast<std::size_t>(settings.width) * settings.height * 3)};
   const double aspect = static_cast<double>(settings.width) / settings.height;
   const double t = std::tan(static_cast<double>(scene.camera->yfov) / 2.0);
+  // An orthographic camera's rays are parallel, from the image plane through z = 0.
+  const std::optional<double> ymag = scene.camera->ymag;
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
       // The ray through the centre of pixel (x, y), row 0 at the top, meets the plane at p.
       const double ndcX = (x + 0.5) / settings.width * 2.0 - 1.0;
       const double ndcY = 1.0 - (y + 0.5) / settings.height * 2.0;
-      const dvec3 ray(ndcX * t * aspect, ndcY * t, -1.0);
-      const double along = glm::dot(plane.normal, plane.point) / glm::dot(plane.normal, ray);
+      const dvec3 origin = ymag ? dvec3(ndcX * *ymag * aspect, ndcY * *ymag, 0.0) : dvec3(0.0);
+      const dvec3 ray = ymag ? dvec3(0.0, 0.0, -1.0) : dvec3(ndcX * t * aspect, ndcY * t, -1.0);
+      const double along =
+          glm::dot(plane.normal, plane.point - origin) / glm::dot(plane.normal, ray);
       if (!(along > 0.0)) continue;
-      const dvec3 p = ray * along;
+      const dvec3 p = origin + ray * along;
       // the side facing the eye
       const dvec3 n = plane.shading                     ? *plane.shading
                       : glm::dot(plane.normal, p) < 0.0 ? plane.normal

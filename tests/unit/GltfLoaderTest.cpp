@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 namespace illum::test {
 namespace {
@@ -207,6 +208,39 @@ TEST(GltfLoaderTest, TextureTransformsFollowTheExtension) {
   const glm::vec3 got = t.uvTransform * glm::vec3(uv, 1.0f);
   EXPECT_NEAR(got.x, expected.x, 1e-6f);
   EXPECT_NEAR(got.y, expected.y, 1e-6f);
+}
+
+// glTF's orthographic camera: ymag is the half-height, znear may be 0, zfar is required.
+TEST(GltfLoaderTest, OrthographicCamerasKeepTheirMagnification) {
+  std::ifstream in(testData("gltf/Box/glTF/Box.gltf"));
+  nlohmann::json box = nlohmann::json::parse(in);
+  auto write = [&](const nlohmann::json& camera) {
+    nlohmann::json file = box;
+    file["cameras"] = nlohmann::json::array({camera});
+    file["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+    file["scenes"][0]["nodes"].push_back(file["nodes"].size() - 1);
+    const auto dir = std::filesystem::temp_directory_path() / "illum_ortho";
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(testData("gltf/Box/glTF/Box0.bin"), dir / "Box0.bin",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(dir / "Box.gltf") << file.dump();
+    return dir / "Box.gltf";
+  };
+  const Scene s =
+      loadGltf(write({{"type", "orthographic"},
+                      {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 50}}}}));
+  ASSERT_TRUE(s.camera);
+  EXPECT_EQ(s.camera->ymag, 2.0f);
+  EXPECT_EQ(s.camera->znear, 0.0f);
+  EXPECT_EQ(s.camera->zfar, 50.0f);
+  // x = 2 x aspect: the half-width follows the output, not xmag
+  const glm::mat4 p = s.camera->projection(2.0f);
+  EXPECT_NEAR(p[0][0], 1.0f / 4.0f, 1e-6f);
+  EXPECT_NEAR(p[1][1], 1.0f / 2.0f, 1e-6f);
+  EXPECT_THROW(
+      loadGltf(write({{"type", "orthographic"},
+                      {"orthographic", {{"xmag", 3}, {"ymag", 0}, {"znear", 0}, {"zfar", 50}}}})),
+      Error);
 }
 
 TEST(GltfLoaderTest, BadExtrasAndLightsAreErrorsNamingTheFileAndField) {

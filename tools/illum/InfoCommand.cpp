@@ -58,7 +58,9 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
   json camera =
       scene.camera
           ? json{{"source", "file"},
-                 {"yfov", scene.camera->yfov},
+                 {"type", scene.camera->ymag ? "orthographic" : "perspective"},
+                 {scene.camera->ymag ? "ymag" : "yfov",
+                  scene.camera->ymag ? *scene.camera->ymag : scene.camera->yfov},
                  {"znear", scene.camera->znear},
                  {"zfar", scene.camera->zfar ? json(*scene.camera->zfar) : json("infinite")}}
           : json{{"source", "framed from the scene bounds"}};
