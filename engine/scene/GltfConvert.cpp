@@ -253,8 +253,11 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   const double znear = orthographic ? o.znear : p.znear, zfar = orthographic ? o.zfar : p.zfar;
   if (orthographic ? !(znear >= 0.0 && znear <= 1e6) : !(znear >= 1e-6 && znear <= 1e6))
     throw Error(where + ": znear must be in [" + (orthographic ? "0" : "1e-6") + ", 1e6]");
-  if ((orthographic || zfar != 0.0) && !(zfar >= znear * 1.0001 + 1e-6 && zfar <= 1e12))
-    throw Error(where + ": zfar must be at least 1.0001 x znear, at most 1e12");
+  if ((orthographic || zfar != 0.0) && !(zfar >= znear * 1.0001 + 1e-6))
+    throw Error(where + ": zfar must be at least 1.0001 x znear");
+  const bool finiteFar = zfar <= std::numeric_limits<float>::max();
+  if (orthographic && !finiteFar)
+    throw Error(where + ": an orthographic zfar must be finite in single precision");
   const glm::vec3 up(world[1]), back(world[2]);
   if (!(glm::length(back) > 1e-12f &&
         glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
@@ -274,7 +277,7 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   else
     c.yfov = static_cast<float>(p.yfov);
   c.znear = static_cast<float>(znear);
-  if (zfar != 0.0) c.zfar = static_cast<float>(zfar);
+  if (zfar != 0.0 && finiteFar) c.zfar = static_cast<float>(zfar);
   return c;
 }
 
