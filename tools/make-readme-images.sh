@@ -20,6 +20,14 @@ $illum render samples/many_lights.scene.json -o "$out/sample_many_lights_count.p
 for t in 1 5 9 12; do
   $illum render samples/sun.scene.json -o "$out/sun_t$t.png" --size 240x150 --time "$t"
 done
+# Real glTF content (the "after" half of the README's pairs; the "before" half came from 6fdde16).
+$illum render tests/data/gltf/NormalTangentTest/glTF/NormalTangentTest.gltf \
+  -o "$out/gltf_NormalTangentTest_after.png" --size 320x320
+$illum render "$lamp" -o "$out/gltf_Lamp_after.png" --size 320x320 --exposure 0.03 --tonemap aces
+bottle=../shared/assets/gltf/WaterBottle/glTF/WaterBottle.gltf  # not in tests/data (8 MB)
+if [[ -f $bottle ]]; then
+  $illum render "$bottle" -o "$out/gltf_WaterBottle_after.png" --size 320x320
+fi
 # The window path: a screenshot of `illum view` (needs an X server; Xvfb stands in for one).
 xvfb-run -a -s "-screen 0 1280x1024x24" $illum view samples/many_lights.scene.json --size 480x300 --frames 5 \
   --time 3 --screenshot "$out/viewer_many_lights.png"

@@ -1,6 +1,6 @@
 // The sweep over the optional corpus (-DILLUM_ASSETS): every model in its gltf/ loads and renders
-// on both paths without a GL error or a non-finite pixel. Without a corpus, one case skips and says
-// so.
+// on every path (and lighting technique) without a GL error or a non-finite pixel. Without a
+// corpus, one case skips and says so.
 #include "scene/GltfLoader.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -23,15 +23,21 @@ TEST_P(ModelsGLTest, RendersFinite) {
   if (GetParam().empty()) GTEST_SKIP() << kNoCorpus;
   Scene scene = loadGltf(GetParam());
   if (scene.lights.empty()) addTestLights(scene);
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+  const std::pair<RenderPath, Lighting> ways[] = {
+      {RenderPath::Deferred, Lighting::Auto},      {RenderPath::Deferred, Lighting::Tiled},
+      {RenderPath::Deferred, Lighting::Clustered}, {RenderPath::Forward, Lighting::Auto},
+      {RenderPath::Gouraud, Lighting::Auto},       {RenderPath::GouraudFlat, Lighting::Auto}};
+  for (const auto& [path, lighting] : ways) {
     RenderSettings s;
     s.width = 64;
     s.height = 48;
     s.path = path;
+    s.lighting = lighting;
     const HdrImage hdr = renderHdr(scene, s);
-    EXPECT_TRUE(allFinite(hdr)) << toString(path);
+    EXPECT_TRUE(allFinite(hdr)) << toString(path) << " " << toString(lighting);
     // Geometry was drawn: some pixel holds more than the black background.
-    EXPECT_GT(*std::max_element(hdr.rgb.begin(), hdr.rgb.end()), 0.0f) << toString(path);
+    EXPECT_GT(*std::max_element(hdr.rgb.begin(), hdr.rgb.end()), 0.0f)
+        << toString(path) << " " << toString(lighting);
   }
 }
 

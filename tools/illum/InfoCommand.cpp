@@ -16,6 +16,16 @@ namespace illum::cli {
 
 namespace {
 
+// What the frame models and why, with what the path cannot show.
+std::vector<std::string> reasons(const FrameNeeds& needs, const RenderSettings& settings) {
+  std::vector<std::string> out = needs.reasons;
+  const bool gouraud =
+      settings.path == RenderPath::Gouraud || settings.path == RenderPath::GouraudFlat;
+  if (gouraud && needs.normalMaps)
+    out.push_back("normal maps ignored: Gouraud shades per vertex, where there is no texel");
+  return out;
+}
+
 nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
   using nlohmann::json;
   int types[3] = {0, 0, 0}, volumes[3] = {0, 0, 0};  // by LIGHT_* type, by LightList::Volume
@@ -87,7 +97,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
             {"gbuffer", channels},
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
             {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
-            {"gbufferWhy", frame.needs.reasons},
+            {"gbufferWhy", reasons(frame.needs, settings)},
             {"lightDraws",
              {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
