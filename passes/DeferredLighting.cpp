@@ -40,8 +40,10 @@ void dispatchComputeLighting(const FrameContext& frame, const std::string& shade
     return static_cast<GLuint>((pixels + TILE_SIZE - 1) / TILE_SIZE);
   };
   glDispatchCompute(tiles(frame.width()), tiles(frame.height()), 1);
-  // The tone map reads the HDR target next, through a sampler.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  // Next the HDR target is blended onto as an attachment (TransparentPass), loaded as an image or
+  // read through a sampler (the tone map and debug view).
+  glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
 }  // namespace illum

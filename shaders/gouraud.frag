@@ -1,5 +1,7 @@
 // Gouraud shading, the fragment half: the interpolated light factors times the material's colours.
 #include "common/frame.glsl"
+// Per-vertex shading has no texel for a normal map to perturb (docs/lighting.md).
+#undef HAS_NORMAL_MAPS
 #include "common/material.glsl"
 
 #ifdef FLAT
@@ -15,14 +17,13 @@ in vec2 vTexcoord;
 in vec2 vTexcoord1;
 #endif
 #ifdef HAS_VERTEX_COLORS
-in vec4 vColor;
+INTERPOLATION in vec4 vColor;
 #endif
 
 layout(location = 0) out vec4 outRadiance;
 
 void main() {
-  // Only the material's colours are used: the position and normal did their work per vertex (so
-  // a normal map, which has no texel per vertex, does nothing here).
+  // Only the material's colours are used: the position and normal did their work per vertex.
   MeshFragment f;
   f.p = vec3(0.0);
   f.normal = vec3(0.0, 0.0, 1.0);
@@ -34,10 +35,6 @@ void main() {
   f.color = uVertexColors != 0 ? vColor : vec4(1.0);
 #else
   f.color = vec4(1.0);
-#endif
-#ifdef HAS_NORMAL_MAPS
-  f.localNormal = vec3(0.0, 0.0, 1.0);
-  f.localTangent = vec4(1.0, 0.0, 0.0, 1.0);
 #endif
   Surface s;
   if (!materialSurface(f, s)) discard;

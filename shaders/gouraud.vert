@@ -20,7 +20,7 @@ out vec2 vTexcoord1;
 #endif
 #ifdef HAS_VERTEX_COLORS
 layout(location = ATTRIB_COLOR) in vec4 aColor;
-out vec4 vColor;
+INTERPOLATION out vec4 vColor;  // the provoking vertex's too where the lighting is
 #endif
 
 uniform mat4 uModelView;

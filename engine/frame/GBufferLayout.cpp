@@ -65,7 +65,9 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
         n.textureTransforms =
             n.textureTransforms || (t->used() && t->uvTransform != glm::mat3(1.0f));
       n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
-      occlusion = occlusion || (m.occlusionTexture.used() && p.hasTexcoords);
+      const bool occlusionUvs =
+          m.occlusionTexture.texCoord == 1 ? !p.texcoords1.empty() : p.hasTexcoords;
+      occlusion = occlusion || (m.occlusionTexture.used() && occlusionUvs);
     }
   for (const int index : used) {
     const Material& m = scene.material(index);

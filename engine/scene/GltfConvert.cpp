@@ -61,8 +61,9 @@ double number(const tinygltf::Value& object, const char* key, double fallback) {
   return v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
 }
 
-// KHR_texture_transform: uv' = offset x rotation x scale x uv, the rotation turning the UVs
-// counter-clockwise; its texCoord replaces the textureInfo's.
+// KHR_texture_transform: uv' = offset x rotation x scale x uv, with the rotation [cos sin; -sin
+// cos] as rows (what three.js, Babylon.js and the TextureTransformTest sample agree on: glTF issue
+// #1563); its texCoord replaces the textureInfo's.
 glm::mat3 uvTransform(const tinygltf::Value& t, int& texCoord, const std::string& where) {
   double v[5] = {number(t, "rotation", 0.0), 0.0, 0.0, 1.0, 1.0};  // rotation, offset, scale
   for (int k = 0; k < 2; ++k) {
@@ -76,7 +77,10 @@ glm::mat3 uvTransform(const tinygltf::Value& t, int& texCoord, const std::string
   }
   for (const double x : v)
     if (!(std::abs(x) <= 1e6)) throw Error(where + ": KHR_texture_transform values must be finite");
-  texCoord = static_cast<int>(number(t, "texCoord", texCoord));
+  const double set = number(t, "texCoord", texCoord);
+  if (!(set >= 0.0 && set <= 1e6 && set == std::floor(set)))
+    throw Error(where + ": KHR_texture_transform.texCoord must be a whole number >= 0");
+  texCoord = static_cast<int>(set);
   const float c = static_cast<float>(std::cos(v[0])), s = static_cast<float>(std::sin(v[0]));
   const glm::mat3 offset(1, 0, 0, 0, 1, 0, static_cast<float>(v[1]), static_cast<float>(v[2]), 1);
   const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);
@@ -136,6 +140,8 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
     throw Error(where + ": normalTexture.scale must be finite, in [-1000, 1000]");
   if (!(m.occlusionStrength >= 0.0f && m.occlusionStrength <= 1.0f))
     throw Error(where + ": occlusionTexture.strength must be in [0, 1]");
+  for (const auto& [name, value] : src.extensions)
+    if (name != "KHR_materials_emissive_strength") m.ignoredExtensions.push_back(name);
   if (const auto ext = src.extensions.find("KHR_materials_emissive_strength");
       ext != src.extensions.end() && ext->second.Has("emissiveStrength")) {
     const auto& v = ext->second.Get("emissiveStrength");
@@ -143,6 +149,8 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
     if (!(strength >= 0.0 && strength <= 1e6))
       throw Error(where + ": KHR_materials_emissive_strength.emissiveStrength must be in [0, 1e6]");
     m.emissive *= static_cast<float>(strength);
+    if (!(glm::max(m.emissive.r, glm::max(m.emissive.g, m.emissive.b)) <= 1e6f))
+      throw Error(where + ": emissiveFactor x emissiveStrength must be at most 1e6");
   }
   m.alphaMode = src.alphaMode == "MASK"    ? AlphaMode::Mask
                 : src.alphaMode == "BLEND" ? AlphaMode::Blend

@@ -73,7 +73,8 @@ tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   if (!model.asset.version.empty() && model.asset.version.rfind("2.", 0) != 0)
     throw Error("glTF version " + model.asset.version + " is not supported (2.x only)");
   for (const auto& ext : model.extensionsRequired)
-    if (ext != "KHR_lights_punctual")
+    if (ext != "KHR_lights_punctual" && ext != "KHR_texture_transform" &&
+        ext != "KHR_materials_emissive_strength")
       throw Error("requires extension " + ext + ", which illum does not support");
   return model;
 }
@@ -162,23 +163,27 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (attribute("NORMAL") >= 0) in.normals = sized("NORMAL", 3);
       if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized("TEXCOORD_0", 2);
       if (attribute("COLOR_0") >= 0) in.colors = readColors(model, sameCount("COLOR_0"));
-      // Tangents only serve a normal map, and only with the UVs that orient it.
       const Material& material = prim.material >= 0 ? materials[prim.material] : Material{};
-      const bool normalMapped = material.normalTexture.used() && !in.texcoords.empty();
-      if (material.normalTexture.used() && in.texcoords.empty())
-        log::warn("{}: no TEXCOORD_0 to orient its material's normal map; the map is ignored",
-                  where);
-      if (normalMapped && attribute("TANGENT") >= 0) in.tangents = sized("TANGENT", 4);
       const bool secondSet =
           material.baseColorTexture.texCoord == 1 || material.emissiveTexture.texCoord == 1 ||
           material.normalTexture.texCoord == 1 || material.occlusionTexture.texCoord == 1;
       if (secondSet && attribute("TEXCOORD_1") >= 0) in.texcoords1 = sized("TEXCOORD_1", 2);
+      // Tangents only serve a normal map, and only with the UVs that orient it; given ones count
+      // only with given normals (glTF 3.7.2.1).
+      const TextureSlot& map = material.normalTexture;
+      const bool mapUvs = !(map.texCoord == 1 ? in.texcoords1 : in.texcoords).empty();
+      const bool normalMapped = map.used() && mapUvs;
+      if (map.used() && !mapUvs)
+        log::warn("{}: no TEXCOORD_{} to orient its material's normal map; the map is ignored",
+                  where, map.texCoord);
+      if (normalMapped && attribute("TANGENT") >= 0 && !in.normals.empty())
+        in.tangents = sized("TANGENT", 4);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);
       Primitive out;
       out.material = prim.material;
       BuildReport report;
       buildPrimitive(in, out, report);
-      if (normalMapped && out.tangents.empty()) generateTangents(out);
+      if (normalMapped && out.tangents.empty()) generateTangents(out, map.texCoord);
       if (report.droppedTriangles > 0)
         log::warn("{}: dropped {} triangles with out-of-range indices or non-finite positions",
                   where, report.droppedTriangles);

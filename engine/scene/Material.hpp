@@ -4,6 +4,7 @@
 #include <glm/vec4.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace illum {
 
@@ -43,6 +44,7 @@ struct Material {
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
+  std::vector<std::string> ignoredExtensions;  // the file's material extensions illum does not read
 
   // extras.illum
   std::optional<ShadingModel> model;

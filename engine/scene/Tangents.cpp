@@ -16,14 +16,17 @@ glm::vec3 orthogonal(const glm::vec3& n) {
 
 }  // namespace
 
-void generateTangents(Primitive& p) {
+void generateTangents(Primitive& p, int uvSet) {
   const std::size_t n = p.vertices.size();
+  const auto uv = [&](std::uint32_t i) {
+    return uvSet == 1 ? p.texcoords1[i] : p.vertices[i].texcoord;
+  };
   std::vector<glm::vec3> along(n, glm::vec3(0.0f)), up(n, glm::vec3(0.0f));  // +u and +v
   for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3) {
-    const Vertex &a = p.vertices[p.indices[t]], &b = p.vertices[p.indices[t + 1]],
-                 &c = p.vertices[p.indices[t + 2]];
-    const glm::vec3 e1 = b.position - a.position, e2 = c.position - a.position;
-    const glm::vec2 d1 = b.texcoord - a.texcoord, d2 = c.texcoord - a.texcoord;
+    const std::uint32_t ia = p.indices[t], ib = p.indices[t + 1], ic = p.indices[t + 2];
+    const glm::vec3 e1 = p.vertices[ib].position - p.vertices[ia].position,
+                    e2 = p.vertices[ic].position - p.vertices[ia].position;
+    const glm::vec2 d1 = uv(ib) - uv(ia), d2 = uv(ic) - uv(ia);
     const float area = d1.x * d2.y - d2.x * d1.y;  // signed, twice the UV area
     if (!(std::abs(area) > 1e-20f)) continue;
     // Solving e = du·T + dv·B for the triangle, scaled by the UV area (so larger triangles weigh

@@ -9,6 +9,7 @@ namespace illum {
 // turns cross(n, t) into the direction of decreasing v, the map's +Y (glTF's v runs down the
 // image). MikkTSpace in spirit: it also splits no vertices, but it does not weight by corner angle.
 // A vertex whose triangles all have degenerate UVs gets a tangent orthogonal to its normal.
-void generateTangents(Primitive& primitive);
+// `uvSet`: the TEXCOORD the normal map reads (0, or 1: Primitive::texcoords1).
+void generateTangents(Primitive& primitive, int uvSet = 0);
 
 }  // namespace illum

@@ -18,7 +18,7 @@ struct MeshFragment {
 #endif
 };
 
-bool sampled(int texture) { return (uTextures & texture) != 0; }
+bool sampled(int bit) { return (uTextures & bit) != 0; }
 
 // The UVs a slot samples at: its set, then its transform.
 vec2 slotUv(MeshFragment f, int slot) {

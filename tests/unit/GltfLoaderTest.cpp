@@ -210,6 +210,36 @@ TEST(GltfLoaderTest, TextureTransformsFollowTheExtension) {
   EXPECT_NEAR(got.y, expected.y, 1e-6f);
 }
 
+// The extensions illum reads may be required; a bad transform value or an emission beyond range is
+// an error naming the material, and the extensions it does not read are listed.
+TEST(GltfLoaderTest, MaterialExtensionsAreCheckedAndTheIgnoredOnesListed) {
+  auto transformed = [](const std::string& transform) {
+    return R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions":
+        {"KHR_texture_transform": )" +
+           transform + "}}}}";
+  };
+  for (const char* bad : {R"({"texCoord": 1e300})", R"({"texCoord": -1})", R"({"texCoord": 0.5})",
+                          R"({"offset": [1e30, 0]})", R"({"scale": [1]})", R"({"rotation": "x"})"})
+    EXPECT_THROW(loadGltf(boxTexturedWith("bad_transform", transformed(bad))), Error) << bad;
+  EXPECT_THROW(loadGltf(boxTexturedWith("bright", R"({"emissiveFactor": [2, 1, 1], "extensions":
+      {"KHR_materials_emissive_strength": {"emissiveStrength": 1e6}}, "name": "x"})")),
+               Error);
+  // required: still loads
+  const auto file = boxTexturedWith("required", transformed(R"({"offset": [0.5, 0]})"));
+  std::ifstream in(file);
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+  j["extensionsUsed"] = j["extensionsRequired"];
+  std::ofstream(file) << j.dump();
+  EXPECT_NO_THROW(loadGltf(file));
+  const Scene lamp = loadGltf(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"));
+  bool transmission = false;
+  for (const Material& m : lamp.materials)
+    for (const auto& name : m.ignoredExtensions)
+      transmission |= name == "KHR_materials_transmission";
+  EXPECT_TRUE(transmission);
+}
+
 // glTF's orthographic camera: ymag is the half-height, znear may be 0, zfar is required.
 TEST(GltfLoaderTest, OrthographicCamerasKeepTheirMagnification) {
   std::ifstream in(testData("gltf/Box/glTF/Box.gltf"));

@@ -49,7 +49,8 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
          {"model", toString(m.shadingModel())},
          {"shininess", m.specularExponent()},
          {"doubleSided", m.doubleSided},
-         {"alphaMode", m.alphaMode == AlphaMode::Blend  ? "BLEND (drawn opaque)"
+         {"ignoredExtensions", m.ignoredExtensions},
+         {"alphaMode", m.alphaMode == AlphaMode::Blend  ? "BLEND"
                        : m.alphaMode == AlphaMode::Mask ? "MASK"
                                                         : "OPAQUE"},
          {"textures", int(m.baseColorTexture.used()) + int(m.emissiveTexture.used()) +
@@ -146,10 +147,13 @@ void printText(const nlohmann::json& j) {
   std::printf("  materials %zu, textures %zu\n", j["materials"].size(),
               j["textures"].get<std::size_t>());
   for (const auto& m : j["materials"])
-    std::printf("    %-24s %-12s shininess %-8.1f %s%s\n", m["name"].get<std::string>().c_str(),
+    std::printf("    %-24s %-12s shininess %-8.1f %s%s%s\n", m["name"].get<std::string>().c_str(),
                 m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
                 m["alphaMode"].get<std::string>().c_str(),
-                m["doubleSided"].get<bool>() ? ", double-sided" : "");
+                m["doubleSided"].get<bool>() ? ", double-sided" : "",
+                m["ignoredExtensions"].empty()
+                    ? ""
+                    : (", ignores " + joined(m["ignoredExtensions"])).c_str());
   std::printf("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
               j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
               j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
