@@ -26,6 +26,20 @@ double worstError(const Scene& scene, RenderSettings settings, const PlaneGeomet
       .worst;
 }
 
+// Both per-pixel paths render `scene` as the reference renders `expected` (the same scene with the
+// feature written out as plain factors), and the feature changes the image.
+void expectRenderedAs(const Scene& scene, const Scene& expected, RenderSettings settings,
+                      const char* what) {
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    settings.path = path;
+    const RelativeError e = relativeError(renderHdr(scene, settings),
+                                          referenceImage(expected, settings, kFacing), 1e-3);
+    EXPECT_LE(e.worst, 2.5e-3) << what << ", " << toString(path) << " at " << e.x << "," << e.y;
+  }
+  EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
+      << what << " must change the image";
+}
+
 class MaterialFeaturesGLTest : public GLTest {};
 
 // A flat quad whose normal map holds one tilted normal shades like a quad tilted that way: the
@@ -75,14 +89,7 @@ TEST_F(MaterialFeaturesGLTest, VertexColoursMultiplyTheBaseColour) {
   expected.materials[0].baseColor *= color;
   RenderSettings settings = exactSettings(64, 48);
   settings.ambient = glm::vec3(0.2f);
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-    settings.path = path;
-    const RelativeError e = relativeError(renderHdr(scene, settings),
-                                          referenceImage(expected, settings, kFacing), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y;
-  }
-  EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
-      << "the colour must change the image";
+  expectRenderedAs(scene, expected, settings, "the colour");
 }
 
 // Occlusion (red channel o, strength k) scales the ambient term only: rho_a (1 + k (o - 1)).
@@ -101,14 +108,7 @@ TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
   expected.materials[0].ka = m.diffuseFactor() * factor;
   RenderSettings settings = exactSettings(64, 48);
   settings.ambient = glm::vec3(0.5f);
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-    settings.path = path;
-    const RelativeError e = relativeError(renderHdr(scene, settings),
-                                          referenceImage(expected, settings, kFacing), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y;
-  }
-  EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
-      << "occlusion must darken the ambient term";
+  expectRenderedAs(scene, expected, settings, "occlusion");
 }
 
 // A 2x2 texture (nearest) of four values, linear (an occlusion map); texel (1, 0), the top
@@ -142,13 +142,7 @@ TEST_F(MaterialFeaturesGLTest, TextureTransformsAndTheSecondUvSetChooseTheTexel)
     if (secondSet) p.texcoords1.assign(p.vertices.size(), glm::vec2(0.75f, 0.25f));
     scene.textures.push_back(quadrants());
     scene.lights = expected.lights;
-    for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-      settings.path = path;
-      const RelativeError e = relativeError(renderHdr(scene, settings),
-                                            referenceImage(expected, settings, kFacing), 1e-3);
-      EXPECT_LE(e.worst, 2.5e-3) << toString(path) << (secondSet ? " TEXCOORD_1" : " transform")
-                                 << " at " << e.x << "," << e.y;
-    }
+    expectRenderedAs(scene, expected, settings, secondSet ? "TEXCOORD_1" : "the transform");
   }
 }
 
