@@ -19,8 +19,8 @@ void expectBothPathsMatch(const Scene& scene, RenderSettings settings, const Pla
     settings.path = path;
     const RelativeError e =
         relativeError(renderHdr(scene, settings), referenceImage(scene, settings, plane), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl
-                               << " ref " << e.ref;
+    EXPECT_LE(e.worst, referenceTolerance(path))
+        << toString(path) << " at " << e.x << "," << e.y << " gl " << e.gl << " ref " << e.ref;
   }
 }
 
@@ -46,7 +46,7 @@ TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
   // roundings stays under 2.5e-3 (measured: 6.5e-4); the floor (1e-3) covers dark pixels. Toon's
   // band edges and its specular step are discontinuous: rounding moves a pixel across a band edge,
   // so toon is judged by the share of pixels beyond tolerance instead (see below).
-  const double tolerance = path == RenderPath::Forward ? 5e-5 : 2.5e-3;
+  const double tolerance = referenceTolerance(path);
   const RelativeError e = relativeError(gl, ref, 1e-3);
   const Difference d = compare(gl, ref, tolerance);
   if (model == ShadingModel::Toon) {
@@ -174,10 +174,12 @@ TEST_F(AnalyticPlaneGLTest, OrthographicCameraMatchesTheReference) {
   for (const Lighting lighting : {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled}) {
     settings.lighting = lighting;
     const RelativeError e = relativeError(renderHdr(scene, settings), ref, 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(lighting) << " at " << e.x << "," << e.y;
+    EXPECT_LE(e.worst, referenceTolerance(RenderPath::Deferred))
+        << toString(lighting) << " at " << e.x << "," << e.y;
   }
   settings.path = RenderPath::Forward;
-  EXPECT_LE(relativeError(renderHdr(scene, settings), ref, 1e-3).worst, 5e-5);
+  EXPECT_LE(relativeError(renderHdr(scene, settings), ref, 1e-3).worst,
+            referenceTolerance(RenderPath::Forward));
   // Not vacuous: the perspective image of the same scene differs.
   scene.camera->ymag.reset();
   EXPECT_GT(relativeError(renderHdr(scene, settings), ref, 1e-3).worst, 0.05);

@@ -34,7 +34,8 @@ void expectRenderedAs(const Scene& scene, const Scene& expected, RenderSettings 
     settings.path = path;
     const RelativeError e = relativeError(renderHdr(scene, settings),
                                           referenceImage(expected, settings, kFacing), 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << what << ", " << toString(path) << " at " << e.x << "," << e.y;
+    EXPECT_LE(e.worst, referenceTolerance(path))
+        << what << ", " << toString(path) << " at " << e.x << "," << e.y;
   }
   EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05)
       << what << " must change the image";
@@ -67,7 +68,7 @@ TEST_F(MaterialFeaturesGLTest, ConstantNormalMapEqualsATiltedPlane) {
       tilted.shading = glm::normalize(glm::dvec3(mapped.x, mapped.y * w, mapped.z));
       const RenderSettings settings = exactSettings(64, 48);
       for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward})
-        EXPECT_LE(worstError(scene, settings, tilted, path), 2.5e-3)
+        EXPECT_LE(worstError(scene, settings, tilted, path), referenceTolerance(path))
             << toString(path) << " w " << w << " scale " << scale;
       // Not vacuous: the untilted plane is far from this image.
       EXPECT_GT(worstError(scene, settings, kFacing, RenderPath::Forward), 0.05);

@@ -79,8 +79,9 @@ TEST_F(TransparencyGLTest, AHalfTransparentQuadMixesWithTheLitQuadBehind) {
     settings.path = way.path;
     settings.lighting = way.lighting;
     const RelativeError e = relativeError(renderHdr(layered(fronts), settings), ref, 1e-3);
-    EXPECT_LE(e.worst, 2.5e-3) << toString(way.path) << " " << toString(way.lighting) << " at "
-                               << e.x << "," << e.y << ": gl " << e.gl << " ref " << e.ref;
+    EXPECT_LE(e.worst, referenceTolerance(way.path))
+        << toString(way.path) << " " << toString(way.lighting) << " at " << e.x << "," << e.y
+        << ": gl " << e.gl << " ref " << e.ref;
   }
   // Not vacuous: the blend is far from either plane alone.
   Scene opaqueFront = layered(fronts);
@@ -100,8 +101,11 @@ TEST_F(TransparencyGLTest, BlendedQuadsAreSortedBackToFrontWhateverTheirOrder) {
     for (const bool nearIsFirst : {true, false}) {
       const Scene scene = layered(nearIsFirst ? nearFirst : farFirst);
       const RelativeError e = relativeError(renderHdr(scene, settings), ref, 1e-3);
-      EXPECT_LE(e.worst, 2.5e-3) << toString(way.path) << " " << toString(way.lighting)
-                                 << (nearIsFirst ? " near first" : " far first");
+      // Forward: two fp32 blends over each other, measured 1.8e-4 worst (one blend: under 5e-5).
+      const double tolerance =
+          way.path == RenderPath::Forward ? 2.5e-4 : referenceTolerance(way.path);
+      EXPECT_LE(e.worst, tolerance) << toString(way.path) << " " << toString(way.lighting)
+                                    << (nearIsFirst ? " near first" : " far first");
     }
   }
 }

@@ -38,6 +38,13 @@ struct RelativeError {
 };
 RelativeError relativeError(const HdrImage& gl, const HdrImage& ref, double floor);
 
+// How close a path's image must come to the reference: forward shades in fp32 from fp32 inputs (a
+// few ulps through pow and the attenuation); deferred reads RGBA16F G-buffer channels, whose
+// roundings multiply (AnalyticGLTest measures both).
+inline double referenceTolerance(RenderPath path) {
+  return path == RenderPath::Forward ? 5e-5 : 2.5e-3;
+}
+
 // The reference's Surface for a material at a point (the per-pixel rule of docs/lighting.md, no
 // texture). docs/lighting.md's radiance at one point of the scene's material (emissive, ambient and
 // every light).
