@@ -29,20 +29,26 @@ void DebugViewPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   io.createTexture(resource::kLdr, GL_RGBA8);
 }
 
-void DebugViewPass::execute(const FrameContext& frame) {
-  frame.target({resource::kLdr}).bind();
-  gl::RenderState{}.apply();
-  frame.bindGBuffer();
-  const bool lightCount = frame.settings.view == View::LightCount;
-  if (lightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
+void drawChannelView(const FrameContext& frame, View view, glm::vec2 origin, float scale) {
+  const bool lightCount = view == View::LightCount;
   const auto& program = frame.shaders.program("fullscreen.vert", "debug_view.frag");
   program.use();
-  program.set("uView", shaderView(frame.settings.view));
+  program.set("uView", shaderView(view));
   program.set("uDepthRange", frame.depthRange);
   program.set("uExtent", frame.extent);
   program.set("uMaxCount",
               lightCount ? static_cast<float>(std::max(frame.lights().size(), 1)) : 1.0f);
+  program.set("uTileOrigin", origin);
+  program.set("uTileScale", scale);
   frame.drawFullscreen();
+}
+
+void DebugViewPass::execute(const FrameContext& frame) {
+  frame.target({resource::kLdr}).bind();
+  gl::RenderState{}.apply();
+  frame.bindGBuffer();
+  if (frame.settings.view == View::LightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
+  drawChannelView(frame, frame.settings.view, glm::vec2(0.0f), 1.0f);
 }
 
 }  // namespace illum

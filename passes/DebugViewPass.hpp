@@ -12,4 +12,8 @@ public:
   void execute(const FrameContext& frame) override;
 };
 
+// Draws `view` of the bound G-buffer into the bound target's viewport, whose corner is `origin`,
+// reading `scale` G-buffer pixels per target pixel (ThumbnailPass shares it).
+void drawChannelView(const FrameContext& frame, View view, glm::vec2 origin, float scale);
+
 }  // namespace illum

@@ -8,6 +8,8 @@ uniform int uView;
 uniform vec2 uDepthRange;   // nearest and farthest view distance of the scene, for the depth ramp
 uniform float uExtent;      // scene radius, for the position view
 uniform float uMaxCount;    // light count that maps to the top of the heat ramp
+uniform vec2 uTileOrigin;   // a thumbnail's corner in the target (0 for the full view)
+uniform float uTileScale;   // G-buffer pixels per target pixel (1 for the full view)
 
 layout(location = 0) out vec4 outColor;
 
@@ -20,7 +22,7 @@ vec3 heat(float t) {
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  ivec2 pixel = ivec2((gl_FragCoord.xy - uTileOrigin) * uTileScale);
   bool geometry = hasGeometry(pixel);
   vec3 c = vec3(0.0);
   if (uView == DEBUG_VIEW_LIGHT_COUNT) {

@@ -44,6 +44,10 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
     if (self(w).callbacks_.scroll) self(w).callbacks_.scroll(dy);
   });
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+    if (self(w).callbacks_.drop)
+      for (int i = 0; i < count; ++i) self(w).callbacks_.drop(paths[i]);
+  });
   initialiseGl(reinterpret_cast<void* (*)(const char*)>(&glfwGetProcAddress), "glfw");
 }
 

@@ -16,6 +16,7 @@ public:
     std::function<void(int key, int mods)> key;  // press and repeat
     std::function<void(double dx, double dy, bool dragging)> cursor;
     std::function<void(double dy)> scroll;
+    std::function<void(const std::string& path)> drop;  // a file dropped onto the window
   };
 
   GlfwWindow(int width, int height, const std::string& title);
@@ -30,6 +31,7 @@ public:
   void setTitle(const std::string& title);
   std::pair<int, int> framebufferSize() const;
   bool keyDown(int key) const;
+  GLFWwindow* handle() const { return window_; }  // for the viewer's Dear ImGui backend
 
 private:
   GLFWwindow* window_ = nullptr;

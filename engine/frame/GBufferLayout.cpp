@@ -33,6 +33,8 @@ PositionEncoding parsePositionEncoding(const std::string& s) {
 }
 const char* toString(NormalEncoding e) { return nameOf(kNormals, e); }
 const char* toString(PositionEncoding e) { return nameOf(kPositions, e); }
+std::vector<std::string> normalEncodingNames() { return namesOf(kNormals); }
+std::vector<std::string> positionEncodingNames() { return namesOf(kPositions); }
 
 FrameNeeds FrameNeeds::all() {
   return {true,

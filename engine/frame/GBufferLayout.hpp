@@ -73,5 +73,7 @@ NormalEncoding parseNormalEncoding(const std::string&);  // rgba8 | oct16 | rgba
 PositionEncoding parsePositionEncoding(const std::string&);
 const char* toString(NormalEncoding);
 const char* toString(PositionEncoding);
+std::vector<std::string> normalEncodingNames();
+std::vector<std::string> positionEncodingNames();
 
 }  // namespace illum

@@ -53,5 +53,10 @@ const char* hdrFormatName(GLenum format) { return nameOf(kHdrFormats, format); }
 const char* toString(RenderPath p) { return nameOf(kPaths, p); }
 const char* toString(View v) { return nameOf(kViews, v); }
 const char* toString(ToneMap t) { return nameOf(kToneMaps, t); }
+std::vector<std::string> pathNames() { return namesOf(kPaths); }
+std::vector<std::string> viewNames() { return namesOf(kViews); }
+std::vector<std::string> toneMapNames() { return namesOf(kToneMaps); }
+std::vector<std::string> lightingNames() { return namesOf(kLightings); }
+std::vector<std::string> hdrFormatNames() { return namesOf(kHdrFormats); }
 
 }  // namespace illum

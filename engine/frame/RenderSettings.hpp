@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace illum {
 
@@ -46,6 +47,7 @@ struct RenderSettings {
   PositionEncoding positions = PositionEncoding::Rgba32f;
   bool fullGBuffer = false;       // every channel, even those the scene's materials never read
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
+  bool thumbnails = false;        // the viewer's strip of G-buffer channels (ThumbnailPass)
 
   bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
   bool operator==(const RenderSettings&) const = default;
@@ -61,5 +63,11 @@ const char* toString(RenderPath);
 const char* toString(View);
 const char* toString(ToneMap);
 const char* toString(Lighting);
+// What each option accepts, in order (the viewer's choices).
+std::vector<std::string> pathNames();
+std::vector<std::string> viewNames();
+std::vector<std::string> toneMapNames();
+std::vector<std::string> lightingNames();
+std::vector<std::string> hdrFormatNames();
 
 }  // namespace illum

@@ -13,8 +13,9 @@ inline const std::string kLights =
     "lights";  // imported: the light list, uploaded before the passes (LightList)
 inline const std::string kLightBins = "lightBins";  // per screen tile or cluster (LightBinPass)
 inline const std::string kDepth = "depth";
-inline const std::string kHdr = "hdr";  // linear radiance
-inline const std::string kLdr = "ldr";  // 8-bit sRGB, what a PNG holds
+inline const std::string kHdr = "hdr";                // linear radiance
+inline const std::string kLdr = "ldr";                // 8-bit sRGB, what a PNG holds
+inline const std::string kThumbnails = "thumbnails";  // the viewer's G-buffer strip (ThumbnailPass)
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }
 }  // namespace resource
 

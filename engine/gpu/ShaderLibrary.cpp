@@ -1,6 +1,8 @@
 #include "gpu/ShaderLibrary.hpp"
 
 #include "gpu/ShaderSources.hpp"
+#include "scene/InputFile.hpp"
+#include "util/Errors.hpp"
 
 #include <set>
 #include <sstream>
@@ -10,12 +12,27 @@ namespace illum {
 
 namespace {
 
-std::string_view sourceOf(const std::string& file) {
+std::optional<std::filesystem::path>& shaderFolder() {
+  static std::optional<std::filesystem::path> folder;
+  return folder;
+}
+
+}  // namespace
+
+void readShadersFrom(std::optional<std::filesystem::path> folder) {
+  shaderFolder() = std::move(folder);
+}
+
+std::string shaderSource(const std::string& file) {
+  if (const auto& folder = shaderFolder())
+    return readInputFile(*folder / file, 1 << 20);  // a shader of over 1 MiB is a mistake
   const auto& table = shaderSources();
   const auto it = table.find(file);
-  if (it == table.end()) throw std::runtime_error("no shader file '" + file + "'");
-  return it->second;
+  if (it == table.end()) throw Error("no shader file '" + file + "'");
+  return std::string(it->second);
 }
+
+namespace {
 
 // Appends `file` to `out` with its includes expanded; each file is included once (#pragma once
 // semantics).
@@ -24,7 +41,7 @@ void expand(const std::string& file, std::string& out, std::vector<std::string>&
   if (!seen.insert(file).second) return;
   const int index = static_cast<int>(files.size());
   files.push_back(file);
-  std::istringstream in{std::string(sourceOf(file))};
+  std::istringstream in{shaderSource(file)};
   std::string line;
   int lineNo = 0;
   out += "#line 1 " + std::to_string(index) + "\n";

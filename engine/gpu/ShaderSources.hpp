@@ -1,5 +1,7 @@
 #pragma once
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -8,5 +10,10 @@ namespace illum {
 // Every file under shaders/, by path relative to it; generated at build time
 // (cmake/EmbedShaders.cmake).
 const std::map<std::string, std::string_view>& shaderSources();
+
+// Where shader files are read from for programs built from now on: the embedded copies (nullopt,
+// the default), or a folder of the same files on disk (the viewer's reload of edited shaders).
+void readShadersFrom(std::optional<std::filesystem::path> folder);
+std::string shaderSource(const std::string& file);  // throws Error naming a file that is missing
 
 }  // namespace illum

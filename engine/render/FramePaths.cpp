@@ -9,6 +9,7 @@
 #include "passes/GBufferPass.hpp"
 #include "passes/LightBinPass.hpp"
 #include "passes/LightingPass.hpp"
+#include "passes/ThumbnailPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
 #include "passes/TransparentPass.hpp"
@@ -54,6 +55,7 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
     append<DebugViewPass>(frame);
   else
     append<ToneMapPass>(frame);
+  if (s.thumbnails && s.path == RenderPath::Deferred) append<ThumbnailPass>(frame);
   return frame;
 }
 
@@ -112,6 +114,8 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Cross
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
   std::vector<std::string> outputs{resource::kLdr};
   if (!channelView) outputs.push_back(resource::kHdr);
+  if (settings.thumbnails && settings.path == RenderPath::Deferred)
+    outputs.push_back(resource::kThumbnails);
   const std::vector<std::pair<std::string, ResourceDesc>> imports{
       {resource::kScene, {ResourceDesc::Kind::Imported, 0, sceneBytes(scene)}},
       {resource::kLights,

@@ -17,16 +17,15 @@ glm::vec3 hue(float h) {
   return glm::vec3(1.0f) - glm::clamp(glm::min(k, 4.0f - k), 0.0f, 1.0f);
 }
 
-int side(const LightGenerator& g, float countScale) {
-  return std::max(1, static_cast<int>(std::lround(g.count * std::sqrt(countScale))));
-}
-
 }  // namespace
 
+long LightGenerator::scaledCount(float countScale) const {
+  return std::max(1L, std::lround(count * (grid ? std::sqrt(countScale) : countScale)));
+}
+
 std::uint64_t LightGenerator::lightCount(float countScale) const {
-  if (!grid) return static_cast<std::uint64_t>(std::max(1L, std::lround(count * countScale)));
-  const auto n = static_cast<std::uint64_t>(side(*this, countScale));
-  return n * n;
+  const auto n = static_cast<std::uint64_t>(scaledCount(countScale));
+  return grid ? n * n : n;
 }
 
 void generateLights(Scene& scene, const LightGenerator& g, float countScale) {
@@ -34,7 +33,7 @@ void generateLights(Scene& scene, const LightGenerator& g, float countScale) {
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<glm::vec3> positions;
   if (g.grid) {
-    const int n = side(g, countScale);
+    const int n = static_cast<int>(g.scaledCount(countScale));
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < n; ++k) {
         const glm::vec3 t((i + 0.5f) / n, 0.5f, (k + 0.5f) / n);

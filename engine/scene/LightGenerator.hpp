@@ -26,6 +26,8 @@ struct LightGenerator {
   // The lights it makes at `countScale`: count, or count x count on a grid (each side scaled by the
   // root).
   std::uint64_t lightCount(float countScale = 1.0f) const;
+  // The `count` that makes the lights of `countScale` x this one's (per side, for a grid).
+  long scaledCount(float countScale) const;
 };
 
 // Appends the generator's lights (and their orbits) to `scene`. `countScale` multiplies the number

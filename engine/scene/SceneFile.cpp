@@ -145,10 +145,14 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
   }
   // A shape is one mesh; a glTF file's meshes are loaded once per file. Either is instanced per
   // copy.
-  GltfPart shape;
+  GltfPart shape, unlit;
   const GltfPart* part = &shape;
   if (auto file = o.string("gltf")) {
     part = &gltfPart(scene, o, *file, state);
+    if (!o.boolean("lights").value_or(true)) {  // placed without its own lights
+      unlit.instances = part->instances;
+      part = &unlit;
+    }
   } else {
     const auto kind = o.string("shape", {"sphere", "plane", "box"});
     if (!kind) o.fail("shape", "each object needs \"gltf\": FILE or \"shape\": sphere|plane|box");

@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace illum {
 
@@ -27,6 +28,13 @@ const char* nameOf(const EnumNames<E, N>& names, E e) {
   for (const auto& [name, v] : names)
     if (v == e) return name;
   return "?";
+}
+
+template <class E, std::size_t N>
+std::vector<std::string> namesOf(const EnumNames<E, N>& names) {
+  std::vector<std::string> out;
+  for (const auto& entry : names) out.push_back(entry.first);
+  return out;
 }
 
 }  // namespace illum

@@ -65,6 +65,8 @@ const Documented kDocumented[] = {
      {Action::FlyForward, Action::FlyLeft, Action::FlyBack, Action::FlyRight, Action::FlyDown,
       Action::FlyUp}},
     {"R", "back to the scene's camera", {Action::ResetCamera}},
+    {"F1", "the panel on/off", {Action::TogglePanel}},
+    {"Ctrl+S", "save the camera and lights", {Action::SaveScene}},
     {"F12", "screenshot", {Action::Screenshot}},
     {"Esc", "quit", {Action::Quit}},
     {"H", "prints the keys", {Action::Help}},  // in the text above the table
@@ -114,6 +116,9 @@ std::optional<Keys> keysOf(std::string token) {
   if (token.rfind("Shift+", 0) == 0) {
     mods = GLFW_MOD_SHIFT;
     token = token.substr(6);
+  } else if (token.rfind("Ctrl+", 0) == 0) {
+    mods = GLFW_MOD_CONTROL;
+    token = token.substr(5);
   }
   Keys keys;
   std::istringstream words(token);
@@ -223,16 +228,19 @@ TEST(ControlsTest, TheDocumentedKeyTableIsWhatTheKeysDo) {
       }
   }
   // No undocumented key does anything. Shift is ignored where the docs give only one of a key's two
-  // states (Shift+1 is 1; = is the + key unshifted).
+  // states (Shift+1 is 1; = is the + key unshifted), and so is Ctrl where they give none.
   for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key)
-    for (const int mods : {0, GLFW_MOD_SHIFT}) {
+    for (const int mods : {0, GLFW_MOD_SHIFT, GLFW_MOD_CONTROL}) {
       const auto action = actionFor(key, mods);
       if (!action) continue;
-      const auto same = documented.find({key, mods}),
-                 other = documented.find({key, mods ^ GLFW_MOD_SHIFT});
-      const bool covered = same != documented.end()
-                               ? same->second == *action
-                               : other != documented.end() && other->second == *action;
+      const auto does = [&](int m) {
+        const auto it = documented.find({key, m});
+        return it != documented.end() && it->second == *action;
+      };
+      const bool covered = documented.count({key, mods})
+                               ? does(mods)
+                               : does(mods ^ GLFW_MOD_SHIFT) || (mods == GLFW_MOD_CONTROL &&
+                                                                 (does(0) || does(GLFW_MOD_SHIFT)));
       EXPECT_TRUE(covered) << "GLFW key " << key << " with mods " << mods << " does action "
                            << static_cast<int>(*action) << ", which " << kKeyDoc
                            << " does not document";

@@ -88,11 +88,35 @@ const std::vector<std::string>& techniqueNames() {
   return names;
 }
 
+Renderer::PassClock passClockFor(std::string_view renderer) {
+  const bool software = renderer.find("llvmpipe") != std::string_view::npos ||
+                        renderer.find("softpipe") != std::string_view::npos;
+  return software ? Renderer::PassClock::Finish : Renderer::PassClock::TimerQuery;
+}
+
+std::optional<PixelLightPairs> countPairs(const Scene& scene, const RenderSettings& s,
+                                          Lighting lighting) {
+  if (s.path == RenderPath::Gouraud || s.path == RenderPath::GouraudFlat) return std::nullopt;
+  RenderSettings counting = s;
+  counting.path = RenderPath::Deferred;
+  counting.lighting = s.path == RenderPath::Forward ? Lighting::Fullscreen : lighting;
+  counting.view = View::LightCount;
+  counting.hdrFormat = GL_RGBA32F;
+  counting.thumbnails = false;
+  Renderer counter(scene, counting);
+  counter.render();
+  const HdrImage c = counter.readHdr();
+  PixelLightPairs pairs;
+  for (std::size_t i = 0; i < c.rgb.size(); i += 3)
+    pairs.shaded += c.rgb[i], pairs.reached += c.rgb[i + 1];
+  return pairs;
+}
+
 nlohmann::json run(const Scene& base, const Options& o, const std::string& renderer) {
   nlohmann::json results = nlohmann::json::array();
-  const bool software = renderer.find("llvmpipe") != std::string::npos ||
-                        renderer.find("softpipe") != std::string::npos;
-  const bool timerQueries = o.clock == "timer" || (o.clock == "auto" && !software);
+  const bool timerQueries =
+      o.clock == "timer" ||
+      (o.clock == "auto" && passClockFor(renderer) == Renderer::PassClock::TimerQuery);
   const std::vector<int> counts = o.lights.empty() ? std::vector<int>{-1} : o.lights;
   for (const auto& [width, height] : o.sizes)
     for (const int count : counts) {
@@ -143,26 +167,9 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                   for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
                   const HdrImage hdr = r.readHdr();
                   const LdrImage ldr = r.readLdr();
-                  // Pixel-light pairs: what the deferred techniques' light-count view counts,
-                  // those shaded (red) and those the light reaches (green); forward and the
-                  // fullscreen pass shade every light at every covered pixel; per-vertex Gouraud
-                  // has no such count.
                   nlohmann::json pairs = nullptr, lit = nullptr;
-                  if (t.path != RenderPath::Gouraud) {
-                    RenderSettings counting = s;
-                    counting.path = RenderPath::Deferred;
-                    counting.lighting =
-                        t.path == RenderPath::Forward ? Lighting::Fullscreen : r.lighting();
-                    counting.view = View::LightCount;
-                    counting.hdrFormat = GL_RGBA32F;
-                    Renderer counter(scene, counting);
-                    counter.render();
-                    const HdrImage c = counter.readHdr();
-                    double shaded = 0.0, reached = 0.0;
-                    for (std::size_t i = 0; i < c.rgb.size(); i += 3)
-                      shaded += c.rgb[i], reached += c.rgb[i + 1];
-                    pairs = shaded, lit = reached;
-                  }
+                  if (const auto counted = countPairs(scene, s, r.lighting()))
+                    pairs = counted->shaded, lit = counted->reached;
                   const double median = percentile(ms, 0.5);
                   nlohmann::json entry = {
                       {"technique", name},

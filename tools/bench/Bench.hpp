@@ -1,10 +1,13 @@
 #pragma once
 #include "frame/GBufferLayout.hpp"
 #include "gl/Gl.hpp"
+#include "render/Renderer.hpp"
 #include "scene/Scene.hpp"
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace illum::bench {
@@ -29,6 +32,19 @@ const std::vector<std::string>& techniqueNames();
 // Runs every configuration in one process (a current GL context is needed) and returns the results
 // in the documented schema (docs/benchmarks.md): "illum-bench/1".
 nlohmann::json run(const Scene& scene, const Options& options, const std::string& renderer);
+
+// How `auto` times passes on this GL renderer (GL_RENDERER): glFinish on a software renderer,
+// whose timer queries under-read, timer queries on a GPU.
+Renderer::PassClock passClockFor(std::string_view renderer);
+
+// Pixel-light pairs: what the deferred techniques' light-count view counts, those shaded (red) and
+// those the light reaches (green); forward and the fullscreen pass shade every light at every
+// covered pixel; per-vertex Gouraud has no such count (nullopt). Renders the frame once more.
+struct PixelLightPairs {
+  double shaded = 0.0, reached = 0.0;
+};
+std::optional<PixelLightPairs> countPairs(const Scene& scene, const RenderSettings& settings,
+                                          Lighting lighting);
 
 // The Markdown table of a run's results.
 std::string markdown(const nlohmann::json& results);

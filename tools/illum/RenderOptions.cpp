@@ -1,5 +1,7 @@
 #include "RenderOptions.hpp"
 
+#include "FrameOptions.hpp"
+
 #include "render/Renderer.hpp"
 #include "scene/DefaultLight.hpp"
 #include "util/Errors.hpp"
@@ -9,16 +11,31 @@
 
 namespace illum::cli {
 
-const std::vector<std::string> kFrameOptions = {
-    "--size",    "--path",   "--lighting", "--model",   "--view",      "--exposure", "--tonemap",
-    "--ambient", "--cutoff", "--hdr",      "--normals", "--positions", "--context",  "--time"};
-const std::vector<std::string> kFrameFlags = {"--no-toon-specular", "--full-gbuffer", "--verbose",
-                                              "--unconfined", "--no-default-light"};
+namespace {
+std::vector<std::string> valuedFrameOptions() {
+  std::vector<std::string> options{"--size", "--ambient", "--context", "--time"};
+  for (const auto& row : frameOptions())
+    if (row.kind != FrameOption::Kind::Flag) options.push_back(row.option);
+  return options;
+}
+std::vector<std::string> frameFlags() {
+  std::vector<std::string> flags{"--verbose", "--unconfined", "--no-default-light"};
+  for (const auto& row : frameOptions())
+    if (row.kind == FrameOption::Kind::Flag) flags.push_back(row.option);
+  return flags;
+}
+}  // namespace
+
+const std::vector<std::string> kFrameOptions = valuedFrameOptions();
+const std::vector<std::string> kFrameFlags = frameFlags();
 
 Scene loadScene(const Arguments& a, bool pixels) {
+  return loadScene(a, a.positional().at(0), pixels);
+}
+
+Scene loadScene(const Arguments& a, const std::filesystem::path& file, bool pixels) {
   const auto start = std::chrono::steady_clock::now();
-  Scene scene = illum::loadScene(a.positional().at(0),
-                                 {.confine = !a.flag("--unconfined"), .pixels = pixels});
+  Scene scene = illum::loadScene(file, {.confine = !a.flag("--unconfined"), .pixels = pixels});
   log::debug(
       "{}: loaded in {:.0f} ms{}", scene.source,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
@@ -36,22 +53,13 @@ Scene loadScene(const Arguments& a, bool pixels) {
 RenderSettings frameSettings(const Arguments& a) {
   RenderSettings s;
   if (auto size = a.size("--size")) std::tie(s.width, s.height) = *size;
-  if (auto v = a.value("--path")) s.path = parsePath(*v);
-  if (auto v = a.value("--lighting")) s.lighting = parseLighting(*v);
-  if (auto v = a.value("--model")) {
-    s.model = parseShadingModel(*v);
-    if (!s.model) throw UsageError("--model must be phong|blinn-phong|toon, not '" + *v + "'");
-  }
-  if (auto v = a.value("--view")) s.view = parseView(*v);
-  if (auto v = a.number("--exposure", 0.0, 1e6)) s.exposure = *v;
-  if (auto v = a.value("--tonemap")) s.tonemap = parseToneMap(*v);
+  for (const auto& row : frameOptions())
+    if (row.kind == FrameOption::Kind::Flag) {
+      if (a.flag(row.option)) row.set(s, "on");
+    } else if (auto v = a.value(row.option)) {
+      row.set(s, *v);
+    }
   s.ambient = a.triple("--ambient", 0.0, 1e3);
-  if (auto v = a.number("--cutoff", 0.0, 1.0)) s.cutoff = *v;
-  if (auto v = a.value("--hdr")) s.hdrFormat = parseHdrFormat(*v);
-  if (auto v = a.value("--normals")) s.normals = parseNormalEncoding(*v);
-  if (auto v = a.value("--positions")) s.positions = parsePositionEncoding(*v);
-  s.fullGBuffer = a.flag("--full-gbuffer");
-  s.toonSpecular = !a.flag("--no-toon-specular");
   Renderer::validate(s, 1 << 30);  // the context's own size limit is checked once it exists
   return s;
 }

@@ -3,6 +3,7 @@
 #include "frame/RenderSettings.hpp"
 #include "scene/SceneFile.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ extern const std::vector<std::string> kFrameFlags;
 RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
 // --unconfined: a scene may read files outside its own folder.
 Scene loadScene(const Arguments& a, bool pixels = true);
+// another file, loaded as `a` says (the viewer's dropped and reloaded files)
+Scene loadScene(const Arguments& a, const std::filesystem::path& file, bool pixels = true);
 // The time of a frame (--time T, as a scene file's "time").
 inline constexpr double kLargestTime = 1e9;
 // A scene file's "path" and "model" apply where the command line gave none.

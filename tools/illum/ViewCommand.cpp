@@ -1,5 +1,6 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
+#include "gpu/ShaderSources.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
@@ -7,10 +8,28 @@
 
 namespace illum::cli {
 
+namespace {
+
+std::filesystem::path screenshotFile(const std::string& option, const std::string& value,
+                                     bool radiance, const RenderSettings& settings) {
+  const std::filesystem::path file(value);
+  if (file.extension() != ".png" && !(radiance && file.extension() == ".exr"))
+    throw UsageError(option + " must name a " + (radiance ? ".png or .exr" : ".png") +
+                     " file, not '" + value + "'");
+  if (file.extension() == ".exr" && settings.gbufferView())
+    throw UsageError("--view " + std::string(toString(settings.view)) +
+                     " is not radiance: write it to a .png");
+  return file;
+}
+
+}  // namespace
+
 int viewCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> valued = kFrameOptions;
-  valued.insert(valued.end(), {"--frames", "--screenshot"});
-  const Arguments a(args, valued, kFrameFlags);
+  std::vector<std::string> valued = kFrameOptions, flags = kFrameFlags;
+  valued.insert(valued.end(),
+                {"--frames", "--screenshot", "--screenshot-ui", "--input", "--shaders"});
+  flags.push_back("--no-ui");
+  const Arguments a(args, valued, flags);
   if (a.flag("--verbose")) log::setLevel(log::Level::Debug);
   if (a.positional().size() != 1) throw UsageError("view takes one SCENE");
   if (a.value("--context"))
@@ -19,23 +38,35 @@ int viewCommand(const std::vector<std::string>& args) {
   viewer::ViewOptions options;
   options.time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
   options.frames = a.whole("--frames", 1, 1000000).value_or(0);
-  if (auto shot = a.value("--screenshot")) {
-    if (!options.frames)
-      throw UsageError("--screenshot goes with --frames N (F12 takes screenshots interactively)");
-    const std::filesystem::path file(*shot);
-    if (file.extension() != ".png" && file.extension() != ".exr")
-      throw UsageError("--screenshot must name a .png or .exr file, not '" + *shot + "'");
-    if (file.extension() == ".exr" && settings.gbufferView())
-      throw UsageError("--view " + std::string(toString(settings.view)) +
-                       " is not radiance: write it to a .png");
-    options.screenshot = file;
+  options.ui = !a.flag("--no-ui");
+  if (auto shot = a.value("--screenshot"))
+    options.screenshot = screenshotFile("--screenshot", *shot, true, settings);
+  if (auto shot = a.value("--screenshot-ui"))
+    options.screenshotUi = screenshotFile("--screenshot-ui", *shot, false, settings);
+  OutputFiles planned;  // before the window opens
+  for (const auto* shot : {&options.screenshot, &options.screenshotUi})
+    if (*shot) {
+      if (!options.frames)
+        throw UsageError(
+            "--screenshot and --screenshot-ui go with --frames N (F12 takes "
+            "screenshots interactively)");
+      planned.plan(**shot);
+    }
+  if (auto input = a.value("--input")) options.input = viewer::InputScript::load(*input);
+  if (auto shaders = a.value("--shaders")) {
+    if (!std::filesystem::is_directory(*shaders))
+      throw UsageError("--shaders must name a folder of shader files, not '" + *shaders + "'");
+    options.shaderFolder = *shaders;
+    readShadersFrom(options.shaderFolder);
+  } else if (std::filesystem::is_directory(ILLUM_SHADER_DIR)) {
+    options.shaderFolder = ILLUM_SHADER_DIR;  // the sources the binary embeds, read once edited
   }
-  OutputFiles planned;
-  if (options.screenshot) planned.plan(*options.screenshot);  // before the window opens
   Scene scene = loadScene(a);
   applySceneDefaults(settings, scene, a);
   planned.protect(scene.inputs);
-  viewer::run(scene, settings, options);
+  viewer::run(
+      std::move(scene), [&](const std::filesystem::path& file) { return loadScene(a, file); },
+      settings, options);
   return 0;
 }
 

@@ -44,12 +44,13 @@ std::optional<Action> actionFor(int key, int mods) {
     case GLFW_KEY_P: return Action::PauseSun;
     case GLFW_KEY_O: return shift ? Action::SlowerSun : Action::FasterSun;
     case GLFW_KEY_W: return Action::FlyForward;
-    case GLFW_KEY_S: return Action::FlyBack;
+    case GLFW_KEY_S: return mods & GLFW_MOD_CONTROL ? Action::SaveScene : Action::FlyBack;
     case GLFW_KEY_A: return Action::FlyLeft;
     case GLFW_KEY_D: return Action::FlyRight;
     case GLFW_KEY_E: return Action::FlyUp;
     case GLFW_KEY_Q: return Action::FlyDown;
     case GLFW_KEY_R: return Action::ResetCamera;
+    case GLFW_KEY_F1: return Action::TogglePanel;
     case GLFW_KEY_F12: return Action::Screenshot;
     case GLFW_KEY_H: return Action::Help;
     case GLFW_KEY_ESCAPE: return Action::Quit;
@@ -59,29 +60,80 @@ std::optional<Action> actionFor(int key, int mods) {
 
 namespace {
 
-constexpr View kViews[] = {View::Final,    View::Albedo,    View::Normal,  View::Depth,
-                           View::Position, View::Material,  View::Ambient, View::Diffuse,
-                           View::Specular, View::LightCount};
-
-// The next view in the cycle that the current path can show (G-buffer views need the deferred
-// path).
-View cycleView(const RenderSettings& s, int direction) {
-  const int n = static_cast<int>(std::size(kViews));
-  int i = static_cast<int>(std::find(std::begin(kViews), std::end(kViews), s.view) -
-                           std::begin(kViews));
-  for (int k = 0; k < n; ++k) {
-    i = (i + direction + n) % n;
-    RenderSettings candidate = s;
-    candidate.view = kViews[i];
-    if (s.path == RenderPath::Deferred || !candidate.gbufferView()) return kViews[i];
+std::string keyName(int key) {
+  if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return std::string(1, char('0' + key - GLFW_KEY_0));
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return fmt::format("F{}", key - GLFW_KEY_F1 + 1);
+  switch (key) {
+    case GLFW_KEY_TAB: return "Tab";
+    case GLFW_KEY_ESCAPE: return "Esc";
+    case GLFW_KEY_LEFT: return "Left";
+    case GLFW_KEY_RIGHT: return "Right";
+    case GLFW_KEY_UP: return "Up";
+    case GLFW_KEY_DOWN: return "Down";
+    case GLFW_KEY_PAGE_UP: return "PageUp";
+    case GLFW_KEY_PAGE_DOWN: return "PageDown";
+    case GLFW_KEY_EQUAL: return "+";
+    case GLFW_KEY_MINUS: return "-";
+    case GLFW_KEY_LEFT_BRACKET: return "[";
+    case GLFW_KEY_RIGHT_BRACKET: return "]";
+    case GLFW_KEY_SEMICOLON: return ";";
+    case GLFW_KEY_APOSTROPHE: return "'";
+    case GLFW_KEY_COMMA: return ",";
+    case GLFW_KEY_PERIOD: return ".";
+    default: return "";  // the keypad's twins of named keys
   }
-  return View::Final;
 }
 
-void setPath(RenderSettings& s, RenderPath path, std::optional<ShadingModel> model) {
-  s.path = path;
-  if (model) s.model = model;
-  if (path != RenderPath::Deferred && s.gbufferView()) s.view = View::Final;
+// Every named key and modifier that does something, with what it does.
+template <class F>
+void forEachBinding(F f) {
+  for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key)
+    for (int mods : {0, GLFW_MOD_SHIFT, GLFW_MOD_CONTROL})
+      if (const auto action = actionFor(key, mods); action && !keyName(key).empty())
+        if (mods == 0 || actionFor(key, 0) != action)  // a modifier that changes nothing is no key
+          f(*action, (mods & GLFW_MOD_SHIFT ? "Shift+" : mods ? "Ctrl+" : "") + keyName(key));
+}
+
+std::string joined(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+}  // namespace
+
+std::string keysFor(Action action) {
+  std::vector<std::string> keys;
+  forEachBinding([&](Action a, const std::string& key) {
+    if (a == action) keys.push_back(key);
+  });
+  return joined(keys);
+}
+
+std::string keysForOption(const std::string& option) {
+  std::vector<std::string> keys;
+  forEachBinding([&](Action a, const std::string& key) {
+    for (const auto& c : changesOf(a))
+      if (c.option == option && std::find(keys.begin(), keys.end(), key) == keys.end())
+        keys.push_back(key);
+  });
+  return joined(keys);
+}
+
+std::vector<cli::Change> changesOf(Action action) {
+  switch (action) {
+    case Action::Gouraud: return {{"--path", "gouraud"}};
+    case Action::GouraudFlat: return {{"--path", "gouraud-flat"}};
+    case Action::Phong: return {{"--path", "deferred"}, {"--model", "phong"}};
+    case Action::BlinnPhong: return {{"--path", "deferred"}, {"--model", "blinn-phong"}};
+    case Action::Toon: return {{"--path", "deferred"}, {"--model", "toon"}};
+    case Action::ToggleToonSpecular: return {{"--no-toon-specular", "toggle"}};
+    case Action::NextView: return {{"--view", "next"}};
+    case Action::PreviousView: return {{"--view", "previous"}};
+    case Action::NextToneMap: return {{"--tonemap", "next"}};
+    default: return {};
+  }
 }
 
 void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta) {
@@ -102,6 +154,14 @@ void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta) {
       scene.lights[index].kind);
 }
 
+void setOuterCone(SpotLight& spot, float outer) {
+  const float ratio = spot.outerCone > 0.0f ? spot.innerCone / spot.outerCone : 0.0f;
+  spot.outerCone = std::clamp(outer, 0.02f, 1.5707963f);
+  spot.innerCone = ratio * spot.outerCone;
+}
+
+namespace {
+
 template <class F>
 void withLight(Scene& scene, std::size_t index, F f) {
   if (index < scene.lights.size()) std::visit(f, scene.lights[index].kind);
@@ -113,18 +173,8 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
   RenderSettings& s = state.settings;
   const float step = state.step;
   const bool haveLight = state.light < scene.lights.size();
+  for (const auto& change : changesOf(action)) cli::apply(change, s);
   switch (action) {
-    case Action::Gouraud: setPath(s, RenderPath::Gouraud, std::nullopt); break;
-    case Action::GouraudFlat: setPath(s, RenderPath::GouraudFlat, std::nullopt); break;
-    case Action::Phong: setPath(s, RenderPath::Deferred, ShadingModel::Phong); break;
-    case Action::BlinnPhong: setPath(s, RenderPath::Deferred, ShadingModel::BlinnPhong); break;
-    case Action::Toon: setPath(s, RenderPath::Deferred, ShadingModel::Toon); break;
-    case Action::ToggleToonSpecular: s.toonSpecular = !s.toonSpecular; break;
-    case Action::NextView: s.view = cycleView(s, +1); break;
-    case Action::PreviousView: s.view = cycleView(s, -1); break;
-    case Action::NextToneMap:
-      s.tonemap = static_cast<ToneMap>((static_cast<int>(s.tonemap) + 1) % 3);
-      break;
     case Action::NextLight:
       state.light = scene.lights.empty() ? 0 : (state.light + 1) % scene.lights.size();
       break;
@@ -155,12 +205,8 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
     case Action::NarrowerSpot:
     case Action::WiderSpot:
       withLight(scene, state.light, [&](auto& l) {
-        if constexpr (requires { l.outerCone; }) {
-          const float ratio = l.outerCone > 0.0f ? l.innerCone / l.outerCone : 0.0f;
-          l.outerCone = std::clamp(l.outerCone + (action == Action::WiderSpot ? 0.05f : -0.05f),
-                                   0.02f, 1.5707963f);
-          l.innerCone = ratio * l.outerCone;
-        }
+        if constexpr (requires { l.outerCone; })
+          setOuterCone(l, l.outerCone + (action == Action::WiderSpot ? 0.05f : -0.05f));
       });
       break;
     case Action::LowerExponent:
@@ -201,9 +247,12 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
     case Action::FlyUp: camera.fly({0, step, 0}); break;
     case Action::FlyDown: camera.fly({0, -step, 0}); break;
     case Action::ResetCamera: state.resetCamera = true; break;
+    case Action::TogglePanel: state.panel = !state.panel; break;
+    case Action::SaveScene: state.save = true; break;
     case Action::Screenshot: state.screenshot = true; break;
     case Action::Help: state.help = true; break;
     case Action::Quit: state.quit = true; break;
+    default: break;  // a change of the settings alone
   }
 }
 
@@ -221,7 +270,8 @@ const char* keyHelp() {
   L / Shift+L   double / halve the generated lights
   P             pause the sun (and orbits)   O / Shift+O   time twice as fast / slow
   mouse drag    orbit   wheel   zoom   W A S D Q E   fly   R   back to the scene's camera
-  F12           screenshot (PNG)   H   this help   Esc   quit
+  F1            the panel on/off   Ctrl+S   save the camera and lights as a scene file
+  F12           screenshot (PNG, without the panel)   H   this help   Esc   quit
 )";
 }
 

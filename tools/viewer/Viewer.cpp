@@ -1,8 +1,12 @@
 #include "Viewer.hpp"
 
 #include "Controls.hpp"
+#include "FileWatch.hpp"
+#include "Panel.hpp"
+#include "SceneSave.hpp"
 #include "context/GlfwWindow.hpp"
 #include "gl/ReadPixels.hpp"
+#include "gpu/ShaderSources.hpp"
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -11,28 +15,31 @@
 #include <fmt/format.h>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 namespace illum::viewer {
 
 namespace {
 
-float sceneRadius(const Scene& scene) {
-  const Bounds b = scene.bounds();
-  return b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
 // F12's next file: illum-screenshot-NNN.png in the working folder, never one that exists.
-std::filesystem::path nextScreenshot(int& taken) {
-  std::filesystem::path file;
+fs::path nextScreenshot(int& taken) {
+  fs::path file;
   std::error_code ec;
   do file = fmt::format("illum-screenshot-{:03d}.png", taken++);
-  while (std::filesystem::exists(std::filesystem::symlink_status(file, ec)));
+  while (fs::exists(fs::symlink_status(file, ec)));
   return file;
 }
 
-// The window's frame as shown (PNG), or the renderer's radiance (EXR), through OutputFiles.
-void screenshot(const Renderer& renderer, const Scene& scene, const RenderSettings& s,
-                const std::filesystem::path& file) {
+// The window's back buffer as shown (PNG), or the renderer's radiance (EXR), through OutputFiles.
+void screenshot(const Renderer& renderer, const Scene& scene, const fs::path& file) {
+  const RenderSettings& s = renderer.settings();
   OutputFiles out(scene.inputs);
   out.write(file, file.extension() == ".exr"
                       ? encodeExr(renderer.readHdr())
@@ -41,81 +48,197 @@ void screenshot(const Renderer& renderer, const Scene& scene, const RenderSettin
   log::info("screenshot -> {}", file.string());
 }
 
+// The orbit camera that takes over the scene's camera, about the scene's centre.
+struct Framing {
+  Camera camera;
+  float distance;
+  OrbitCamera orbit() const { return OrbitCamera::from(camera, distance); }
+};
+Framing framing(const Scene& scene, const Renderer& renderer) {
+  const Bounds b = scene.bounds();
+  const float radius = b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f;
+  const Camera c = renderer.camera();
+  const float distance =
+      b.valid() ? static_cast<float>(
+                      glm::length(glm::dvec3(c.view() * glm::dvec4(glm::dvec3(b.center()), 1.0))))
+                : radius * 3.0f;
+  return {c, distance};
+}
+
+float stepOf(const Scene& scene) {
+  const Bounds b = scene.bounds();
+  return (b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f) * 0.02f;
+}
+
+std::vector<fs::path> shaderFiles(const std::optional<fs::path>& folder) {
+  return folder ? FileWatch::shaderFiles(*folder) : std::vector<fs::path>{};
+}
+
 }  // namespace
 
-void run(Scene& scene, const RenderSettings& initial, const ViewOptions& options) {
-  GlfwWindow window(initial.width, initial.height, "illum: " + scene.source);
-  Renderer renderer(scene, initial);
-  const float radius = sceneRadius(scene);
-  const Camera sceneCamera = renderer.camera();
-  const float distance = static_cast<float>(glm::length(
-      glm::dvec3(sceneCamera.view() * glm::dvec4(glm::dvec3(scene.bounds().center()), 1.0))));
-  OrbitCamera camera =
-      OrbitCamera::from(sceneCamera, scene.bounds().valid() ? distance : radius * 3.0f);
+void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
+         const ViewOptions& options) {
+  GlfwWindow window(initial.width, initial.height, "illum: " + first.source);
+  auto scene = std::make_unique<Scene>(std::move(first));
   ViewerState state{initial};
-  state.step = radius * 0.02f;
+  state.panel = options.ui;
+  state.time = options.time;
+  state.step = stepOf(*scene);
+  state.settings.thumbnails = state.panel;
+  auto renderer = std::make_unique<Renderer>(*scene, state.settings);
+  Framing home = framing(*scene, *renderer);
+  OrbitCamera camera = home.orbit();
+  Panel panel(window.handle());
+  const auto passClock =
+      bench::passClockFor(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
 
-  window.setCallbacks({[&](int key, int mods) {
-                         if (auto action = actionFor(key, mods))
-                           apply(*action, state, scene, camera);
-                       },
+  FilesStatus files;
+  files.source = scene->source;
+  FileWatch sceneWatch(scene->inputs), shaderWatch(shaderFiles(options.shaderFolder));
+  files.watched = sceneWatch.files().size() + shaderWatch.files().size();
+  std::optional<fs::path> dropped;
+
+  const auto onKey = [&](int key, int mods) {
+    if (state.panel && panel.typing()) return;
+    if (auto action = actionFor(key, mods)) apply(*action, state, *scene, camera);
+  };
+  const auto panelHasMouse = [&] { return state.panel && panel.wantsMouse(); };
+  window.setCallbacks({onKey,
                        [&](double dx, double dy, bool dragging) {
-                         if (dragging)
+                         if (dragging && !panelHasMouse())
                            camera.orbit(static_cast<float>(dx) * 0.005f,
                                         static_cast<float>(dy) * 0.005f);
                        },
-                       [&](double dy) { camera.zoom(static_cast<float>(dy)); }});
+                       [&](double dy) {
+                         if (!panelHasMouse()) camera.zoom(static_cast<float>(dy));
+                       },
+                       [&](const std::string& path) { dropped = path; }});
   if (options.frames == 0) std::fputs(keyHelp(), stdout);
+  if (state.panel) log::debug("panel: x in [0, {:.0f}) of the window", Panel::kWidth);
 
-  float time = options.time;
+  const auto report = [&](std::string message, bool error) {
+    (error ? log::error("{}", message) : log::info("{}", message));
+    files.message = std::move(message), files.error = error;
+  };
+  // Loads `file` (or, without one, rebuilds the frame of the scene shown) and renders it once, so
+  // that every program it needs compiles, before anything changes: a failure keeps what runs.
+  const auto reload = [&](const std::optional<fs::path>& file) {
+    try {
+      std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load(*file)) : nullptr;
+      if (next) animate(*next, state.time);
+      auto r = std::make_unique<Renderer>(next ? *next : *scene, state.settings);
+      r->setCamera(camera.camera());
+      r->render();
+      renderer = std::move(r);
+      if (next) {
+        const bool same = next->source == scene->source;
+        scene = std::move(next);
+        sceneWatch = FileWatch(scene->inputs);
+        state.light = std::min(state.light, scene->lights.empty() ? 0 : scene->lights.size() - 1);
+        if (!same) {  // another scene: its own camera
+          home = framing(*scene, *renderer);
+          camera = home.orbit();
+          state.step = stepOf(*scene);
+          window.setTitle("illum: " + scene->source);
+        }
+      }
+      files.source = scene->source;
+      files.watched = sceneWatch.files().size() + shaderWatch.files().size();
+      report(file ? *file == fs::path(scene->source) ? scene->source + ": reloaded"
+                                                     : scene->source + ": opened"
+                  : "shaders reloaded",
+             false);
+    } catch (const std::exception& e) {
+      report(std::string(e.what()) + " (the last good scene keeps running)", true);
+    }
+  };
+
   double averageMs = 0.0;
-  auto last = std::chrono::steady_clock::now(), titled = last;
+  auto last = Clock::now(), titled = last;
   int screenshots = 0, frame = 0;
+  RenderSettings good = state.settings;  // the last settings that rendered
   for (; !window.shouldClose(); ++frame) {
     window.pollEvents();
+    if (options.input)
+      for (const auto& [key, mods] : options.input->keysAt(frame)) onKey(key, mods);
     if (state.quit) break;
     if (state.help) std::fputs(keyHelp(), stdout), state.help = false;
-    if (state.resetCamera)
-      camera = OrbitCamera::from(sceneCamera, distance), state.resetCamera = false;
+    if (state.resetCamera) camera = home.orbit(), state.resetCamera = false;
+    if (state.save) {
+      try {
+        report("saved " + saveScene(*scene, camera.camera(), state.time, state.lightScale).string(),
+               false);
+      } catch (const std::exception& e) {
+        report(e.what(), true);
+      }
+      state.save = false;
+    }
+    if (shaderWatch.changed()) {
+      readShadersFrom(options.shaderFolder);
+      reload(std::nullopt);
+    }
+    if (dropped)
+      reload(*dropped), dropped.reset();
+    else if (sceneWatch.changed())
+      reload(fs::path(scene->source));
 
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = Clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - last).count();
     last = now;
     averageMs = frame == 0 ? ms : 0.9 * averageMs + 0.1 * ms;
     if (options.frames == 0 && !state.sunPaused)
-      time += static_cast<float>(ms / 1000.0) * state.sunSpeed;
-    animate(scene, time);
+      state.time += static_cast<float>(ms / 1000.0) * state.sunSpeed;
+    animate(*scene, state.time);
 
     const auto [w, h] = window.framebufferSize();
-    if (w > 0 && h > 0) {
-      state.settings.width = w;
-      state.settings.height = h;
+    if (w > 0 && h > 0) state.settings.width = w, state.settings.height = h;
+    state.settings.thumbnails = state.panel;
+    renderer->setPassTiming(state.panel ? passClock : Renderer::PassClock::Off);
+    try {
+      renderer->setSettings(state.settings);
+      renderer->setCamera(camera.camera());
+      renderer->render();
+      good = state.settings;
+    } catch (const std::exception& e) {  // a shader edit that does not compile for these settings
+      report(e.what(), true);
+      state.settings = good;
+      renderer->setSettings(good);
+      renderer->render();
     }
-    renderer.setSettings(state.settings);
-    renderer.setCamera(camera.camera());
-    renderer.render();
-    glBlitNamedFramebuffer(renderer.ldrFramebuffer().id(), 0, 0, 0, state.settings.width,
-                           state.settings.height, 0, 0, state.settings.width, state.settings.height,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const RenderSettings& s = renderer->settings();
+    glBlitNamedFramebuffer(renderer->ldrFramebuffer().id(), 0, 0, 0, s.width, s.height, 0, 0,
+                           s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
-    const bool last = options.frames > 0 && frame + 1 >= options.frames;
-    if (state.screenshot || (last && options.screenshot)) {  // before the swap
+    const bool end = options.frames > 0 && frame + 1 >= options.frames;
+    if (state.screenshot || (end && options.screenshot)) {  // before the panel and the swap
       try {
-        screenshot(renderer, scene, state.settings,
-                   last && options.screenshot ? *options.screenshot : nextScreenshot(screenshots));
+        screenshot(*renderer, *scene,
+                   end && options.screenshot ? *options.screenshot : nextScreenshot(screenshots));
       } catch (const Error& e) {
         if (!state.screenshot) throw;  // --screenshot failed: the command fails
-        log::error("{}", e.what());
+        report(e.what(), true);
       }
       state.screenshot = false;
     }
+    std::vector<Renderer::PassTime> times = renderer->passTimes();
+    if (state.panel) {
+      const auto start = Clock::now();
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      const auto pointer =
+          options.input ? options.input->pointerAt(frame, panel.widgets()) : std::nullopt;
+      panel.draw(state, *scene, camera, *renderer, files, pointer);
+      if (passClock == Renderer::PassClock::Finish) glFinish();
+      times.push_back({"Panel", msSince(start)});
+      panel.record(std::move(times));
+    }
+    if (end && options.screenshotUi) screenshot(*renderer, *scene, *options.screenshotUi);
     window.swapBuffers();
     if (now - titled > std::chrono::milliseconds(500)) {
       window.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs,
-                                  describe(state, scene), time));
+                                  describe(state, *scene), state.time));
       titled = now;
     }
-    if (last) break;
+    if (end) break;
   }
   log::info("{} frames at {}x{}, {:.1f} ms a frame (running average)", frame + 1,
             state.settings.width, state.settings.height, averageMs);

@@ -1,8 +1,10 @@
 #pragma once
+#include "InputScript.hpp"
 #include "frame/RenderSettings.hpp"
 #include "scene/Scene.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 namespace illum::viewer {
@@ -10,11 +12,20 @@ namespace illum::viewer {
 struct ViewOptions {
   float time = 0.0f;  // the scene's clock at the start
   int frames = 0;     // > 0: render this many frames at `time`, then close
-  // with `frames`: the last frame, as shown (.png) or as radiance (.exr)
+  // with `frames`: the last frame as rendered (.png) or as radiance (.exr), without the panel
   std::optional<std::filesystem::path> screenshot;
+  std::optional<std::filesystem::path> screenshotUi;  // with `frames`: the window, panel and all
+  bool ui = true;                                     // the panel shows (F1 toggles it)
+  std::optional<InputScript> input;                   // synthetic input, by frame
+  // Shaders whose change on disk rebuilds the frame from them (readShadersFrom).
+  std::optional<std::filesystem::path> shaderFolder;
 };
 
+// How the viewer loads a scene: a dropped file, or its own source again when that changes.
+using SceneLoader = std::function<Scene(const std::filesystem::path&)>;
+
 // Opens a window on `scene` and runs it until closed (or for `frames` frames).
-void run(Scene& scene, const RenderSettings& settings, const ViewOptions& options);
+void run(Scene scene, const SceneLoader& load, const RenderSettings& settings,
+         const ViewOptions& options);
 
 }  // namespace illum::viewer

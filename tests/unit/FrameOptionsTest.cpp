@@ -1,0 +1,145 @@
+// The frame's options table (tools/illum/FrameOptions): the command line, the viewer's panel and
+// its keys change settings through the same rows, so each widget and each key must leave the
+// settings exactly as the equivalent command line does. No window needed.
+#include "Arguments.hpp"
+#include "FrameOptions.hpp"
+#include "RenderOptions.hpp"
+#include "util/Errors.hpp"
+#include "viewer/Controls.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+
+namespace illum::cli {
+namespace {
+
+using Kind = FrameOption::Kind;
+
+// The settings the command line gives for `options` (flags with "on" stand alone, "off" is absent).
+RenderSettings fromCommandLine(const std::vector<Change>& options) {
+  std::vector<std::string> args{"scene.gltf"};
+  for (const auto& [option, value] : options) {
+    if (frameOption(option).kind == Kind::Flag) {
+      if (value == "on") args.push_back(option);
+    } else {
+      args.insert(args.end(), {option, value});
+    }
+  }
+  return frameSettings(Arguments(args, kFrameOptions, kFrameFlags));
+}
+
+// What each row's widget offers: every choice, a flag's two states, a slider's ends and middle.
+std::vector<std::string> widgetValues(const FrameOption& row) {
+  if (row.kind == Kind::Choice) return row.choices;
+  if (row.kind == Kind::Flag) return {"on", "off"};
+  return {fmt::format("{}", static_cast<float>(row.sliderMin)),
+          fmt::format("{}", static_cast<float>(std::sqrt(row.sliderMin * row.sliderMax))),
+          fmt::format("{}", static_cast<float>(row.sliderMax))};
+}
+
+TEST(FrameOptionsTest, EveryWidgetValueSetsWhatTheCommandLineSets) {
+  for (const FrameOption& row : frameOptions())
+    for (const std::string& value : widgetValues(row)) {
+      SCOPED_TRACE(std::string(row.option) + " " + value);
+      RenderSettings panel;
+      if (!allowed(row, value, panel)) continue;  // not offered from here
+      apply({row.option, value}, panel);
+      EXPECT_EQ(panel, fromCommandLine({{row.option, value}}));
+      EXPECT_EQ(row.get(panel), value) << "the widget would show another value than it set";
+    }
+}
+
+TEST(FrameOptionsTest, WhatTheWidgetDisablesTheCommandLineRefuses) {
+  RenderSettings forward;
+  apply({"--path", "forward"}, forward);
+  const FrameOption& view = frameOption("--view");
+  int refused = 0;
+  for (const std::string& v : view.choices)
+    if (!allowed(view, v, forward)) {
+      ++refused;
+      EXPECT_THROW(fromCommandLine({{"--path", "forward"}, {"--view", v}}), UsageError) << v;
+    } else {
+      EXPECT_NO_THROW(fromCommandLine({{"--path", "forward"}, {"--view", v}})) << v;
+    }
+  EXPECT_EQ(refused, 6);  // albedo, normal, depth, position, material, light-count
+}
+
+TEST(FrameOptionsTest, TheTableIsTheCommandLinesOptions) {
+  for (const FrameOption& row : frameOptions()) {
+    const auto& list = row.kind == Kind::Flag ? kFrameFlags : kFrameOptions;
+    EXPECT_NE(std::find(list.begin(), list.end(), row.option), list.end()) << row.option;
+  }
+  // Values the command line refuses are refused by the row the panel and keys use.
+  EXPECT_THROW(apply({"--exposure", "-1"}, *std::make_unique<RenderSettings>()), UsageError);
+  EXPECT_THROW(apply({"--cutoff", "2"}, *std::make_unique<RenderSettings>()), UsageError);
+  EXPECT_THROW(apply({"--path", "bogus"}, *std::make_unique<RenderSettings>()), UsageError);
+  EXPECT_THROW(fromCommandLine({{"--exposure", "-1"}}), UsageError);
+}
+
+TEST(FrameOptionsTest, NextAndPreviousCycleThroughWhatIsAllowed) {
+  for (const FrameOption& row : frameOptions()) {
+    if (row.kind != Kind::Choice) continue;
+    for (const char* path : {"deferred", "gouraud"}) {
+      RenderSettings s;
+      apply({"--path", path}, s);
+      if (row.option == std::string_view("--path")) continue;
+      const std::string start = row.get(s);
+      const auto offered = std::count_if(row.choices.begin(), row.choices.end(),
+                                         [&](const std::string& c) { return allowed(row, c, s); });
+      std::vector<std::string> seen;
+      for (long i = 0; i < offered; ++i) {
+        apply({row.option, "next"}, s);
+        seen.push_back(row.get(s));
+        EXPECT_TRUE(allowed(row, seen.back(), s)) << row.option << " " << seen.back();
+      }
+      EXPECT_EQ(row.get(s), start) << row.option << " did not come round";
+      std::sort(seen.begin(), seen.end());
+      EXPECT_EQ(std::unique(seen.begin(), seen.end()) - seen.begin(), offered) << row.option;
+      apply({row.option, "previous"}, s);
+      apply({row.option, "next"}, s);
+      EXPECT_EQ(row.get(s), start) << row.option;
+    }
+  }
+}
+
+// Each key that changes the frame changes it as its options would on the command line.
+TEST(FrameOptionsTest, EveryKeySetsWhatItsOptionsSet) {
+  using viewer::Action;
+  int keys = 0;
+  for (int a = 0; a <= static_cast<int>(Action::Quit); ++a) {
+    const auto changes = viewer::changesOf(static_cast<Action>(a));
+    const bool concrete = std::none_of(changes.begin(), changes.end(), [](const Change& c) {
+      return c.value == "next" || c.value == "previous" || c.value == "toggle";
+    });
+    if (changes.empty() || !concrete) continue;
+    ++keys;
+    Scene scene;
+    viewer::ViewerState state;
+    viewer::OrbitCamera camera;
+    viewer::apply(static_cast<Action>(a), state, scene, camera);
+    EXPECT_EQ(state.settings, fromCommandLine(changes)) << "action " << a;
+  }
+  EXPECT_EQ(keys, 5);  // 1 .. 5
+  // The cycling keys step through the table's choices in its order.
+  viewer::ViewerState state;
+  Scene scene;
+  viewer::OrbitCamera camera;
+  viewer::apply(Action::NextToneMap, state, scene, camera);
+  EXPECT_EQ(state.settings, fromCommandLine({{"--tonemap", frameOption("--tonemap").choices[1]}}));
+  viewer::apply(Action::ToggleToonSpecular, state, scene, camera);
+  EXPECT_FALSE(state.settings.toonSpecular);
+}
+
+TEST(FrameOptionsTest, ThePanelShowsEachRowsKeys) {
+  EXPECT_EQ(viewer::keysForOption("--path"), "1, 2, 3, 4, 5");
+  EXPECT_EQ(viewer::keysForOption("--view"), "G, Shift+G");
+  EXPECT_EQ(viewer::keysForOption("--no-toon-specular"), "Shift+5");
+  EXPECT_EQ(viewer::keysForOption("--hdr"), "");
+  EXPECT_EQ(viewer::keysFor(viewer::Action::TogglePanel), "F1");
+  EXPECT_EQ(viewer::keysFor(viewer::Action::SaveScene), "Ctrl+S");
+}
+
+}  // namespace
+}  // namespace illum::cli

@@ -1,0 +1,71 @@
+// `illum view --input FILE` (tools/viewer/InputScript): what a script does frame by frame, and the
+// clear error, with the file and line, for anything it cannot read.
+#include "util/Errors.hpp"
+#include "viewer/InputScript.hpp"
+
+#include <gtest/gtest.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace illum::viewer {
+namespace {
+
+const InputScript::Widgets kWidgets{{"--exposure", {{10, 20}, {110, 40}}},
+                                    {"thumbnail:normal", {{0, 0}, {20, 10}}}};
+
+TEST(InputScriptTest, KeysClicksAndDragsFrameByFrame) {
+  const auto script = InputScript::parse(
+      "# a comment\n3 key F1\n3 key Ctrl+S  # two at once\n5 click thumbnail:normal\n"
+      "10 drag --exposure -40\n20 key Shift+G\n",
+      "test.input");
+  EXPECT_EQ(script.keysAt(3),
+            (std::vector<std::pair<int, int>>{{GLFW_KEY_F1, 0}, {GLFW_KEY_S, GLFW_MOD_CONTROL}}));
+  EXPECT_EQ(script.keysAt(20), (std::vector<std::pair<int, int>>{{GLFW_KEY_G, GLFW_MOD_SHIFT}}));
+  EXPECT_TRUE(script.keysAt(4).empty());
+  EXPECT_FALSE(script.pointerAt(4, kWidgets));
+  // A click: there, pressed, released.
+  const auto at = [&](int f) { return *script.pointerAt(f, kWidgets); };
+  EXPECT_EQ(at(5).position, glm::vec2(10, 5));
+  EXPECT_FALSE(at(5).down);
+  EXPECT_TRUE(at(6).down);
+  EXPECT_FALSE(at(7).down);
+  EXPECT_FALSE(script.pointerAt(8, kWidgets));
+  // A drag: there, pressed, half way, all the way, released.
+  EXPECT_EQ(at(10).position, glm::vec2(60, 30));
+  EXPECT_FALSE(at(10).down);
+  EXPECT_TRUE(at(11).down);
+  EXPECT_EQ(at(12).position, glm::vec2(40, 30));
+  EXPECT_TRUE(at(12).down);
+  EXPECT_EQ(at(13).position, glm::vec2(20, 30));
+  EXPECT_TRUE(at(13).down);
+  EXPECT_FALSE(at(14).down);
+  EXPECT_EQ(at(14).position, glm::vec2(20, 30));
+}
+
+TEST(InputScriptTest, WhatItCannotReadIsAnErrorNamingTheLine) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"1 key F13", "test.input:1: unknown key 'F13'"},
+      {"\n-1 key A", "test.input:2: the frame must be"},
+      {"1e3 key A", "the frame must be"},
+      {"2 jump A", "unknown event 'jump'"},
+      {"2 drag --exposure", "drag needs how far"},
+      {"2 drag --exposure 1e9", "a drag moves"},
+      {"2 key A B", "unexpected 'B'"},
+      {"2 click", "expected FRAME key|click|drag WHAT"},
+  };
+  for (const auto& [text, message] : bad) {
+    try {
+      InputScript::parse(text, "test.input");
+      ADD_FAILURE() << text << ": no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  const auto script = InputScript::parse("1 click nothing", "test.input");
+  EXPECT_THROW(script.pointerAt(1, kWidgets), Error);
+  EXPECT_THROW(InputScript::load("/no/such/file.input"), Error);
+}
+
+}  // namespace
+}  // namespace illum::viewer

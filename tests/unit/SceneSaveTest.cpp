@@ -1,0 +1,105 @@
+// Ctrl+S (tools/viewer/SceneSave): the scene file it writes loads back to the camera and lights the
+// viewer showed, whatever they came from (a glTF file's own lights, a scene file's, generators, the
+// sun), and it never replaces a file.
+#include "scene/SceneFile.hpp"
+#include "support/Files.hpp"
+#include "support/Models.hpp"
+#include "util/Errors.hpp"
+#include "viewer/SceneSave.hpp"
+
+#include <gtest/gtest.h>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace illum::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+void expectSameLights(const Scene& saved, const Scene& shown) {
+  ASSERT_EQ(saved.lights.size(), shown.lights.size());
+  for (std::size_t i = 0; i < shown.lights.size(); ++i) {
+    SCOPED_TRACE("light " + std::to_string(i));
+    const auto a = saved.lights[i].pack(glm::dmat4(1.0), 1.0f / 256);
+    const auto b = shown.lights[i].pack(glm::dmat4(1.0), 1.0f / 256);
+    EXPECT_EQ(saved.lights[i].type(), shown.lights[i].type());
+    EXPECT_NEAR(glm::length(a.positionRange - b.positionRange), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::length(a.directionType - b.directionType), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::length(a.radiance - b.radiance), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::length(a.spot - b.spot), 0.0f, 1e-4f);
+  }
+}
+
+// The camera looks from the same place in the same direction.
+void expectSameCamera(const Camera& saved, const Camera& shown) {
+  EXPECT_NEAR(glm::length(glm::vec3(saved.world[3]) - glm::vec3(shown.world[3])), 0.0f, 1e-3f);
+  EXPECT_NEAR(glm::length(glm::vec3(saved.world[2]) - glm::vec3(shown.world[2])), 0.0f, 1e-4f);
+  EXPECT_NEAR(saved.yfov, shown.yfov, 1e-6f);
+}
+
+Camera movedCamera(const Scene& scene) {
+  Camera c = scene.camera.value_or(Camera{});
+  c.world = glm::inverse(
+      glm::mat4(glm::lookAt(glm::vec3(3, 4, 9), glm::vec3(0.5f, 0, 0), glm::vec3(0, 1, 0))));
+  return c;
+}
+
+TEST(SceneSaveTest, ASceneFileWithAGltfGeneratorsAndTheSunLoadsBackAsShown) {
+  const fs::path dir = test::freshFolder("scene-save/file");
+  fs::copy_file(test::sample("spot_and_sun.gltf"), dir / "spot_and_sun.gltf");
+  {
+    std::ofstream(dir / "mix.scene.json") << R"({
+      "objects": [{"gltf": "spot_and_sun.gltf", "position": [1, 0, 0]}, {"shape": "box"}],
+      "lights": [{"type": "point", "name": "lamp", "position": [0, 2, 0], "range": 4, "intensity": 3},
+                 {"generate": "grid", "count": 3, "min": [-2, 0, -2], "max": [2, 1, 2], "range": 1}],
+      "sun": {"period": 10}})";
+  }
+  Scene shown = loadScene(dir / "mix.scene.json");
+  const std::size_t gltfLights = shown.fixedLights - 2;  // before the lamp and the sun's light
+  ASSERT_GT(gltfLights, 0u);
+  std::get<PointLight>(shown.lights[gltfLights].kind).position += glm::vec3(1, 0, 0);
+  std::visit([](auto& l) { l.intensity *= 2.0f; }, shown.lights[0].kind);  // the glTF's first
+  regenerateLights(shown, 2.0f);                                           // L
+  const Camera camera = movedCamera(shown);
+  animate(shown, 2.5f);  // where the sun is in the saved file's "time"
+
+  const fs::path file = saveScene(shown, camera, 2.5f, 2.0f);
+  EXPECT_EQ(file, dir / "mix.view-000.scene.json");
+  Scene saved = loadScene(file);
+  expectSameLights(saved, shown);
+  ASSERT_TRUE(saved.camera);
+  expectSameCamera(*saved.camera, camera);
+  EXPECT_EQ(saved.instances.size(), shown.instances.size());
+  EXPECT_TRUE(saved.animation.sun);
+  EXPECT_EQ(saveScene(shown, camera, 2.5f, 2.0f), dir / "mix.view-001.scene.json")
+      << "a second save must not replace the first";
+}
+
+TEST(SceneSaveTest, AGltfSourceBecomesItsOneObjectWithItsLightsListed) {
+  const fs::path dir = test::freshFolder("scene-save/gltf");
+  fs::copy_file(test::sample("spot_and_sun.gltf"), dir / "spot_and_sun.gltf");
+  Scene shown = loadScene(dir / "spot_and_sun.gltf");
+  ASSERT_FALSE(shown.lights.empty());
+  std::visit([](auto& l) { l.color = glm::vec3(0.2f, 0.4f, 1.0f); }, shown.lights.back().kind);
+  const Camera camera = movedCamera(shown);
+  Scene saved = loadScene(saveScene(shown, camera, 0.0f, 1.0f));
+  expectSameLights(saved, shown);
+  expectSameCamera(*saved.camera, camera);
+  EXPECT_EQ(saved.triangleCount(), shown.triangleCount());
+}
+
+TEST(SceneSaveTest, TheDefaultLightIsNotWrittenAndARefusedFolderIsAnError) {
+  const fs::path dir = test::freshFolder("scene-save/unlit");
+  { std::ofstream(dir / "unlit.scene.json") << R"({"objects": [{"shape": "box"}]})"; }
+  Scene shown = loadScene(dir / "unlit.scene.json");
+  shown.lights.push_back({"default", DirectionalLight{}});
+  std::get<DirectionalLight>(shown.lights.back().kind).fixedToCamera = true;
+  shown.fixedLights = 1;
+  EXPECT_TRUE(savedScene(shown, movedCamera(shown), 0.0f, 1.0f)["lights"].empty());
+  shown.source = (dir / "no-such-folder" / "x.scene.json").string();
+  EXPECT_THROW(saveScene(shown, movedCamera(shown), 0.0f, 1.0f), Error);
+}
+
+}  // namespace
+}  // namespace illum::viewer

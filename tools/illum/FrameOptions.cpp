@@ -1,0 +1,152 @@
+#include "FrameOptions.hpp"
+
+#include "Arguments.hpp"
+#include "util/Errors.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <stdexcept>
+
+namespace illum::cli {
+
+namespace {
+
+using Kind = FrameOption::Kind;
+
+std::string number(float v) { return fmt::format("{}", v); }  // the shortest text that reads back
+std::string onOff(bool on) { return on ? "on" : "off"; }
+
+bool flagValue(const std::string& v, const char* option) {
+  if (v != "on" && v != "off")
+    throw UsageError(std::string(option) + " is on or off, not '" + v + "'");
+  return v == "on";
+}
+
+std::vector<std::string> modelNames() {
+  std::vector<std::string> names{"material"};  // each material's own
+  for (auto m : {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon})
+    names.push_back(toString(m));
+  return names;
+}
+
+std::vector<FrameOption> makeOptions() {
+  return {
+      {"--path", "path", Kind::Choice, pathNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.path)); },
+       [](RenderSettings& s, const std::string& v) { s.path = parsePath(v); }},
+      {"--model", "shading model", Kind::Choice, modelNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) {
+         return std::string(s.model ? toString(*s.model) : "material");
+       },
+       [](RenderSettings& s, const std::string& v) {
+         s.model = parseShadingModel(v);
+         if (!s.model && v != "material")
+           throw UsageError("--model must be material|phong|blinn-phong|toon, not '" + v + "'");
+       }},
+      {"--lighting", "lighting", Kind::Choice, lightingNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.lighting)); },
+       [](RenderSettings& s, const std::string& v) { s.lighting = parseLighting(v); }},
+      {"--view", "view", Kind::Choice, viewNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.view)); },
+       [](RenderSettings& s, const std::string& v) { s.view = parseView(v); }},
+      {"--tonemap", "tone map", Kind::Choice, toneMapNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.tonemap)); },
+       [](RenderSettings& s, const std::string& v) { s.tonemap = parseToneMap(v); }},
+      {"--exposure",
+       "exposure",
+       Kind::Number,
+       {},
+       0.0,
+       1e6,
+       1.0 / 64,
+       64.0,
+       [](const RenderSettings& s) { return number(s.exposure); },
+       [](RenderSettings& s, const std::string& v) {
+         s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
+       }},
+      {"--cutoff",
+       "cutoff",
+       Kind::Number,
+       {},
+       0.0,
+       1.0,
+       1e-4,
+       0.1,
+       [](const RenderSettings& s) { return number(s.cutoff); },
+       [](RenderSettings& s, const std::string& v) {
+         s.cutoff = parseNumber(v, "--cutoff", 0.0, 1.0);
+       }},
+      {"--hdr", "HDR format", Kind::Choice, hdrFormatNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(hdrFormatName(s.hdrFormat)); },
+       [](RenderSettings& s, const std::string& v) { s.hdrFormat = parseHdrFormat(v); }},
+      {"--normals", "normals", Kind::Choice, normalEncodingNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.normals)); },
+       [](RenderSettings& s, const std::string& v) { s.normals = parseNormalEncoding(v); }},
+      {"--positions", "positions", Kind::Choice, positionEncodingNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.positions)); },
+       [](RenderSettings& s, const std::string& v) { s.positions = parsePositionEncoding(v); }},
+      {"--full-gbuffer",
+       "full G-buffer",
+       Kind::Flag,
+       {},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return onOff(s.fullGBuffer); },
+       [](RenderSettings& s, const std::string& v) {
+         s.fullGBuffer = flagValue(v, "--full-gbuffer");
+       }},
+      {"--no-toon-specular",
+       "no toon specular",
+       Kind::Flag,
+       {},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return onOff(!s.toonSpecular); },
+       [](RenderSettings& s, const std::string& v) {
+         s.toonSpecular = !flagValue(v, "--no-toon-specular");
+       }},
+  };
+}
+
+}  // namespace
+
+const std::vector<FrameOption>& frameOptions() {
+  static const std::vector<FrameOption> rows = makeOptions();
+  return rows;
+}
+
+const FrameOption& frameOption(std::string_view option) {
+  for (const auto& row : frameOptions())
+    if (row.option == option) return row;
+  throw std::out_of_range("no frame option " + std::string(option));
+}
+
+bool allowed(const FrameOption& row, const std::string& choice, const RenderSettings& s) {
+  if (row.option != std::string_view("--view")) return true;
+  RenderSettings candidate = s;
+  candidate.view = parseView(choice);
+  return s.path == RenderPath::Deferred || !candidate.gbufferView();
+}
+
+void apply(const Change& change, RenderSettings& s) {
+  const FrameOption& row = frameOption(change.option);
+  if (change.value == "toggle" && row.kind == Kind::Flag) {
+    row.set(s, row.get(s) == "on" ? "off" : "on");
+  } else if ((change.value == "next" || change.value == "previous") && row.kind == Kind::Choice) {
+    const auto& c = row.choices;
+    const int n = static_cast<int>(c.size()), step = change.value == "next" ? 1 : n - 1;
+    int i = static_cast<int>(std::find(c.begin(), c.end(), row.get(s)) - c.begin());
+    for (int k = 0; k < n; ++k)
+      if (i = (i + step) % n; allowed(row, c[i], s)) break;
+    row.set(s, c[i]);
+  } else {
+    row.set(s, change.value);
+  }
+  if (s.path != RenderPath::Deferred && s.gbufferView()) s.view = View::Final;
+}
+
+}  // namespace illum::cli

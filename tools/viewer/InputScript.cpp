@@ -1,0 +1,116 @@
+#include "InputScript.hpp"
+
+#include "scene/InputFile.hpp"
+#include "util/Errors.hpp"
+
+#include <fmt/format.h>
+#include <charconv>
+#include <sstream>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace illum::viewer {
+
+namespace {
+
+constexpr int kMaxEvents = 10000;
+constexpr int kMaxFrame = 1000000;
+// A click: move there, press, release, one frame each. A drag: move, press, half way, all the way,
+// release.
+constexpr int kClickFrames = 3, kDragFrames = 5;
+
+std::optional<int> keyCode(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  if (name == "Tab") return GLFW_KEY_TAB;
+  if (name == "Esc") return GLFW_KEY_ESCAPE;
+  if (name.size() >= 2 && name.size() <= 3 && name[0] == 'F') {
+    int n = 0;
+    const auto [p, ec] = std::from_chars(name.data() + 1, name.data() + name.size(), n);
+    if (ec == std::errc() && p == name.data() + name.size() && n >= 1 && n <= 12)
+      return GLFW_KEY_F1 + n - 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+InputScript InputScript::load(const std::filesystem::path& file) {
+  return parse(readInputFile(file, 1 << 20), file.string());
+}
+
+InputScript InputScript::parse(std::string_view text, const std::string& name) {
+  InputScript script;
+  script.name_ = name;
+  std::istringstream in{std::string(text)};
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto fail = [&](const std::string& why) {
+      throw Error(fmt::format("{}:{}: {}", name, n, why));
+    };
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::string frame, verb, target, extra;
+    if (!(words >> frame)) continue;
+    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag WHAT");
+    Event e{0, Event::Kind::Key, target};
+    const auto [p, ec] = std::from_chars(frame.data(), frame.data() + frame.size(), e.frame);
+    if (ec != std::errc() || p != frame.data() + frame.size() || e.frame < 0 || e.frame > kMaxFrame)
+      fail(fmt::format("the frame must be a whole number in [0, {}], not '{}'", kMaxFrame, frame));
+    if (verb == "key") {
+      std::string key = target;
+      for (const auto& [prefix, bit] :
+           {std::pair{"Shift+", GLFW_MOD_SHIFT}, {"Ctrl+", GLFW_MOD_CONTROL}})
+        if (key.rfind(prefix, 0) == 0) key = key.substr(std::strlen(prefix)), e.mods |= bit;
+      const auto code = keyCode(key);
+      if (!code)
+        fail("unknown key '" + target + "' (A-Z, 0-9, F1-F12, Tab, Esc, with Shift+ or Ctrl+)");
+      e.key = *code;
+    } else if (verb == "click") {
+      e.kind = Event::Kind::Click;
+    } else if (verb == "drag") {
+      e.kind = Event::Kind::Drag;
+      std::string dx;
+      if (!(words >> dx)) fail("drag needs how far: FRAME drag WIDGET DX");
+      double v = 0;
+      const auto [q, ec2] = std::from_chars(dx.data(), dx.data() + dx.size(), v);
+      if (ec2 != std::errc() || q != dx.data() + dx.size() || v < -1e4 || v > 1e4)
+        fail("a drag moves [-10000, 10000] pixels, not '" + dx + "'");
+      e.dx = static_cast<float>(v);
+    } else {
+      fail("unknown event '" + verb + "' (key, click, drag)");
+    }
+    if (words >> extra) fail("unexpected '" + extra + "'");
+    if (script.events_.size() >= kMaxEvents) fail(fmt::format("over {} events", kMaxEvents));
+    script.events_.push_back(std::move(e));
+  }
+  return script;
+}
+
+std::vector<std::pair<int, int>> InputScript::keysAt(int frame) const {
+  std::vector<std::pair<int, int>> keys;
+  for (const auto& e : events_)
+    if (e.kind == Event::Kind::Key && e.frame == frame) keys.emplace_back(e.key, e.mods);
+  return keys;
+}
+
+std::optional<InputScript::Pointer> InputScript::pointerAt(int frame,
+                                                           const Widgets& widgets) const {
+  for (const auto& e : events_) {
+    if (e.kind == Event::Kind::Key) continue;
+    const int step = frame - e.frame;
+    if (step < 0 || step >= (e.kind == Event::Kind::Click ? kClickFrames : kDragFrames)) continue;
+    const auto it = widgets.find(e.widget);
+    if (it == widgets.end())
+      throw Error(
+          fmt::format("{}: frame {}: the panel shows no widget '{}'", name_, e.frame, e.widget));
+    const glm::vec2 centre = (it->second.min + it->second.max) * 0.5f;
+    if (e.kind == Event::Kind::Click) return Pointer{centre, step == 1};
+    const float moved = step <= 1 ? 0.0f : step == 2 ? 0.5f : 1.0f;
+    return Pointer{centre + glm::vec2(e.dx * moved, 0.0f), step >= 1 && step <= 3};
+  }
+  return std::nullopt;
+}
+
+}  // namespace illum::viewer

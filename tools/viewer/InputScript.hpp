@@ -1,0 +1,52 @@
+#pragma once
+#include <filesystem>
+#include <glm/vec2.hpp>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace illum::viewer {
+
+// Synthetic input for `illum view --input FILE` (tests, demos): one event a line, at a frame,
+//   12 key F1                  a key as GLFW delivers it (Shift+G, Ctrl+S, F12, 5, Tab, Esc)
+//   20 click thumbnail:normal  the left button pressed and released on a panel widget
+//   30 drag --exposure 40      pressed on a widget, moved 40 pixels right, released
+// Widgets are named as the panel names them (Panel.hpp); their rectangles come from the frame
+// before. '#' starts a comment.
+class InputScript {
+public:
+  struct Rect {
+    glm::vec2 min, max;
+  };
+  using Widgets = std::map<std::string, Rect>;
+  struct Pointer {
+    glm::vec2 position;
+    bool down;
+  };
+
+  // Throws Error naming the file (and line) for anything it cannot read.
+  static InputScript load(const std::filesystem::path& file);
+  static InputScript parse(std::string_view text, const std::string& name);
+
+  // The keys pressed at `frame`: GLFW key codes and modifier bits.
+  std::vector<std::pair<int, int>> keysAt(int frame) const;
+  // Where the script puts the pointer at `frame`, and whether its button is down; nullopt where it
+  // leaves the pointer alone. Throws Error for a widget that `widgets` does not have.
+  std::optional<Pointer> pointerAt(int frame, const Widgets& widgets) const;
+
+private:
+  struct Event {
+    int frame;
+    enum class Kind { Key, Click, Drag } kind;
+    std::string widget;
+    int key = 0, mods = 0;
+    float dx = 0.0f;
+  };
+  std::string name_;
+  std::vector<Event> events_;
+};
+
+}  // namespace illum::viewer

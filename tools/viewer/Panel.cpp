@@ -1,0 +1,386 @@
+#include "Panel.hpp"
+
+#include "passes/ThumbnailPass.hpp"
+#include "render/FramePaths.hpp"
+
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace illum::viewer {
+
+namespace {
+
+using cli::FrameOption;
+
+const ImVec4 kErrorColour(1.0f, 0.4f, 0.3f, 1.0f);
+
+ImU32 passColour(const char* pass) {
+  static const ImU32 kPalette[] = {IM_COL32(230, 159, 0, 255),   IM_COL32(86, 180, 233, 255),
+                                   IM_COL32(0, 158, 115, 255),   IM_COL32(240, 228, 66, 255),
+                                   IM_COL32(0, 114, 178, 255),   IM_COL32(213, 94, 0, 255),
+                                   IM_COL32(204, 121, 167, 255), IM_COL32(200, 200, 200, 255)};
+  return kPalette[std::hash<std::string_view>{}(pass) % std::size(kPalette)];
+}
+
+// Why the frame lights as it does: what `auto` chose, and from what.
+std::string lightingReason(const Scene& scene, const RenderSettings& s, Lighting chosen) {
+  if (s.path != RenderPath::Deferred) return "forward paths light every light per pixel/vertex";
+  const std::size_t bounded = boundedLights(scene);
+  if (lightingFor(s.lighting, bounded) != chosen) return "volumes: the camera is orthographic";
+  if (s.lighting != Lighting::Auto) return fmt::format("{}, as asked", toString(chosen));
+  return fmt::format("auto: {} for {} point/spot lights (tiles from {})", toString(chosen), bounded,
+                     kLlvmpipeCrossovers.tiledFrom);
+}
+
+void keys(const std::string& k) {
+  if (k.empty()) return;
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", k.c_str());
+}
+
+const char* lightType(const Light& l) {
+  const int t = l.type();
+  return t == LIGHT_POINT ? "point" : t == LIGHT_SPOT ? "spot" : "directional";
+}
+
+}  // namespace
+
+Panel::Panel(GLFWwindow* window) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the viewer writes no files of its own
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0.0f;
+  ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains to the window's own callbacks
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+}
+
+Panel::~Panel() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool Panel::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool Panel::typing() const { return ImGui::GetIO().WantTextInput; }
+
+void Panel::remember(const std::string& name) {
+  widgets_[name] = {{ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y},
+                    {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}};
+}
+
+void Panel::record(std::vector<Renderer::PassTime> passes) {
+  history_.push_back(std::move(passes));
+  while (history_.size() > kHistory) history_.pop_front();
+}
+
+void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Renderer& renderer,
+                 const FilesStatus& files, const std::optional<InputScript::Pointer>& pointer) {
+  if (countPairs_) {  // before ImGui's frame: it renders the scene once more
+    pairs_ = bench::countPairs(scene, renderer.settings(), renderer.lighting());
+    pairsOf_ =
+        fmt::format("{} {}", toString(renderer.settings().path), toString(renderer.lighting()));
+    countPairs_ = false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (pointer) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(pointer->position.x, pointer->position.y);
+    io.MouseDown[0] = pointer->down;
+  }
+  ImGui::NewFrame();
+  widgets_.clear();
+  const float height = static_cast<float>(renderer.settings().height);
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(kWidth, height));
+  ImGui::Begin("illum", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  widgets_["panel"] = {{0.0f, 0.0f}, {kWidth, height}};
+  ImGui::TextDisabled("F1 hides this panel, H prints the keys");
+  if (files.error) ImGui::TextColored(kErrorColour, "%s", files.message.c_str());
+  ImGui::PushItemWidth(150.0f);
+  if (ImGui::CollapsingHeader("G-buffer", ImGuiTreeNodeFlags_DefaultOpen))
+    gbufferSection(state, renderer);
+  if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen))
+    frameSection(state, scene, renderer);
+  if (ImGui::CollapsingHeader("Cost", ImGuiTreeNodeFlags_DefaultOpen)) costSection(scene, renderer);
+  if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
+    lightsSection(state, scene, camera);
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) filesSection(state, files);
+  ImGui::PopItemWidth();
+  ImGui::End();
+  ImGui::Render();
+  glViewport(0, 0, renderer.settings().width, renderer.settings().height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer& renderer) {
+  RenderSettings& s = state.settings;
+  for (const FrameOption& row : cli::frameOptions()) {
+    const std::string current = row.get(s), id = std::string(row.label) + "##" + row.option;
+    std::optional<std::string> chosen;
+    switch (row.kind) {
+      case FrameOption::Kind::Choice:
+        if (ImGui::BeginCombo(id.c_str(), current.c_str())) {
+          for (const auto& choice : row.choices) {
+            ImGui::BeginDisabled(!cli::allowed(row, choice, s));
+            if (ImGui::Selectable(choice.c_str(), choice == current)) chosen = choice;
+            remember(std::string(row.option) + "=" + choice);
+            ImGui::EndDisabled();
+          }
+          ImGui::EndCombo();
+        }
+        break;
+      case FrameOption::Kind::Number: {
+        float v = std::stof(current);
+        if (ImGui::SliderFloat(id.c_str(), &v, static_cast<float>(row.sliderMin),
+                               static_cast<float>(row.sliderMax), "%.4g",
+                               ImGuiSliderFlags_Logarithmic))
+          chosen = fmt::format(
+              "{}", std::clamp(v, static_cast<float>(row.min), static_cast<float>(row.max)));
+        break;
+      }
+      case FrameOption::Kind::Flag: {
+        bool on = current == "on";
+        if (ImGui::Checkbox(id.c_str(), &on)) chosen = on ? "on" : "off";
+        break;
+      }
+    }
+    remember(row.option);
+    keys(keysForOption(row.option));
+    if (chosen) cli::apply({row.option, *chosen}, s);
+    if (row.option == std::string_view("--lighting"))
+      ImGui::TextWrapped("  %s",
+                         lightingReason(scene, renderer.settings(), renderer.lighting()).c_str());
+  }
+  const GBufferLayout& layout = renderer.layout();
+  std::string channels;
+  for (const auto& c : layout.channels) channels += (channels.empty() ? "" : ", ") + c.name;
+  if (renderer.settings().path == RenderPath::Deferred)
+    ImGui::TextWrapped("G-buffer (%s): %s + depth", s.fullGBuffer ? "full" : "derived",
+                       channels.c_str());
+}
+
+void Panel::costSection(const Scene& scene, const Renderer& renderer) {
+  // The graph: a column a frame, its passes stacked in frame order, scaled to the slower frames
+  // but not to the first (which compiles the shaders).
+  std::vector<double> totals;
+  for (const auto& frame : history_) {
+    double sum = 0.0;
+    for (const auto& p : frame) sum += p.ms;
+    totals.push_back(sum);
+  }
+  double top = 1.0;
+  if (!totals.empty()) {
+    auto at = totals.begin() + static_cast<std::ptrdiff_t>(totals.size() * 9 / 10);
+    std::nth_element(totals.begin(), at, totals.end());
+    top = std::max(top, *at * 1.25);
+  }
+  top = std::exp2(std::ceil(std::log2(top)));
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 size(kWidth - 24.0f, 70.0f);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
+                      IM_COL32(20, 20, 20, 255));
+  const float column = size.x / static_cast<float>(kHistory);
+  for (std::size_t i = 0; i < history_.size(); ++i) {
+    const float x = origin.x + column * static_cast<float>(kHistory - history_.size() + i);
+    float y = origin.y + size.y;
+    for (const auto& p : history_[i]) {
+      const float h = std::min(static_cast<float>(p.ms / top) * size.y, y - origin.y);
+      draw->AddRectFilled(ImVec2(x, y - h), ImVec2(x + std::max(column, 1.0f), y),
+                          passColour(p.pass));
+      y -= h;
+    }
+  }
+  ImGui::Dummy(size);
+  ImGui::TextDisabled("%.0f ms at the top; %s", top,
+                      bench::passClockFor(reinterpret_cast<const char*>(
+                          glGetString(GL_RENDERER))) == Renderer::PassClock::Finish
+                          ? "glFinish around each pass"
+                          : "GL timer queries");
+  if (!history_.empty()) {
+    double total = 0.0;
+    for (const auto& p : history_.back()) {
+      double mean = 0.0;
+      std::size_t n = 0;
+      for (const auto& frame : history_)
+        for (const auto& q : frame)
+          if (std::string_view(q.pass) == p.pass) mean += q.ms, ++n;
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      draw->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + 10, at.y + 13), passColour(p.pass));
+      ImGui::Dummy(ImVec2(12, 0));
+      ImGui::SameLine();
+      ImGui::Text("%-20s %6.1f ms, mean %.1f", p.pass, p.ms, n ? mean / n : 0.0);
+      total += p.ms;
+    }
+    ImGui::Text("frame %.2f ms", total);
+  }
+  const RenderSettings& s = renderer.settings();
+  ImGui::Text("G-buffer %d B/px   targets %.1f MiB",
+              s.path == RenderPath::Deferred ? renderer.layout().bytesPerPixel() : 0,
+              static_cast<double>(renderer.resources().bytes()) / (1 << 20));
+  ImGui::Text("%zu lights, %zu triangles", scene.lights.size(), scene.triangleCount());
+  if (ImGui::Button("count pixel-light pairs")) countPairs_ = true;
+  remember("count pairs");
+  if (pairs_)
+    ImGui::TextWrapped("%.0f pairs shaded, %.0f lit (%s)", pairs_->shaded, pairs_->reached,
+                       pairsOf_.c_str());
+}
+
+void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
+  RenderSettings& s = state.settings;
+  if (s.path != RenderPath::Deferred || !renderer.resources().has(resource::kThumbnails)) {
+    ImGui::TextDisabled("the G-buffer is the deferred path's (keys 3, 4, 5)");
+    return;
+  }
+  const auto& texture = renderer.resources().texture(resource::kThumbnails);
+  const float W = static_cast<float>(s.width), H = static_cast<float>(s.height);
+  const float thumbWidth = (kWidth - 56.0f) / 3.0f, thumbHeight = thumbWidth * H / W;
+  for (std::size_t i = 0; i < ThumbnailPass::kViews.size(); ++i) {
+    const auto t = ThumbnailPass::tile(i, s.width, s.height);
+    const View view = ThumbnailPass::kViews[i];
+    if (i % 3) ImGui::SameLine();
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::PushStyleColor(ImGuiCol_Button, view == s.view ? ImVec4(0.9f, 0.6f, 0.1f, 1.0f)
+                                                          : ImVec4(0.2f, 0.2f, 0.2f, 1.0f));
+    // GL's rows go up, ImGui's down
+    if (ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())),
+                           ImVec2(thumbWidth, thumbHeight), ImVec2(t.x / W, (t.y + t.height) / H),
+                           ImVec2((t.x + t.width) / W, t.y / H), 2))
+      cli::apply({"--view", view == s.view ? "final" : toString(view)}, s);
+    ImGui::PopStyleColor();
+    ImGui::PopID();
+    ImGui::GetWindowDrawList()->AddText(
+        ImVec2(ImGui::GetItemRectMin().x + 4, ImGui::GetItemRectMin().y + 2),
+        IM_COL32(255, 255, 255, 230), toString(view));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: click for the main view", toString(view));
+    remember(std::string("thumbnail:") + toString(view));
+  }
+  for (const View view : {View::Final, View::LightCount}) {
+    ImGui::SameLine();
+    if (ImGui::Button(toString(view))) cli::apply({"--view", toString(view)}, s);
+    remember(std::string("thumbnail:") + toString(view));
+  }
+}
+
+void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera) {
+  const auto key = [&](Action a, const char* label) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton(label)) apply(a, state, scene, camera);
+    remember(label);
+  };
+  ImGui::Text("%zu lights, %zu generated", scene.lights.size(),
+              scene.lights.size() - std::min(scene.fixedLights, scene.lights.size()));
+  if (!scene.generators.empty()) {
+    key(Action::FewerLights, "halve");
+    key(Action::MoreLights, "double");
+    keys(keysFor(Action::MoreLights));
+  }
+  if (ImGui::BeginListBox("##lights",
+                          ImVec2(kWidth - 24.0f, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(scene.lights.size()));
+    while (clipper.Step())
+      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+        const Light& l = scene.lights[static_cast<std::size_t>(i)];
+        const std::string label = fmt::format("{:4} {} ({})", i, l.name, lightType(l));
+        if (ImGui::Selectable(label.c_str(), state.light == static_cast<std::size_t>(i)))
+          state.light = static_cast<std::size_t>(i);
+        remember(fmt::format("light:{}", i));
+      }
+    ImGui::EndListBox();
+  }
+  if (state.light < scene.lights.size()) {
+    ImGui::TextDisabled("Tab selects the next; arrows, PageUp/Down move it");
+    const std::size_t index = state.light;
+    std::visit(
+        [&](auto& l) {
+          ImGui::ColorEdit3("colour", &l.color.x, ImGuiColorEditFlags_Float);
+          remember("colour");
+          ImGui::SliderFloat("intensity", &l.intensity, 1e-3f, 1e5f, "%.4g",
+                             ImGuiSliderFlags_Logarithmic);
+          remember("intensity");
+          keys("+, -");
+          if constexpr (requires { l.position; }) {
+            glm::vec3 p = l.position;
+            if (ImGui::DragFloat3("position", &p.x, state.step))
+              moveLight(scene, index, p - l.position);
+            remember("position");
+            if (l.range) {
+              ImGui::SliderFloat("range", &*l.range, 1e-3f, 1e4f, "%.4g",
+                                 ImGuiSliderFlags_Logarithmic);
+              remember("range");
+            } else {
+              ImGui::TextDisabled("range %.3g (from the cutoff)",
+                                  l.effectiveRange(state.settings.cutoff));
+            }
+          }
+          if constexpr (requires { l.direction; }) {
+            glm::vec3 d = l.direction;
+            if (ImGui::DragFloat3("direction", &d.x, 0.01f) && glm::length(d) > 1e-6f)
+              l.direction = glm::normalize(d);
+            remember("direction");
+          }
+          if constexpr (requires { l.outerCone; }) {
+            float outer = l.outerCone;
+            if (ImGui::SliderAngle("outer cone", &outer, 1.0f, 90.0f)) setOuterCone(l, outer);
+            remember("outer cone");
+            keys("[, ]");
+            ImGui::SliderAngle("inner cone", &l.innerCone, 0.0f, glm::degrees(l.outerCone));
+            remember("inner cone");
+            ImGui::SliderFloat("exponent", &l.exponent, 0.0f, 128.0f, "%.0f");
+            remember("exponent");
+            keys(";, '");
+          }
+        },
+        scene.lights[index].kind);
+  }
+  if (scene.animation.sun) {
+    const float period = scene.animation.sun->period;
+    float day = std::fmod(state.time, period);
+    if (day < 0.0f) day += period;
+    if (ImGui::SliderFloat("time of day", &day, 0.0f, period, "%.2f s"))
+      state.time = std::floor(state.time / period) * period + day;
+    remember("time of day");
+  } else {
+    ImGui::Text("time %.2f s", state.time);
+  }
+  ImGui::SliderFloat("clock speed", &state.sunSpeed, 1.0f / 64, 64.0f, "x%.3g",
+                     ImGuiSliderFlags_Logarithmic);
+  remember("clock speed");
+  keys("O, Shift+O");
+  ImGui::Checkbox("paused", &state.sunPaused);
+  remember("paused");
+  keys(keysFor(Action::PauseSun));
+}
+
+void Panel::filesSection(ViewerState& state, const FilesStatus& files) {
+  ImGui::TextWrapped("%s", files.source.c_str());
+  ImGui::TextDisabled("watching %zu files; drop a .gltf, .glb or .scene.json here to open it",
+                      files.watched);
+  if (!files.message.empty())
+    ImGui::TextColored(files.error ? kErrorColour : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
+                       files.message.c_str());
+  if (ImGui::Button("save scene")) state.save = true;
+  remember("save");
+  keys(keysFor(Action::SaveScene));
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot")) state.screenshot = true;
+  remember("screenshot");
+  keys(keysFor(Action::Screenshot));
+}
+
+}  // namespace illum::viewer
