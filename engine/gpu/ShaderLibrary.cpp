@@ -36,12 +36,14 @@ namespace {
 
 // Appends `file` to `out` with its includes expanded; each file is included once (#pragma once
 // semantics).
-void expand(const std::string& file, std::string& out, std::vector<std::string>& files,
-            std::set<std::string>& seen) {
+void expand(const std::map<std::string, std::string>& sources, const std::string& file,
+            std::string& out, std::vector<std::string>& files, std::set<std::string>& seen) {
   if (!seen.insert(file).second) return;
   const int index = static_cast<int>(files.size());
   files.push_back(file);
-  std::istringstream in{shaderSource(file)};
+  const auto source = sources.find(file);
+  if (source == sources.end()) throw Error("no shader file '" + file + "'");
+  std::istringstream in{source->second};
   std::string line;
   int lineNo = 0;
   out += "#line 1 " + std::to_string(index) + "\n";
@@ -55,7 +57,7 @@ void expand(const std::string& file, std::string& out, std::vector<std::string>&
       const auto open = line.find('"'), close = line.rfind('"');
       if (open == std::string::npos || close <= open)
         throw std::runtime_error(file + ":" + std::to_string(lineNo) + ": malformed #include");
-      expand(line.substr(open + 1, close - open - 1), out, files, seen);
+      expand(sources, line.substr(open + 1, close - open - 1), out, files, seen);
       out += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(index) + "\n";
     } else {
       out += line + "\n";
@@ -65,12 +67,16 @@ void expand(const std::string& file, std::string& out, std::vector<std::string>&
 
 }  // namespace
 
+ShaderLibrary::ShaderLibrary(std::string commonDefines) : commonDefines_(std::move(commonDefines)) {
+  for (const auto& [file, embedded] : shaderSources()) sources_[file] = shaderSource(file);
+}
+
 gl::ShaderStage ShaderLibrary::preprocess(GLenum type, const std::string& file,
                                           const std::vector<std::string>& defines) const {
   gl::ShaderStage stage{type, "#version 450 core\n" + commonDefines_, {}};
   for (const auto& d : defines) stage.source += "#define " + d + "\n";
   std::set<std::string> seen;
-  expand(file, stage.source, stage.files, seen);
+  expand(sources_, file, stage.source, stage.files, seen);
   return stage;
 }
 

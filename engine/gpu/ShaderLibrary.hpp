@@ -8,11 +8,13 @@
 
 namespace illum {
 
-// Builds programs from the embedded shader files: resolves #include "..." (emitting #line so errors
-// name the right file), prepends variant #defines, and caches each (files, defines) program once.
+// Builds programs from the shader files: resolves #include "..." (emitting #line so errors name the
+// right file), prepends variant #defines, and caches each (files, defines) program once. The files
+// are read when the library is made (embedded, or from readShadersFrom's folder), so programs it
+// builds later come from the same sources, whatever happens on disk meanwhile.
 class ShaderLibrary {
 public:
-  explicit ShaderLibrary(std::string commonDefines) : commonDefines_(std::move(commonDefines)) {}
+  explicit ShaderLibrary(std::string commonDefines);
 
   const gl::Program& program(const std::string& vertex, const std::string& fragment,
                              const std::vector<std::string>& defines = {});
@@ -26,6 +28,7 @@ private:
   const gl::Program& build(const std::vector<std::pair<GLenum, std::string>>& stages,
                            const std::vector<std::string>& defines);
   std::string commonDefines_;
+  std::map<std::string, std::string> sources_;  // by path under shaders/
   std::map<std::string, std::unique_ptr<gl::Program>> cache_;
 };
 

@@ -53,7 +53,7 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
     std::istringstream words(line);
     std::string frame, verb, target, extra;
     if (!(words >> frame)) continue;
-    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag WHAT");
+    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag|drop WHAT");
     Event e{0, Event::Kind::Key, target};
     const auto [p, ec] = std::from_chars(frame.data(), frame.data() + frame.size(), e.frame);
     if (ec != std::errc() || p != frame.data() + frame.size() || e.frame < 0 || e.frame > kMaxFrame)
@@ -67,6 +67,8 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
       if (!code)
         fail("unknown key '" + target + "' (A-Z, 0-9, F1-F12, Tab, Esc, with Shift+ or Ctrl+)");
       e.key = *code;
+    } else if (verb == "drop") {
+      e.kind = Event::Kind::Drop;
     } else if (verb == "click") {
       e.kind = Event::Kind::Click;
     } else if (verb == "drag") {
@@ -79,7 +81,7 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
         fail("a drag moves [-10000, 10000] pixels, not '" + dx + "'");
       e.dx = static_cast<float>(v);
     } else {
-      fail("unknown event '" + verb + "' (key, click, drag)");
+      fail("unknown event '" + verb + "' (key, click, drag, drop)");
     }
     if (words >> extra) fail("unexpected '" + extra + "'");
     if (script.events_.size() >= kMaxEvents) fail(fmt::format("over {} events", kMaxEvents));
@@ -95,10 +97,17 @@ std::vector<std::pair<int, int>> InputScript::keysAt(int frame) const {
   return keys;
 }
 
+std::vector<std::string> InputScript::dropsAt(int frame) const {
+  std::vector<std::string> files;
+  for (const auto& e : events_)
+    if (e.kind == Event::Kind::Drop && e.frame == frame) files.push_back(e.widget);
+  return files;
+}
+
 std::optional<InputScript::Pointer> InputScript::pointerAt(int frame,
                                                            const Widgets& widgets) const {
   for (const auto& e : events_) {
-    if (e.kind == Event::Kind::Key) continue;
+    if (e.kind == Event::Kind::Key || e.kind == Event::Kind::Drop) continue;
     const int step = frame - e.frame;
     if (step < 0 || step >= (e.kind == Event::Kind::Click ? kClickFrames : kDragFrames)) continue;
     const auto it = widgets.find(e.widget);

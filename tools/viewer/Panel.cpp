@@ -2,6 +2,7 @@
 
 #include "passes/ThumbnailPass.hpp"
 #include "render/FramePaths.hpp"
+#include "util/Log.hpp"
 
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -160,7 +161,10 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
     }
     remember(row.option);
     keys(keysForOption(row.option));
-    if (chosen) cli::apply({row.option, *chosen}, s);
+    if (chosen) {
+      cli::apply({row.option, *chosen}, s);
+      log::debug("panel: {} {}", row.option, *chosen);  // the command line of what is shown
+    }
     if (row.option == std::string_view("--lighting"))
       ImGui::TextWrapped("  %s",
                          lightingReason(scene, renderer.settings(), renderer.lighting()).c_str());
@@ -269,11 +273,14 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: click for the main view", toString(view));
     remember(std::string("thumbnail:") + toString(view));
   }
+  ImGui::SameLine();
+  ImGui::BeginGroup();  // the views that are no channel
   for (const View view : {View::Final, View::LightCount}) {
-    ImGui::SameLine();
-    if (ImGui::Button(toString(view))) cli::apply({"--view", toString(view)}, s);
+    if (ImGui::Button(toString(view), ImVec2(thumbWidth, 0)))
+      cli::apply({"--view", toString(view)}, s);
     remember(std::string("thumbnail:") + toString(view));
   }
+  ImGui::EndGroup();
 }
 
 void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera) {

@@ -96,6 +96,7 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
   files.source = scene->source;
   FileWatch sceneWatch(scene->inputs), shaderWatch(shaderFiles(options.shaderFolder));
   files.watched = sceneWatch.files().size() + shaderWatch.files().size();
+  log::debug("watching {} files for changes", files.watched);
   std::optional<fs::path> dropped;
 
   const auto onKey = [&](int key, int mods) {
@@ -125,28 +126,29 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
   const auto reload = [&](const std::optional<fs::path>& file) {
     try {
       std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load(*file)) : nullptr;
+      const bool other = next && next->source != scene->source;  // with a camera of its own
       if (next) animate(*next, state.time);
       auto r = std::make_unique<Renderer>(next ? *next : *scene, state.settings);
-      r->setCamera(camera.camera());
+      const Framing nextHome = other ? framing(*next, *r) : home;
+      const OrbitCamera nextCamera = other ? nextHome.orbit() : camera;
+      r->setCamera(nextCamera.camera());
       r->render();
       renderer = std::move(r);
       if (next) {
-        const bool same = next->source == scene->source;
         scene = std::move(next);
         sceneWatch = FileWatch(scene->inputs);
         state.light = std::min(state.light, scene->lights.empty() ? 0 : scene->lights.size() - 1);
-        if (!same) {  // another scene: its own camera
-          home = framing(*scene, *renderer);
-          camera = home.orbit();
-          state.step = stepOf(*scene);
-          window.setTitle("illum: " + scene->source);
-        }
+      }
+      if (other) {
+        home = nextHome, camera = nextCamera;
+        state.step = stepOf(*scene);
+        window.setTitle("illum: " + scene->source);
       }
       files.source = scene->source;
       files.watched = sceneWatch.files().size() + shaderWatch.files().size();
-      report(file ? *file == fs::path(scene->source) ? scene->source + ": reloaded"
-                                                     : scene->source + ": opened"
-                  : "shaders reloaded",
+      report(other  ? scene->source + ": opened"
+             : file ? scene->source + ": reloaded"
+                    : "shaders reloaded",
              false);
     } catch (const std::exception& e) {
       report(std::string(e.what()) + " (the last good scene keeps running)", true);
@@ -159,8 +161,10 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
   RenderSettings good = state.settings;  // the last settings that rendered
   for (; !window.shouldClose(); ++frame) {
     window.pollEvents();
-    if (options.input)
+    if (options.input) {
       for (const auto& [key, mods] : options.input->keysAt(frame)) onKey(key, mods);
+      for (const auto& file : options.input->dropsAt(frame)) dropped = file;
+    }
     if (state.quit) break;
     if (state.help) std::fputs(keyHelp(), stdout), state.help = false;
     if (state.resetCamera) camera = home.orbit(), state.resetCamera = false;

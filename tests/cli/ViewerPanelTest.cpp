@@ -1,0 +1,262 @@
+// The viewer's panel under Xvfb, driven by synthetic input (`--input`): it draws in its rectangle
+// only, hides with F1 and --no-ui, its thumbnails, combos and sliders change the frame as the
+// command-line options do, and the scene file and the shaders reload when they change on disk
+// (a broken edit keeps the last good scene and says what is wrong).
+#include "image/Image.hpp"
+#include "support/Cli.hpp"
+#include "support/Files.hpp"
+#include "support/ImageCompare.hpp"
+#include "support/Models.hpp"
+
+#include <gtest/gtest.h>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <regex>
+#include <thread>
+
+namespace illum::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = quote(sample("spots.scene.json").string());
+constexpr int kWidth = 640, kHeight = 400;
+const std::string kSize = " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight);
+
+std::string viewCommand(const std::string& args) {
+  return kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " +
+         std::string(ILLUM_BINARY) + " view " + args + " --verbose";
+}
+Outcome view(const std::string& args) { return run(viewCommand(args) + " 2>&1"); }
+
+fs::path script(const std::string& name, const std::string& events) {
+  const fs::path file = out(name);
+  std::ofstream(file) << events;
+  return file;
+}
+
+LdrImage rendered(const std::string& args, const std::string& name) {
+  const fs::path file = out(name);
+  const Outcome r = illum("render " + args + " -o " + file.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return readPng(file);
+}
+
+// The largest difference between two images in the columns [x0, x1).
+int maxDifference(const LdrImage& a, const LdrImage& b, int x0, int x1) {
+  int worst = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 3 + c;
+        worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+      }
+  return worst;
+}
+
+double meanDifference(const LdrImage& a, const LdrImage& b, int x0, int x1) {
+  double sum = 0.0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 3 + c;
+        sum += std::abs(int(a.rgb[i]) - int(b.rgb[i]));
+      }
+  return sum / (3.0 * a.height * (x1 - x0));
+}
+
+// The panel's right edge, as the viewer logs it.
+int panelRight(const std::string& log) {
+  std::smatch m;
+  if (!std::regex_search(log, m, std::regex("panel: x in \\[0, ([0-9]+)\\)"))) return -1;
+  return std::stoi(m[1]);
+}
+
+TEST(ViewerPanelTest, DrawsInItsRectangleOnlyAndHidesWithF1AndNoUi) {
+  const auto ui = out("panel-ui.png"), plain = out("panel-plain.png");
+  const Outcome v = view(kScene + kSize + " --frames 3 --screenshot-ui " + ui.string() +
+                         " --screenshot " + plain.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  const int right = panelRight(v.output);
+  ASSERT_GT(right, 100) << v.output;
+  ASSERT_LT(right, kWidth - 100);
+  const LdrImage withPanel = readPng(ui), render = rendered(kScene + kSize, "panel-render.png");
+  EXPECT_LE(maxDifference(withPanel, render, right, kWidth), 1) << "the panel drew outside itself";
+  EXPECT_GT(meanDifference(withPanel, render, 0, right), 10.0) << "no panel drawn";
+  // --screenshot leaves the panel out
+  EXPECT_LE(maxDifference(readPng(plain), render, 0, kWidth), 1);
+
+  const auto hidden = out("panel-hidden.png"), toggled = out("panel-f1.png");
+  ASSERT_EQ(view(kScene + kSize + " --frames 3 --no-ui --screenshot-ui " + hidden.string()).status,
+            0);
+  EXPECT_LE(maxDifference(readPng(hidden), render, 0, kWidth), 1) << "--no-ui";
+  const fs::path f1 = script("f1.input", "1 key F1\n");
+  ASSERT_EQ(view(kScene + kSize + " --frames 3 --input " + f1.string() + " --screenshot-ui " +
+                 toggled.string())
+                .status,
+            0);
+  EXPECT_LE(maxDifference(readPng(toggled), render, 0, kWidth), 1) << "F1";
+}
+
+// Each input changes the image as the option does, panel left out of the comparison.
+TEST(ViewerPanelTest, ThumbnailsCombosAndSlidersChangeTheFrameAsTheirOptions) {
+  struct Case {
+    const char* name;
+    std::string events, options;
+  };
+  const Case cases[] = {
+      {"thumbnail", "2 click thumbnail:normal\n", " --view normal"},
+      {"combo", "2 click --tonemap\n6 click --tonemap=aces\n", " --tonemap aces"},
+      {"toggle back", "2 click thumbnail:depth\n6 click thumbnail:depth\n", ""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto shot = out("input.png");
+    const Outcome v =
+        view(kScene + kSize + " --frames 10 --input " + script("case.input", c.events).string() +
+             " --screenshot " + shot.string());
+    ASSERT_EQ(v.status, 0) << v.output;
+    const LdrImage a = readPng(shot), b = rendered(kScene + kSize + c.options, "input-render.png");
+    EXPECT_LE(maxDifference(a, b, 0, kWidth), 1) << writeDiff(a, b, "viewer-input");
+    if (!c.options.empty())
+      EXPECT_GT(meanDifference(a, rendered(kScene + kSize, "input-plain.png"), 0, kWidth), 1.0);
+  }
+  // A slider dragged: the value it reached is logged as the option that gives the same frame.
+  const auto shot = out("drag.png");
+  const Outcome v = view(kScene + kSize + " --frames 10 --input " +
+                         script("drag.input", "2 drag --exposure 25\n").string() +
+                         " --screenshot " + shot.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  std::string exposure;
+  const std::regex change("panel: --exposure ([0-9.e+-]+)");
+  for (auto it = std::sregex_iterator(v.output.begin(), v.output.end(), change);
+       it != std::sregex_iterator(); ++it)
+    exposure = (*it)[1];
+  ASSERT_FALSE(exposure.empty()) << v.output;
+  EXPECT_GT(std::stod(exposure), 1.5) << "a drag to the right raises the exposure";
+  EXPECT_LE(maxDifference(readPng(shot),
+                          rendered(kScene + kSize + " --exposure " + exposure, "drag-render.png"),
+                          0, kWidth),
+            1);
+}
+
+TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {
+  EXPECT_EQ(view(kScene + " --frames 2 --input /no/such.input").status, 1);
+  const Outcome v = view(kScene + " --frames 3 --input " +
+                         script("bad.input", "1 click thumbnail:nothing\n").string());
+  EXPECT_EQ(v.status, 1);
+  EXPECT_NE(v.output.find("no widget 'thumbnail:nothing'"), std::string::npos) << v.output;
+  EXPECT_EQ(illum("view " + kScene + " --frames 2 --screenshot-ui x.exr").status, 2);
+  EXPECT_EQ(illum("view " + kScene + " --screenshot-ui x.png").status, 2);
+  EXPECT_EQ(illum("view " + kScene + " --shaders /no/such/folder").status, 2);
+}
+
+// A viewer run in the background, its log in a file, while the test edits what it watches.
+struct Running {
+  fs::path log;
+  std::future<Outcome> done;
+  Running(const std::string& args, const std::string& name) : log(out(name)) {
+    done = std::async(std::launch::async, [cmd = viewCommand(args) + " > " + log.string() +
+                                                 " 2>&1"] { return run(cmd); });
+  }
+  // Waits until the log says `what` (or the viewer ends).
+  bool waitFor(const std::string& what) {
+    for (int i = 0; i < 6000; ++i) {
+      if (contents(log).find(what) != std::string::npos) return true;
+      if (done.wait_for(std::chrono::milliseconds(10)) == std::future_status::ready)
+        return contents(log).find(what) != std::string::npos;
+    }
+    return false;
+  }
+};
+
+void write(const fs::path& file, const std::string& text) {
+  const fs::path temporary = file.string() + ".new";  // as editors save: a new file renamed over
+  std::ofstream(temporary) << text;
+  fs::rename(temporary, file);
+}
+
+TEST(ViewerPanelTest, AnEditedSceneFileReloadsAndABrokenEditKeepsTheLastGoodScene) {
+  const fs::path dir = freshFolder("cli/reload"), scene = dir / "lamp.scene.json";
+  const auto sceneWith = [](const std::string& intensity) {
+    return R"({"camera": {"position": [0, 2, 4]}, "objects": [{"shape": "box"}],
+               "lights": [{"type": "point", "position": [1, 2, 2], "intensity": )" +
+           intensity + "}]}";
+  };
+  write(scene, sceneWith("2"));
+  // Long enough for the edits below (a few ms a frame at this size); it ends by itself.
+  const auto shot = out("reload.png");
+  Running viewer(
+      quote(scene.string()) + " --size 64x48 --no-ui --frames 2000 --screenshot " + shot.string(),
+      "reload.log");
+  ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
+  write(scene, sceneWith("\"bright\""));
+  ASSERT_TRUE(viewer.waitFor("the last good scene keeps running")) << contents(viewer.log);
+  const std::string log = contents(viewer.log);
+  EXPECT_NE(log.find("lamp.scene.json"), std::string::npos) << log;
+  EXPECT_NE(log.find("intensity"), std::string::npos) << log;
+  EXPECT_NE(log.find("expected a number"), std::string::npos) << log;
+  write(scene, sceneWith("8"));
+  EXPECT_TRUE(viewer.waitFor("lamp.scene.json: reloaded")) << contents(viewer.log);
+  const Outcome end = viewer.done.get();
+  ASSERT_EQ(end.status, 0) << contents(viewer.log);
+  const std::string size = " --size 64x48";
+  const LdrImage last = readPng(shot),
+                 brighter = rendered(quote(scene.string()) + size, "reload-render.png");
+  EXPECT_LE(maxDifference(last, brighter, 0, 64), 1) << "the edit was not what the viewer showed";
+  write(scene, sceneWith("2"));
+  EXPECT_GT(meanDifference(last, rendered(quote(scene.string()) + size, "reload-old.png"), 0, 64),
+            1.0);
+}
+
+// Shaders read from --shaders DIR reload when one changes: a broken edit names the file and keeps
+// the frame running; the mended file builds the frame again.
+TEST(ViewerPanelTest, EditedShadersReload) {
+  const fs::path dir = freshFolder("cli/shaders");
+  fs::copy(fs::path(ILLUM_SOURCE_DIR) / "shaders", dir, fs::copy_options::recursive);
+  const fs::path tonemap = dir / "tonemap.frag";
+  const std::string original = contents(tonemap);
+  const auto shot = out("shaders.png");
+  Running viewer(kScene + " --size 64x48 --no-ui --frames 2000 --shaders " + quote(dir.string()) +
+                     " --screenshot " + shot.string(),
+                 "shaders.log");
+  ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
+  write(tonemap, original + "\nthis is no GLSL\n");
+  ASSERT_TRUE(viewer.waitFor("the last good scene keeps running")) << contents(viewer.log);
+  EXPECT_NE(contents(viewer.log).find("tonemap.frag"), std::string::npos) << contents(viewer.log);
+  write(tonemap, original);
+  EXPECT_TRUE(viewer.waitFor("shaders reloaded")) << contents(viewer.log);
+  ASSERT_EQ(viewer.done.get().status, 0) << contents(viewer.log);
+  EXPECT_LE(
+      maxDifference(readPng(shot), rendered(kScene + " --size 64x48", "shaders-render.png"), 0, 64),
+      1);
+}
+
+// Ctrl+S writes a scene file beside the scene that renders what the viewer showed; a dropped file
+// opens in its place.
+TEST(ViewerPanelTest, CtrlSSavesTheSceneAndADroppedFileOpens) {
+  const fs::path dir = freshFolder("cli/save");
+  const fs::path scene = dir / "spots.scene.json", dropped = dir / "spot_and_sun.gltf";
+  fs::copy_file(sample("spots.scene.json"), scene);
+  fs::copy_file(sample("spot_and_sun.gltf"), dropped);
+  const std::string size = " --size 96x64";
+  const auto shot = out("dropped.png");
+  const fs::path events = script("save.input", "1 key Ctrl+S\n2 drop " + dropped.string() + "\n");
+  const Outcome v = view(quote(scene.string()) + size + " --frames 6 --input " + events.string() +
+                         " --screenshot " + shot.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  const fs::path saved = dir / "spots.view-000.scene.json";
+  ASSERT_TRUE(fs::exists(saved)) << v.output;
+  EXPECT_LE(maxDifference(rendered(quote(saved.string()) + size, "saved.png"),
+                          rendered(quote(scene.string()) + size, "unsaved.png"), 0, 96),
+            2);
+  EXPECT_NE(v.output.find("spot_and_sun.gltf: opened"), std::string::npos) << v.output;
+  EXPECT_LE(maxDifference(readPng(shot),
+                          rendered(quote(dropped.string()) + size, "dropped-render.png"), 0, 96),
+            1);
+}
+
+}  // namespace
+}  // namespace illum::test
