@@ -28,6 +28,7 @@ bottle=../shared/assets/gltf/WaterBottle/glTF/WaterBottle.gltf  # not in tests/d
 if [[ -f $bottle ]]; then
   $illum render "$bottle" -o "$out/gltf_WaterBottle_after.png" --size 320x320
 fi
-# The window path: a screenshot of `illum view` (needs an X server; Xvfb stands in for one).
-xvfb-run -a -s "-screen 0 1280x1024x24" $illum view samples/many_lights.scene.json --size 480x300 --frames 5 \
-  --time 3 --screenshot "$out/viewer_many_lights.png"
+# The window path with its panel (docs/usage.md#the-viewer), after 40 frames of cost graph (needs an X
+# server; Xvfb stands in for one).
+xvfb-run -a -s "-screen 0 1600x1000x24" $illum view samples/many_lights.scene.json --size 1280x720 --frames 40 \
+  --time 3 --screenshot-ui "$out/viewer_panel.png"

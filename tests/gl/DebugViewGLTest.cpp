@@ -1,9 +1,13 @@
 // The debug views show what they name: G-buffer channels decode to the material and geometry that
 // were written, and the ambient, diffuse and specular views add up to the final image.
+#include "gl/ReadPixels.hpp"
+#include "passes/ThumbnailPass.hpp"
 #include "render/Renderer.hpp"
+#include "scene/SceneFile.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
+#include "support/Models.hpp"
 #include "support/Scenes.hpp"
 
 #include <cmath>
@@ -51,6 +55,39 @@ TEST_F(DebugViewGLTest, GBufferViewsDecodeTheirChannels) {
   for (View v : {View::Depth, View::Position, View::Material}) {
     const auto image = ldr(v);
     EXPECT_GT(*std::max_element(image.rgb.begin(), image.rgb.end()), 0) << toString(v);
+  }
+}
+
+// The viewer's G-buffer strip (ThumbnailPass): tile k is channel view k read at every sixth pixel
+// (the centre of each 6x6 block), and the frame around it is unchanged.
+TEST_F(DebugViewGLTest, ThumbnailsAreTheChannelViewsAtASixthOfTheSize) {
+  const Scene scene = loadScene(sample("spots.scene.json"));
+  const int width = 120, height = 72;
+  RenderSettings s = exactSettings(width, height);
+  s.thumbnails = true;
+  Renderer r(scene, s);
+  r.render();
+  const LdrImage strip = gl::readPixels<std::uint8_t>(
+      r.resources().framebuffer({resource::kThumbnails}).id(), GL_COLOR_ATTACHMENT0, width, height);
+  RenderSettings plain = s;
+  plain.thumbnails = false;
+  EXPECT_EQ(compare(r.readLdr(), renderLdr(scene, plain), 0).maxAbs, 0.0);
+  for (std::size_t k = 0; k < ThumbnailPass::kViews.size(); ++k) {
+    plain.view = ThumbnailPass::kViews[k];
+    const LdrImage full = renderLdr(scene, plain);
+    const auto tile = ThumbnailPass::tile(k, width, height);
+    ASSERT_EQ(tile.width, width / ThumbnailPass::kScale);
+    int worst = 0, lit = 0;
+    for (int y = 0; y < tile.height; ++y)  // GL rows up from the bottom; image rows down
+      for (int x = 0; x < tile.width; ++x) {
+        const auto* t = strip.at(tile.x + x, height - 1 - (tile.y + y));
+        const int fx = x * ThumbnailPass::kScale + 3, fy = y * ThumbnailPass::kScale + 3;
+        const auto* f = full.at(fx, height - 1 - fy);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(t[c]) - int(f[c])));
+        lit += f[0] + f[1] + f[2] > 0;
+      }
+    EXPECT_EQ(worst, 0) << toString(plain.view);
+    EXPECT_GT(lit, tile.width * tile.height / 4) << toString(plain.view) << " shows nothing";
   }
 }
 

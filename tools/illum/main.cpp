@@ -14,14 +14,15 @@ namespace {
 
 constexpr const char* kUsage = R"(usage:
   illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward|gouraud|gouraud-flat]
-               [--model phong|blinn-phong|toon]
+               [--model material|phong|blinn-phong|toon]
                [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
                [--lighting auto|volumes|fullscreen|tiled|clustered] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]
                [--no-toon-specular] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
                [--unconfined] [--no-default-light]
-  illum view SCENE [the frame options of render] [--time T] [--frames N --screenshot OUT.png|OUT.exr]
+  illum view SCENE [the frame options of render] [--time T] [--no-ui] [--input EVENTS] [--shaders DIR]
+             [--frames N [--screenshot OUT.png|OUT.exr] [--screenshot-ui OUT.png]]
   illum info SCENE [the frame options of render] [--json]: the scene, and the frame graph with its bytes
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]

@@ -157,8 +157,9 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
 
   double averageMs = 0.0;
   auto last = Clock::now(), titled = last;
-  int screenshots = 0, frame = 0;
-  RenderSettings good = state.settings;  // the last settings that rendered
+  int screenshots = 0, frame = 0, panelFrames = 0;
+  double panelCost = 0.0, thumbnailCost = 0.0;  // over panelFrames frames
+  RenderSettings good = state.settings;         // the last settings that rendered
   for (; !window.shouldClose(); ++frame) {
     window.pollEvents();
     if (options.input) {
@@ -233,6 +234,12 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
       panel.draw(state, *scene, camera, *renderer, files, pointer);
       if (passClock == Renderer::PassClock::Finish) glFinish();
       times.push_back({"Panel", msSince(start)});
+      if (frame > 0)  // past the first, which compiles the shaders
+        for (const auto& t : times)
+          if (t.pass == std::string_view("Panel"))
+            panelCost += t.ms, ++panelFrames;
+          else if (t.pass == std::string_view("ThumbnailPass"))
+            thumbnailCost += t.ms;
       panel.record(std::move(times));
     }
     if (end && options.screenshotUi) screenshot(*renderer, *scene, *options.screenshotUi);
@@ -244,8 +251,11 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
     }
     if (end) break;
   }
-  log::info("{} frames at {}x{}, {:.1f} ms a frame (running average)", frame + 1,
-            state.settings.width, state.settings.height, averageMs);
+  log::info("{} frames at {}x{}, {:.1f} ms a frame (running average){}", frame + 1,
+            state.settings.width, state.settings.height, averageMs,
+            panelFrames ? fmt::format(", the panel {:.1f} ms of it and its thumbnails {:.1f} ms",
+                                      panelCost / panelFrames, thumbnailCost / panelFrames)
+                        : "");
 }
 
 }  // namespace illum::viewer
