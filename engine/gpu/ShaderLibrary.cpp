@@ -32,6 +32,12 @@ std::string shaderSource(const std::string& file) {
   return std::string(it->second);
 }
 
+ShaderFiles readShaderFiles() {
+  auto files = std::make_shared<std::map<std::string, std::string>>();
+  for (const auto& [file, embedded] : shaderSources()) (*files)[file] = shaderSource(file);
+  return files;
+}
+
 namespace {
 
 // Appends `file` to `out` with its includes expanded; each file is included once (#pragma once
@@ -67,16 +73,12 @@ void expand(const std::map<std::string, std::string>& sources, const std::string
 
 }  // namespace
 
-ShaderLibrary::ShaderLibrary(std::string commonDefines) : commonDefines_(std::move(commonDefines)) {
-  for (const auto& [file, embedded] : shaderSources()) sources_[file] = shaderSource(file);
-}
-
 gl::ShaderStage ShaderLibrary::preprocess(GLenum type, const std::string& file,
                                           const std::vector<std::string>& defines) const {
   gl::ShaderStage stage{type, "#version 450 core\n" + commonDefines_, {}};
   for (const auto& d : defines) stage.source += "#define " + d + "\n";
   std::set<std::string> seen;
-  expand(sources_, file, stage.source, stage.files, seen);
+  expand(*files_, file, stage.source, stage.files, seen);
   return stage;
 }
 

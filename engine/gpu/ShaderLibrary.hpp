@@ -1,5 +1,6 @@
 #pragma once
 #include "gl/Program.hpp"
+#include "gpu/ShaderSources.hpp"
 
 #include <map>
 #include <memory>
@@ -9,12 +10,12 @@
 namespace illum {
 
 // Builds programs from the shader files: resolves #include "..." (emitting #line so errors name the
-// right file), prepends variant #defines, and caches each (files, defines) program once. The files
-// are read when the library is made (embedded, or from readShadersFrom's folder), so programs it
-// builds later come from the same sources, whatever happens on disk meanwhile.
+// right file), prepends variant #defines, and caches each (files, defines) program once, from the
+// files it is given (readShaderFiles).
 class ShaderLibrary {
 public:
-  explicit ShaderLibrary(std::string commonDefines);
+  explicit ShaderLibrary(std::string commonDefines, ShaderFiles files = readShaderFiles())
+      : commonDefines_(std::move(commonDefines)), files_(std::move(files)) {}
 
   const gl::Program& program(const std::string& vertex, const std::string& fragment,
                              const std::vector<std::string>& defines = {});
@@ -28,7 +29,7 @@ private:
   const gl::Program& build(const std::vector<std::pair<GLenum, std::string>>& stages,
                            const std::vector<std::string>& defines);
   std::string commonDefines_;
-  std::map<std::string, std::string> sources_;  // by path under shaders/
+  ShaderFiles files_;
   std::map<std::string, std::unique_ptr<gl::Program>> cache_;
 };
 

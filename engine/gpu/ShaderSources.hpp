@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,5 +16,10 @@ const std::map<std::string, std::string_view>& shaderSources();
 // the default), or a folder of the same files on disk (the viewer's reload of edited shaders).
 void readShadersFrom(std::optional<std::filesystem::path> folder);
 std::string shaderSource(const std::string& file);  // throws Error naming a file that is missing
+
+// Every shader file (by path under shaders/), read now from where readShadersFrom says: what a
+// renderer builds all its programs from, whatever happens on disk later.
+using ShaderFiles = std::shared_ptr<const std::map<std::string, std::string>>;
+ShaderFiles readShaderFiles();
 
 }  // namespace illum

@@ -74,7 +74,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene),
       crossovers_(crossoversOn(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))),
       settings_(checked(settings)),
-      shaders_(""),
+      shaders_("", shaderFiles_),
       gpuScene_(scene),
       emptyVao_(makeEmptyVao()) {
   if (!crossovers_.measured && settings.lighting == Lighting::Auto)
@@ -114,7 +114,7 @@ void Renderer::rebuildFrame(const RenderSettings& settings) {
   // New variants: the programs built so far are for another layout.
   const std::string defines = frame_.layout.defines();
   if (defines != shaderDefines_) {
-    shaders_ = ShaderLibrary(defines);
+    shaders_ = ShaderLibrary(defines, shaderFiles_);
     shaderDefines_ = defines;
   }
 }

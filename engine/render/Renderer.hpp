@@ -64,6 +64,7 @@ private:
   float extent_ = 1.0f;         // debug views: scene radius
   Frame frame_;
   std::string shaderDefines_;
+  ShaderFiles shaderFiles_ = readShaderFiles();  // every program's sources, read once
   ShaderLibrary shaders_;
   GpuScene gpuScene_;
   LightList lights_;

@@ -44,27 +44,28 @@ LdrImage rendered(const std::string& args, const std::string& name) {
   return readPng(file);
 }
 
-// The largest difference between two images in the columns [x0, x1).
-int maxDifference(const LdrImage& a, const LdrImage& b, int x0, int x1) {
-  int worst = 0;
+// The largest and the mean difference of two images' channels in the columns [x0, x1).
+struct Columns {
+  int max = 0;
+  double mean = 0.0;
+};
+Columns differences(const LdrImage& a, const LdrImage& b, int x0, int x1) {
+  Columns d;
   for (int y = 0; y < a.height; ++y)
     for (int x = x0; x < x1; ++x)
       for (int c = 0; c < 3; ++c) {
         const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 3 + c;
-        worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+        const int e = std::abs(int(a.rgb[i]) - int(b.rgb[i]));
+        d.max = std::max(d.max, e), d.mean += e;
       }
-  return worst;
+  d.mean /= 3.0 * a.height * (x1 - x0);
+  return d;
 }
-
+int maxDifference(const LdrImage& a, const LdrImage& b, int x0, int x1) {
+  return differences(a, b, x0, x1).max;
+}
 double meanDifference(const LdrImage& a, const LdrImage& b, int x0, int x1) {
-  double sum = 0.0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = x0; x < x1; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 3 + c;
-        sum += std::abs(int(a.rgb[i]) - int(b.rgb[i]));
-      }
-  return sum / (3.0 * a.height * (x1 - x0));
+  return differences(a, b, x0, x1).mean;
 }
 
 // The panel's right edge, as the viewer logs it.
@@ -186,11 +187,12 @@ TEST(ViewerPanelTest, AnEditedSceneFileReloadsAndABrokenEditKeepsTheLastGoodScen
            intensity + "}]}";
   };
   write(scene, sceneWith("2"));
-  // Long enough for the edits below (a few ms a frame at this size); it ends by itself.
-  const auto shot = out("reload.png");
-  Running viewer(
-      quote(scene.string()) + " --size 64x48 --no-ui --frames 2000 --screenshot " + shot.string(),
-      "reload.log");
+  // Frame 1 waits, the window running, until the test has made its edits.
+  const auto shot = out("reload.png"), edited = out("reload.flag");
+  Running viewer(quote(scene.string()) + " --size 64x48 --no-ui --frames 4 --input " +
+                     script("reload.input", "1 wait " + edited.string()).string() +
+                     " --screenshot " + shot.string(),
+                 "reload.log");
   ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
   write(scene, sceneWith("\"bright\""));
   ASSERT_TRUE(viewer.waitFor("the last good scene keeps running")) << contents(viewer.log);
@@ -200,6 +202,7 @@ TEST(ViewerPanelTest, AnEditedSceneFileReloadsAndABrokenEditKeepsTheLastGoodScen
   EXPECT_NE(log.find("expected a number"), std::string::npos) << log;
   write(scene, sceneWith("8"));
   EXPECT_TRUE(viewer.waitFor("lamp.scene.json: reloaded")) << contents(viewer.log);
+  std::ofstream(edited) << "done";
   const Outcome end = viewer.done.get();
   ASSERT_EQ(end.status, 0) << contents(viewer.log);
   const std::string size = " --size 64x48";
@@ -218,44 +221,66 @@ TEST(ViewerPanelTest, EditedShadersReload) {
   fs::copy(fs::path(ILLUM_SOURCE_DIR) / "shaders", dir, fs::copy_options::recursive);
   const fs::path tonemap = dir / "tonemap.frag";
   const std::string original = contents(tonemap);
-  const auto shot = out("shaders.png");
-  Running viewer(kScene + " --size 64x48 --no-ui --frames 2000 --shaders " + quote(dir.string()) +
-                     " --screenshot " + shot.string(),
+  // The frames wait at 1 (the broken edit) and 3 (after toon, key 5, needed programs the frame
+  // had not built yet: they come from the sources it was built from, not from the broken file).
+  const auto shot = out("shaders.png"), broken = out("shaders-broken.flag"),
+             mended = out("shaders-mended.flag");
+  const fs::path events =
+      script("shaders.input", "1 wait " + broken.string() + "\n2 key 5\n3 wait " + mended.string());
+  Running viewer(kScene + " --size 64x48 --no-ui --frames 6 --shaders " + quote(dir.string()) +
+                     " --input " + events.string() + " --screenshot " + shot.string(),
                  "shaders.log");
   ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
   write(tonemap, original + "\nthis is no GLSL\n");
   ASSERT_TRUE(viewer.waitFor("the last good scene keeps running")) << contents(viewer.log);
   EXPECT_NE(contents(viewer.log).find("tonemap.frag"), std::string::npos) << contents(viewer.log);
+  std::ofstream(broken) << "seen";
+  ASSERT_TRUE(viewer.waitFor("waits for " + mended.string())) << contents(viewer.log);
   write(tonemap, original);
   EXPECT_TRUE(viewer.waitFor("shaders reloaded")) << contents(viewer.log);
+  std::ofstream(mended) << "done";
   ASSERT_EQ(viewer.done.get().status, 0) << contents(viewer.log);
   EXPECT_LE(
-      maxDifference(readPng(shot), rendered(kScene + " --size 64x48", "shaders-render.png"), 0, 64),
+      maxDifference(readPng(shot),
+                    rendered(kScene + " --size 64x48 --model toon", "shaders-render.png"), 0, 64),
       1);
 }
 
-// Ctrl+S writes a scene file beside the scene that renders what the viewer showed; a dropped file
-// opens in its place.
+// Ctrl+S writes a scene file beside the scene that renders what the viewer showed (the camera
+// flown, a light moved); a dropped file opens in its place.
 TEST(ViewerPanelTest, CtrlSSavesTheSceneAndADroppedFileOpens) {
   const fs::path dir = freshFolder("cli/save");
   const fs::path scene = dir / "spots.scene.json", dropped = dir / "spot_and_sun.gltf";
   fs::copy_file(sample("spots.scene.json"), scene);
   fs::copy_file(sample("spot_and_sun.gltf"), dropped);
   const std::string size = " --size 96x64";
-  const auto shot = out("dropped.png");
-  const fs::path events = script("save.input", "1 key Ctrl+S\n2 drop " + dropped.string() + "\n");
-  const Outcome v = view(quote(scene.string()) + size + " --frames 6 --input " + events.string() +
-                         " --screenshot " + shot.string());
+  const auto shown = out("saved-shown.png");
+  const fs::path edits =
+      script("save.input", "1 key W\n1 key Tab\n1 key Right\n1 key Up\n2 key Ctrl+S\n");
+  Outcome v = view(quote(scene.string()) + size + " --no-ui --frames 4 --input " + edits.string() +
+                   " --screenshot " + shown.string());
   ASSERT_EQ(v.status, 0) << v.output;
   const fs::path saved = dir / "spots.view-000.scene.json";
   ASSERT_TRUE(fs::exists(saved)) << v.output;
-  EXPECT_LE(maxDifference(rendered(quote(saved.string()) + size, "saved.png"),
-                          rendered(quote(scene.string()) + size, "unsaved.png"), 0, 96),
-            2);
+  const LdrImage before = rendered(quote(scene.string()) + size, "unsaved.png"),
+                 after = rendered(quote(saved.string()) + size, "saved.png");
+  EXPECT_LE(maxDifference(readPng(shown), after, 0, 96), 2)
+      << "the saved scene is not what was shown";
+  EXPECT_GT(meanDifference(before, after, 0, 96), 1.0) << "the edits did not change the frame";
+
+  const auto shot = out("dropped.png");
+  v = view(quote(scene.string()) + size + " --frames 4 --input " +
+           script("drop.input", "1 drop " + dropped.string() + "\n").string() + " --screenshot " +
+           shot.string());
+  ASSERT_EQ(v.status, 0) << v.output;
   EXPECT_NE(v.output.find("spot_and_sun.gltf: opened"), std::string::npos) << v.output;
   EXPECT_LE(maxDifference(readPng(shot),
                           rendered(quote(dropped.string()) + size, "dropped-render.png"), 0, 96),
             1);
+  v = view(quote(scene.string()) + size + " --frames 3 --input " +
+           script("drop-bad.input", "1 drop " + edits.string() + "\n").string());
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("not a scene"), std::string::npos) << v.output;
 }
 
 }  // namespace

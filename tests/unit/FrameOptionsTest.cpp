@@ -104,32 +104,32 @@ TEST(FrameOptionsTest, NextAndPreviousCycleThroughWhatIsAllowed) {
   }
 }
 
-// Each key that changes the frame changes it as its options would on the command line.
+// Each key that changes the frame changes it as the docs' options would on the command line.
 TEST(FrameOptionsTest, EveryKeySetsWhatItsOptionsSet) {
   using viewer::Action;
-  int keys = 0;
-  for (int a = 0; a <= static_cast<int>(Action::Quit); ++a) {
-    const auto changes = viewer::changesOf(static_cast<Action>(a));
-    const bool concrete = std::none_of(changes.begin(), changes.end(), [](const Change& c) {
-      return c.value == "next" || c.value == "previous" || c.value == "toggle";
-    });
-    if (changes.empty() || !concrete) continue;
-    ++keys;
+  const std::pair<Action, std::vector<Change>> keys[] = {
+      {Action::Gouraud, {{"--path", "gouraud"}}},
+      {Action::GouraudFlat, {{"--path", "gouraud-flat"}}},
+      {Action::Phong, {{"--path", "deferred"}, {"--model", "phong"}}},
+      {Action::BlinnPhong, {{"--path", "deferred"}, {"--model", "blinn-phong"}}},
+      {Action::Toon, {{"--path", "deferred"}, {"--model", "toon"}}},
+      {Action::ToggleToonSpecular, {{"--no-toon-specular", "on"}}},
+      {Action::NextToneMap, {{"--tonemap", "reinhard"}}},
+      {Action::NextView, {{"--view", "albedo"}}},
+      {Action::PreviousView, {{"--view", "light-count"}}},
+  };
+  for (const auto& [action, options] : keys) {
     Scene scene;
     viewer::ViewerState state;
     viewer::OrbitCamera camera;
-    viewer::apply(static_cast<Action>(a), state, scene, camera);
-    EXPECT_EQ(state.settings, fromCommandLine(changes)) << "action " << a;
+    viewer::apply(action, state, scene, camera);
+    EXPECT_EQ(state.settings, fromCommandLine(options)) << "action " << static_cast<int>(action);
   }
-  EXPECT_EQ(keys, 5);  // 1 .. 5
-  // The cycling keys step through the table's choices in its order.
-  viewer::ViewerState state;
-  Scene scene;
-  viewer::OrbitCamera camera;
-  viewer::apply(Action::NextToneMap, state, scene, camera);
-  EXPECT_EQ(state.settings, fromCommandLine({{"--tonemap", frameOption("--tonemap").choices[1]}}));
-  viewer::apply(Action::ToggleToonSpecular, state, scene, camera);
-  EXPECT_FALSE(state.settings.toonSpecular);
+  // Every other action leaves the frame's settings alone.
+  for (int a = 0; a <= static_cast<int>(Action::Quit); ++a)
+    if (std::none_of(std::begin(keys), std::end(keys),
+                     [&](const auto& k) { return static_cast<int>(k.first) == a; }))
+      EXPECT_TRUE(viewer::changesOf(static_cast<Action>(a)).empty()) << "action " << a;
 }
 
 TEST(FrameOptionsTest, ThePanelShowsEachRowsKeys) {

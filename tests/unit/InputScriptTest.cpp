@@ -17,13 +17,18 @@ const InputScript::Widgets kWidgets{{"--exposure", {{10, 20}, {110, 40}}},
 TEST(InputScriptTest, KeysClicksAndDragsFrameByFrame) {
   const auto script = InputScript::parse(
       "# a comment\n3 key F1\n3 key Ctrl+S  # two at once\n5 click thumbnail:normal\n"
-      "10 drag --exposure -40\n20 key Shift+G\n21 drop a/b.gltf\n",
+      "10 drag --exposure -40\n20 key Shift+G\n21 drop a/with space.gltf\n22 key Ctrl+Shift+S\n"
+      "23 wait the flag\n",
       "test.input");
   EXPECT_EQ(script.keysAt(3),
             (std::vector<std::pair<int, int>>{{GLFW_KEY_F1, 0}, {GLFW_KEY_S, GLFW_MOD_CONTROL}}));
   EXPECT_EQ(script.keysAt(20), (std::vector<std::pair<int, int>>{{GLFW_KEY_G, GLFW_MOD_SHIFT}}));
   EXPECT_TRUE(script.keysAt(4).empty());
-  EXPECT_EQ(script.dropsAt(21), std::vector<std::string>{"a/b.gltf"});
+  EXPECT_EQ(script.dropsAt(21), std::vector<std::string>{"a/with space.gltf"});
+  EXPECT_EQ(script.keysAt(22),
+            (std::vector<std::pair<int, int>>{{GLFW_KEY_S, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT}}));
+  EXPECT_EQ(script.waitAt(23), std::filesystem::path("the flag"));
+  EXPECT_FALSE(script.waitAt(22));
   EXPECT_FALSE(script.pointerAt(21, kWidgets));
   EXPECT_FALSE(script.pointerAt(4, kWidgets));
   // A click: there, pressed, released.
@@ -54,7 +59,7 @@ TEST(InputScriptTest, WhatItCannotReadIsAnErrorNamingTheLine) {
       {"2 drag --exposure", "drag needs how far"},
       {"2 drag --exposure 1e9", "a drag moves"},
       {"2 key A B", "unexpected 'B'"},
-      {"2 click", "expected FRAME key|click|drag|drop WHAT"},
+      {"2 click", "expected FRAME key|click|drag|drop|wait WHAT"},
   };
   for (const auto& [text, message] : bad) {
     try {

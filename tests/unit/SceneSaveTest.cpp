@@ -64,7 +64,7 @@ TEST(SceneSaveTest, ASceneFileWithAGltfGeneratorsAndTheSunLoadsBackAsShown) {
   const Camera camera = movedCamera(shown);
   animate(shown, 2.5f);  // where the sun is in the saved file's "time"
 
-  const fs::path file = saveScene(shown, camera, 2.5f, 2.0f);
+  const fs::path file = saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f);
   EXPECT_EQ(file, dir / "mix.view-000.scene.json");
   Scene saved = loadScene(file);
   expectSameLights(saved, shown);
@@ -72,7 +72,8 @@ TEST(SceneSaveTest, ASceneFileWithAGltfGeneratorsAndTheSunLoadsBackAsShown) {
   expectSameCamera(*saved.camera, camera);
   EXPECT_EQ(saved.instances.size(), shown.instances.size());
   EXPECT_TRUE(saved.animation.sun);
-  EXPECT_EQ(saveScene(shown, camera, 2.5f, 2.0f), dir / "mix.view-001.scene.json")
+  EXPECT_EQ(saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f),
+            dir / "mix.view-001.scene.json")
       << "a second save must not replace the first";
 }
 
@@ -83,22 +84,43 @@ TEST(SceneSaveTest, AGltfSourceBecomesItsOneObjectWithItsLightsListed) {
   ASSERT_FALSE(shown.lights.empty());
   std::visit([](auto& l) { l.color = glm::vec3(0.2f, 0.4f, 1.0f); }, shown.lights.back().kind);
   const Camera camera = movedCamera(shown);
-  Scene saved = loadScene(saveScene(shown, camera, 0.0f, 1.0f));
+  Scene saved = loadScene(saveScene(shown, sourceJson(shown), camera, 0.0f, 1.0f));
   expectSameLights(saved, shown);
   expectSameCamera(*saved.camera, camera);
   EXPECT_EQ(saved.triangleCount(), shown.triangleCount());
 }
 
-TEST(SceneSaveTest, TheDefaultLightIsNotWrittenAndARefusedFolderIsAnError) {
+TEST(SceneSaveTest, TheDefaultLightIsNotWritten) {
   const fs::path dir = test::freshFolder("scene-save/unlit");
   { std::ofstream(dir / "unlit.scene.json") << R"({"objects": [{"shape": "box"}]})"; }
   Scene shown = loadScene(dir / "unlit.scene.json");
   shown.lights.push_back({"default", DirectionalLight{}});
   std::get<DirectionalLight>(shown.lights.back().kind).fixedToCamera = true;
   shown.fixedLights = 1;
-  EXPECT_TRUE(savedScene(shown, movedCamera(shown), 0.0f, 1.0f)["lights"].empty());
-  shown.source = (dir / "no-such-folder" / "x.scene.json").string();
-  EXPECT_THROW(saveScene(shown, movedCamera(shown), 0.0f, 1.0f), Error);
+  EXPECT_TRUE(
+      savedScene(shown, sourceJson(shown), movedCamera(shown), 0.0f, 1.0f)["lights"].empty());
+}
+
+// What Ctrl+S writes is what was loaded, not what the file says after an edit the viewer refused.
+TEST(SceneSaveTest, TheObjectsAreThoseOfTheSceneShownAndAMissingFolderIsAnError) {
+  const fs::path dir = test::freshFolder("scene-save/edited");
+  {
+    std::ofstream(dir / "a.scene.json")
+        << R"({"objects": [{"shape": "box"}, {"shape": "sphere"}]})";
+  }
+  Scene shown = loadScene(dir / "a.scene.json");
+  const auto loaded = sourceJson(shown);
+  { std::ofstream(dir / "a.scene.json") << R"({"objects": [{"shape": "box"}], "lights": 3})"; }
+  const Scene saved = loadScene(saveScene(shown, loaded, movedCamera(shown), 0.0f, 1.0f));
+  EXPECT_EQ(saved.instances.size(), 2u);
+  // The write itself refused: its folder is gone (a glTF source is not read again).
+  shown.source = (dir / "gone" / "x.gltf").string();
+  try {
+    saveScene(shown, std::nullopt, movedCamera(shown), 0.0f, 1.0f);
+    ADD_FAILURE() << "saved into a folder that does not exist";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gone"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

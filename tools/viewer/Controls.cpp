@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 #define GLFW_INCLUDE_NONE
@@ -152,6 +153,7 @@ void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta) {
         }
       },
       scene.lights[index].kind);
+  keepInRange(scene.lights[index]);
 }
 
 void setOuterCone(SpotLight& spot, float outer) {
@@ -162,9 +164,38 @@ void setOuterCone(SpotLight& spot, float outer) {
 
 namespace {
 
+float within(float v, float lo, float hi) { return std::isnan(v) ? lo : std::clamp(v, lo, hi); }
+
+}  // namespace
+
+void keepInRange(Light& light) {
+  std::visit(
+      [](auto& l) {
+        for (int c = 0; c < 3; ++c) l.color[c] = within(l.color[c], 0.0f, 1e6f);
+        l.intensity = within(l.intensity, 0.0f, 1e9f);
+        if constexpr (requires { l.position; }) {
+          for (int c = 0; c < 3; ++c) l.position[c] = within(l.position[c], -1e7f, 1e7f);
+          if (l.range) l.range = within(*l.range, 1e-6f, 1e9f);
+        }
+        if constexpr (requires { l.direction; })
+          if (!(glm::length(l.direction) > 1e-6f) || !std::isfinite(glm::length(l.direction)))
+            l.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+        if constexpr (requires { l.outerCone; }) {
+          l.outerCone = within(l.outerCone, 0.02f, 1.5707963f);
+          l.innerCone = within(l.innerCone, 0.0f, l.outerCone);
+          l.exponent = within(l.exponent, 0.0f, 1e4f);
+        }
+      },
+      light.kind);
+}
+
+namespace {
+
 template <class F>
 void withLight(Scene& scene, std::size_t index, F f) {
-  if (index < scene.lights.size()) std::visit(f, scene.lights[index].kind);
+  if (index >= scene.lights.size()) return;
+  std::visit(f, scene.lights[index].kind);
+  keepInRange(scene.lights[index]);
 }
 
 }  // namespace

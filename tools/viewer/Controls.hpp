@@ -84,6 +84,9 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
 // The light edits that keys and the panel share.
 void moveLight(Scene& scene, std::size_t index, const glm::vec3& delta);  // a directional turns
 void setOuterCone(SpotLight& spot, float outer);  // clamped, keeping inner/outer
+// Keeps an edited light within what a scene file may hold (docs/scene-files.md), NaN-free: neither
+// a key pressed a thousand times nor a value typed into the panel makes an infinite light.
+void keepInRange(Light& light);
 
 // The key reference (printed by H, and in docs/usage.md).
 const char* keyHelp();

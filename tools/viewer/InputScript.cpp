@@ -4,7 +4,9 @@
 #include "util/Errors.hpp"
 
 #include <fmt/format.h>
+#include <cctype>
 #include <charconv>
+#include <cstring>
 #include <sstream>
 
 #define GLFW_INCLUDE_NONE
@@ -23,8 +25,13 @@ constexpr int kClickFrames = 3, kDragFrames = 5;
 std::optional<int> keyCode(const std::string& name) {
   if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
   if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
-  if (name == "Tab") return GLFW_KEY_TAB;
-  if (name == "Esc") return GLFW_KEY_ESCAPE;
+  static const std::pair<const char*, int> kNamed[] = {
+      {"Tab", GLFW_KEY_TAB},        {"Esc", GLFW_KEY_ESCAPE},
+      {"Left", GLFW_KEY_LEFT},      {"Right", GLFW_KEY_RIGHT},
+      {"Up", GLFW_KEY_UP},          {"Down", GLFW_KEY_DOWN},
+      {"PageUp", GLFW_KEY_PAGE_UP}, {"PageDown", GLFW_KEY_PAGE_DOWN}};
+  for (const auto& [n, code] : kNamed)
+    if (name == n) return code;
   if (name.size() >= 2 && name.size() <= 3 && name[0] == 'F') {
     int n = 0;
     const auto [p, ec] = std::from_chars(name.data() + 1, name.data() + name.size(), n);
@@ -53,22 +60,32 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
     std::istringstream words(line);
     std::string frame, verb, target, extra;
     if (!(words >> frame)) continue;
-    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag|drop WHAT");
+    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag|drop|wait WHAT");
     Event e{0, Event::Kind::Key, target};
     const auto [p, ec] = std::from_chars(frame.data(), frame.data() + frame.size(), e.frame);
     if (ec != std::errc() || p != frame.data() + frame.size() || e.frame < 0 || e.frame > kMaxFrame)
       fail(fmt::format("the frame must be a whole number in [0, {}], not '{}'", kMaxFrame, frame));
     if (verb == "key") {
       std::string key = target;
-      for (const auto& [prefix, bit] :
-           {std::pair{"Shift+", GLFW_MOD_SHIFT}, {"Ctrl+", GLFW_MOD_CONTROL}})
-        if (key.rfind(prefix, 0) == 0) key = key.substr(std::strlen(prefix)), e.mods |= bit;
+      for (bool more = true; more;) {  // modifiers in any order
+        more = false;
+        for (const auto& [prefix, bit] :
+             {std::pair{"Shift+", GLFW_MOD_SHIFT}, {"Ctrl+", GLFW_MOD_CONTROL}})
+          if (key.rfind(prefix, 0) == 0)
+            key = key.substr(std::strlen(prefix)), e.mods |= bit, more = true;
+      }
       const auto code = keyCode(key);
       if (!code)
-        fail("unknown key '" + target + "' (A-Z, 0-9, F1-F12, Tab, Esc, with Shift+ or Ctrl+)");
+        fail("unknown key '" + target +
+             "' (A-Z, 0-9, F1-F12, Tab, Esc, arrows, PageUp/Down, with Shift+ or Ctrl+)");
       e.key = *code;
-    } else if (verb == "drop") {
-      e.kind = Event::Kind::Drop;
+    } else if (verb == "drop" || verb == "wait") {  // a path: the rest of the line
+      e.kind = verb == "drop" ? Event::Kind::Drop : Event::Kind::Wait;
+      std::string rest;
+      std::getline(words, rest);
+      e.widget += rest;
+      while (!e.widget.empty() && std::isspace(static_cast<unsigned char>(e.widget.back())))
+        e.widget.pop_back();
     } else if (verb == "click") {
       e.kind = Event::Kind::Click;
     } else if (verb == "drag") {
@@ -81,7 +98,7 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
         fail("a drag moves [-10000, 10000] pixels, not '" + dx + "'");
       e.dx = static_cast<float>(v);
     } else {
-      fail("unknown event '" + verb + "' (key, click, drag, drop)");
+      fail("unknown event '" + verb + "' (key, click, drag, drop, wait)");
     }
     if (words >> extra) fail("unexpected '" + extra + "'");
     if (script.events_.size() >= kMaxEvents) fail(fmt::format("over {} events", kMaxEvents));
@@ -104,10 +121,16 @@ std::vector<std::string> InputScript::dropsAt(int frame) const {
   return files;
 }
 
+std::optional<std::filesystem::path> InputScript::waitAt(int frame) const {
+  for (const auto& e : events_)
+    if (e.kind == Event::Kind::Wait && e.frame == frame) return e.widget;
+  return std::nullopt;
+}
+
 std::optional<InputScript::Pointer> InputScript::pointerAt(int frame,
                                                            const Widgets& widgets) const {
   for (const auto& e : events_) {
-    if (e.kind == Event::Kind::Key || e.kind == Event::Kind::Drop) continue;
+    if (e.kind != Event::Kind::Click && e.kind != Event::Kind::Drag) continue;
     const int step = frame - e.frame;
     if (step < 0 || step >= (e.kind == Event::Kind::Click ? kClickFrames : kDragFrames)) continue;
     const auto it = widgets.find(e.widget);

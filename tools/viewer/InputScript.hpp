@@ -11,10 +11,12 @@
 namespace illum::viewer {
 
 // Synthetic input for `illum view --input FILE` (tests, demos): one event a line, at a frame,
-//   12 key F1                  a key as GLFW delivers it (Shift+G, Ctrl+S, F12, 5, Tab, Esc)
+//   12 key F1                  a key as GLFW delivers it (Shift+G, Ctrl+S, F12, 5, Tab, Left)
 //   20 click thumbnail:normal  the left button pressed and released on a panel widget
 //   30 drag --exposure 40      pressed on a widget, moved 40 pixels right, released
-//   40 drop models/Duck.gltf   a file dropped onto the window
+//   40 drop models/Duck.gltf   a file dropped onto the window (the rest of the line)
+//   50 wait ready.flag         frame 50 waits, the window running, until the file exists (a
+//                              minute at most): for a test that edits files under a running viewer
 // Widgets are named as the panel names them (Panel.hpp); their rectangles come from the frame
 // before. '#' starts a comment.
 class InputScript {
@@ -34,7 +36,8 @@ public:
 
   // The keys pressed at `frame`: GLFW key codes and modifier bits.
   std::vector<std::pair<int, int>> keysAt(int frame) const;
-  std::vector<std::string> dropsAt(int frame) const;  // files dropped at `frame`
+  std::vector<std::string> dropsAt(int frame) const;             // files dropped at `frame`
+  std::optional<std::filesystem::path> waitAt(int frame) const;  // the file `frame` waits for
   // Where the script puts the pointer at `frame`, and whether its button is down; nullopt where it
   // leaves the pointer alone. Throws Error for a widget that `widgets` does not have.
   std::optional<Pointer> pointerAt(int frame, const Widgets& widgets) const;
@@ -42,7 +45,7 @@ public:
 private:
   struct Event {
     int frame;
-    enum class Kind { Key, Click, Drag, Drop } kind;
+    enum class Kind { Key, Click, Drag, Drop, Wait } kind;
     std::string widget;
     int key = 0, mods = 0;
     float dx = 0.0f;

@@ -2,6 +2,7 @@
 
 #include "passes/ThumbnailPass.hpp"
 #include "render/FramePaths.hpp"
+#include "util/Errors.hpp"
 #include "util/Log.hpp"
 
 #include <backends/imgui_impl_glfw.h>
@@ -87,9 +88,14 @@ void Panel::record(std::vector<Renderer::PassTime> passes) {
 void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Renderer& renderer,
                  const FilesStatus& files, const std::optional<InputScript::Pointer>& pointer) {
   if (countPairs_) {  // before ImGui's frame: it renders the scene once more
-    pairs_ = bench::countPairs(scene, renderer.settings(), renderer.lighting());
-    pairsOf_ =
-        fmt::format("{} {}", toString(renderer.settings().path), toString(renderer.lighting()));
+    try {
+      pairs_ = bench::countPairs(scene, renderer.settings(), renderer.lighting());
+      pairsOf_ =
+          fmt::format("{} {}", toString(renderer.settings().path), toString(renderer.lighting()));
+    } catch (const std::exception& e) {  // shaders edited into errors since the frame was built
+      pairs_.reset();
+      pairsOf_ = e.what();
+    }
     countPairs_ = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
@@ -149,8 +155,7 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
         if (ImGui::SliderFloat(id.c_str(), &v, static_cast<float>(row.sliderMin),
                                static_cast<float>(row.sliderMax), "%.4g",
                                ImGuiSliderFlags_Logarithmic))
-          chosen = fmt::format(
-              "{}", std::clamp(v, static_cast<float>(row.min), static_cast<float>(row.max)));
+          chosen = fmt::format("{}", v);  // typed (Ctrl+click) past the slider: the row decides
         break;
       }
       case FrameOption::Kind::Flag: {
@@ -161,10 +166,12 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
     }
     remember(row.option);
     keys(keysForOption(row.option));
-    if (chosen) {
-      cli::apply({row.option, *chosen}, s);
-      log::debug("panel: {} {}", row.option, *chosen);  // the command line of what is shown
-    }
+    if (chosen) try {
+        cli::apply({row.option, *chosen}, s);
+        log::debug("panel: {} {}", row.option, *chosen);  // the command line of what is shown
+      } catch (const UsageError& e) {  // a value typed past the option's range (Ctrl+click)
+        log::warn("panel: {}", e.what());
+      }
     if (row.option == std::string_view("--lighting"))
       ImGui::TextWrapped("  %s",
                          lightingReason(scene, renderer.settings(), renderer.lighting()).c_str());
@@ -242,6 +249,8 @@ void Panel::costSection(const Scene& scene, const Renderer& renderer) {
   if (pairs_)
     ImGui::TextWrapped("%.0f pairs shaded, %.0f lit (%s)", pairs_->shaded, pairs_->reached,
                        pairsOf_.c_str());
+  else if (!pairsOf_.empty())
+    ImGui::TextColored(kErrorColour, "%s", pairsOf_.c_str());
 }
 
 void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
@@ -313,12 +322,14 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   if (state.light < scene.lights.size()) {
     ImGui::TextDisabled("Tab selects the next; arrows, PageUp/Down move it");
     const std::size_t index = state.light;
+    bool edited = false;
+    const auto edit = [&](bool changed) { edited |= changed; };
     std::visit(
         [&](auto& l) {
-          ImGui::ColorEdit3("colour", &l.color.x, ImGuiColorEditFlags_Float);
+          edit(ImGui::ColorEdit3("colour", &l.color.x, ImGuiColorEditFlags_Float));
           remember("colour");
-          ImGui::SliderFloat("intensity", &l.intensity, 1e-3f, 1e5f, "%.4g",
-                             ImGuiSliderFlags_Logarithmic);
+          edit(ImGui::SliderFloat("intensity", &l.intensity, 1e-3f, 1e5f, "%.4g",
+                                  ImGuiSliderFlags_Logarithmic));
           remember("intensity");
           keys("+, -");
           if constexpr (requires { l.position; }) {
@@ -337,7 +348,8 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
           }
           if constexpr (requires { l.direction; }) {
             glm::vec3 d = l.direction;
-            if (ImGui::DragFloat3("direction", &d.x, 0.01f) && glm::length(d) > 1e-6f)
+            if (ImGui::DragFloat3("direction", &d.x, 0.01f) && glm::length(d) > 1e-6f &&
+                std::isfinite(glm::length(d)))
               l.direction = glm::normalize(d);
             remember("direction");
           }
@@ -346,27 +358,29 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
             if (ImGui::SliderAngle("outer cone", &outer, 1.0f, 90.0f)) setOuterCone(l, outer);
             remember("outer cone");
             keys("[, ]");
-            ImGui::SliderAngle("inner cone", &l.innerCone, 0.0f, glm::degrees(l.outerCone));
+            edit(ImGui::SliderAngle("inner cone", &l.innerCone, 0.0f, glm::degrees(l.outerCone)));
             remember("inner cone");
-            ImGui::SliderFloat("exponent", &l.exponent, 0.0f, 128.0f, "%.0f");
+            edit(ImGui::SliderFloat("exponent", &l.exponent, 0.0f, 128.0f, "%.0f"));
             remember("exponent");
             keys(";, '");
           }
         },
         scene.lights[index].kind);
+    if (edited) keepInRange(scene.lights[index]);
   }
   if (scene.animation.sun) {
     const float period = scene.animation.sun->period;
     float day = std::fmod(state.time, period);
     if (day < 0.0f) day += period;
-    if (ImGui::SliderFloat("time of day", &day, 0.0f, period, "%.2f s"))
+    if (ImGui::SliderFloat("time of day", &day, 0.0f, period, "%.2f s",
+                           ImGuiSliderFlags_AlwaysClamp))
       state.time = std::floor(state.time / period) * period + day;
     remember("time of day");
   } else {
     ImGui::Text("time %.2f s", state.time);
   }
   ImGui::SliderFloat("clock speed", &state.sunSpeed, 1.0f / 64, 64.0f, "x%.3g",
-                     ImGuiSliderFlags_Logarithmic);
+                     ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   remember("clock speed");
   keys("O, Shift+O");
   ImGui::Checkbox("paused", &state.sunPaused);

@@ -4,6 +4,7 @@
 #include "scene/SceneLimits.hpp"
 #include "scene/StrictJson.hpp"
 #include "util/Errors.hpp"
+#include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
 
 #include <fmt/format.h>
@@ -61,11 +62,16 @@ json cameraJson(const Camera& camera) {
 
 }  // namespace
 
-json savedScene(const Scene& scene, const Camera& camera, float time, float lightScale) {
-  const fs::path source(scene.source);
+std::optional<json> sourceJson(const Scene& scene) {
+  if (!isSceneFile(scene.source)) return std::nullopt;
+  return parseStrictJson(readInputFile(scene.source, limits::kSceneFileBytes));
+}
+
+json savedScene(const Scene& scene, const std::optional<json>& source, const Camera& camera,
+                float time, float lightScale) {
   json out = json::object();
-  if (isSceneFile(source)) {
-    out = parseStrictJson(readInputFile(source, limits::kSceneFileBytes));
+  if (source) {
+    out = *source;
     if (out.contains("objects")) {
       json objects = out["objects"];
       for (auto& o : objects)
@@ -73,7 +79,8 @@ json savedScene(const Scene& scene, const Camera& camera, float time, float ligh
       out["objects"] = objects;
     }
   } else {
-    out["objects"] = json::array({{{"gltf", source.filename().string()}, {"lights", false}}});
+    const fs::path file = fs::weakly_canonical(scene.source).filename();
+    out["objects"] = json::array({{{"gltf", file.string()}, {"lights", false}}});
   }
   json lights = json::array();
   const std::size_t fixed = scene.generators.empty() ? scene.lights.size() : scene.fixedLights;
@@ -83,9 +90,9 @@ json savedScene(const Scene& scene, const Camera& camera, float time, float ligh
     if (static_cast<int>(i) == scene.animation.sunLight || (d && d->fixedToCamera)) continue;
     lights.push_back(lightJson(l));
   }
-  if (isSceneFile(source)) {  // the generators, in the order scene.generators has them
+  if (source) {  // the generators, in the order scene.generators has them
     std::size_t generator = 0;
-    for (json l : out.value("lights", json::array()))
+    for (json l : source->value("lights", json::array()))
       if (l.contains("generate") && generator < scene.generators.size())
         l["count"] = scene.generators[generator++].scaledCount(lightScale), lights.push_back(l);
   }
@@ -95,9 +102,10 @@ json savedScene(const Scene& scene, const Camera& camera, float time, float ligh
   return out;
 }
 
-fs::path saveScene(const Scene& scene, const Camera& camera, float time, float lightScale) {
-  const fs::path source(scene.source);
-  std::string stem = source.filename().string();
+fs::path saveScene(const Scene& scene, const std::optional<json>& source, const Camera& camera,
+                   float time, float lightScale) {
+  const fs::path target = fs::weakly_canonical(scene.source);  // where its relative paths start
+  std::string stem = target.filename().string();
   for (const char* ext : {".scene.json", ".json", ".gltf", ".glb"})
     if (stem.size() > std::strlen(ext) && stem.ends_with(ext)) {
       stem.resize(stem.size() - std::strlen(ext));
@@ -106,12 +114,14 @@ fs::path saveScene(const Scene& scene, const Camera& camera, float time, float l
   fs::path file;
   std::error_code ec;
   for (int n = 0;; ++n) {
-    file = source.parent_path() / fmt::format("{}.view-{:03d}.scene.json", stem, n);
+    file = target.parent_path() / fmt::format("{}.view-{:03d}.scene.json", stem, n);
     if (!fs::exists(fs::symlink_status(file, ec))) break;
     if (n >= 999) throw Error(file.string() + ": a thousand saved scenes already; remove some");
   }
   OutputFiles out(scene.inputs);
-  out.write(file, savedScene(scene, camera, time, lightScale).dump(2) + "\n");
+  if (camera.ymag)
+    log::warn("{}: the orthographic camera is saved as a perspective one", file.string());
+  out.write(file, savedScene(scene, source, camera, time, lightScale).dump(2) + "\n");
   out.commit();
   return file;
 }

@@ -3,20 +3,29 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 namespace illum::viewer {
 
-// Ctrl+S: the scene as the viewer shows it, as a scene file that loads back to the same camera and
-// lights. Its objects are the source's (a glTF source is its one object), placed without their own
-// lights; `lights` lists every light as it is now, the generators as the source wrote them (their
-// counts x `lightScale`); the sun, ambient and materials stay as the source has them; `time` is
-// the clock. Not written: the default light (it comes back by itself) and the sun's light.
-nlohmann::json savedScene(const Scene& scene, const Camera& camera, float time, float lightScale);
+// The scene file a scene came from, as it reads now (nullopt for a glTF file): taken when the scene
+// loads, so that Ctrl+S writes the objects of the scene shown even after a broken edit.
+std::optional<nlohmann::json> sourceJson(const Scene& scene);
 
-// Writes savedScene next to the scene's source, as SOURCE.view-NNN.scene.json with the first NNN
-// whose file does not exist (so it loads with the source's files without --unconfined); returns
-// the file. Throws Error naming it when it cannot be written.
-std::filesystem::path saveScene(const Scene& scene, const Camera& camera, float time,
-                                float lightScale);
+// Ctrl+S: the scene as the viewer shows it, as a scene file that loads back to the same camera and
+// lights. Its objects are the source's (`source`: its scene file; a glTF source is its one object),
+// placed without their own lights; `lights` lists every light as it is now, the generators as the
+// source wrote them (their counts x `lightScale`); the sun, ambient and materials stay as the
+// source has them; `time` is the clock. Not written: the default light (it comes back by itself)
+// and the sun's light. Scene files have no orthographic camera: one is written as a perspective
+// camera.
+nlohmann::json savedScene(const Scene& scene, const std::optional<nlohmann::json>& source,
+                          const Camera& camera, float time, float lightScale);
+
+// Writes savedScene beside the scene's source (its target, for a link), as
+// SOURCE.view-NNN.scene.json with the first NNN whose file does not exist (so it loads with the
+// source's files without --unconfined); returns the file. Throws Error naming it when it cannot be
+// written.
+std::filesystem::path saveScene(const Scene& scene, const std::optional<nlohmann::json>& source,
+                                const Camera& camera, float time, float lightScale);
 
 }  // namespace illum::viewer

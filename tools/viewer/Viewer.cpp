@@ -8,6 +8,7 @@
 #include "gl/ReadPixels.hpp"
 #include "gpu/ShaderSources.hpp"
 #include "render/Renderer.hpp"
+#include "scene/SceneFile.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
@@ -70,6 +71,11 @@ float stepOf(const Scene& scene) {
   return (b.valid() ? std::max(b.radius(), 1e-3f) : 1.0f) * 0.02f;
 }
 
+bool isScene(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return file.extension() == ".gltf" || file.extension() == ".glb" || name.ends_with(".scene.json");
+}
+
 std::vector<fs::path> shaderFiles(const std::optional<fs::path>& folder) {
   return folder ? FileWatch::shaderFiles(*folder) : std::vector<fs::path>{};
 }
@@ -94,6 +100,7 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
 
   FilesStatus files;
   files.source = scene->source;
+  std::optional<nlohmann::json> sourceFile = sourceJson(*scene);  // for Ctrl+S
   FileWatch sceneWatch(scene->inputs), shaderWatch(shaderFiles(options.shaderFolder));
   files.watched = sceneWatch.files().size() + shaderWatch.files().size();
   log::debug("watching {} files for changes", files.watched);
@@ -125,15 +132,22 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
   // that every program it needs compiles, before anything changes: a failure keeps what runs.
   const auto reload = [&](const std::optional<fs::path>& file) {
     try {
+      if (file && !isScene(*file))
+        throw Error(file->string() + ": not a scene (.gltf, .glb or .scene.json)");
       std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load(*file)) : nullptr;
       const bool other = next && next->source != scene->source;  // with a camera of its own
+      if (other) state.lightScale = 1.0f;
+      if (next && !next->generators.empty() && state.lightScale != 1.0f)
+        regenerateLights(*next, state.lightScale);  // L's count, kept over a reload
       if (next) animate(*next, state.time);
+      auto nextSource = next ? sourceJson(*next) : sourceFile;
       auto r = std::make_unique<Renderer>(next ? *next : *scene, state.settings);
       const Framing nextHome = other ? framing(*next, *r) : home;
       const OrbitCamera nextCamera = other ? nextHome.orbit() : camera;
       r->setCamera(nextCamera.camera());
       r->render();
       renderer = std::move(r);
+      sourceFile = std::move(nextSource);
       if (next) {
         scene = std::move(next);
         sceneWatch = FileWatch(scene->inputs);
@@ -160,9 +174,21 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
   int screenshots = 0, frame = 0, panelFrames = 0;
   double panelCost = 0.0, thumbnailCost = 0.0;  // over panelFrames frames
   RenderSettings good = state.settings;         // the last settings that rendered
+  std::optional<Clock::time_point> heldSince;   // an input script's `wait FILE` holds this frame
   for (; !window.shouldClose(); ++frame) {
     window.pollEvents();
-    if (options.input) {
+    const auto awaited = options.input ? options.input->waitAt(frame) : std::nullopt;
+    const bool held = awaited && !fs::exists(*awaited);
+    if (!held) {
+      heldSince.reset();
+    } else if (!heldSince) {
+      heldSince = Clock::now();
+      log::debug("--input: frame {} waits for {}", frame, awaited->string());
+    } else if (Clock::now() - *heldSince > std::chrono::minutes(1)) {
+      throw Error(
+          fmt::format("--input: frame {} waited a minute for {}", frame, awaited->string()));
+    }
+    if (options.input && !held) {
       for (const auto& [key, mods] : options.input->keysAt(frame)) onKey(key, mods);
       for (const auto& file : options.input->dropsAt(frame)) dropped = file;
     }
@@ -171,8 +197,9 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
     if (state.resetCamera) camera = home.orbit(), state.resetCamera = false;
     if (state.save) {
       try {
-        report("saved " + saveScene(*scene, camera.camera(), state.time, state.lightScale).string(),
-               false);
+        const auto file =
+            saveScene(*scene, sourceFile, camera.camera(), state.time, state.lightScale);
+        report("saved " + file.string(), false);
       } catch (const std::exception& e) {
         report(e.what(), true);
       }
@@ -204,17 +231,17 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
       renderer->setCamera(camera.camera());
       renderer->render();
       good = state.settings;
-    } catch (const std::exception& e) {  // a shader edit that does not compile for these settings
+    } catch (const std::exception& e) {  // settings this frame cannot have (targets too large, say)
       report(e.what(), true);
       state.settings = good;
-      renderer->setSettings(good);
+      renderer->setSettings(good);  // its sources are the ones `good` rendered from
       renderer->render();
     }
     const RenderSettings& s = renderer->settings();
     glBlitNamedFramebuffer(renderer->ldrFramebuffer().id(), 0, 0, 0, s.width, s.height, 0, 0,
                            s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
-    const bool end = options.frames > 0 && frame + 1 >= options.frames;
+    const bool end = !held && options.frames > 0 && frame + 1 >= options.frames;
     if (state.screenshot || (end && options.screenshot)) {  // before the panel and the swap
       try {
         screenshot(*renderer, *scene,
@@ -230,7 +257,7 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
       const auto start = Clock::now();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       const auto pointer =
-          options.input ? options.input->pointerAt(frame, panel.widgets()) : std::nullopt;
+          options.input && !held ? options.input->pointerAt(frame, panel.widgets()) : std::nullopt;
       panel.draw(state, *scene, camera, *renderer, files, pointer);
       if (passClock == Renderer::PassClock::Finish) glFinish();
       times.push_back({"Panel", msSince(start)});
@@ -250,6 +277,7 @@ void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
       titled = now;
     }
     if (end) break;
+    if (held) --frame;  // the same frame again, until its file exists
   }
   log::info("{} frames at {}x{}, {:.1f} ms a frame (running average){}", frame + 1,
             state.settings.width, state.settings.height, averageMs,
