@@ -76,214 +76,268 @@ bool isScene(const fs::path& file) {
   return file.extension() == ".gltf" || file.extension() == ".glb" || name.ends_with(".scene.json");
 }
 
-std::vector<fs::path> shaderFiles(const std::optional<fs::path>& folder) {
-  return folder ? FileWatch::shaderFiles(*folder) : std::vector<fs::path>{};
-}
+// One `illum view`: the window, the scene and its renderer, the panel and what the loop keeps
+// between frames. Each step of a frame is a method.
+class Session {
+public:
+  Session(Scene first, const SceneLoader& load, const RenderSettings& initial,
+          const ViewOptions& options)
+      : options_(options),
+        load_(load),
+        window_(initial.width, initial.height, "illum: " + first.source),
+        scene_(std::make_unique<Scene>(std::move(first))),
+        state_{initial},
+        panel_(window_.handle()),
+        passClock_(bench::passClockFor(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))),
+        sceneWatch_(scene_->inputs),
+        shaderWatch_(options.shaderFolder ? FileWatch::shaderFiles(*options.shaderFolder)
+                                          : std::vector<fs::path>{}) {
+    state_.panel = options.ui;
+    state_.time = options.time;
+    state_.step = stepOf(*scene_);
+    state_.settings.thumbnails = state_.panel;
+    renderer_ = std::make_unique<Renderer>(*scene_, state_.settings);
+    home_ = framing(*scene_, *renderer_);
+    camera_ = home_.orbit();
+    good_ = state_.settings;
+    files_.source = scene_->source;
+    files_.watched = sceneWatch_.files().size() + shaderWatch_.files().size();
+    sourceFile_ = sourceJson(*scene_);
+    log::debug("watching {} files for changes", files_.watched);
+    window_.setCallbacks({[this](int key, int mods) { onKey(key, mods); },
+                          [this](double dx, double dy, bool dragging) {
+                            if (dragging && !panelHasMouse())
+                              camera_.orbit(static_cast<float>(dx) * 0.005f,
+                                            static_cast<float>(dy) * 0.005f);
+                          },
+                          [this](double dy) {
+                            if (!panelHasMouse()) camera_.zoom(static_cast<float>(dy));
+                          },
+                          [this](const std::string& path) { dropped_ = path; }});
+    if (state_.panel) log::debug("panel: x in [0, {:.0f}) of the window", Panel::kWidth);
+  }
 
-}  // namespace
+  void run() {
+    if (options_.frames == 0) std::fputs(keyHelp(), stdout);
+    auto last = Clock::now(), titled = last;
+    for (; !window_.shouldClose(); ++frame_) {
+      window_.pollEvents();
+      const bool held = holds();
+      if (!held) playInput();
+      if (state_.quit) break;
+      requests();
+      watch();
+      const auto now = Clock::now();
+      const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+      last = now;
+      averageMs_ = frame_ == 0 ? ms : 0.9 * averageMs_ + 0.1 * ms;
+      if (options_.frames == 0 && !state_.sunPaused)
+        state_.time += static_cast<float>(ms / 1000.0) * state_.sunSpeed;
+      animate(*scene_, state_.time);
+      render();
+      const bool end = !held && options_.frames > 0 && frame_ + 1 >= options_.frames;
+      if (state_.screenshot || (end && options_.screenshot)) takeScreenshot(end);
+      if (state_.panel) drawPanel(held);
+      if (end && options_.screenshotUi) screenshot(*renderer_, *scene_, *options_.screenshotUi);
+      window_.swapBuffers();
+      if (now - titled > std::chrono::milliseconds(500)) {
+        window_.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs_,
+                                     describe(state_, *scene_), state_.time));
+        titled = now;
+      }
+      if (end) break;
+      if (held) --frame_;  // the same frame again, until its file exists
+    }
+    log::info("{} frames at {}x{}, {:.1f} ms a frame (running average){}", frame_ + 1,
+              state_.settings.width, state_.settings.height, averageMs_,
+              panelFrames_ ? fmt::format(", the panel {:.1f} ms of it and its thumbnails {:.1f} ms",
+                                         panelMs_ / panelFrames_, thumbnailMs_ / panelFrames_)
+                           : "");
+  }
 
-void run(Scene first, const SceneLoader& load, const RenderSettings& initial,
-         const ViewOptions& options) {
-  GlfwWindow window(initial.width, initial.height, "illum: " + first.source);
-  auto scene = std::make_unique<Scene>(std::move(first));
-  ViewerState state{initial};
-  state.panel = options.ui;
-  state.time = options.time;
-  state.step = stepOf(*scene);
-  state.settings.thumbnails = state.panel;
-  auto renderer = std::make_unique<Renderer>(*scene, state.settings);
-  Framing home = framing(*scene, *renderer);
-  OrbitCamera camera = home.orbit();
-  Panel panel(window.handle());
-  const auto passClock =
-      bench::passClockFor(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+private:
+  void onKey(int key, int mods) {
+    if (state_.panel && panel_.typing()) return;
+    if (auto action = actionFor(key, mods)) apply(*action, state_, *scene_, camera_);
+  }
+  bool panelHasMouse() const { return state_.panel && panel_.wantsMouse(); }
 
-  FilesStatus files;
-  files.source = scene->source;
-  std::optional<nlohmann::json> sourceFile = sourceJson(*scene);  // for Ctrl+S
-  FileWatch sceneWatch(scene->inputs), shaderWatch(shaderFiles(options.shaderFolder));
-  files.watched = sceneWatch.files().size() + shaderWatch.files().size();
-  log::debug("watching {} files for changes", files.watched);
-  std::optional<fs::path> dropped;
-
-  const auto onKey = [&](int key, int mods) {
-    if (state.panel && panel.typing()) return;
-    if (auto action = actionFor(key, mods)) apply(*action, state, *scene, camera);
-  };
-  const auto panelHasMouse = [&] { return state.panel && panel.wantsMouse(); };
-  window.setCallbacks({onKey,
-                       [&](double dx, double dy, bool dragging) {
-                         if (dragging && !panelHasMouse())
-                           camera.orbit(static_cast<float>(dx) * 0.005f,
-                                        static_cast<float>(dy) * 0.005f);
-                       },
-                       [&](double dy) {
-                         if (!panelHasMouse()) camera.zoom(static_cast<float>(dy));
-                       },
-                       [&](const std::string& path) { dropped = path; }});
-  if (options.frames == 0) std::fputs(keyHelp(), stdout);
-  if (state.panel) log::debug("panel: x in [0, {:.0f}) of the window", Panel::kWidth);
-
-  const auto report = [&](std::string message, bool error) {
+  void report(std::string message, bool error) {
     (error ? log::error("{}", message) : log::info("{}", message));
-    files.message = std::move(message), files.error = error;
-  };
+    files_.message = std::move(message), files_.error = error;
+  }
+
+  // An input script's `wait FILE` at this frame: held until the file exists, a minute at most.
+  bool holds() {
+    const auto awaited = options_.input ? options_.input->waitAt(frame_) : std::nullopt;
+    const bool held = awaited && !fs::exists(*awaited);
+    if (!held) {
+      heldSince_.reset();
+    } else if (!heldSince_) {
+      heldSince_ = Clock::now();
+      log::debug("--input: frame {} waits for {}", frame_, awaited->string());
+    } else if (Clock::now() - *heldSince_ > std::chrono::minutes(1)) {
+      throw Error(
+          fmt::format("--input: frame {} waited a minute for {}", frame_, awaited->string()));
+    }
+    return held;
+  }
+
+  void playInput() {
+    if (!options_.input) return;
+    for (const auto& [key, mods] : options_.input->keysAt(frame_)) onKey(key, mods);
+    for (const auto& file : options_.input->dropsAt(frame_)) dropped_ = file;
+  }
+
+  // What keys and widgets asked for outside the frame's settings.
+  void requests() {
+    if (state_.help) std::fputs(keyHelp(), stdout), state_.help = false;
+    if (state_.resetCamera) camera_ = home_.orbit(), state_.resetCamera = false;
+    if (!state_.save) return;
+    state_.save = false;
+    try {
+      report("saved " +
+                 saveScene(*scene_, sourceFile_, camera_.camera(), state_.time, state_.lightScale)
+                     .string(),
+             false);
+    } catch (const std::exception& e) {
+      report(e.what(), true);
+    }
+  }
+
+  void watch() {
+    if (shaderWatch_.changed()) {
+      readShadersFrom(options_.shaderFolder);
+      reload(std::nullopt);
+    }
+    if (dropped_)
+      reload(*dropped_), dropped_.reset();
+    else if (sceneWatch_.changed())
+      reload(fs::path(scene_->source));
+  }
+
   // Loads `file` (or, without one, rebuilds the frame of the scene shown) and renders it once, so
   // that every program it needs compiles, before anything changes: a failure keeps what runs.
-  const auto reload = [&](const std::optional<fs::path>& file) {
+  void reload(const std::optional<fs::path>& file) {
     try {
       if (file && !isScene(*file))
         throw Error(file->string() + ": not a scene (.gltf, .glb or .scene.json)");
-      std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load(*file)) : nullptr;
-      const bool other = next && next->source != scene->source;  // with a camera of its own
-      if (other) state.lightScale = 1.0f;
-      if (next && !next->generators.empty() && state.lightScale != 1.0f)
-        regenerateLights(*next, state.lightScale);  // L's count, kept over a reload
-      if (next) animate(*next, state.time);
-      auto nextSource = next ? sourceJson(*next) : sourceFile;
-      auto r = std::make_unique<Renderer>(next ? *next : *scene, state.settings);
-      const Framing nextHome = other ? framing(*next, *r) : home;
-      const OrbitCamera nextCamera = other ? nextHome.orbit() : camera;
+      std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load_(*file)) : nullptr;
+      const bool other = next && next->source != scene_->source;  // with a camera of its own
+      const float lightScale = other ? 1.0f : state_.lightScale;  // L's count, kept over a reload
+      if (next && !next->generators.empty() && lightScale != 1.0f)
+        regenerateLights(*next, lightScale);
+      if (next) animate(*next, state_.time);
+      auto nextSource = next ? sourceJson(*next) : sourceFile_;
+      auto r = std::make_unique<Renderer>(next ? *next : *scene_, state_.settings);
+      const Framing nextHome = other ? framing(*next, *r) : home_;
+      const OrbitCamera nextCamera = other ? nextHome.orbit() : camera_;
       r->setCamera(nextCamera.camera());
       r->render();
-      renderer = std::move(r);
-      sourceFile = std::move(nextSource);
+      // Nothing below throws: the new renderer first, as it holds the new scene.
+      renderer_ = std::move(r);
+      sourceFile_ = std::move(nextSource);
       if (next) {
-        scene = std::move(next);
-        sceneWatch = FileWatch(scene->inputs);
-        state.light = std::min(state.light, scene->lights.empty() ? 0 : scene->lights.size() - 1);
+        scene_ = std::move(next);
+        state_.lightScale = lightScale;
+        sceneWatch_ = FileWatch(scene_->inputs);
+        state_.light =
+            std::min(state_.light, scene_->lights.empty() ? 0 : scene_->lights.size() - 1);
       }
       if (other) {
-        home = nextHome, camera = nextCamera;
-        state.step = stepOf(*scene);
-        window.setTitle("illum: " + scene->source);
+        home_ = nextHome, camera_ = nextCamera;
+        state_.step = stepOf(*scene_);
+        window_.setTitle("illum: " + scene_->source);
       }
-      files.source = scene->source;
-      files.watched = sceneWatch.files().size() + shaderWatch.files().size();
-      report(other  ? scene->source + ": opened"
-             : file ? scene->source + ": reloaded"
+      files_.source = scene_->source;
+      files_.watched = sceneWatch_.files().size() + shaderWatch_.files().size();
+      report(other  ? scene_->source + ": opened"
+             : file ? scene_->source + ": reloaded"
                     : "shaders reloaded",
              false);
     } catch (const std::exception& e) {
       report(std::string(e.what()) + " (the last good scene keeps running)", true);
     }
-  };
+  }
 
-  double averageMs = 0.0;
-  auto last = Clock::now(), titled = last;
-  int screenshots = 0, frame = 0, panelFrames = 0;
-  double panelCost = 0.0, thumbnailCost = 0.0;  // over panelFrames frames
-  RenderSettings good = state.settings;         // the last settings that rendered
-  std::optional<Clock::time_point> heldSince;   // an input script's `wait FILE` holds this frame
-  for (; !window.shouldClose(); ++frame) {
-    window.pollEvents();
-    const auto awaited = options.input ? options.input->waitAt(frame) : std::nullopt;
-    const bool held = awaited && !fs::exists(*awaited);
-    if (!held) {
-      heldSince.reset();
-    } else if (!heldSince) {
-      heldSince = Clock::now();
-      log::debug("--input: frame {} waits for {}", frame, awaited->string());
-    } else if (Clock::now() - *heldSince > std::chrono::minutes(1)) {
-      throw Error(
-          fmt::format("--input: frame {} waited a minute for {}", frame, awaited->string()));
-    }
-    if (options.input && !held) {
-      for (const auto& [key, mods] : options.input->keysAt(frame)) onKey(key, mods);
-      for (const auto& file : options.input->dropsAt(frame)) dropped = file;
-    }
-    if (state.quit) break;
-    if (state.help) std::fputs(keyHelp(), stdout), state.help = false;
-    if (state.resetCamera) camera = home.orbit(), state.resetCamera = false;
-    if (state.save) {
-      try {
-        const auto file =
-            saveScene(*scene, sourceFile, camera.camera(), state.time, state.lightScale);
-        report("saved " + file.string(), false);
-      } catch (const std::exception& e) {
-        report(e.what(), true);
-      }
-      state.save = false;
-    }
-    if (shaderWatch.changed()) {
-      readShadersFrom(options.shaderFolder);
-      reload(std::nullopt);
-    }
-    if (dropped)
-      reload(*dropped), dropped.reset();
-    else if (sceneWatch.changed())
-      reload(fs::path(scene->source));
-
-    const auto now = Clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-    last = now;
-    averageMs = frame == 0 ? ms : 0.9 * averageMs + 0.1 * ms;
-    if (options.frames == 0 && !state.sunPaused)
-      state.time += static_cast<float>(ms / 1000.0) * state.sunSpeed;
-    animate(*scene, state.time);
-
-    const auto [w, h] = window.framebufferSize();
-    if (w > 0 && h > 0) state.settings.width = w, state.settings.height = h;
-    state.settings.thumbnails = state.panel;
-    renderer->setPassTiming(state.panel ? passClock : Renderer::PassClock::Off);
+  // The frame, blitted to the window's back buffer.
+  void render() {
+    const auto [w, h] = window_.framebufferSize();
+    if (w > 0 && h > 0) state_.settings.width = w, state_.settings.height = h;
+    state_.settings.thumbnails = state_.panel;
+    renderer_->setPassTiming(state_.panel ? passClock_ : Renderer::PassClock::Off);
     try {
-      renderer->setSettings(state.settings);
-      renderer->setCamera(camera.camera());
-      renderer->render();
-      good = state.settings;
+      renderer_->setSettings(state_.settings);
+      renderer_->setCamera(camera_.camera());
+      renderer_->render();
+      good_ = state_.settings;
     } catch (const std::exception& e) {  // settings this frame cannot have (targets too large, say)
       report(e.what(), true);
-      state.settings = good;
-      renderer->setSettings(good);  // its sources are the ones `good` rendered from
-      renderer->render();
+      state_.settings = good_;
+      renderer_->setSettings(good_);  // its sources are the ones `good_` rendered from
+      renderer_->render();
     }
-    const RenderSettings& s = renderer->settings();
-    glBlitNamedFramebuffer(renderer->ldrFramebuffer().id(), 0, 0, 0, s.width, s.height, 0, 0,
+    const RenderSettings& s = renderer_->settings();
+    glBlitNamedFramebuffer(renderer_->ldrFramebuffer().id(), 0, 0, 0, s.width, s.height, 0, 0,
                            s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-
-    const bool end = !held && options.frames > 0 && frame + 1 >= options.frames;
-    if (state.screenshot || (end && options.screenshot)) {  // before the panel and the swap
-      try {
-        screenshot(*renderer, *scene,
-                   end && options.screenshot ? *options.screenshot : nextScreenshot(screenshots));
-      } catch (const Error& e) {
-        if (!state.screenshot) throw;  // --screenshot failed: the command fails
-        report(e.what(), true);
-      }
-      state.screenshot = false;
-    }
-    std::vector<Renderer::PassTime> times = renderer->passTimes();
-    if (state.panel) {
-      const auto start = Clock::now();
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      const auto pointer =
-          options.input && !held ? options.input->pointerAt(frame, panel.widgets()) : std::nullopt;
-      panel.draw(state, *scene, camera, *renderer, files, pointer);
-      if (passClock == Renderer::PassClock::Finish) glFinish();
-      times.push_back({"Panel", msSince(start)});
-      if (frame > 0)  // past the first, which compiles the shaders
-        for (const auto& t : times)
-          if (t.pass == std::string_view("Panel"))
-            panelCost += t.ms, ++panelFrames;
-          else if (t.pass == std::string_view("ThumbnailPass"))
-            thumbnailCost += t.ms;
-      panel.record(std::move(times));
-    }
-    if (end && options.screenshotUi) screenshot(*renderer, *scene, *options.screenshotUi);
-    window.swapBuffers();
-    if (now - titled > std::chrono::milliseconds(500)) {
-      window.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs,
-                                  describe(state, *scene), state.time));
-      titled = now;
-    }
-    if (end) break;
-    if (held) --frame;  // the same frame again, until its file exists
   }
-  log::info("{} frames at {}x{}, {:.1f} ms a frame (running average){}", frame + 1,
-            state.settings.width, state.settings.height, averageMs,
-            panelFrames ? fmt::format(", the panel {:.1f} ms of it and its thumbnails {:.1f} ms",
-                                      panelCost / panelFrames, thumbnailCost / panelFrames)
-                        : "");
+
+  // F12's, or --screenshot's at the end: before the panel and the swap.
+  void takeScreenshot(bool end) {
+    try {
+      screenshot(*renderer_, *scene_,
+                 end && options_.screenshot ? *options_.screenshot : nextScreenshot(screenshots_));
+    } catch (const Error& e) {
+      if (!state_.screenshot) throw;  // --screenshot failed: the command fails
+      report(e.what(), true);
+    }
+    state_.screenshot = false;
+  }
+
+  void drawPanel(bool held) {
+    std::vector<Renderer::PassTime> times = renderer_->passTimes();
+    const auto start = Clock::now();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const auto pointer = options_.input && !held
+                             ? options_.input->pointerAt(frame_, panel_.widgets())
+                             : std::nullopt;
+    panel_.draw(state_, *scene_, camera_, *renderer_, files_, pointer);
+    if (passClock_ == Renderer::PassClock::Finish) glFinish();
+    times.push_back({"Panel", msSince(start)});
+    if (frame_ > 0)  // past the first, which compiles the shaders
+      for (const auto& t : times)
+        if (t.pass == std::string_view("Panel"))
+          panelMs_ += t.ms, ++panelFrames_;
+        else if (t.pass == std::string_view("ThumbnailPass"))
+          thumbnailMs_ += t.ms;
+    panel_.record(std::move(times));
+  }
+
+  const ViewOptions& options_;
+  const SceneLoader& load_;
+  GlfwWindow window_;
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<Renderer> renderer_;  // holds *scene_: made after it, replaced before it
+  ViewerState state_;
+  RenderSettings good_;  // the last settings that rendered
+  Framing home_{};       // R's camera
+  OrbitCamera camera_;
+  Panel panel_;
+  Renderer::PassClock passClock_;
+  FilesStatus files_;
+  std::optional<nlohmann::json> sourceFile_;  // the scene file as loaded, for Ctrl+S
+  FileWatch sceneWatch_, shaderWatch_;
+  std::optional<fs::path> dropped_;
+  std::optional<Clock::time_point> heldSince_;
+  int frame_ = 0, screenshots_ = 0, panelFrames_ = 0;
+  double averageMs_ = 0.0, panelMs_ = 0.0, thumbnailMs_ = 0.0;  // the panel's over panelFrames_
+};
+
+}  // namespace
+
+void run(Scene scene, const SceneLoader& load, const RenderSettings& settings,
+         const ViewOptions& options) {
+  Session(std::move(scene), load, settings, options).run();
 }
 
 }  // namespace illum::viewer
