@@ -304,12 +304,12 @@ private:
     panel_.draw(state_, *scene_, camera_, *renderer_, files_, pointer);
     if (passClock_ == Renderer::PassClock::Finish) glFinish();
     times.push_back({"Panel", msSince(start)});
-    if (frame_ > 0)  // past the first, which compiles the shaders
-      for (const auto& t : times)
-        if (t.pass == std::string_view("Panel"))
-          panelMs_ += t.ms, ++panelFrames_;
-        else if (t.pass == std::string_view("ThumbnailPass"))
-          thumbnailMs_ += t.ms;
+    if (frame_ > 0) {  // past the first, which compiles the shaders
+      for (const auto& t : times) {
+        if (t.pass == std::string_view("Panel")) panelMs_ += t.ms, ++panelFrames_;
+        if (t.pass == std::string_view("ThumbnailPass")) thumbnailMs_ += t.ms;
+      }
+    }
     panel_.record(std::move(times));
   }
 
