@@ -283,12 +283,13 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
     remember(std::string("thumbnail:") + toString(view));
   }
   ImGui::SameLine();
-  ImGui::BeginGroup();  // the views that are no channel
+  ImGui::BeginGroup();  // the views that are no channel, and the keys that step through them all
   for (const View view : {View::Final, View::LightCount}) {
     if (ImGui::Button(toString(view), ImVec2(thumbWidth, 0)))
       cli::apply({"--view", toString(view)}, s);
     remember(std::string("thumbnail:") + toString(view));
   }
+  ImGui::TextDisabled("%s", keysForOption("--view").c_str());
   ImGui::EndGroup();
 }
 
