@@ -143,6 +143,24 @@ TEST(ViewerPanelTest, ThumbnailsCombosAndSlidersChangeTheFrameAsTheirOptions) {
             1);
 }
 
+// The Lights section is below the fold: scrolled to, a light selected and its intensity dragged.
+TEST(ViewerPanelTest, AScrolledToLightIsEdited) {
+  const auto shot = out("light-edit.png");
+  const Outcome v =
+      view(kScene + kSize + " --frames 16 --input " +
+           script("light.input", "2 scroll -30\n5 click light:2\n8 drag intensity 60\n").string() +
+           " --screenshot " + shot.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  EXPECT_GT(meanDifference(readPng(shot), rendered(kScene + kSize, "light-plain.png"), 0, kWidth),
+            0.5)
+      << "the dragged intensity changed nothing";
+  // Hidden, the panel has no widgets to click.
+  const Outcome hidden = view(kScene + kSize + " --no-ui --frames 4 --input " +
+                              script("hidden.input", "1 click thumbnail:normal\n").string());
+  EXPECT_EQ(hidden.status, 1);
+  EXPECT_NE(hidden.output.find("no widget 'thumbnail:normal'"), std::string::npos) << hidden.output;
+}
+
 TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {
   EXPECT_EQ(view(kScene + " --frames 2 --input /no/such.input").status, 1);
   const Outcome v = view(kScene + " --frames 3 --input " +
@@ -152,6 +170,9 @@ TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {
   EXPECT_EQ(illum("view " + kScene + " --frames 2 --screenshot-ui x.exr").status, 2);
   EXPECT_EQ(illum("view " + kScene + " --screenshot-ui x.png").status, 2);
   EXPECT_EQ(illum("view " + kScene + " --shaders /no/such/folder").status, 2);
+  // Values at the edge of an option's range show in the panel like any other (a denormal cutoff).
+  const Outcome tiny = view(kScene + " --size 96x64 --frames 2 --cutoff 1e-40 --exposure 1e-41");
+  EXPECT_EQ(tiny.status, 0) << tiny.output;
 }
 
 // A viewer run in the background, its log in a file, while the test edits what it watches.

@@ -28,6 +28,18 @@ TEST(InputScriptTest, KeysClicksAndDragsFrameByFrame) {
   EXPECT_EQ(script.keysAt(22),
             (std::vector<std::pair<int, int>>{{GLFW_KEY_S, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT}}));
   EXPECT_EQ(script.waitAt(23), std::filesystem::path("the flag"));
+  EXPECT_EQ(script.lastFrame(), 23);
+  const auto keys = InputScript::parse("1 key +\n1 key [\n1 key .", "keys.input");
+  EXPECT_EQ(keys.keysAt(1), (std::vector<std::pair<int, int>>{{GLFW_KEY_EQUAL, GLFW_MOD_SHIFT},
+                                                              {GLFW_KEY_LEFT_BRACKET, 0},
+                                                              {GLFW_KEY_PERIOD, 0}}));
+  // A scroll: over the panel's centre, one wheel step pulse.
+  const auto wheel = InputScript::parse("4 scroll -3", "scroll.input");
+  const InputScript::Widgets panel{{"panel", {{0, 0}, {100, 200}}}};
+  EXPECT_EQ(wheel.pointerAt(4, panel)->wheel, 0.0f);
+  EXPECT_EQ(wheel.pointerAt(5, panel)->wheel, -3.0f);
+  EXPECT_EQ(wheel.pointerAt(5, panel)->position, glm::vec2(50, 100));
+  EXPECT_FALSE(wheel.pointerAt(6, panel));
   EXPECT_FALSE(script.waitAt(22));
   EXPECT_FALSE(script.pointerAt(21, kWidgets));
   EXPECT_FALSE(script.pointerAt(4, kWidgets));
@@ -59,7 +71,10 @@ TEST(InputScriptTest, WhatItCannotReadIsAnErrorNamingTheLine) {
       {"2 drag --exposure", "drag needs how far"},
       {"2 drag --exposure 1e9", "a drag moves"},
       {"2 key A B", "unexpected 'B'"},
-      {"2 click", "expected FRAME key|click|drag|drop|wait WHAT"},
+      {"2 click", "expected FRAME key|click|drag|scroll|drop|wait WHAT"},
+      {"2 click a\n3 click b", "test.input:2: frames 3-5 overlap the a at frame 2"},
+      {"2 drag a 10\n6 scroll 1", "overlap the a at frame 2"},
+      {"2 scroll 1e3", "a scroll is [-100, 100] wheel steps"},
   };
   for (const auto& [text, message] : bad) {
     try {

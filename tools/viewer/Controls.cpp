@@ -259,6 +259,8 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
       if (!scene.generators.empty()) {
         const float scale = std::clamp(
             state.lightScale * (action == Action::MoreLights ? 2.0f : 0.5f), 1.0f / 64.0f, 64.0f);
+        if (scale == state.lightScale)
+          log::info("the generated lights stay at x{} (L and Shift+L go from x1/64 to x64)", scale);
         try {
           regenerateLights(scene, scale);
           state.lightScale = scale;

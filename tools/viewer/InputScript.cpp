@@ -4,6 +4,7 @@
 #include "util/Errors.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -20,11 +21,17 @@ constexpr int kMaxEvents = 10000;
 constexpr int kMaxFrame = 1000000;
 // A click: move there, press, release, one frame each. A drag: move, press, half way, all the way,
 // release.
-constexpr int kClickFrames = 3, kDragFrames = 5;
+constexpr int kClickFrames = 3, kDragFrames = 5, kScrollFrames = 2;
 
 std::optional<int> keyCode(const std::string& name) {
   if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
   if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  static const std::pair<const char*, int> kPunctuation[] = {
+      {"=", GLFW_KEY_EQUAL},         {"-", GLFW_KEY_MINUS},     {"[", GLFW_KEY_LEFT_BRACKET},
+      {"]", GLFW_KEY_RIGHT_BRACKET}, {";", GLFW_KEY_SEMICOLON}, {"'", GLFW_KEY_APOSTROPHE},
+      {",", GLFW_KEY_COMMA},         {".", GLFW_KEY_PERIOD}};
+  for (const auto& [n, code] : kPunctuation)
+    if (name == n) return code;
   static const std::pair<const char*, int> kNamed[] = {
       {"Tab", GLFW_KEY_TAB},        {"Esc", GLFW_KEY_ESCAPE},
       {"Left", GLFW_KEY_LEFT},      {"Right", GLFW_KEY_RIGHT},
@@ -60,7 +67,7 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
     std::istringstream words(line);
     std::string frame, verb, target, extra;
     if (!(words >> frame)) continue;
-    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag|drop|wait WHAT");
+    if (!(words >> verb >> target)) fail("expected FRAME key|click|drag|scroll|drop|wait WHAT");
     Event e{0, Event::Kind::Key, target};
     const auto [p, ec] = std::from_chars(frame.data(), frame.data() + frame.size(), e.frame);
     if (ec != std::errc() || p != frame.data() + frame.size() || e.frame < 0 || e.frame > kMaxFrame)
@@ -74,10 +81,12 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
           if (key.rfind(prefix, 0) == 0)
             key = key.substr(std::strlen(prefix)), e.mods |= bit, more = true;
       }
+      if (key == "+") key = "=", e.mods |= GLFW_MOD_SHIFT;  // as a US keyboard types it
       const auto code = keyCode(key);
       if (!code)
         fail("unknown key '" + target +
-             "' (A-Z, 0-9, F1-F12, Tab, Esc, arrows, PageUp/Down, with Shift+ or Ctrl+)");
+             "' (A-Z, 0-9, F1-F12, Tab, Esc, arrows, PageUp/Down, + = - [ ] ; ' , ., with "
+             "Shift+ or Ctrl+)");
       e.key = *code;
     } else if (verb == "drop" || verb == "wait") {  // a path: the rest of the line
       e.kind = verb == "drop" ? Event::Kind::Drop : Event::Kind::Wait;
@@ -86,6 +95,14 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
       e.widget += rest;
       while (!e.widget.empty() && std::isspace(static_cast<unsigned char>(e.widget.back())))
         e.widget.pop_back();
+    } else if (verb == "scroll") {
+      e.kind = Event::Kind::Scroll;
+      double v = 0;
+      const auto [q, ec2] = std::from_chars(target.data(), target.data() + target.size(), v);
+      if (ec2 != std::errc() || q != target.data() + target.size() || v < -100 || v > 100)
+        fail("a scroll is [-100, 100] wheel steps, not '" + target + "'");
+      e.dx = static_cast<float>(v);
+      e.widget = "panel";
     } else if (verb == "click") {
       e.kind = Event::Kind::Click;
     } else if (verb == "drag") {
@@ -98,10 +115,20 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
         fail("a drag moves [-10000, 10000] pixels, not '" + dx + "'");
       e.dx = static_cast<float>(v);
     } else {
-      fail("unknown event '" + verb + "' (key, click, drag, drop, wait)");
+      fail("unknown event '" + verb + "' (key, click, drag, scroll, drop, wait)");
     }
     if (words >> extra) fail("unexpected '" + extra + "'");
     if (script.events_.size() >= kMaxEvents) fail(fmt::format("over {} events", kMaxEvents));
+    if (const int frames = e.pointerFrames()) {  // one pointer, one gesture at a time
+      for (const auto& other : script.events_)
+        if (const int f = other.pointerFrames();
+            f && e.frame < other.frame + f && other.frame < e.frame + frames)
+          fail(
+              fmt::format("frames {}-{} overlap the {} at frame {} (a click takes {} frames, a "
+                          "drag {}, a scroll {})",
+                          e.frame, e.frame + frames - 1, other.widget, other.frame, kClickFrames,
+                          kDragFrames, kScrollFrames));
+    }
     script.events_.push_back(std::move(e));
   }
   return script;
@@ -127,18 +154,33 @@ std::optional<std::filesystem::path> InputScript::waitAt(int frame) const {
   return std::nullopt;
 }
 
+int InputScript::Event::pointerFrames() const {
+  return kind == Kind::Click    ? kClickFrames
+         : kind == Kind::Drag   ? kDragFrames
+         : kind == Kind::Scroll ? kScrollFrames
+                                : 0;
+}
+
+int InputScript::lastFrame() const {
+  int last = -1;
+  for (const auto& e : events_) last = std::max(last, e.frame);
+  return last;
+}
+
 std::optional<InputScript::Pointer> InputScript::pointerAt(int frame,
                                                            const Widgets& widgets) const {
   for (const auto& e : events_) {
-    if (e.kind != Event::Kind::Click && e.kind != Event::Kind::Drag) continue;
     const int step = frame - e.frame;
-    if (step < 0 || step >= (e.kind == Event::Kind::Click ? kClickFrames : kDragFrames)) continue;
+    if (step < 0 || step >= e.pointerFrames()) continue;
     const auto it = widgets.find(e.widget);
     if (it == widgets.end())
       throw Error(
-          fmt::format("{}: frame {}: the panel shows no widget '{}'", name_, e.frame, e.widget));
+          fmt::format("{}: frame {}: the panel shows no widget '{}' (hidden, or scrolled "
+                      "out of the window: scroll to it)",
+                      name_, e.frame, e.widget));
     const glm::vec2 centre = (it->second.min + it->second.max) * 0.5f;
     if (e.kind == Event::Kind::Click) return Pointer{centre, step == 1};
+    if (e.kind == Event::Kind::Scroll) return Pointer{centre, false, step == 1 ? e.dx : 0.0f};
     const float moved = step <= 1 ? 0.0f : step == 2 ? 0.5f : 1.0f;
     return Pointer{centre + glm::vec2(e.dx * moved, 0.0f), step >= 1 && step <= 3};
   }

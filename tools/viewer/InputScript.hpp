@@ -14,11 +14,13 @@ namespace illum::viewer {
 //   12 key F1                  a key as GLFW delivers it (Shift+G, Ctrl+S, F12, 5, Tab, Left)
 //   20 click thumbnail:normal  the left button pressed and released on a panel widget
 //   30 drag --exposure 40      pressed on a widget, moved 40 pixels right, released
+//   35 scroll -3               the mouse wheel over the panel, 3 steps down (to widgets below)
 //   40 drop models/Duck.gltf   a file dropped onto the window (the rest of the line)
 //   50 wait ready.flag         frame 50 waits, the window running, until the file exists (a
 //                              minute at most): for a test that edits files under a running viewer
 // Widgets are named as the panel names them (Panel.hpp); their rectangles come from the frame
-// before. '#' starts a comment.
+// before. Pointer events may not overlap (a click takes 3 frames, a drag 5, a scroll 2). '#' starts
+// a comment.
 class InputScript {
 public:
   struct Rect {
@@ -28,6 +30,7 @@ public:
   struct Pointer {
     glm::vec2 position;
     bool down;
+    float wheel = 0.0f;  // mouse-wheel steps (positive: the panel scrolls up)
   };
 
   // Throws Error naming the file (and line) for anything it cannot read.
@@ -38,6 +41,7 @@ public:
   std::vector<std::pair<int, int>> keysAt(int frame) const;
   std::vector<std::string> dropsAt(int frame) const;             // files dropped at `frame`
   std::optional<std::filesystem::path> waitAt(int frame) const;  // the file `frame` waits for
+  int lastFrame() const;                                         // of the last event (-1 for none)
   // Where the script puts the pointer at `frame`, and whether its button is down; nullopt where it
   // leaves the pointer alone. Throws Error for a widget that `widgets` does not have.
   std::optional<Pointer> pointerAt(int frame, const Widgets& widgets) const;
@@ -45,10 +49,11 @@ public:
 private:
   struct Event {
     int frame;
-    enum class Kind { Key, Click, Drag, Drop, Wait } kind;
+    enum class Kind { Key, Click, Drag, Scroll, Drop, Wait } kind;
     std::string widget;
     int key = 0, mods = 0;
-    float dx = 0.0f;
+    float dx = 0.0f;            // a drag's pixels, a scroll's steps
+    int pointerFrames() const;  // how long it holds the pointer (0: it does not use it)
   };
   std::string name_;
   std::vector<Event> events_;

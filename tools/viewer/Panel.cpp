@@ -11,6 +11,7 @@
 #include <imgui.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -76,6 +77,7 @@ bool Panel::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Panel::typing() const { return ImGui::GetIO().WantTextInput; }
 
 void Panel::remember(const std::string& name) {
+  if (!ImGui::IsItemVisible()) return;  // scrolled out of the panel: nothing to click
   widgets_[name] = {{ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y},
                     {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}};
 }
@@ -105,6 +107,7 @@ void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Re
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = ImVec2(pointer->position.x, pointer->position.y);
     io.MouseDown[0] = pointer->down;
+    io.MouseWheel += pointer->wheel;
   }
   ImGui::NewFrame();
   widgets_.clear();
@@ -151,7 +154,7 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
         }
         break;
       case FrameOption::Kind::Number: {
-        float v = std::stof(current);
+        float v = std::strtof(current.c_str(), nullptr);  // as set(): a denormal is a number
         if (ImGui::SliderFloat(id.c_str(), &v, static_cast<float>(row.sliderMin),
                                static_cast<float>(row.sliderMax), "%.4g",
                                ImGuiSliderFlags_Logarithmic))
@@ -245,7 +248,7 @@ void Panel::costSection(const Scene& scene, const Renderer& renderer) {
               static_cast<double>(renderer.resources().bytes()) / (1 << 20));
   ImGui::Text("%zu lights, %zu triangles", scene.lights.size(), scene.triangleCount());
   if (ImGui::Button("count pixel-light pairs")) countPairs_ = true;
-  remember("count pairs");
+  remember("count-pairs");
   if (pairs_)
     ImGui::TextWrapped("%.0f pairs shaded, %.0f lit (%s)", pairs_->shaded, pairs_->reached,
                        pairsOf_.c_str());
@@ -357,10 +360,10 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
           if constexpr (requires { l.outerCone; }) {
             float outer = l.outerCone;
             if (ImGui::SliderAngle("outer cone", &outer, 1.0f, 90.0f)) setOuterCone(l, outer);
-            remember("outer cone");
+            remember("outer-cone");
             keys("[, ]");
             edit(ImGui::SliderAngle("inner cone", &l.innerCone, 0.0f, glm::degrees(l.outerCone)));
-            remember("inner cone");
+            remember("inner-cone");
             edit(ImGui::SliderFloat("exponent", &l.exponent, 0.0f, 128.0f, "%.0f"));
             remember("exponent");
             keys(";, '");
@@ -376,13 +379,13 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
     if (ImGui::SliderFloat("time of day", &day, 0.0f, period, "%.2f s",
                            ImGuiSliderFlags_AlwaysClamp))
       state.time = std::floor(state.time / period) * period + day;
-    remember("time of day");
+    remember("time-of-day");
   } else {
     ImGui::Text("time %.2f s", state.time);
   }
   ImGui::SliderFloat("clock speed", &state.sunSpeed, 1.0f / 64, 64.0f, "x%.3g",
                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-  remember("clock speed");
+  remember("clock-speed");
   keys("O, Shift+O");
   ImGui::Checkbox("paused", &state.sunPaused);
   remember("paused");

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <thread>
 
 namespace illum::viewer {
 
@@ -119,6 +120,9 @@ public:
 
   void run() {
     if (options_.frames == 0) std::fputs(keyHelp(), stdout);
+    if (options_.input && options_.frames > 0 && options_.input->lastFrame() >= options_.frames)
+      log::warn("--input: events from frame {} on come after the last of --frames {}",
+                options_.frames, options_.frames);
     auto last = Clock::now(), titled = last;
     for (; !window_.shouldClose(); ++frame_) {
       window_.pollEvents();
@@ -137,7 +141,10 @@ public:
       render();
       const bool end = !held && options_.frames > 0 && frame_ + 1 >= options_.frames;
       if (state_.screenshot || (end && options_.screenshot)) takeScreenshot(end);
-      if (state_.panel) drawPanel(held);
+      if (state_.panel)
+        drawPanel(held);
+      else if (options_.input && !held)
+        options_.input->pointerAt(frame_, {});  // a click on a hidden panel is an error
       if (end && options_.screenshotUi) screenshot(*renderer_, *scene_, *options_.screenshotUi);
       window_.swapBuffers();
       if (now - titled > std::chrono::milliseconds(500)) {
@@ -146,7 +153,10 @@ public:
         titled = now;
       }
       if (end) break;
-      if (held) --frame_;  // the same frame again, until its file exists
+      if (held) {  // the same frame again, until its file exists
+        --frame_;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
     }
     log::info("{} frames at {}x{}, {:.1f} ms a frame (running average){}", frame_ + 1,
               state_.settings.width, state_.settings.height, averageMs_,
