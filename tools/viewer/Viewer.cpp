@@ -121,8 +121,8 @@ public:
   void run() {
     if (options_.frames == 0) std::fputs(keyHelp(), stdout);
     if (options_.input && options_.frames > 0 && options_.input->lastFrame() >= options_.frames)
-      log::warn("--input: events from frame {} on come after the last of --frames {}",
-                options_.frames, options_.frames);
+      log::warn("--input: the events after frame {} never happen (--frames {}; the last is at {})",
+                options_.frames - 1, options_.frames, options_.input->lastFrame());
     auto last = Clock::now(), titled = last;
     for (; !window_.shouldClose(); ++frame_) {
       window_.pollEvents();
