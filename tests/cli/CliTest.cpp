@@ -191,9 +191,13 @@ TEST(CliTest, ViewerShowsWhatRenderWrites) {
        {quote(sample("tp3.scene.json").string()),
         quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
     const auto shot = out("view.png"), rendered = out("render.png");
-    const Outcome v = run(kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " +
-                          std::string(ILLUM_BINARY) + " view " + args +
-                          " --size 160x120 --frames 3 --screenshot " + shot.string() + " 2>&1");
+    // an X authority file of its own: see ViewerPanelTest's ViewCommand
+    const auto authority = out("xauthority-viewer");
+    const Outcome v =
+        run(kDriverLeaksIgnored + "xvfb-run -a -f " + authority.string() +
+            " -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
+            " --size 160x120 --frames 3 --screenshot " + shot.string() + " 2>&1");
+    std::filesystem::remove(authority);
     ASSERT_EQ(v.status, 0) << v.output;
     ASSERT_EQ(illum("render " + args + " --size 160x120 -o " + rendered.string()).status, 0);
     const LdrImage a = readPng(shot), b = readPng(rendered);

@@ -9,6 +9,8 @@
 #include "support/Models.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,11 +27,21 @@ const std::string kScene = quote(sample("spots.scene.json").string());
 constexpr int kWidth = 640, kHeight = 400;
 const std::string kSize = " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight);
 
-std::string viewCommand(const std::string& args) {
-  return kDriverLeaksIgnored + "xvfb-run -a -s '-screen 0 1024x768x24' " +
-         std::string(ILLUM_BINARY) + " view " + args + " --verbose";
-}
-Outcome view(const std::string& args) { return run(viewCommand(args) + " 2>&1"); }
+// xvfb-run with an X authority file of its own (-f): without one it makes a temporary folder, and
+// when removing that fails at exit (seen once in CI) it exits 5 in place of the viewer's status.
+struct ViewCommand {
+  fs::path authority;  // removed with the command
+  std::string line;
+  explicit ViewCommand(const std::string& args) {
+    static std::atomic<int> runs{0};
+    authority = out("xauthority-" + std::to_string(::getpid()) + "-" + std::to_string(runs++));
+    line = kDriverLeaksIgnored + "xvfb-run -a -f " + authority.string() +
+           " -s '-screen 0 1024x768x24' " + std::string(ILLUM_BINARY) + " view " + args +
+           " --verbose";
+  }
+  ~ViewCommand() { fs::remove(authority); }
+};
+Outcome view(const std::string& args) { return run(ViewCommand(args).line + " 2>&1"); }
 
 fs::path script(const std::string& name, const std::string& events) {
   const fs::path file = out(name);
@@ -177,11 +189,12 @@ TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {
 
 // A viewer run in the background, its log in a file, while the test edits what it watches.
 struct Running {
+  ViewCommand command;
   fs::path log;
   std::future<Outcome> done;
-  Running(const std::string& args, const std::string& name) : log(out(name)) {
-    done = std::async(std::launch::async, [cmd = viewCommand(args) + " > " + log.string() +
-                                                 " 2>&1"] { return run(cmd); });
+  Running(const std::string& args, const std::string& name) : command(args), log(out(name)) {
+    done = std::async(std::launch::async,
+                      [cmd = command.line + " > " + log.string() + " 2>&1"] { return run(cmd); });
   }
   // Waits until the log says `what` (or the viewer ends).
   bool waitFor(const std::string& what) {
