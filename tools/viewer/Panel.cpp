@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -24,14 +23,6 @@ using cli::FrameOption;
 
 const ImVec4 kErrorColour(1.0f, 0.4f, 0.3f, 1.0f);
 
-ImU32 passColour(const char* pass) {
-  static const ImU32 kPalette[] = {IM_COL32(230, 159, 0, 255),   IM_COL32(86, 180, 233, 255),
-                                   IM_COL32(0, 158, 115, 255),   IM_COL32(240, 228, 66, 255),
-                                   IM_COL32(0, 114, 178, 255),   IM_COL32(213, 94, 0, 255),
-                                   IM_COL32(204, 121, 167, 255), IM_COL32(200, 200, 200, 255)};
-  return kPalette[std::hash<std::string_view>{}(pass) % std::size(kPalette)];
-}
-
 // Why the frame lights as it does: what `auto` chose, and from what.
 std::string lightingReason(const Scene& scene, const RenderSettings& s, Lighting chosen) {
   if (s.path != RenderPath::Deferred) return "forward paths light every light per pixel/vertex";
@@ -42,7 +33,7 @@ std::string lightingReason(const Scene& scene, const RenderSettings& s, Lighting
                      kLlvmpipeCrossovers.tiledFrom);
 }
 
-void keys(const std::string& k) {
+void showKeys(const std::string& k) {
   if (k.empty()) return;
   ImGui::SameLine();
   ImGui::TextDisabled("%s", k.c_str());
@@ -55,7 +46,7 @@ const char* lightType(const Light& l) {
 
 }  // namespace
 
-Panel::Panel(GLFWwindow* window) {
+Panel::Panel(GLFWwindow* window, Renderer::PassClock passClock) : passClock_(passClock) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -82,9 +73,18 @@ void Panel::remember(const std::string& name) {
                     {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}};
 }
 
-void Panel::record(std::vector<Renderer::PassTime> passes) {
-  history_.push_back(std::move(passes));
-  while (history_.size() > kHistory) history_.pop_front();
+void Panel::record(std::vector<Renderer::PassTime> passes) { graph_.record(std::move(passes)); }
+
+const std::string& Panel::keys(const std::string& option) {
+  auto [it, added] = keys_.try_emplace(option);
+  if (added) it->second = keysForOption(option);  // a scan of every key: once per option
+  return it->second;
+}
+
+const std::string& Panel::keys(Action action) {
+  auto [it, added] = actionKeys_.try_emplace(action);
+  if (added) it->second = keysFor(action);
+  return it->second;
 }
 
 void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Renderer& renderer,
@@ -168,7 +168,7 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
       }
     }
     remember(row.option);
-    keys(keysForOption(row.option));
+    showKeys(keys(row.option));
     if (chosen) try {
         cli::apply({row.option, *chosen}, s);
         log::debug("panel: {} {}", row.option, *chosen);  // the command line of what is shown
@@ -188,60 +188,9 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
 }
 
 void Panel::costSection(const Scene& scene, const Renderer& renderer) {
-  // The graph: a column a frame, its passes stacked in frame order, scaled to the slower frames
-  // but not to the first (which compiles the shaders).
-  std::vector<double> totals;
-  for (const auto& frame : history_) {
-    double sum = 0.0;
-    for (const auto& p : frame) sum += p.ms;
-    totals.push_back(sum);
-  }
-  double top = 1.0;
-  if (!totals.empty()) {
-    auto at = totals.begin() + static_cast<std::ptrdiff_t>(totals.size() * 9 / 10);
-    std::nth_element(totals.begin(), at, totals.end());
-    top = std::max(top, *at * 1.25);
-  }
-  top = std::exp2(std::ceil(std::log2(top)));
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const ImVec2 size(kWidth - 24.0f, 70.0f);
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
-                      IM_COL32(20, 20, 20, 255));
-  const float column = size.x / static_cast<float>(kHistory);
-  for (std::size_t i = 0; i < history_.size(); ++i) {
-    const float x = origin.x + column * static_cast<float>(kHistory - history_.size() + i);
-    float y = origin.y + size.y;
-    for (const auto& p : history_[i]) {
-      const float h = std::min(static_cast<float>(p.ms / top) * size.y, y - origin.y);
-      draw->AddRectFilled(ImVec2(x, y - h), ImVec2(x + std::max(column, 1.0f), y),
-                          passColour(p.pass));
-      y -= h;
-    }
-  }
-  ImGui::Dummy(size);
-  ImGui::TextDisabled("%.0f ms at the top; %s", top,
-                      bench::passClockFor(reinterpret_cast<const char*>(
-                          glGetString(GL_RENDERER))) == Renderer::PassClock::Finish
-                          ? "glFinish around each pass"
-                          : "GL timer queries");
-  if (!history_.empty()) {
-    double total = 0.0;
-    for (const auto& p : history_.back()) {
-      double mean = 0.0;
-      std::size_t n = 0;
-      for (const auto& frame : history_)
-        for (const auto& q : frame)
-          if (std::string_view(q.pass) == p.pass) mean += q.ms, ++n;
-      const ImVec2 at = ImGui::GetCursorScreenPos();
-      draw->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + 10, at.y + 13), passColour(p.pass));
-      ImGui::Dummy(ImVec2(12, 0));
-      ImGui::SameLine();
-      ImGui::Text("%-20s %6.1f ms, mean %.1f", p.pass, p.ms, n ? mean / n : 0.0);
-      total += p.ms;
-    }
-    ImGui::Text("frame %.2f ms", total);
-  }
+  graph_.draw(kWidth - 24.0f, passClock_ == Renderer::PassClock::Finish
+                                  ? "glFinish around each pass"
+                                  : "GL timer queries");
   const RenderSettings& s = renderer.settings();
   ImGui::Text("G-buffer %d B/px   targets %.1f MiB",
               s.path == RenderPath::Deferred ? renderer.layout().bytesPerPixel() : 0,
@@ -292,7 +241,7 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
       cli::apply({"--view", toString(view)}, s);
     remember(std::string("thumbnail:") + toString(view));
   }
-  ImGui::TextDisabled("%s", keysForOption("--view").c_str());
+  ImGui::TextDisabled("%s", keys("--view").c_str());
   ImGui::EndGroup();
 }
 
@@ -307,7 +256,7 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   if (!scene.generators.empty()) {
     key(Action::FewerLights, "halve");
     key(Action::MoreLights, "double");
-    keys(keysFor(Action::MoreLights));
+    showKeys(keys(Action::MoreLights));
   }
   if (ImGui::BeginListBox("##lights",
                           ImVec2(kWidth - 24.0f, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
@@ -335,7 +284,7 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
           edit(ImGui::SliderFloat("intensity", &l.intensity, 1e-3f, 1e5f, "%.4g",
                                   ImGuiSliderFlags_Logarithmic));
           remember("intensity");
-          keys("+, -");
+          showKeys("+, -");
           if constexpr (requires { l.position; }) {
             glm::vec3 p = l.position;
             if (ImGui::DragFloat3("position", &p.x, state.step))
@@ -361,12 +310,12 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
             float outer = l.outerCone;
             if (ImGui::SliderAngle("outer cone", &outer, 1.0f, 90.0f)) setOuterCone(l, outer);
             remember("outer-cone");
-            keys("[, ]");
+            showKeys("[, ]");
             edit(ImGui::SliderAngle("inner cone", &l.innerCone, 0.0f, glm::degrees(l.outerCone)));
             remember("inner-cone");
             edit(ImGui::SliderFloat("exponent", &l.exponent, 0.0f, 128.0f, "%.0f"));
             remember("exponent");
-            keys(";, '");
+            showKeys(";, '");
           }
         },
         scene.lights[index].kind);
@@ -386,10 +335,10 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   ImGui::SliderFloat("clock speed", &state.sunSpeed, 1.0f / 64, 64.0f, "x%.3g",
                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   remember("clock-speed");
-  keys("O, Shift+O");
+  showKeys("O, Shift+O");
   ImGui::Checkbox("paused", &state.sunPaused);
   remember("paused");
-  keys(keysFor(Action::PauseSun));
+  showKeys(keys(Action::PauseSun));
 }
 
 void Panel::filesSection(ViewerState& state, const FilesStatus& files) {
@@ -401,11 +350,11 @@ void Panel::filesSection(ViewerState& state, const FilesStatus& files) {
                        files.message.c_str());
   if (ImGui::Button("save scene")) state.save = true;
   remember("save");
-  keys(keysFor(Action::SaveScene));
+  showKeys(keys(Action::SaveScene));
   ImGui::SameLine();
   if (ImGui::Button("screenshot")) state.screenshot = true;
   remember("screenshot");
-  keys(keysFor(Action::Screenshot));
+  showKeys(keys(Action::Screenshot));
 }
 
 }  // namespace illum::viewer

@@ -1,10 +1,11 @@
 #pragma once
 #include "Controls.hpp"
+#include "CostGraph.hpp"
 #include "InputScript.hpp"
 #include "bench/Bench.hpp"
 #include "render/Renderer.hpp"
 
-#include <deque>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -28,9 +29,9 @@ struct FilesStatus {
 class Panel {
 public:
   static constexpr float kWidth = 360.0f;
-  static constexpr std::size_t kHistory = 300;  // frames in the cost graph
 
-  explicit Panel(GLFWwindow* window);  // the ImGui context and its GLFW and OpenGL 3 backends
+  // The ImGui context and its GLFW and OpenGL 3 backends; `passClock` times the passes it graphs.
+  Panel(GLFWwindow* window, Renderer::PassClock passClock);
   ~Panel();
   Panel(const Panel&) = delete;
   Panel& operator=(const Panel&) = delete;
@@ -53,8 +54,14 @@ private:
   void lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera);
   void filesSection(ViewerState& state, const FilesStatus& files);
   void remember(const std::string& name);  // the last widget's rectangle
+  // keysForOption and keysFor, kept: each scans every key
+  const std::string& keys(const std::string& option);
+  const std::string& keys(Action action);
 
-  std::deque<std::vector<Renderer::PassTime>> history_;
+  Renderer::PassClock passClock_;
+  CostGraph graph_;
+  std::map<std::string, std::string> keys_;
+  std::map<Action, std::string> actionKeys_;
   InputScript::Widgets widgets_;
   bool countPairs_ = false;  // the Count button, done before the next frame's panel
   std::optional<bench::PixelLightPairs> pairs_;

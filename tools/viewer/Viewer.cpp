@@ -88,8 +88,8 @@ public:
         window_(initial.width, initial.height, "illum: " + first.source),
         scene_(std::make_unique<Scene>(std::move(first))),
         state_{initial},
-        panel_(window_.handle()),
         passClock_(bench::passClockFor(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))),
+        panel_(window_.handle(), passClock_),
         sceneWatch_(scene_->inputs),
         shaderWatch_(options.shaderFolder ? FileWatch::shaderFiles(*options.shaderFolder)
                                           : std::vector<fs::path>{}) {
@@ -332,8 +332,8 @@ private:
   RenderSettings good_;  // the last settings that rendered
   Framing home_{};       // R's camera
   OrbitCamera camera_;
-  Panel panel_;
   Renderer::PassClock passClock_;
+  Panel panel_;
   FilesStatus files_;
   std::optional<nlohmann::json> sourceFile_;  // the scene file as loaded, for Ctrl+S
   FileWatch sceneWatch_, shaderWatch_;
