@@ -9,7 +9,7 @@ add_library(illum_engine STATIC
   gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
   frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
   render/FramePaths.cpp render/Renderer.cpp
-  image/Image.cpp image/ImageMetrics.cpp)
+  image/Image.cpp image/ImageMetrics.cpp image/EncodedImage.cpp)
 
 # A pass is a file pair in passes/: found here, so adding one needs no edit of this file.
 file(GLOB ILLUM_PASSES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/passes/*.cpp)

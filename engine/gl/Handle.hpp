@@ -41,6 +41,7 @@ inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 inline void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 inline void deleteProgram(GLuint id) { glDeleteProgram(id); }
 inline void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+inline void deleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
 }  // namespace detail
 
 using BufferHandle = Handle<detail::deleteBuffer>;
@@ -49,5 +50,6 @@ using FramebufferHandle = Handle<detail::deleteFramebuffer>;
 using VertexArrayHandle = Handle<detail::deleteVertexArray>;
 using ProgramHandle = Handle<detail::deleteProgram>;
 using QueryHandle = Handle<detail::deleteQuery>;
+using SamplerHandle = Handle<detail::deleteSampler>;
 
 }  // namespace illum::gl

@@ -29,8 +29,7 @@ Texture2D Texture2D::renderTarget(GLenum internalFormat, int width, int height) 
   return t;
 }
 
-Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb,
-                           const SamplerDesc& s) {
+Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb) {
   Texture2D t;
   t.handle_ = create2D();
   t.format_ = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
@@ -42,11 +41,17 @@ Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, boo
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(id, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
   glGenerateTextureMipmap(id);
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.minFilter));
-  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.magFilter));
-  glTextureParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrapS));
-  glTextureParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrapT));
   return t;
+}
+
+Sampler::Sampler(const SamplerDesc& s) {
+  GLuint id = 0;
+  glCreateSamplers(1, &id);
+  handle_ = SamplerHandle(id);
+  glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.minFilter));
+  glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.magFilter));
+  glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrapS));
+  glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrapT));
 }
 
 }  // namespace illum::gl

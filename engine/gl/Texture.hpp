@@ -10,15 +10,27 @@ struct SamplerDesc {
   GLenum magFilter = GL_LINEAR;
   GLenum wrapS = GL_REPEAT;
   GLenum wrapT = GL_REPEAT;
+  auto operator<=>(const SamplerDesc&) const = default;
 };
 
-// A 2D texture with immutable storage: a render target (one level) or an RGBA8 image with mipmaps.
+// A sampler object: how a texture unit filters and wraps, apart from the texture's storage, so
+// textures that share an image share its upload.
+class Sampler {
+public:
+  explicit Sampler(const SamplerDesc&);
+  void bind(GLuint unit) const { glBindSampler(unit, handle_.id()); }
+
+private:
+  SamplerHandle handle_;
+};
+
+// A 2D texture with immutable storage: a render target (one level) or an RGBA8 image with mipmaps,
+// sampled through a Sampler.
 class Texture2D {
 public:
   Texture2D() = default;
   static Texture2D renderTarget(GLenum internalFormat, int width, int height);
-  static Texture2D image(const std::uint8_t* rgba8, int width, int height, bool srgb,
-                         const SamplerDesc&);
+  static Texture2D image(const std::uint8_t* rgba8, int width, int height, bool srgb);
 
   void bind(GLuint unit) const { glBindTextureUnit(unit, handle_.id()); }
   GLuint id() const { return handle_.id(); }

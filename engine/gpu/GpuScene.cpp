@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <glm/matrix.hpp>
+#include <map>
 #include <type_traits>
 
 namespace illum {
@@ -27,21 +28,30 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     for (const TextureSlot& t : {m.normalTexture, m.occlusionTexture})
       if (t.used()) asData[static_cast<std::size_t>(t.texture)] = true;
   }
+  // One upload per image and colour space, however many textures share it, and one sampler object
+  // per distinct filter and wrap.
+  std::map<std::pair<const void*, bool>, int> uploads;
+  std::map<gl::SamplerDesc, int> samplerOf;
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const TextureImage& t = scene.textures[i];
-    srgb_.emplace_back();
-    linear_.emplace_back();
+    GpuTexture& g = textures_.emplace_back();
     if (t.width > maxSize || t.height > maxSize)
       log::warn("{}: texture '{}' is {}x{}, over this context's {}; it is ignored", scene.source,
                 t.name, t.width, t.height, maxSize);
-    if (t.rgba.empty() || t.width > maxSize || t.height > maxSize) continue;
+    if (!t.rgba || t.width > maxSize || t.height > maxSize) continue;
+    auto upload = [&](bool srgb) {
+      const auto [it, added] = uploads.try_emplace({t.rgba.get(), srgb}, images_.size());
+      if (added) images_.push_back(gl::Texture2D::image(t.rgba->data(), t.width, t.height, srgb));
+      return it->second;
+    };
+    if (asColor[i]) g.srgb = upload(true);
+    if (asData[i]) g.linear = upload(false);
     const gl::SamplerDesc sampler{orDefault(t.minFilter, GL_LINEAR_MIPMAP_LINEAR),
                                   orDefault(t.magFilter, GL_LINEAR), orDefault(t.wrapS, GL_REPEAT),
                                   orDefault(t.wrapT, GL_REPEAT)};
-    if (asColor[i])
-      srgb_.back() = gl::Texture2D::image(t.rgba.data(), t.width, t.height, true, sampler);
-    if (asData[i])
-      linear_.back() = gl::Texture2D::image(t.rgba.data(), t.width, t.height, false, sampler);
+    const auto [it, added] = samplerOf.try_emplace(sampler, samplers_.size());
+    if (added) samplers_.emplace_back(sampler);
+    g.sampler = it->second;
   }
   for (const auto& mesh : scene.meshes) {
     auto& out = meshes_.emplace_back();
@@ -128,18 +138,22 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   int textures = 0, uvSets = 0;
   glm::mat3 uvTransforms[4];
   // Binds the slot's texture of `set` to `unit` where the primitive has the UVs it reads.
-  auto use = [&](const TextureSlot& t, const std::vector<gl::Texture2D>& set, int unit, int slot) {
+  auto use = [&](const TextureSlot& t, bool srgb, int unit, int slot) {
     const bool uvs = t.texCoord == 0 ? primitive.hasTexcoords : primitive.hasTexcoords1;
-    if (!uvs || !t.used() || set[static_cast<std::size_t>(t.texture)].id() == 0) return;
-    set[static_cast<std::size_t>(t.texture)].bind(unit);
+    if (!uvs || !t.used()) return;
+    const GpuTexture& g = textures_[static_cast<std::size_t>(t.texture)];
+    const int image = srgb ? g.srgb : g.linear;
+    if (image < 0) return;
+    images_[static_cast<std::size_t>(image)].bind(unit);
+    samplers_[static_cast<std::size_t>(g.sampler)].bind(unit);
     textures |= 1 << slot;
     uvSets |= t.texCoord << slot;
     uvTransforms[slot] = t.uvTransform;
   };
-  use(m.baseColorTexture, srgb_, UNIT_BASE_COLOR, SLOT_BASE_COLOR);
-  use(m.emissiveTexture, srgb_, UNIT_EMISSIVE, SLOT_EMISSIVE);
-  if (primitive.hasTangents) use(m.normalTexture, linear_, UNIT_NORMAL_MAP, SLOT_NORMAL);
-  use(m.occlusionTexture, linear_, UNIT_OCCLUSION, SLOT_OCCLUSION);
+  use(m.baseColorTexture, true, UNIT_BASE_COLOR, SLOT_BASE_COLOR);
+  use(m.emissiveTexture, true, UNIT_EMISSIVE, SLOT_EMISSIVE);
+  if (primitive.hasTangents) use(m.normalTexture, false, UNIT_NORMAL_MAP, SLOT_NORMAL);
+  use(m.occlusionTexture, false, UNIT_OCCLUSION, SLOT_OCCLUSION);
   program.set("uUvSets", uvSets);
   program.set("uUvTransforms", std::span<const glm::mat3>(uvTransforms));
   // Not a constant 1 interpolated where it has none: perspective-correct interpolation of a

@@ -61,9 +61,15 @@ private:
   const Scene& scene_;
   std::vector<Draw> queues_[3];                    // by DrawQueue
   std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
-  // Per Scene::textures, decoded as colour (sRGB: base colour, emissive) and as data (linear:
-  // normal, occlusion), each only where a material reads it so; id 0: none, or no usable image.
-  std::vector<gl::Texture2D> srgb_, linear_;
+  // Per Scene::textures: its image uploaded as colour (sRGB: base colour, emissive) and as data
+  // (linear: normal, occlusion), each only where a material reads it so (-1: none, or no usable
+  // image), and its sampler.
+  struct GpuTexture {
+    int srgb = -1, linear = -1, sampler = -1;
+  };
+  std::vector<GpuTexture> textures_;
+  std::vector<gl::Texture2D> images_;
+  std::vector<gl::Sampler> samplers_;
 };
 
 }  // namespace illum

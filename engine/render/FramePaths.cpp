@@ -14,6 +14,8 @@
 #include "passes/ToneMapPass.hpp"
 #include "passes/TransparentPass.hpp"
 
+#include <set>
+
 namespace illum {
 
 namespace {
@@ -74,7 +76,9 @@ std::size_t sceneBytes(const Scene& scene) {
   for (const auto& m : scene.meshes)
     for (const auto& p : m.primitives)
       bytes += p.vertices.size() * sizeof(Vertex) + p.indices.size() * sizeof(std::uint32_t);
-  for (const auto& t : scene.textures) bytes += t.rgba.size() * 4 / 3;  // with the mipmaps
+  std::set<const void*> images;  // textures may share one
+  for (const auto& t : scene.textures)
+    if (t.rgba && images.insert(t.rgba.get()).second) bytes += t.rgba->size() * 4 / 3;  // mipmaps
   return bytes;
 }
 

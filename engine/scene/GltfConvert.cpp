@@ -1,10 +1,10 @@
 #include "scene/GltfConvert.hpp"
 
+#include "image/EncodedImage.hpp"
 #include "scene/GltfExtras.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
-#include <stb/stb_image.h>
 #include <tiny_gltf.h>
 #include <algorithm>
 #include <cmath>
@@ -22,38 +22,6 @@ glm::vec3 toVec3(const std::vector<double>& v, glm::vec3 fallback) {
 }
 
 bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
-
-// An image as RGBA8: decoded from its encoded bytes (GltfFiles keeps them), or converted from what
-// tinygltf decoded (1-4 components, 8 or 16 bits). Empty where it cannot be decoded.
-std::vector<std::uint8_t> toRgba8(const tinygltf::Image& image) {
-  if (image.as_is) {
-    // stb_image expands grey to RGB, adds an opaque alpha and keeps 16-bit channels' high bytes.
-    int w = 0, h = 0, c = 0;
-    unsigned char* pixels = stbi_load_from_memory(
-        image.image.data(), static_cast<int>(image.image.size()), &w, &h, &c, 4);
-    if (!pixels) return {};
-    std::vector<std::uint8_t> out;
-    if (w == image.width && h == image.height)
-      out.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    stbi_image_free(pixels);
-    return out;
-  }
-  const int c = image.component, bytes = image.bits / 8;
-  const std::size_t pixels =
-      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  if (c < 1 || c > 4 || (bytes != 1 && bytes != 2) || image.image.size() < pixels * c * bytes)
-    return {};
-  std::vector<std::uint8_t> out(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i)
-    for (int k = 0; k < 4; ++k) {
-      // Grey fills rgb; a missing alpha is opaque. 16-bit channels keep their high byte.
-      const int src = c >= 3 ? k : (k < 3 ? 0 : 1);
-      out[i * 4 + k] = (k == 3 && c != 2 && c != 4)
-                           ? 255
-                           : image.image[(i * c + std::min(src, c - 1)) * bytes + (bytes - 1)];
-    }
-  return out;
-}
 
 double number(const tinygltf::Value& object, const char* key, double fallback) {
   if (!object.Has(key)) return fallback;
@@ -188,7 +156,7 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
       if (t >= 0 && model.textures[t].source >= 0 &&
           model.textures[t].source < static_cast<int>(model.images.size()))
         read[model.textures[t].source] = true;
-  std::vector<std::vector<std::uint8_t>> decoded(model.images.size());
+  std::vector<std::shared_ptr<const std::vector<std::uint8_t>>> decoded(model.images.size());
   if (pixels) {
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < read.size(); ++i)
@@ -197,10 +165,12 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
     for (std::size_t first = 0; first < todo.size(); first += batch) {
       std::vector<std::future<std::vector<std::uint8_t>>> running;
       for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
-        running.push_back(std::async(std::launch::async,
-                                     [&image = model.images[todo[k]]] { return toRgba8(image); }));
+        running.push_back(std::async(std::launch::async, [&image = model.images[todo[k]]] {
+          return decodeRgba8(image.image, {"", image.width, image.height, image.component});
+        }));
       for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
-        decoded[todo[k]] = running[k - first].get();
+        if (auto rgba = running[k - first].get(); !rgba.empty())
+          decoded[todo[k]] = std::make_shared<const std::vector<std::uint8_t>>(std::move(rgba));
     }
   }
   std::vector<TextureImage> out;
@@ -212,12 +182,12 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
     if (valid) {
       const auto& src = model.images[t.source];
       image.name = src.uri.empty() ? src.name : src.uri;
-      image.rgba = decoded[t.source];  // textures may share an image, decoded once
+      image.rgba = decoded[t.source];  // textures may share an image: decoded and stored once
       image.width = src.width;
       image.height = src.height;
     }
     // A texture that silently went missing would render a plausible, wrong image.
-    if ((!valid || (pixels && read[t.source])) && image.rgba.empty())
+    if ((!valid || (pixels && read[t.source])) && !image.rgba)
       throw Error("texture " + std::to_string(i) + " ('" + image.name +
                   "') has no usable image (missing or undecodable)");
     if (t.sampler >= static_cast<int>(model.samplers.size()))

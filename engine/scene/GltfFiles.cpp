@@ -1,11 +1,12 @@
 #include "scene/GltfFiles.hpp"
 
+#include "image/EncodedImage.hpp"
 #include "scene/InputFile.hpp"
 #include "util/Errors.hpp"
 #include "util/Paths.hpp"
 
-#include <stb/stb_image.h>
 #include <tiny_gltf.h>
+#include <algorithm>
 #include <cstring>
 
 namespace illum {
@@ -32,6 +33,16 @@ std::string decodeUri(const std::string& uri) {
       out += uri[i];
   }
   return out;
+}
+
+// A data URI that tinygltf decodes in place; any other "data:..." it would read as a file name.
+bool isDataUri(const std::string& uri, bool image) {
+  const std::vector<std::string> media =
+      image ? std::vector<std::string>{"image/png", "image/jpeg"}
+            : std::vector<std::string>{"application/octet-stream", "application/gltf-buffer"};
+  return std::any_of(media.begin(), media.end(), [&](const std::string& m) {
+    return uri.rfind("data:" + m + ";base64,", 0) == 0;
+  });
 }
 
 // Every file "exists": readFile then says why one cannot be read (missing, outside the folder, too
@@ -66,34 +77,28 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
   return false;
 }
 
-// The image's size from its header, charged to the budget; what stb_image cannot size is left to
-// tinygltf to decode (or refuse) now.
-bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width,
-               int height, const unsigned char* bytes, int size, void* user) {
+// The image's header, checked (PNG or JPEG, its size, data that can hold it) and charged to the
+// budget; the encoded bytes are kept, decoded later and only if a material reads the image
+// (convertTextures). tinygltf never decodes an image itself.
+bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
+               const unsigned char* bytes, int size, void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
-  int w = 0, h = 0, components = 0;
   const std::string what = "image " + std::to_string(index);
-  if (stbi_info_from_memory(bytes, size, &w, &h, &components)) {
-    std::string why;
-    if (static_cast<std::uint64_t>(w) > limits::kTextureSide ||
-        static_cast<std::uint64_t>(h) > limits::kTextureSide)
-      why = what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
-            std::to_string(limits::kTextureSide) + " texels a side";
-    try {
-      if (why.empty())
-        files.budget().texels(static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h),
-                              what + " texels");
-    } catch (const std::exception& e) {
-      why = e.what();
-    }
-    if (!why.empty()) return files.refuse(why, err);
-    // Decoded later, and only if a material reads it (convertTextures): the encoded bytes for now.
-    image->image.assign(bytes, bytes + size);
-    image->width = w, image->height = h, image->component = components, image->bits = 8;
+  try {
+    const std::span<const std::uint8_t> data(bytes, static_cast<std::size_t>(std::max(size, 0)));
+    const ImageHeader header = readImageHeader(data, limits::kTextureSide);
+    files.budget().texels(
+        static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height),
+        what + " texels");
+    image->image.assign(data.begin(), data.end());
+    image->width = header.width, image->height = header.height;
+    image->component = header.channels, image->bits = 8;
     image->as_is = true;
     return true;
+  } catch (const std::exception& e) {
+    const std::string why = e.what();
+    return files.refuse(why.rfind(what, 0) == 0 ? why : what + ": " + why, err);
   }
-  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
 }
 
 }  // namespace
@@ -114,6 +119,13 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
                                     ? item["uri"].get<std::string>()
                                     : "";
         const auto colon = uri.find(':'), slash = uri.find('/');
+        if (uri.rfind("data:", 0) == 0 && !isDataUri(uri, array == std::string("images")))
+          throw Error(std::string(array) + " uri " + excerpt(uri) +
+                      " is not a data URI illum decodes (data:MEDIA;base64, with MEDIA " +
+                      (array == std::string("images") ? "image/png or image/jpeg"
+                                                      : "application/octet-stream or "
+                                                        "application/gltf-buffer") +
+                      ")");
         if (uri.rfind("data:", 0) != 0 &&
             (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
           throw Error(

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,7 +54,8 @@ struct MeshInstance {
 struct TextureImage {
   std::string name;
   int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;  // RGBA8, row 0 at the top (as glTF images are stored)
+  // RGBA8, row 0 at the top (as glTF images are stored); textures of one image share it
+  std::shared_ptr<const std::vector<std::uint8_t>> rgba;
   int minFilter = 0, magFilter = 0, wrapS = 0, wrapT = 0;  // GL enums; 0: glTF default
 };
 

@@ -194,7 +194,9 @@ TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   m.ks = glm::vec3(0.0f);
   Scene scene = facingPlane(m, kPlaneDistance);
   scene.meshes[0].primitives[0].hasTexcoords = true;
-  scene.textures.push_back({"grey", 4, 4, std::vector<std::uint8_t>(4 * 4 * 4, 188), 0, 0, 0, 0});
+  scene.textures.push_back({"grey", 4, 4,
+                            std::make_shared<const std::vector<std::uint8_t>>(4 * 4 * 4, 188), 0, 0,
+                            0, 0});
   RenderSettings settings = exactSettings(32, 24);
   settings.ambient = glm::vec3(1.0f);
   const double linear = std::pow((188.0 / 255.0 + 0.055) / 1.055, 2.4);

@@ -14,9 +14,9 @@ const PlaneGeometry kFacing{glm::dvec3(0, 0, -kPlaneDistance), glm::dvec3(0, 0, 
 
 // A 4x4 texture of one texel value.
 TextureImage constantTexture(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  TextureImage t{"constant", 4, 4, {}, 0, 0, 0, 0};
-  for (int i = 0; i < 16; ++i) t.rgba.insert(t.rgba.end(), {r, g, b, 255});
-  return t;
+  std::vector<std::uint8_t> rgba;
+  for (int i = 0; i < 16; ++i) rgba.insert(rgba.end(), {r, g, b, 255});
+  return {"constant", 4, 4, std::make_shared<const std::vector<std::uint8_t>>(rgba), 0, 0, 0, 0};
 }
 
 double worstError(const Scene& scene, RenderSettings settings, const PlaneGeometry& plane,
@@ -115,9 +115,15 @@ TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
 // A 2x2 texture (nearest) of four values, linear (an occlusion map); texel (1, 0), the top
 // right, holds 120 in red, the others 250, 20 and 200.
 TextureImage quadrants() {
-  TextureImage t{"quadrants", 2, 2, {}, GL_NEAREST, GL_NEAREST, 0, 0};
-  t.rgba = {250, 0, 0, 255, 120, 0, 0, 255, 20, 0, 0, 255, 200, 0, 0, 255};
-  return t;
+  return {"quadrants",
+          2,
+          2,
+          std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{
+              250, 0, 0, 255, 120, 0, 0, 255, 20, 0, 0, 255, 200, 0, 0, 255}),
+          GL_NEAREST,
+          GL_NEAREST,
+          0,
+          0};
 }
 
 // The UVs a texture reads, after KHR_texture_transform or from TEXCOORD_1: each case maps the whole

@@ -162,15 +162,16 @@ TEST(GltfLoaderTest, ImagesAreDecodedOnlyWhereAMaterialReadsThem) {
   ASSERT_EQ(decoded.textures.size(), 1u);
   const TextureImage& t = decoded.textures[0];
   EXPECT_GT(t.width, 0);
-  EXPECT_EQ(t.rgba.size(), static_cast<std::size_t>(t.width) * t.height * 4);
+  ASSERT_TRUE(t.rgba);
+  EXPECT_EQ(t.rgba->size(), static_cast<std::size_t>(t.width) * t.height * 4);
   // info reads headers only: the size, no pixels
   const Scene sized = loadGltf(textured, {.pixels = false});
   EXPECT_EQ(sized.textures[0].width, t.width);
-  EXPECT_TRUE(sized.textures[0].rgba.empty());
+  EXPECT_FALSE(sized.textures[0].rgba);
   // a texture no material reads is never decoded
   const Scene unread = loadGltf(boxTexturedWith("unread", R"({"name": "plain"})"));
   ASSERT_EQ(unread.textures.size(), 1u);
-  EXPECT_TRUE(unread.textures[0].rgba.empty());
+  EXPECT_FALSE(unread.textures[0].rgba);
   EXPECT_GT(unread.textures[0].width, 0);
 }
 
