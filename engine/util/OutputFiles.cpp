@@ -21,6 +21,11 @@ namespace {
 
 constexpr std::size_t kLongestName = 255;  // NAME_MAX of Linux file systems
 
+// No write bit for anyone, or no write access for this user.
+bool writable(const fs::path& path, const struct stat& s) {
+  return (s.st_mode & 0222) != 0 && ::access(path.c_str(), W_OK) == 0;
+}
+
 }  // namespace
 
 OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
@@ -37,6 +42,9 @@ void OutputFiles::check(const fs::path& target) const {
   struct stat s {};
   if (::stat(folder.c_str(), &s) != 0 || !S_ISDIR(s.st_mode))
     refuse(target, "no such folder '" + folder.string() + "'");
+  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for
+  // everyone, on the folder as on the file.
+  if (!writable(folder, s)) refuse(target, "its folder '" + folder.string() + "' is read-only");
   if (target.filename().native().size() > kLongestName)
     refuse(target, "its name is longer than 255 bytes");
   if (::lstat(target.c_str(), &s) != 0) return;  // a new file
@@ -47,12 +55,9 @@ void OutputFiles::check(const fs::path& target) const {
   for (const auto& input : inputs_) {
     std::error_code ec;
     if (fs::equivalent(target, input, ec))
-      refuse(target, "it is one of the scene's inputs ('" + input.string() + "')");
+      refuse(target, "it is one of the command's inputs ('" + input.string() + "')");
   }
-  // Root may write anywhere: the mode bits are the owner's intent, so they are honoured for
-  // everyone.
-  if ((s.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0)
-    refuse(target, "permission denied (the file is read-only)");
+  if (!writable(target, s)) refuse(target, "permission denied (the file is read-only)");
 }
 
 void OutputFiles::plan(const fs::path& target) {
@@ -106,11 +111,13 @@ fs::path OutputFiles::reserve(const fs::path& target) {
 }
 
 void OutputFiles::commit() {
+  // Every target again before any is replaced (one may have changed while the work ran), so a
+  // refused one leaves the others as they were.
+  for (const auto& [temp, target] : pending_) check(target);
   std::size_t done = 0;
   try {
     for (; done < pending_.size(); ++done) {
       const auto& [temp, target] = pending_[done];
-      check(target);  // again: the target may have changed while the work ran
       if (::rename(temp.c_str(), target.c_str()) != 0) refuse(target, std::strerror(errno));
     }
   } catch (const Error&) {

@@ -76,9 +76,9 @@ TEST(OutputFilesTest, RefusesWhatMustNotBeReplaced) {
     }
     return std::string("(allowed)");
   };
-  EXPECT_NE(why(dir / "input.png").find("one of the scene's inputs"), std::string::npos);
+  EXPECT_NE(why(dir / "input.png").find("one of the command's inputs"), std::string::npos);
   EXPECT_NE(why(dir / "sub" / ".." / "input.png").find("no such folder"), std::string::npos);
-  EXPECT_NE(why(dir / "." / "input.png").find("one of the scene's inputs"), std::string::npos);
+  EXPECT_NE(why(dir / "." / "input.png").find("one of the command's inputs"), std::string::npos);
   EXPECT_NE(why(dir / "locked.png").find("permission denied"), std::string::npos);
   EXPECT_NE(why(dir / "dir.png").find("it is a directory"), std::string::npos);
   EXPECT_NE(why("/nonexistent/x.png").find("no such folder '/nonexistent'"), std::string::npos);

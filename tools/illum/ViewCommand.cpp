@@ -4,6 +4,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
+#include "util/Paths.hpp"
 #include "viewer/Viewer.hpp"
 
 namespace illum::cli {
@@ -43,7 +44,12 @@ int viewCommand(const std::vector<std::string>& args) {
     options.screenshot = screenshotFile("--screenshot", *shot, true, settings);
   if (auto shot = a.value("--screenshot-ui"))
     options.screenshotUi = screenshotFile("--screenshot-ui", *shot, false, settings);
-  OutputFiles planned;  // before the window opens
+  if (auto input = a.value("--input")) {
+    options.input = viewer::InputScript::load(*input);
+    options.inputs.push_back(canonicalPath(*input));
+  }
+  OutputFiles planned(options.inputs);  // before the window opens
+  options.outputs = &planned;
   for (const auto* shot : {&options.screenshot, &options.screenshotUi})
     if (*shot) {
       if (!options.frames)
@@ -52,7 +58,6 @@ int viewCommand(const std::vector<std::string>& args) {
             "screenshots interactively)");
       planned.plan(**shot);
     }
-  if (auto input = a.value("--input")) options.input = viewer::InputScript::load(*input);
   if (auto shaders = a.value("--shaders")) {
     if (!std::filesystem::is_directory(*shaders))
       throw UsageError("--shaders must name a folder of shader files, not '" + *shaders + "'");

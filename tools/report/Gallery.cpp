@@ -3,28 +3,55 @@
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 
 namespace illum::report {
 
 Gallery::Gallery(std::filesystem::path outDir) : outDir_(std::move(outDir)) {
-  // The folders it makes go again if the report fails (only when empty: nothing else is ever
-  // removed).
-  for (auto dir = outDir_ / "report"; !dir.empty() && !std::filesystem::exists(dir);
-       dir = dir.parent_path())
-    createdDirs_.push_back(dir);
   try {
-    std::error_code ec;
-    std::filesystem::create_directories(outDir_ / "report", ec);
-    if (ec) throw Error("cannot create '" + (outDir_ / "report").string() + "': " + ec.message());
+    makeFolders(outDir_ / "report");
     outputs_.plan(outDir_ / "report.md");  // before the images, which take a while
   } catch (const Error&) {
     removeCreatedDirs();
     throw;
   }
+}
+
+// Makes the missing folders of `dir`, one at a time from the top, keeping each it made (deepest
+// first) to remove again if the report fails: only those, and only while empty. A path that exists
+// in any form, a dangling link included, is never made, replaced or removed.
+void Gallery::makeFolders(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (auto d = dir; !d.empty(); d = d.parent_path()) {
+    const auto status = fs::symlink_status(d, ec);
+    if (fs::is_symlink(status) && !fs::exists(fs::status(d, ec)))
+      throw Error("cannot create '" + dir.string() + "': '" + d.string() +
+                  "' is a symbolic link to '" + fs::read_symlink(d, ec).string() +
+                  "', which does not exist");
+    if (fs::exists(status)) break;
+    missing.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  for (auto d = missing.rbegin(); d != missing.rend(); ++d) {
+    const fs::path parent = d->parent_path().empty() ? fs::path(".") : d->parent_path();
+    struct stat s {};
+    // The mode bits are honoured for root too, as OutputFiles honours them.
+    if (::stat(parent.c_str(), &s) == 0 && (s.st_mode & 0222) == 0)
+      throw Error("cannot create '" + d->string() + "': its folder '" + parent.string() +
+                  "' is read-only");
+    if (::mkdir(d->c_str(), 0777) != 0)
+      throw Error("cannot create '" + d->string() + "': " + std::strerror(errno));
+    createdDirs_.insert(createdDirs_.begin(), *d);
+  }
+  if (!fs::is_directory(dir, ec)) throw Error("cannot create '" + dir.string() + "': not a folder");
 }
 
 Gallery::~Gallery() {
@@ -52,6 +79,7 @@ std::string link(const std::string& name) {
 
 Gallery::Shot Gallery::shot(const std::string& name, const Scene& scene,
                             const RenderSettings& settings) {
+  outputs_.protect(scene.inputs);  // an image of the report never replaces a file it reads
   Renderer renderer(scene, settings);
   renderer.render();
   Shot s{renderer.readHdr(), renderer.readLdr(), link(name)};

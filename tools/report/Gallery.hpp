@@ -39,6 +39,7 @@ public:
   void save();  // writes report.md and commits every file
 
 private:
+  void makeFolders(const std::filesystem::path& dir);
   void removeCreatedDirs() const;
   std::filesystem::path outDir_;
   std::vector<std::string> written_;

@@ -14,6 +14,7 @@
 #include "util/OutputFiles.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -39,15 +40,15 @@ fs::path nextScreenshot(int& taken) {
   return file;
 }
 
-// The window's back buffer as shown (PNG), or the renderer's radiance (EXR), through OutputFiles.
-void screenshot(const Renderer& renderer, const Scene& scene, const fs::path& file) {
+// The window's back buffer as shown (PNG), or the renderer's radiance (EXR), into `out`, which
+// commits it; never over one of the scene's inputs.
+void screenshot(const Renderer& renderer, const Scene& scene, const fs::path& file,
+                OutputFiles& out) {
   const RenderSettings& s = renderer.settings();
-  OutputFiles out(scene.inputs);
+  out.protect(scene.inputs);
   out.write(file, file.extension() == ".exr"
                       ? encodeExr(renderer.readHdr())
                       : encodePng(gl::readPixels<std::uint8_t>(0, GL_BACK, s.width, s.height)));
-  out.commit();
-  log::info("screenshot -> {}", file.string());
 }
 
 // The orbit camera that takes over the scene's camera, about the scene's centre.
@@ -136,7 +137,9 @@ public:
       last = now;
       averageMs_ = frame_ == 0 ? ms : 0.9 * averageMs_ + 0.1 * ms;
       if (options_.frames == 0 && !state_.sunPaused)
-        state_.time += static_cast<float>(ms / 1000.0) * state_.sunSpeed;
+        // within --time's range: a saved "time" loads back
+        state_.time = std::clamp(state_.time + static_cast<float>(ms / 1000.0) * state_.sunSpeed,
+                                 -1e9f, 1e9f);
       animate(*scene_, state_.time);
       render();
       const bool end = !held && options_.frames > 0 && frame_ + 1 >= options_.frames;
@@ -145,14 +148,21 @@ public:
         drawPanel(held);
       else if (options_.input && !held)
         options_.input->pointerAt(frame_, {});  // a click on a hidden panel is an error
-      if (end && options_.screenshotUi) screenshot(*renderer_, *scene_, *options_.screenshotUi);
+      if (end && options_.screenshotUi)
+        screenshot(*renderer_, *scene_, *options_.screenshotUi, *options_.outputs);
       window_.swapBuffers();
       if (now - titled > std::chrono::milliseconds(500)) {
         window_.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs_,
                                      describe(state_, *scene_), state_.time));
         titled = now;
       }
-      if (end) break;
+      if (end) {
+        // --screenshot and --screenshot-ui: both, or neither.
+        if (options_.outputs) options_.outputs->commit();
+        for (const auto* shot : {&options_.screenshot, &options_.screenshotUi})
+          if (*shot) log::info("screenshot -> {}", (*shot)->string());
+        break;
+      }
       if (held) {  // the same frame again, until its file exists
         --frame_;
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -206,9 +216,9 @@ private:
     if (!state_.save) return;
     state_.save = false;
     try {
-      report("saved " +
-                 saveScene(*scene_, sourceFile_, camera_.camera(), state_.time, state_.lightScale)
-                     .string(),
+      report("saved " + saveScene(*scene_, sourceFile_, camera_.camera(), state_.time,
+                                  state_.lightScale, load_)
+                            .string(),
              false);
     } catch (const std::exception& e) {
       report(e.what(), true);
@@ -295,8 +305,15 @@ private:
   // F12's, or --screenshot's at the end: before the panel and the swap.
   void takeScreenshot(bool end) {
     try {
-      screenshot(*renderer_, *scene_,
-                 end && options_.screenshot ? *options_.screenshot : nextScreenshot(screenshots_));
+      if (end && options_.screenshot) {
+        screenshot(*renderer_, *scene_, *options_.screenshot, *options_.outputs);
+      } else {
+        OutputFiles out(options_.inputs);
+        const fs::path file = nextScreenshot(screenshots_);
+        screenshot(*renderer_, *scene_, file, out);
+        out.commit();
+        log::info("screenshot -> {}", file.string());
+      }
     } catch (const Error& e) {
       if (!state_.screenshot) throw;  // --screenshot failed: the command fails
       report(e.what(), true);

@@ -2,6 +2,7 @@
 #include "InputScript.hpp"
 #include "frame/RenderSettings.hpp"
 #include "scene/Scene.hpp"
+#include "util/OutputFiles.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -17,6 +18,11 @@ struct ViewOptions {
   std::optional<std::filesystem::path> screenshotUi;  // with `frames`: the window, panel and all
   bool ui = true;                                     // the panel shows (F1 toggles it)
   std::optional<InputScript> input;                   // synthetic input, by frame
+  // Where --screenshot and --screenshot-ui are planned, written and, after the last frame,
+  // committed together; `inputs` are files besides the scene's that no screenshot may replace
+  // (the --input script).
+  OutputFiles* outputs = nullptr;
+  std::vector<std::filesystem::path> inputs;
   // Shaders whose change on disk rebuilds the frame from them (readShadersFrom).
   std::optional<std::filesystem::path> shaderFolder;
 };
