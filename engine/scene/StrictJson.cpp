@@ -32,6 +32,38 @@ void checkDepth(const std::string& text) {
   }
 }
 
+// A SAX pass that refuses a key given twice in one object. nlohmann's parser callback would do it
+// in the same pass, but its DOM builder then scans the parent for discarded values at every
+// closing brace: quadratic in an array's length (400,000 `{}` took 30 s).
+struct NoKeyTwice : nlohmann::json_sax<nlohmann::json> {
+  std::vector<std::set<std::string>> keys;  // of each open object (an empty set per open array)
+  std::string error;
+
+  bool start_object(std::size_t) override { return keys.emplace_back(), true; }
+  bool start_array(std::size_t) override { return keys.emplace_back(), true; }
+  bool end_object() override { return keys.pop_back(), true; }
+  bool end_array() override { return keys.pop_back(), true; }
+  bool key(string_t& k) override {
+    if (keys.back().insert(k).second) return true;
+    error = "key " + excerpt(k) + " is given twice in one object";
+    return false;
+  }
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    // "[json.exception.parse_error.101] parse error at line 1, ..."
+    const std::string what = e.what();
+    error = "not valid JSON: " +
+            what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2);
+    return false;
+  }
+};
+
 }  // namespace
 
 nlohmann::json parseStrictJson(const std::string& text) {
@@ -41,29 +73,9 @@ nlohmann::json parseStrictJson(const std::string& text) {
     throw Error("JSON text of " + std::to_string(text.size()) + " bytes, over the limit of " +
                 std::to_string(limits::kJsonBytes));
   checkDepth(text);
-  std::vector<std::set<std::string>> keys;  // of each open object (and an empty set per open array)
-  const json::parser_callback_t noKeyTwice = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: keys.emplace_back(); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: keys.pop_back(); break;
-      case json::parse_event_t::key:
-        if (!keys.back().insert(parsed.get<std::string>()).second)
-          throw Error("key \"" + parsed.get<std::string>() + "\" is given twice in one object");
-        break;
-      case json::parse_event_t::value: break;
-    }
-    return true;
-  };
-  try {
-    return json::parse(text, noKeyTwice);
-  } catch (const json::exception& e) {
-    // "[json.exception.parse_error.101] parse error at line 1, ..."
-    const std::string what = e.what();
-    throw Error("not valid JSON: " +
-                what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
-  }
+  NoKeyTwice check;
+  if (!json::sax_parse(text, &check)) throw Error(check.error);
+  return json::parse(text);  // valid, as the pass above found
 }
 
 }  // namespace illum
