@@ -97,6 +97,9 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
                    glm::scale(glm::dmat4(1.0), s));
 }
 
+constexpr const char* kAttributesRead[] = {"POSITION",   "NORMAL",     "TANGENT",
+                                           "TEXCOORD_0", "TEXCOORD_1", "COLOR_0"};
+
 // An accessor's declared count (0 for a missing one, which is reported where it is read).
 std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
   return accessor >= 0 && accessor < static_cast<int>(model.accessors.size())
@@ -104,12 +107,57 @@ std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
              : 0;
 }
 
-// Vertices and triangles are charged from the accessors' counts before anything is read.
+// Vertices and triangles are charged from the accessors' counts before anything is read, the
+// other attributes must have POSITION's count (glTF 3.7.2.1), and the zeros of accessors with no
+// bufferView are charged too.
 void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int positions,
             SceneBudget& budget) {
   budget.vertices(countOf(model, positions), "vertices");
   const std::uint64_t corners = countOf(model, prim.indices >= 0 ? prim.indices : positions);
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
+  std::vector<int> read{prim.indices};
+  for (const char* name : kAttributesRead)
+    if (auto it = prim.attributes.find(name); it != prim.attributes.end()) {
+      if (countOf(model, it->second) != countOf(model, positions))
+        throw Error(std::string(name) + " has a different count than POSITION");
+      read.push_back(it->second);
+    }
+  for (const int a : read)
+    if (a >= 0 && a < static_cast<int>(model.accessors.size()) &&
+        model.accessors[a].bufferView < 0) {
+      const auto& accessor = model.accessors[a];
+      const std::uint64_t components =
+          std::max(1, tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type)));
+      const std::uint64_t count = std::min<std::uint64_t>(accessor.count, 1ull << 40);  // no wrap
+      budget.zeroFilled(count * components * 4,
+                        "accessor " + std::to_string(a) + " (no bufferView: zeros)");
+    }
+}
+
+// The accessor formats glTF 2.0 allows for each attribute illum reads (3.7.2.1; illum does not
+// claim KHR_mesh_quantization): a non-normalized byte colour has no meaning there.
+void checkAttributeFormat(const tinygltf::Model& model, const std::string& name, int accessor) {
+  if (accessor < 0 || accessor >= static_cast<int>(model.accessors.size())) return;
+  const auto& a = model.accessors[accessor];
+  const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool unorm = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                      a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  const bool texcoord = name.rfind("TEXCOORD_", 0) == 0, color = name == "COLOR_0";
+  const bool ok = (isFloat && !a.normalized) || ((texcoord || color) && unorm);
+  const int type = a.type;
+  const bool typeOk = name == "TANGENT" ? type == TINYGLTF_TYPE_VEC4
+                      : texcoord        ? type == TINYGLTF_TYPE_VEC2
+                      : color           ? type == TINYGLTF_TYPE_VEC3 || type == TINYGLTF_TYPE_VEC4
+                                        : type == TINYGLTF_TYPE_VEC3;
+  if (!ok || !typeOk)
+    throw Error(name + " (accessor " + std::to_string(accessor) + ") must be " +
+                (name == "TANGENT" ? "VEC4"
+                 : texcoord        ? "VEC2"
+                 : color           ? "VEC3 or VEC4"
+                                   : "VEC3") +
+                (texcoord || color ? " of floats or of normalized unsigned bytes or shorts"
+                                   : " of floats") +
+                " (glTF 2.0)");
 }
 
 // COLOR_0 as RGBA: a VEC3 colour is opaque.
@@ -147,22 +195,17 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
     if (prim.material >= static_cast<int>(model.materials.size()))
       throw Error(where + ": material index out of range");
     try {
+      for (const char* name : kAttributesRead) checkAttributeFormat(model, name, attribute(name));
       charge(model, prim, attribute("POSITION"), budget);
       PrimitiveInput in;
       in.mode = prim.mode;
       in.positions = readFloats(model, attribute("POSITION"), 3);
-      // Other attributes have POSITION's count (glTF 3.7.2.1), compared before they are read.
-      auto sameCount = [&](const char* name) {
-        if (countOf(model, attribute(name)) != countOf(model, attribute("POSITION")))
-          throw Error(std::string(name) + " has a different count than POSITION");
-        return attribute(name);
-      };
       auto sized = [&](const char* name, int components) {
-        return readFloats(model, sameCount(name), components);
+        return readFloats(model, attribute(name), components);
       };
       if (attribute("NORMAL") >= 0) in.normals = sized("NORMAL", 3);
       if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized("TEXCOORD_0", 2);
-      if (attribute("COLOR_0") >= 0) in.colors = readColors(model, sameCount("COLOR_0"));
+      if (attribute("COLOR_0") >= 0) in.colors = readColors(model, attribute("COLOR_0"));
       const Material& material = prim.material >= 0 ? materials[prim.material] : Material{};
       const bool secondSet =
           material.baseColorTexture.texCoord == 1 || material.emissiveTexture.texCoord == 1 ||
@@ -170,12 +213,19 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (secondSet && attribute("TEXCOORD_1") >= 0) in.texcoords1 = sized("TEXCOORD_1", 2);
       // Tangents only serve a normal map, and only with the UVs that orient it; given ones count
       // only with given normals (glTF 3.7.2.1).
+      // A texture whose UV set the primitive lacks is not drawn there (GpuScene), and says so.
+      const std::pair<const char*, const TextureSlot*> slots[] = {
+          {"base colour", &material.baseColorTexture},
+          {"emissive", &material.emissiveTexture},
+          {"normal", &material.normalTexture},
+          {"occlusion", &material.occlusionTexture}};
+      for (const auto& [slot, t] : slots)
+        if (t->used() && (t->texCoord == 1 ? in.texcoords1 : in.texcoords).empty())
+          log::warn("{}: no TEXCOORD_{} for its material's {} texture; the texture is ignored here",
+                    where, t->texCoord, slot);
       const TextureSlot& map = material.normalTexture;
-      const bool mapUvs = !(map.texCoord == 1 ? in.texcoords1 : in.texcoords).empty();
-      const bool normalMapped = map.used() && mapUvs;
-      if (map.used() && !mapUvs)
-        log::warn("{}: no TEXCOORD_{} to orient its material's normal map; the map is ignored",
-                  where, map.texCoord);
+      const bool normalMapped =
+          map.used() && !(map.texCoord == 1 ? in.texcoords1 : in.texcoords).empty();
       if (normalMapped && attribute("TANGENT") >= 0 && !in.normals.empty())
         in.tangents = sized("TANGENT", 4);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);

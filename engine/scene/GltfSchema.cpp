@@ -3,6 +3,7 @@
 #include "util/Errors.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -20,6 +21,8 @@ enum class Kind {
   Index,
   Size,
   Number,
+  NonNegative,
+  Positive,
   String,
   Bool,
   Object,
@@ -33,8 +36,16 @@ enum class Kind {
   TextureInfo
 };
 
-// Per top-level array: the properties of its elements that illum reads, and their kinds.
-using Shape = std::map<std::string, Kind>;
+// A property's kind, and for a string the values glTF defines (case matters: "blend" is not
+// "BLEND").
+struct Rule {
+  Kind kind;
+  std::vector<std::string> allowed;
+  Rule(Kind k, std::vector<std::string> values = {}) : kind(k), allowed(std::move(values)) {}
+};
+
+// Per top-level array: the properties of its elements that illum reads, and their rules.
+using Shape = std::map<std::string, Rule>;
 const std::map<std::string, Shape>& shapes() {
   static const std::map<std::string, Shape> table = {
       {"accessors",
@@ -43,7 +54,7 @@ const std::map<std::string, Shape>& shapes() {
         {"componentType", Kind::Index},
         {"normalized", Kind::Bool},
         {"count", Kind::Size},
-        {"type", Kind::String},
+        {"type", {Kind::String, {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"}}},
         {"max", Kind::Numbers},
         {"min", Kind::Numbers},
         {"sparse", Kind::Object}}},
@@ -55,7 +66,9 @@ const std::map<std::string, Shape>& shapes() {
         {"target", Kind::Index}}},
       {"buffers", {{"byteLength", Kind::Size}, {"uri", Kind::String}}},
       {"cameras",
-       {{"type", Kind::String}, {"perspective", Kind::Object}, {"orthographic", Kind::Object}}},
+       {{"type", {Kind::String, {"perspective", "orthographic"}}},
+        {"perspective", Kind::Object},
+        {"orthographic", Kind::Object}}},
       {"images", {{"uri", Kind::String}, {"bufferView", Kind::Index}, {"mimeType", Kind::String}}},
       {"materials",
        {{"pbrMetallicRoughness", Kind::Object},
@@ -63,8 +76,8 @@ const std::map<std::string, Shape>& shapes() {
         {"emissiveTexture", Kind::TextureInfo},
         {"normalTexture", Kind::TextureInfo},
         {"occlusionTexture", Kind::TextureInfo},
-        {"alphaMode", Kind::String},
-        {"alphaCutoff", Kind::Number},
+        {"alphaMode", {Kind::String, {"OPAQUE", "MASK", "BLEND"}}},
+        {"alphaCutoff", Kind::NonNegative},
         {"doubleSided", Kind::Bool}}},
       {"meshes", {{"primitives", Kind::ObjectArray}, {"weights", Kind::Numbers}}},
       {"nodes",
@@ -112,14 +125,15 @@ const Shape kOrthographic = {{"xmag", Kind::Number},
                              {"ymag", Kind::Number},
                              {"znear", Kind::Number},
                              {"zfar", Kind::Number}};
-const Shape kSparse = {{"count", Kind::Size}, {"indices", Kind::Object}, {"values", Kind::Object}};
+// tinygltf holds sparse.count as an int: an Index, so 2^32 + 1 cannot wrap to 1.
+const Shape kSparse = {{"count", Kind::Index}, {"indices", Kind::Object}, {"values", Kind::Object}};
 const Shape kSparseView = {
     {"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
 // KHR_lights_punctual: the lights of the file, and a node's use of one.
 const Shape kLight = {{"type", Kind::String},
                       {"color", Kind::Vec3},
                       {"intensity", Kind::Number},
-                      {"range", Kind::Number},
+                      {"range", Kind::Positive},  // tinygltf reads a 0 as "no range"
                       {"spot", Kind::Object}};
 const Shape kSpot = {{"innerConeAngle", Kind::Number}, {"outerConeAngle", Kind::Number}};
 const Shape kNodeLight = {{"light", Kind::Index}};
@@ -141,6 +155,8 @@ const char* expected(Kind k) {
     case Kind::Index: return "an integer in [0, 2147483647]";
     case Kind::Size: return "a non-negative integer";
     case Kind::Number: return "a number";
+    case Kind::NonNegative: return "a number >= 0";
+    case Kind::Positive: return "a number > 0";
     case Kind::String: return "a string";
     case Kind::Bool: return "a boolean";
     case Kind::Numbers: return "an array of numbers";
@@ -156,13 +172,20 @@ const char* expected(Kind k) {
 
 void checkObject(const json& object, const Shape& shape, const std::string& where);
 
-void checkValue(const json& v, Kind kind, const std::string& where) {
+void checkValue(const json& v, const Rule& rule, const std::string& where) {
+  const Kind kind = rule.kind;
   bool ok = false;
   switch (kind) {
     case Kind::Index: ok = isIndex(v); break;
     case Kind::Size: ok = isSize(v); break;
     case Kind::Number: ok = v.is_number(); break;
-    case Kind::String: ok = v.is_string(); break;
+    case Kind::NonNegative: ok = v.is_number() && v.get<double>() >= 0.0; break;
+    case Kind::Positive: ok = v.is_number() && v.get<double>() > 0.0; break;
+    case Kind::String:
+      ok = v.is_string() &&
+           (rule.allowed.empty() || std::find(rule.allowed.begin(), rule.allowed.end(),
+                                              v.get<std::string>()) != rule.allowed.end());
+      break;
     case Kind::Bool: ok = v.is_boolean(); break;
     case Kind::Object: ok = v.is_object(); break;
     case Kind::TextureInfo:
@@ -180,14 +203,21 @@ void checkValue(const json& v, Kind kind, const std::string& where) {
            std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_object(); });
       break;
   }
-  if (!ok) throw Error(where + " must be " + expected(kind));
+  if (ok) return;
+  std::string what = expected(kind);
+  if (!rule.allowed.empty()) {
+    what = "one of";
+    for (const auto& a : rule.allowed) what += " " + a;
+  }
+  throw Error(where + " must be " + what +
+              (v.is_string() ? ", not " + excerpt(v.get<std::string>()) : ""));
 }
 
 void checkObject(const json& object, const Shape& shape, const std::string& where) {
   if (object.contains("name") && !object["name"].is_string())
     throw Error(where + ".name must be a string");
-  for (const auto& [key, kind] : shape)
-    if (object.contains(key)) checkValue(object[key], kind, where + "." + key);
+  for (const auto& [key, rule] : shape)
+    if (object.contains(key)) checkValue(object[key], rule, where + "." + key);
 }
 
 // `object[key]`, where it is present, as an object of `shape`.
@@ -245,6 +275,55 @@ void checkImageBufferViews(const json& root) {
   }
 }
 
+// Every `extensions` of the file is an object of objects (glTF's extension schema), wherever it
+// stands: an extension given as a number would otherwise read as absent. `extras` are the
+// application's and are not walked.
+void checkExtensions(const json& root) {
+  struct Visit {
+    const json* value;
+    std::string where;
+  };
+  std::vector<Visit> stack{{&root, ""}};
+  while (!stack.empty()) {
+    const Visit v = std::move(stack.back());
+    stack.pop_back();
+    if (v.value->is_array()) {
+      for (std::size_t i = 0; i < v.value->size(); ++i)
+        if ((*v.value)[i].is_structured())
+          stack.push_back({&(*v.value)[i], v.where + "[" + std::to_string(i) + "]"});
+      continue;
+    }
+    for (const auto& [key, value] : v.value->items()) {
+      const std::string at = v.where.empty() ? key : v.where + "." + key;
+      if (key == "extras") continue;
+      if (key == "extensions") {
+        checkValue(value, Kind::Object, at);
+        for (const auto& [name, extension] : value.items())
+          if (!extension.is_object())
+            throw Error(at + "." + excerpt(name) + " must be an object (a glTF extension's value)");
+      }
+      if (value.is_structured()) stack.push_back({&value, at});
+    }
+  }
+}
+
+// A node's matrix is a TRS transform (glTF 3.5.3): its last row is 0 0 0 1.
+void checkNodeMatrices(const json& root) {
+  if (!root.contains("nodes")) return;
+  for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
+    const json& node = root["nodes"][i];
+    if (!node.contains("matrix")) continue;
+    const json& m = node["matrix"];  // column-major: the last row is 3, 7, 11, 15
+    if (std::abs(m[3].get<double>()) > 1e-6 || std::abs(m[7].get<double>()) > 1e-6 ||
+        std::abs(m[11].get<double>()) > 1e-6 || std::abs(m[15].get<double>() - 1.0) > 1e-6)
+      throw Error("nodes[" + std::to_string(i) +
+                  "].matrix must be an affine TRS transform: its last row (elements 3, 7, 11 and "
+                  "15) is " +
+                  m[3].dump() + " " + m[7].dump() + " " + m[11].dump() + " " + m[15].dump() +
+                  ", not 0 0 0 1");
+  }
+}
+
 }  // namespace
 
 void checkGltfSchema(const json& root) {
@@ -279,6 +358,8 @@ void checkGltfSchema(const json& root) {
     }
   }
   checkImageBufferViews(root);
+  checkNodeMatrices(root);
+  checkExtensions(root);
 }
 
 }  // namespace illum

@@ -21,6 +21,9 @@ inline constexpr std::uint64_t kInstances = 1u << 20;  // mesh instances
 inline constexpr std::uint64_t kLights = 1u << 16;     // lights, fixed and generated
 inline constexpr std::uint64_t kTextureSide = 16384;   // texels along one side of an image
 inline constexpr std::uint64_t kTexels = 1u << 28;     // texels of all images (1 GiB as RGBA8)
+// Accessors with no bufferView are zeros (glTF 3.6.2.3) that no file pays for: what they expand
+// to, as 32-bit components, all meshes.
+inline constexpr std::uint64_t kZeroFilledBytes = 64u << 20;
 }  // namespace limits
 
 // The running totals of one scene load, each charged before the thing it counts is allocated.
@@ -41,9 +44,12 @@ public:
   void texels(std::uint64_t n, const std::string& what) {
     charge(texels_, n, limits::kTexels, what);
   }
+  void zeroFilled(std::uint64_t n, const std::string& what) {
+    charge(zeroFilled_, n, limits::kZeroFilledBytes, what);
+  }
 
 private:
-  std::uint64_t bytes_ = 0, vertices_ = 0, triangles_ = 0, texels_ = 0;
+  std::uint64_t bytes_ = 0, vertices_ = 0, triangles_ = 0, texels_ = 0, zeroFilled_ = 0;
 };
 
 struct Scene;
