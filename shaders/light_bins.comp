@@ -9,7 +9,7 @@
 
 layout(local_size_x = 256) in;
 
-uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional: no bin holds them
+uniform int uDirectionalCount;  // lights[0, uDirectionalCount) reach every pixel (LightList): no bin holds them
 uniform int uLightCount;
 
 shared uint sJoining[MAX_JOINING];  // light index | first slice << 16 | last slice << 24

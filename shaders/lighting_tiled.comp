@@ -16,7 +16,7 @@
 layout(local_size_x = TILE_SIZE * TILE_SIZE) in;
 layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
-uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional
+uniform int uDirectionalCount;  // lights[0, uDirectionalCount) reach every pixel (LightList)
 uniform int uLightCount;
 uniform vec3 uBackground;  // where no geometry is
 

@@ -9,7 +9,7 @@
 #include "common/light_bins.glsl"
 #endif
 
-uniform int uDirectionalCount;  // lights[0, uDirectionalCount) are directional
+uniform int uDirectionalCount;  // lights[0, uDirectionalCount) reach every pixel (LightList)
 uniform int uLightCount;
 
 layout(location = 0) out vec4 outRadiance;

@@ -10,8 +10,14 @@ LightList::Volume LightList::volumeOf(const Light& light) {
 
 void LightList::update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff) {
   std::vector<gpu::GpuLight> groups[3];
-  for (const auto& light : lights)
-    groups[static_cast<int>(volumeOf(light))].push_back(light.pack(view, cutoff));
+  for (const auto& light : lights) {
+    const gpu::GpuLight packed = light.pack(view, cutoff);
+    // A light reaching further than a volume can be drawn (its vertices would overflow) reaches
+    // every pixel: it is drawn full screen.
+    Volume volume = volumeOf(light);
+    if (!(packed.positionRange.w <= kLargestVolume)) volume = Volume::Fullscreen;
+    groups[static_cast<int>(volume)].push_back(packed);
+  }
   packed_.clear();
   Range* ranges[3] = {&directional, &spheres, &cones};
   for (int g = 0; g < 3; ++g) {

@@ -8,7 +8,9 @@
 namespace illum {
 
 // The scene's lights packed for the GPU in view space, grouped by the volume that bounds them, so
-// each group is one instanced draw: [directional | sphere volumes | cone volumes].
+// each group is one instanced draw: [full screen | sphere volumes | cone volumes]. The full-screen
+// group (`directional`, uDirectionalCount in the shaders) holds the directional lights and any
+// light whose reach passes kLargestVolume.
 class LightList {
 public:
   struct Range {
@@ -30,6 +32,9 @@ public:
 
   // Spots wider than this are bounded by a sphere: a cone's base grows as tan(outer).
   static constexpr float kWidestConeVolume = 1.2f;  // radians, ~69 degrees
+  // The largest reach drawn as a volume: 1000 times the scene-file coordinate bound, and far from
+  // where a volume's vertices would overflow single precision.
+  static constexpr float kLargestVolume = 1e10f;
 
 private:
   std::vector<gpu::GpuLight> packed_;

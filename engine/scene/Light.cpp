@@ -21,8 +21,10 @@ float LightColor::peak() const { return intensity * std::max({color.r, color.g, 
 
 float LocalLight::effectiveRange(float cutoff) const {
   if (range) return *range;
-  // The distance where intensity x max(colour) / d^2 falls to the cutoff threshold.
-  return std::sqrt(std::max(peak(), 0.0f) / cutoff);
+  // The distance where intensity x max(colour) / d^2 falls to the cutoff threshold, in double and
+  // kept finite: an intensity of 2e36 or a denormal cutoff would overflow single precision.
+  const double reach = std::sqrt(std::max(static_cast<double>(peak()), 0.0) / cutoff);
+  return static_cast<float>(std::min(reach, 1e30));
 }
 
 gpu::GpuLight PointLight::pack(const glm::dmat4& view, float cutoff) const {

@@ -175,6 +175,17 @@ TEST_F(ShadingExtremesGLTest, RangesAndIntensities) {
   }
 }
 
+// A light whose reach overflows single precision (an intensity of 2e36, or a denormal cutoff,
+// inside the documented ranges) rendered black with light volumes only (its sphere's vertices were
+// Inf): it is drawn full screen, and every path matches the reference.
+TEST_F(ShadingExtremesGLTest, AReachBeyondSinglePrecisionLightsEveryPath) {
+  const glm::vec3 where(0.3f, 0.2f, -2.5f);
+  expectMatchesReference(plane(shinyMaterial(), {{"p", pointLight(where, 2e36f)}}), kSettings);
+  RenderSettings denormal = kSettings;
+  denormal.cutoff = 1e-39f;
+  expectMatchesReference(plane(shinyMaterial(), {{"p", pointLight(where, 3.0f)}}), denormal);
+}
+
 // Radiance beyond a half float's 65504: one light of intensity 1e9, and 4096 overlapping bright
 // lights summed into the default RGBA16F target. The HDR target (what an EXR holds) saturates at
 // 65504 instead of overflowing to +Inf, on every path; below that it still follows the reference.
