@@ -209,8 +209,10 @@ Light lightOf(const JsonObject& o) {
     SpotLight s;
     static_cast<LocalLight&>(s) = base;
     s.direction = direction;
-    s.outerCone = static_cast<float>(o.number("outer", 0.0, 1.5707964).value_or(0.785398));
-    s.innerCone = static_cast<float>(o.number("inner", 0.0, s.outerCone).value_or(0.0));
+    // inner against outer as written, not as rounded to float (inner = outer = 0.7 is a hard edge)
+    const double outer = o.number("outer", 0.0, 1.5707964).value_or(0.785398);
+    s.outerCone = static_cast<float>(outer);
+    s.innerCone = static_cast<float>(o.number("inner", 0.0, outer).value_or(0.0));
     s.exponent = static_cast<float>(o.number("exponent", 0.0, 1e4).value_or(0.0));
     light.kind = s;
   } else {
@@ -236,8 +238,9 @@ LightGenerator generatorOf(const JsonObject& o) {
   g.intensity = static_cast<float>(o.number("intensity", 0.0, 1e9).value_or(1.0));
   g.color = o.vec3("color", 0.0f, 1e6f).value_or(glm::vec3(1.0f));
   g.colorSpread = static_cast<float>(o.number("colorSpread", 0.0, 1.0).value_or(0.0));
-  g.spotOuter = static_cast<float>(o.number("outer", 0.0, 1.5707964).value_or(0.6));
-  g.spotInner = static_cast<float>(o.number("inner", 0.0, g.spotOuter).value_or(g.spotOuter * 0.7));
+  const double outer = o.number("outer", 0.0, 1.5707964).value_or(0.6);
+  g.spotOuter = static_cast<float>(outer);
+  g.spotInner = static_cast<float>(o.number("inner", 0.0, outer).value_or(outer * 0.7));
   if (auto orbit = o.object("orbit")) {
     g.orbitRadius = static_cast<float>(orbit->number("radius", 0.0, 1e6).value_or(1.0));
     g.orbitPeriod = static_cast<float>(orbit->number("period", 0.01, 1e6).value_or(10.0));
@@ -319,7 +322,7 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
     const glm::vec3 forward = glm::normalize(target - eye);
     const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
     camera.world = glm::inverse(glm::lookAt(eye, target, up));
-    camera.yfov = static_cast<float>(c->number("yfov", 0.01, 3.1).value_or(0.8));
+    camera.yfov = static_cast<float>(c->number("yfov", 1e-4, 3.14).value_or(0.8));  // as glTF's
     camera.znear = static_cast<float>(c->number("znear", 1e-6, 1e6).value_or(0.1));
     if (auto far = c->number("zfar", camera.znear * 1.0001, 1e12))
       camera.zfar = static_cast<float>(*far);

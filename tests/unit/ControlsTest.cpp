@@ -313,6 +313,12 @@ TEST_F(ControlsActionTest, SunClockAndCamera) {
   press(Action::FasterSun);
   press(Action::SlowerSun);
   EXPECT_FLOAT_EQ(state.sunSpeed, 2.0f);
+  // 130 presses of O made the clock infinite (a black frame, and "time": null saved): it stops at
+  // the panel slider's ends.
+  for (int i = 0; i < 130; ++i) press(Action::FasterSun);
+  EXPECT_EQ(state.sunSpeed, kFastestClock);
+  for (int i = 0; i < 260; ++i) press(Action::SlowerSun);
+  EXPECT_EQ(state.sunSpeed, kSlowestClock);
   const glm::vec3 target = camera.target;
   press(Action::FlyUp);
   EXPECT_NEAR(camera.target.y - target.y, state.step, 1e-6f);

@@ -8,9 +8,11 @@
 #include "viewer/SceneSave.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 namespace illum::viewer {
 namespace {
@@ -121,6 +123,43 @@ TEST(SceneSaveTest, TheObjectsAreThoseOfTheSceneShownAndAMissingFolderIsAnError)
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("gone"), std::string::npos) << e.what();
   }
+}
+
+// Ctrl+S wrote files the loader refused (a glTF camera with yfov 3.12 or zfar 1e20, a light at
+// 2e7 or of intensity 1e10) and dropped a glTF's extras.illum.ambient: a save now loads back, or is
+// refused with the reason and leaves no file.
+TEST(SceneSaveTest, ASaveLoadsBackOrIsRefusedWithTheReason) {
+  const fs::path dir = test::freshFolder("scene-save/load-back");
+  auto gltf = nlohmann::json::parse(test::contents(test::testData("gltf/Box/glTF/Box.gltf")));
+  fs::copy_file(test::testData("gltf/Box/glTF/Box0.bin"), dir / "Box0.bin");
+  gltf["scenes"][0]["extras"] = {{"illum", {{"ambient", {0.5, 0.0, 0.0}}}}};
+  gltf["cameras"] = {
+      {{"type", "perspective"}, {"perspective", {{"yfov", 3.12}, {"znear", 0.1}, {"zfar", 100}}}}};
+  gltf["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+  gltf["scenes"][0]["nodes"].push_back(gltf["nodes"].size() - 1);
+  std::ofstream(dir / "red.gltf") << gltf.dump();
+  Scene shown = loadScene(dir / "red.gltf");
+  ASSERT_TRUE(shown.ambient && shown.camera);
+  const Scene saved = loadScene(saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f));
+  ASSERT_TRUE(saved.ambient);
+  EXPECT_EQ(*saved.ambient, *shown.ambient);
+  expectSameCamera(*saved.camera, *shown.camera);
+  // Beyond a scene file's ranges: refused, naming the key, and nothing written.
+  shown.lights.push_back({"far", PointLight{}});
+  std::get<PointLight>(shown.lights.back().kind).position = {2e7f, 0.0f, 0.0f};
+  try {
+    saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f);
+    ADD_FAILURE() << "saved a light the loader refuses";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("would not load back"), std::string::npos) << what;
+    EXPECT_NE(what.find("lights[0].position"), std::string::npos) << what;
+    EXPECT_NE(what.find("red.view-001.scene.json"), std::string::npos) << what;
+  }
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"Box0.bin", "red.gltf", "red.view-000.scene.json"}));
 }
 
 }  // namespace

@@ -271,8 +271,8 @@ void apply(Action action, ViewerState& state, Scene& scene, OrbitCamera& camera)
       }
       break;
     case Action::PauseSun: state.sunPaused = !state.sunPaused; break;
-    case Action::FasterSun: state.sunSpeed *= 2.0f; break;
-    case Action::SlowerSun: state.sunSpeed /= 2.0f; break;
+    case Action::FasterSun: state.sunSpeed = std::min(state.sunSpeed * 2.0f, kFastestClock); break;
+    case Action::SlowerSun: state.sunSpeed = std::max(state.sunSpeed / 2.0f, kSlowestClock); break;
     case Action::FlyForward: camera.fly({0, 0, step}); break;
     case Action::FlyBack: camera.fly({0, 0, -step}); break;
     case Action::FlyLeft: camera.fly({-step, 0, 0}); break;

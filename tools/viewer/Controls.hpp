@@ -66,6 +66,9 @@ std::string keysForOption(const std::string& option);
 // empty for an action that changes something else.
 std::vector<cli::Change> changesOf(Action action);
 
+// The clock's speed (O, Shift+O, the panel) stays within these, so the scene's time stays finite.
+inline constexpr float kSlowestClock = 1.0f / 64, kFastestClock = 64.0f;
+
 struct ViewerState {
   RenderSettings settings;
   std::size_t light = 0;    // the selected light

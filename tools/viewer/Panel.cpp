@@ -332,7 +332,7 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   } else {
     ImGui::Text("time %.2f s", state.time);
   }
-  ImGui::SliderFloat("clock speed", &state.sunSpeed, 1.0f / 64, 64.0f, "x%.3g",
+  ImGui::SliderFloat("clock speed", &state.sunSpeed, kSlowestClock, kFastestClock, "x%.3g",
                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   remember("clock-speed");
   showKeys("O, Shift+O");

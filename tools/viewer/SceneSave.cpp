@@ -81,6 +81,7 @@ json savedScene(const Scene& scene, const std::optional<json>& source, const Cam
   } else {
     const fs::path file = fs::weakly_canonical(scene.source).filename();
     out["objects"] = json::array({{{"gltf", file.string()}, {"lights", false}}});
+    if (scene.ambient) out["ambient"] = vec(*scene.ambient);  // the glTF's extras.illum.ambient
   }
   json lights = json::array();
   const std::size_t fixed = scene.generators.empty() ? scene.lights.size() : scene.fixedLights;
@@ -103,7 +104,7 @@ json savedScene(const Scene& scene, const std::optional<json>& source, const Cam
 }
 
 fs::path saveScene(const Scene& scene, const std::optional<json>& source, const Camera& camera,
-                   float time, float lightScale) {
+                   float time, float lightScale, const LoadBack& load) {
   const fs::path target = fs::weakly_canonical(scene.source);  // where its relative paths start
   std::string stem = target.filename().string();
   for (const char* ext : {".scene.json", ".json", ".gltf", ".glb"})
@@ -121,7 +122,16 @@ fs::path saveScene(const Scene& scene, const std::optional<json>& source, const 
   OutputFiles out(scene.inputs);
   if (camera.ymag)
     log::warn("{}: the orthographic camera is saved as a perspective one", file.string());
-  out.write(file, savedScene(scene, source, camera, time, lightScale).dump(2) + "\n");
+  const fs::path temp =
+      out.write(file, savedScene(scene, source, camera, time, lightScale).dump(2) + "\n");
+  try {
+    load(temp);
+  } catch (const Error& e) {
+    std::string why = e.what();  // about the temporary file, which goes: named as the target
+    for (auto at = why.find(temp.string()); at != std::string::npos; at = why.find(temp.string()))
+      why.replace(at, temp.string().size(), file.string());
+    throw Error("not saved: " + file.string() + " would not load back (" + why + ")");
+  }
   out.commit();
   return file;
 }

@@ -1,7 +1,9 @@
 #pragma once
 #include "scene/Scene.hpp"
+#include "scene/SceneFile.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -15,17 +17,22 @@ std::optional<nlohmann::json> sourceJson(const Scene& scene);
 // lights. Its objects are the source's (`source`: its scene file; a glTF source is its one object),
 // placed without their own lights; `lights` lists every light as it is now, the generators as the
 // source wrote them (their counts x `lightScale`); the sun, ambient and materials stay as the
-// source has them; `time` is the clock. Not written: the default light (it comes back by itself)
-// and the sun's light. Scene files have no orthographic camera: one is written as a perspective
-// camera.
+// source has them (a glTF source's extras.illum.ambient is written as the scene's ambient); `time`
+// is the clock. Not written: the default light (it comes back by itself) and the sun's light. Scene
+// files have no orthographic camera: one is written as a perspective camera.
 nlohmann::json savedScene(const Scene& scene, const std::optional<nlohmann::json>& source,
                           const Camera& camera, float time, float lightScale);
 
 // Writes savedScene beside the scene's source (its target, for a link), as
 // SOURCE.view-NNN.scene.json with the first NNN whose file does not exist (so it loads with the
-// source's files without --unconfined); returns the file. Throws Error naming it when it cannot be
-// written.
-std::filesystem::path saveScene(const Scene& scene, const std::optional<nlohmann::json>& source,
-                                const Camera& camera, float time, float lightScale);
+// source's files without --unconfined); returns the file. The file is loaded back with `load`
+// before it takes its name: a scene the loader would refuse (a glTF camera wider than a scene
+// file's, a light beyond its ranges) is not saved. Throws Error naming the file and the problem
+// when it cannot be written or would not load.
+using LoadBack = std::function<Scene(const std::filesystem::path&)>;
+std::filesystem::path saveScene(
+    const Scene& scene, const std::optional<nlohmann::json>& source, const Camera& camera,
+    float time, float lightScale,
+    const LoadBack& load = [](const std::filesystem::path& file) { return loadScene(file); });
 
 }  // namespace illum::viewer
