@@ -14,8 +14,18 @@ JsonObject::JsonObject(const nlohmann::json& value, std::string path, std::strin
     throw Error(file_ + ": " + (path_.empty() ? "the scene" : path_) + " must be an object");
 }
 
+namespace {
+// A value as a message shows it: a 20 MB string is named by its start and size, not echoed.
+std::string shown(const nlohmann::json& v) {
+  const std::string text = v.dump();
+  return text.size() <= 80 ? text
+                           : text.substr(0, 80) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+}  // namespace
+
 void JsonObject::fail(const std::string& key, const std::string& what) const {
-  throw Error(file_ + ": " + (path_.empty() ? "" : path_ + ".") + key + ": " + what);
+  const std::string name = key.size() <= 80 ? key : excerpt(key);
+  throw Error(file_ + ": " + (path_.empty() ? "" : path_ + ".") + name + ": " + what);
 }
 
 const nlohmann::json* JsonObject::get(const std::string& key) const {
@@ -29,7 +39,7 @@ std::optional<double> JsonObject::number(const std::string& key, double min, dou
   if (!v) return std::nullopt;
   if (!v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() < min ||
       v->get<double>() > max)
-    fail(key, fmt::format("expected a number in [{}, {}], got {}", min, max, v->dump()));
+    fail(key, fmt::format("expected a number in [{}, {}], got {}", min, max, shown(*v)));
   return v->get<double>();
 }
 
@@ -37,14 +47,14 @@ std::optional<int> JsonObject::integer(const std::string& key, int min, int max)
   const auto* v = get(key);
   if (!v) return std::nullopt;
   if (!v->is_number_integer() || v->get<long long>() < min || v->get<long long>() > max)
-    fail(key, fmt::format("expected a whole number in [{}, {}], got {}", min, max, v->dump()));
+    fail(key, fmt::format("expected a whole number in [{}, {}], got {}", min, max, shown(*v)));
   return v->get<int>();
 }
 
 std::optional<bool> JsonObject::boolean(const std::string& key) const {
   const auto* v = get(key);
   if (!v) return std::nullopt;
-  if (!v->is_boolean()) fail(key, "expected true or false, got " + v->dump());
+  if (!v->is_boolean()) fail(key, "expected true or false, got " + shown(*v));
   return v->get<bool>();
 }
 
@@ -56,10 +66,10 @@ std::optional<std::string> JsonObject::string(const std::string& key,
   for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
   if (!v->is_string())
     fail(key,
-         "expected " + (allowed.empty() ? std::string("a string") : list) + ", got " + v->dump());
+         "expected " + (allowed.empty() ? std::string("a string") : list) + ", got " + shown(*v));
   const auto s = v->get<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-    fail(key, "expected " + list + ", got \"" + s + "\"");
+    fail(key, "expected " + list + ", got " + shown(*v));
   return s;
 }
 
@@ -75,7 +85,7 @@ std::optional<glm::vec3> JsonObject::vec3(const std::string& key, float min, flo
   }
   if (!ok)
     fail(key,
-         fmt::format("expected [x, y, z] with numbers in [{}, {}], got {}", min, max, v->dump()));
+         fmt::format("expected [x, y, z] with numbers in [{}, {}], got {}", min, max, shown(*v)));
   return out;
 }
 
@@ -98,7 +108,7 @@ std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
   const auto* v = get(key);
   std::vector<JsonObject> out;
   if (!v) return out;
-  if (!v->is_array()) fail(key, "expected an array of objects, got " + v->dump().substr(0, 40));
+  if (!v->is_array()) fail(key, "expected an array of objects, got " + shown(*v));
   for (std::size_t i = 0; i < v->size(); ++i)
     out.emplace_back((*v)[i], fmt::format("{}{}[{}]", path_.empty() ? "" : path_ + ".", key, i),
                      file_);

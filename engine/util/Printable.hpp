@@ -20,4 +20,11 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+// `text` quoted for a message, cut after `keep` bytes with its full size: a 20 MB key from a file
+// is named, not echoed.
+inline std::string excerpt(std::string_view text, std::size_t keep = 80) {
+  if (text.size() <= keep) return "'" + printable(text) + "'";
+  return "'" + printable(text.substr(0, keep)) + "...' (" + std::to_string(text.size()) + " bytes)";
+}
+
 }  // namespace illum

@@ -35,6 +35,35 @@ std::string failure(const fs::path& file) {
   return "(loaded)";
 }
 
+// An unknown key of 20 MB was echoed whole in a 20 MB error line: messages name a value from a
+// file by its start and size.
+TEST(HostileSceneFileTest, HugeKeysAndValuesAreNamedNotEchoed) {
+  const std::string key(20 << 20, 'k');
+  const std::string keyError =
+      failure(write(folder() / "huge-key.scene.json", "{\"" + key + "\": 1}"));
+  EXPECT_NE(keyError.find("'kkkk"), std::string::npos) << keyError.substr(0, 300);
+  EXPECT_NE(keyError.find("(20971520 bytes)"), std::string::npos) << keyError.substr(0, 300);
+  EXPECT_LT(keyError.size(), 2000u);
+  const std::string valueError =
+      failure(write(folder() / "huge-value.scene.json", R"({"ambient": ")" + key + R"("})"));
+  EXPECT_NE(valueError.find("ambient"), std::string::npos) << valueError.substr(0, 300);
+  EXPECT_LT(valueError.size(), 2000u);
+}
+
+// A spot whose inner cone equals its outer (a hard edge, as the docs allow) was refused: inner was
+// compared with outer rounded to float (0.7 > 0.699999988).
+TEST(HostileSceneFileTest, ASpotWithEqualConesLoads) {
+  for (const char* light :
+       {R"({"type": "spot", "inner": 0.7, "outer": 0.7})",
+        R"({"generate": "grid", "type": "spot", "count": 2, "inner": 0.7, "outer": 0.7})"}) {
+    SCOPED_TRACE(light);
+    const auto file =
+        write(folder() / "equal-cones.scene.json",
+              std::string(R"({"objects": [{"shape": "box"}], "lights": [)") + light + "]}");
+    EXPECT_EQ(failure(file), "(loaded)");
+  }
+}
+
 // 100,000 levels crashed tinygltf's recursive conversion and nlohmann's recursive dump; both kinds
 // of JSON file are refused by a scan before any parser runs, directly and through a scene file.
 TEST(HostileSceneFileTest, JsonNestedTooDeepIsRefusedBeforeParsing) {

@@ -75,6 +75,9 @@ TEST(InputScriptTest, WhatItCannotReadIsAnErrorNamingTheLine) {
       {"2 click a\n3 click b", "test.input:2: frames 3-5 overlap the a at frame 2"},
       {"2 drag a 10\n6 scroll 1", "overlap the a at frame 2"},
       {"2 scroll 1e3", "a scroll is [-100, 100] wheel steps"},
+      {"2 scroll nan", "a scroll is [-100, 100] wheel steps, not 'nan'"},
+      {"2 drag --exposure nan", "a drag moves [-10000, 10000] pixels, not 'nan'"},
+      {"2 drag --exposure -inf", "a drag moves"},
   };
   for (const auto& [text, message] : bad) {
     try {

@@ -64,7 +64,7 @@ const BadCase kBad[] = {
     {"notobject", R"([1, 2])", "the scene must be an object"},
     // Hostile input: silently wrong before, now refused.
     {"twice", R"({"ambient": [0, 0, 0], "ambient": [1, 1, 1]})",
-     "key \"ambient\" is given twice in one object"},
+     "key 'ambient' is given twice in one object"},
     {"repeat", R"({"objects": [{"shape": "box", "repeat": {"count": 1.9}}]})",
      "objects[0].repeat.count: expected whole numbers"},
     {"sunaxis", R"({"sun": {"axis": [0, 0, 0]}})", "sun.axis: must not be zero"},

@@ -23,7 +23,7 @@ float parseNumber(const std::string& text, const std::string& option, double min
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || ptr != end || !std::isfinite(v) || v < min || v > max)
     throw UsageError(
-        fmt::format("{} expects a number in [{}, {}], got '{}'", option, min, max, text));
+        fmt::format("{} expects a number in [{}, {}], got {}", option, min, max, excerpt(text)));
   return static_cast<float>(v);
 }
 
@@ -32,14 +32,14 @@ int parseWhole(const std::string& text, const std::string& option, long long min
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || ptr != end || v < min || v > max)
-    throw UsageError(
-        fmt::format("{} expects a whole number in [{}, {}], got '{}'", option, min, max, text));
+    throw UsageError(fmt::format("{} expects a whole number in [{}, {}], got {}", option, min, max,
+                                 excerpt(text)));
   return static_cast<int>(v);
 }
 
 std::pair<int, int> parseSize(const std::string& text, const std::string& option) {
   const auto x = text.find('x');
-  if (x == std::string::npos) throw UsageError(option + " expects WxH, got '" + text + "'");
+  if (x == std::string::npos) throw UsageError(option + " expects WxH, got " + excerpt(text));
   // The context's own largest texture is checked once it exists.
   return {parseWhole(text.substr(0, x), option + " width", 1, 65536),
           parseWhole(text.substr(x + 1), option + " height", 1, 65536)};
@@ -58,7 +58,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<std
     } else if (contains(flags, a)) {
       flags_[a] = true;
     } else {
-      throw UsageError("unknown option '" + a + "'");
+      throw UsageError("unknown option " + excerpt(a));
     }
   }
 }
@@ -83,7 +83,7 @@ std::optional<glm::vec3> Arguments::triple(const std::string& name, double min, 
   if (!v) return std::nullopt;
   const auto a = v->find(','), b = v->find(',', a == std::string::npos ? a : a + 1);
   if (a == std::string::npos || b == std::string::npos || v->find(',', b + 1) != std::string::npos)
-    throw UsageError(name + " expects R,G,B, got '" + *v + "'");
+    throw UsageError(name + " expects R,G,B, got " + excerpt(*v));
   return glm::vec3(parseNumber(v->substr(0, a), name, min, max),
                    parseNumber(v->substr(a + 1, b - a - 1), name, min, max),
                    parseNumber(v->substr(b + 1), name, min, max));

@@ -7,6 +7,8 @@
 #include "util/Errors.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
@@ -107,6 +109,22 @@ std::string mib(std::size_t bytes) {
   return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20));
 }
 
+// One line of the text report, with control characters escaped as messages escape them: names from
+// a file (ESC, CR, BEL) reach the terminal as data.
+__attribute__((format(printf, 1, 2))) void say(const char* format, ...) {
+  std::va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::string line(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
+  std::vsnprintf(line.data(), line.size(), format, again);
+  va_end(again);
+  line.resize(static_cast<std::size_t>(std::max(n, 0)));
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  std::printf("%s\n", printable(line).c_str());
+}
+
 std::string joined(const nlohmann::json& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
@@ -117,60 +135,55 @@ std::string joined(const nlohmann::json& names) {
 // resource with its format, its bytes at the output size, its creator and its readers.
 void printGraph(const nlohmann::json& f) {
   const auto& g = f["graph"];
-  std::printf("  frame: %s path, %s lighting, %s view, %dx%d, %s of frame resources\n",
-              f["path"].get<std::string>().c_str(), f["lighting"].get<std::string>().c_str(),
-              f["view"].get<std::string>().c_str(), g["size"][0].get<int>(),
-              g["size"][1].get<int>(), mib(g["frameBytes"].get<std::size_t>()).c_str());
+  say("  frame: %s path, %s lighting, %s view, %dx%d, %s of frame resources\n",
+      f["path"].get<std::string>().c_str(), f["lighting"].get<std::string>().c_str(),
+      f["view"].get<std::string>().c_str(), g["size"][0].get<int>(), g["size"][1].get<int>(),
+      mib(g["frameBytes"].get<std::size_t>()).c_str());
   for (const auto& p : g["passes"]) {
-    std::printf("    %-22s reads %s\n", p["name"].get<std::string>().c_str(),
-                joined(p["reads"]).c_str());
-    if (!p["writes"].empty()) std::printf("    %-22s writes %s\n", "", joined(p["writes"]).c_str());
-    std::printf("    %-22s creates %s\n", "", joined(p["creates"]).c_str());
+    say("    %-22s reads %s\n", p["name"].get<std::string>().c_str(), joined(p["reads"]).c_str());
+    if (!p["writes"].empty()) say("    %-22s writes %s\n", "", joined(p["writes"]).c_str());
+    say("    %-22s creates %s\n", "", joined(p["creates"]).c_str());
   }
   if (!g["dropped"].empty())
-    std::printf("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
-  std::printf("  resources:\n");
+    say("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
+  say("  resources:\n");
   for (const auto& r : g["resources"])
-    std::printf("    %-16s %-10s %10s  %s -> %s%s\n", r["name"].get<std::string>().c_str(),
-                r.contains("format") ? r["format"].get<std::string>().c_str()
-                                     : r["kind"].get<std::string>().c_str(),
-                mib(r["bytes"].get<std::size_t>()).c_str(),
-                r["createdBy"].get<std::string>().c_str(), joined(r["readBy"]).c_str(),
-                r["output"].get<bool>() ? " (output)" : "");
+    say("    %-16s %-10s %10s  %s -> %s%s\n", r["name"].get<std::string>().c_str(),
+        r.contains("format") ? r["format"].get<std::string>().c_str()
+                             : r["kind"].get<std::string>().c_str(),
+        mib(r["bytes"].get<std::size_t>()).c_str(), r["createdBy"].get<std::string>().c_str(),
+        joined(r["readBy"]).c_str(), r["output"].get<bool>() ? " (output)" : "");
 }
 
 void printText(const nlohmann::json& j) {
-  std::printf("%s\n", j["file"].get<std::string>().c_str());
-  std::printf("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n",
-              j["meshes"].get<std::size_t>(), j["primitives"].get<std::size_t>(),
-              j["instances"].get<std::size_t>(), j["triangles"].get<std::size_t>());
-  std::printf("  materials %zu, textures %zu\n", j["materials"].size(),
-              j["textures"].get<std::size_t>());
+  say("%s\n", j["file"].get<std::string>().c_str());
+  say("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n",
+      j["meshes"].get<std::size_t>(), j["primitives"].get<std::size_t>(),
+      j["instances"].get<std::size_t>(), j["triangles"].get<std::size_t>());
+  say("  materials %zu, textures %zu\n", j["materials"].size(), j["textures"].get<std::size_t>());
   for (const auto& m : j["materials"])
-    std::printf("    %-24s %-12s shininess %-8.1f %s%s%s\n", m["name"].get<std::string>().c_str(),
-                m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
-                m["alphaMode"].get<std::string>().c_str(),
-                m["doubleSided"].get<bool>() ? ", double-sided" : "",
-                m["ignoredExtensions"].empty()
-                    ? ""
-                    : (", ignores " + joined(m["ignoredExtensions"])).c_str());
-  std::printf("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
-              j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
-              j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
-  std::printf("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
+    say("    %-24s %-12s shininess %-8.1f %s%s%s\n", m["name"].get<std::string>().c_str(),
+        m["model"].get<std::string>().c_str(), m["shininess"].get<double>(),
+        m["alphaMode"].get<std::string>().c_str(),
+        m["doubleSided"].get<bool>() ? ", double-sided" : "",
+        m["ignoredExtensions"].empty() ? ""
+                                       : (", ignores " + joined(m["ignoredExtensions"])).c_str());
+  say("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
+      j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
+      j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
+  say("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
   const auto& f = j["frame"];
   printGraph(f);
-  std::printf("    shading models: %s\n", f["shadingModels"].dump().c_str());
-  std::printf("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n",
-              f["lightDraws"]["fullscreen"].get<int>(), f["lightDraws"]["spheres"].get<int>(),
-              f["lightDraws"]["cones"].get<int>());
-  std::printf("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n",
-              f["gbufferBytesPerPixel"].get<int>(), f["fullGbufferBytesPerPixel"].get<int>());
-  for (const auto& why : f["gbufferWhy"])
-    std::printf("      - %s\n", why.get<std::string>().c_str());
+  say("    shading models: %s\n", f["shadingModels"].dump().c_str());
+  say("    light draws: %d fullscreen, %d spheres, %d cones (instanced)\n",
+      f["lightDraws"]["fullscreen"].get<int>(), f["lightDraws"]["spheres"].get<int>(),
+      f["lightDraws"]["cones"].get<int>());
+  say("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n",
+      f["gbufferBytesPerPixel"].get<int>(), f["fullGbufferBytesPerPixel"].get<int>());
+  for (const auto& why : f["gbufferWhy"]) say("      - %s\n", why.get<std::string>().c_str());
   for (const auto& c : f["gbuffer"])
-    std::printf("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(),
-                c["bytesPerPixel"].get<int>(), c["holds"].get<std::string>().c_str());
+    say("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(),
+        c["bytesPerPixel"].get<int>(), c["holds"].get<std::string>().c_str());
 }
 
 }  // namespace

@@ -99,8 +99,8 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
       e.kind = Event::Kind::Scroll;
       double v = 0;
       const auto [q, ec2] = std::from_chars(target.data(), target.data() + target.size(), v);
-      if (ec2 != std::errc() || q != target.data() + target.size() || v < -100 || v > 100)
-        fail("a scroll is [-100, 100] wheel steps, not '" + target + "'");
+      if (ec2 != std::errc() || q != target.data() + target.size() || !(v >= -100 && v <= 100))
+        fail("a scroll is [-100, 100] wheel steps, not " + excerpt(target));
       e.dx = static_cast<float>(v);
       e.widget = "panel";
     } else if (verb == "click") {
@@ -111,8 +111,8 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
       if (!(words >> dx)) fail("drag needs how far: FRAME drag WIDGET DX");
       double v = 0;
       const auto [q, ec2] = std::from_chars(dx.data(), dx.data() + dx.size(), v);
-      if (ec2 != std::errc() || q != dx.data() + dx.size() || v < -1e4 || v > 1e4)
-        fail("a drag moves [-10000, 10000] pixels, not '" + dx + "'");
+      if (ec2 != std::errc() || q != dx.data() + dx.size() || !(v >= -1e4 && v <= 1e4))  // no NaN
+        fail("a drag moves [-10000, 10000] pixels, not " + excerpt(dx));
       e.dx = static_cast<float>(v);
     } else {
       fail("unknown event '" + verb + "' (key, click, drag, scroll, drop, wait)");
