@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 
 const std::string kBox = quote(testData("gltf/Box/glTF/Box.gltf").string());
 const std::string kSample = quote(sample("spot_and_sun.gltf").string());
+const std::string kSamples = " --samples " + quote(std::string(ILLUM_SOURCE_DIR) + "/samples");
 const std::string kTinyBench =
     " --techniques forward --lights 2 --sizes 16x16 --frames 1 --warmup 0";
 
@@ -103,14 +104,14 @@ TEST(HostileCliTest, AnOutputNeverReplacesOneOfTheScenesInputs) {
   Outcome r =
       illum("render " + quote(model.string()) + " --size 8x8 -o " + quote(texture.string()));
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(says(r, "CesiumLogoFlat.png': it is one of the scene's inputs")) << r.output;
+  EXPECT_TRUE(says(r, "CesiumLogoFlat.png': it is one of the command's inputs")) << r.output;
   EXPECT_EQ(contents(texture), before);
   // Through a scene file, and through another spelling of the same file.
   write(model.parent_path() / "box.scene.json", R"({"objects": [{"gltf": "original.gltf"}]})");
   r = illum("render " + quote((model.parent_path() / "box.scene.json").string()) +
             " --size 8x8 -o " + quote((model.parent_path() / "." / "CesiumLogoFlat.png").string()));
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(says(r, "one of the scene's inputs")) << r.output;
+  EXPECT_TRUE(says(r, "one of the command's inputs")) << r.output;
   EXPECT_EQ(contents(texture), before);
 }
 
@@ -310,6 +311,98 @@ TEST(HostileCliTest, LongAndOddOutputNamesAreWrittenAndLoggedSafely) {
   EXPECT_TRUE(fs::exists(dir / "new\nline\x1b[31m.png"));
   EXPECT_EQ(illum("report ''").status, 2);
   EXPECT_EQ(illum("bench " + kBox + " --json x.json --lights 2,").status, 2);
+}
+
+// Mode bits are honoured on folders as on files, root included: a folder with no write bit is the
+// owner's "nothing new here" (root wrote into a mode-555 folder).
+TEST(HostileCliTest, ReadOnlyFoldersAreNotWrittenInto) {
+  const auto dir = scratch("readonly-folder");
+  fs::create_directories(dir / "locked");
+  fs::permissions(dir / "locked", fs::perms::owner_read | fs::perms::owner_exec |
+                                      fs::perms::group_read | fs::perms::group_exec |
+                                      fs::perms::others_read | fs::perms::others_exec);
+  Outcome r = illum("render " + kBox + " --size 8x8 -o " + quote((dir / "locked/x.png").string()));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "x.png': its folder '" + (dir / "locked").string() + "' is read-only"))
+      << r.output;
+  r = illum("report " + quote((dir / "locked/out").string()) + kSamples);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "locked' is read-only")) << r.output;
+  fs::permissions(dir / "locked", fs::perms::owner_write, fs::perm_options::add);
+  EXPECT_TRUE(fs::is_empty(dir / "locked"));
+}
+
+// `ln -s nowhere out; illum report out` removed the user's link after "File exists"; so did a
+// dangling link above the folder asked for.
+TEST(HostileCliTest, TheReportLeavesADanglingLinkAndSaysItDangles) {
+  const auto dir = scratch("report-link");
+  fs::create_symlink("nowhere", dir / "out");
+  Outcome r = illum("report " + quote((dir / "out").string()) + kSamples);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "out' is a symbolic link to 'nowhere', which does not exist")) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir / "out"));
+  r = illum("report " + quote((dir / "out/sub").string()) + kSamples);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "is a symbolic link to 'nowhere'")) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir / "out"));
+  EXPECT_EQ(listing(dir), std::vector<std::string>{"out"});
+}
+
+// With --samples inside the report's own folder, an image of the report replaced a texture a scene
+// of the report reads (render and bench refuse that; so does report, and it leaves nothing).
+TEST(HostileCliTest, TheReportNeverReplacesAFileItReads) {
+  const auto dir = scratch("report-inputs"), samples = dir / "report";
+  fs::copy(std::string(ILLUM_SOURCE_DIR) + "/samples", samples, fs::copy_options::recursive);
+  const fs::path box = testData("gltf/BoxTextured/glTF");
+  fs::copy_file(box / "BoxTextured0.bin", samples / "BoxTextured0.bin");
+  fs::copy_file(box / "CesiumLogoFlat.png", samples / "sun_05_0.png");  // the t = 5 sun's image
+  auto gltf = nlohmann::json::parse(contents(box / "BoxTextured.gltf"));
+  gltf["images"][0]["uri"] = "sun_05_0.png";
+  write(samples / "box.gltf", gltf.dump());
+  auto sun = nlohmann::json::parse(contents(samples / "sun.scene.json"));
+  sun["objects"].push_back({{"gltf", "box.gltf"}});
+  write(samples / "sun.scene.json", sun.dump());
+  const std::string texture = contents(samples / "sun_05_0.png");
+  const auto before = listing(dir);
+  const Outcome r =
+      illum("report " + quote(dir.string()) + " --samples " + quote(samples.string()));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(says(r, "sun_05_0.png': it is one of the command's inputs")) << r.output;
+  EXPECT_EQ(contents(samples / "sun_05_0.png"), texture);
+  EXPECT_EQ(listing(dir), before);
+}
+
+// `info` printed names from the file raw: an ESC, CR or BEL reached the terminal.
+TEST(HostileCliTest, InfoEscapesControlCharactersInNames) {
+  const auto file = mutatedBox(
+      "info-names", [](nlohmann::json& j) { j["materials"][0]["name"] = "evil\x1b[2J\r\x07name"; });
+  const Outcome r = illum("info " + quote(file.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(says(r, "evil\\x1b[2J\\x0d\\x07name")) << r.output;
+  EXPECT_EQ(r.output.find('\x1b'), std::string::npos);
+  EXPECT_EQ(r.output.find('\r'), std::string::npos);
+}
+
+// 2,500 textures of one 1024^2 PNG took 80 s and 7.5 GB before "out of memory": the image is
+// decoded, stored and uploaded once, well inside a 3 GB address space.
+TEST(HostileCliTest, TexturesSharingAnImageCostItOnce) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit leaves";
+#endif
+  const auto file = mutatedBox("shared-image-cli", [](nlohmann::json& j) {
+    j["images"][0]["uri"] = "big.png";
+    for (int i = 0; i < 2500; ++i) j["textures"].push_back({{"source", 0}});
+    j["materials"][0]["emissiveTexture"] = {{"index", 2000}};
+  });
+  LdrImage big{1024, 1024, std::vector<std::uint8_t>(1024 * 1024 * 3)};
+  for (std::size_t i = 0; i < big.rgb.size(); ++i)
+    big.rgb[i] = static_cast<std::uint8_t>(i / 3 % 251);
+  write(file.parent_path() / "big.png", encodePng(big));
+  const auto png = out("shared-image.png");
+  const Outcome r = run("ulimit -v 3000000; " + std::string(ILLUM_BINARY) + " 2>&1 render " +
+                        quote(file.string()) + " --size 16x16 -o " + quote(png.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(png));
 }
 
 // std::bad_alloc reached the user bare. A scene within every bound (four 1024-ring spheres, 745 MB

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -250,6 +251,37 @@ TEST(ViewerPanelTest, AnEditedSceneFileReloadsAndABrokenEditKeepsTheLastGoodScen
 
 // Shaders read from --shaders DIR reload when one changes: a broken edit names the file and keeps
 // the frame running; the mended file builds the frame again.
+// --screenshot and --screenshot-ui are one transaction, and never an input: ui.png turning into a
+// directory during the run left s.png behind; --input events.png --screenshot events.png wrote the
+// screenshot over the script.
+TEST(ViewerPanelTest, TheViewersOutputsAreOneTransactionAndNeverAnInput) {
+  const fs::path dir = freshFolder("cli/view-outputs");
+  const auto shot = dir / "s.png", ui = dir / "ui.png", go = dir / "go";
+  Running viewer(kScene + " --size 64x48 --frames 3 --input " +
+                     script("outputs.input", "1 wait " + go.string()).string() + " --screenshot " +
+                     shot.string() + " --screenshot-ui " + ui.string(),
+                 "outputs.log");
+  ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
+  fs::create_directories(ui);
+  std::ofstream(go) << "go";
+  const Outcome end = viewer.done.get();
+  EXPECT_EQ(end.status, 1) << contents(viewer.log);
+  EXPECT_NE(contents(viewer.log).find("ui.png': it is a directory"), std::string::npos)
+      << contents(viewer.log);
+  EXPECT_FALSE(fs::exists(shot));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"go", "ui.png"}));  // no temporary either
+  const fs::path events = script("events.png", "0 key F1\n");
+  const Outcome same = illum("view " + kScene + " --frames 1 --input " + events.string() +
+                             " --screenshot " + events.string());
+  EXPECT_EQ(same.status, 1);
+  EXPECT_NE(same.output.find("events.png': it is one of the command's inputs"), std::string::npos)
+      << same.output;
+  EXPECT_EQ(contents(events), "0 key F1\n");
+}
+
 TEST(ViewerPanelTest, EditedShadersReload) {
   const fs::path dir = freshFolder("cli/shaders");
   fs::copy(fs::path(ILLUM_SOURCE_DIR) / "shaders", dir, fs::copy_options::recursive);

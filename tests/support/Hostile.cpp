@@ -109,6 +109,33 @@ HostileCase make(const std::string& name, const std::string& fault,
   return {name, mutatedBox(name, edit, bytes), fault};
 }
 
+// The model's image replaced by `bytes`.
+HostileCase withImage(const std::string& name, const std::string& fault, const std::string& bytes) {
+  HostileCase c = make(name, fault, [](json& j) { j["images"][0]["uri"] = "image.bin"; });
+  writeAll(c.file.parent_path() / "image.bin", bytes);
+  return c;
+}
+
+// Little-endian 16-bit values, as TGA, BMP and GIF headers hold their sizes.
+std::string le16(unsigned v) { return {static_cast<char>(v & 0xff), static_cast<char>(v >> 8)}; }
+
+// Headers that claim 16384 x 16384 pixels over a few dozen bytes, in formats glTF does not allow.
+std::string tgaHeader() {
+  return std::string("\0\0\x02\0\0\0\0\0\0\0\0\0", 12) + le16(16384) + le16(16384) + "\x18\0";
+}
+std::string bmpHeader() {
+  std::string h = "BM" + std::string(16, '\0') + le16(16384) + std::string(2, '\0') + le16(16384);
+  return h + std::string(54 - h.size(), '\0');
+}
+std::string gifHeader() {
+  return "GIF89a" + le16(16384) + le16(16384) + std::string(35 - 10, '\0');
+}
+// A baseline JPEG frame header (SOF0) claiming 16384 x 16384 YCbCr 4:2:0, padded to 694 bytes.
+std::string lyingJpeg() {
+  std::string j("\xff\xd8\xff\xc0\0\x11\x08\x40\0\x40\0\x03\x01\x22\0\x02\x11\x01\x03\x11\x01", 21);
+  return j + std::string(694 - 2 - j.size(), '\0') + "\xff\xd9";
+}
+
 HostileCase raw(const std::string& name, const std::string& extension, const std::string& contents,
                 const std::string& fault) {
   fs::create_directories(kDir / name);
@@ -266,6 +293,72 @@ const std::vector<HostileCase>& hostileGltfCases() {
              }),
         make("asset-version-number", "asset.version must be a string",
              [](json& j) { j["asset"]["version"] = 2; }),
+        // Image headers that lie, and formats glTF does not allow (they took 14-33 s and 2.6 GB).
+        withImage("image-tga",
+                  "image 0: neither PNG nor JPEG (a TGA has no signature): glTF 2.0 "
+                  "images are PNG or JPEG",
+                  tgaHeader()),
+        withImage("image-bmp", "image 0: a BMP: glTF 2.0 images are PNG or JPEG", bmpHeader()),
+        withImage("image-gif", "image 0: a GIF: glTF 2.0 images are PNG or JPEG", gifHeader()),
+        withImage("image-lying-jpeg",
+                  "image 0: its JPEG header claims 16384x16384 pixels, which take at least 786432 "
+                  "bytes encoded; the image has 694",
+                  lyingJpeg()),
+        withImage("image-lying-png",
+                  "image 0: its PNG header claims 16000x16000 pixels, which take at least",
+                  pngHeader(16000, 16000)),
+        withImage("image-huge-png", "image 0: it is 30000x30000, over the limit of 16384 texels",
+                  pngHeader(30000, 30000)),
+        withImage("image-cut-png", "a PNG whose IHDR header is missing or cut short",
+                  pngHeader(64, 64).substr(0, 20)),
+        make("image-data-uri-path", "images uri 'data:/../red.png' is not a data URI illum decodes",
+             [](json& j) { j["images"][0]["uri"] = "data:/../red.png"; }),
+        make("image-data-uri-gif", "is not a data URI illum decodes",
+             [](json& j) { j["images"][0]["uri"] = "data:image/gif;base64,R0lGODlh"; }),
+        // Zeros that no file pays for: six attributes of 2^24 with no bufferView took 2.7 GB.
+        make("zero-filled-attributes",
+             "(no bufferView: zeros): 201326592 more would pass the limit of 67108864",
+             [](json& j) {
+               for (int a : {1, 2, 3}) zeroFilled(a, 1u << 24)(j);
+             }),
+        // Input that glTF defines otherwise, once read as a default without a word.
+        make("extension-number",
+             "materials[0].pbrMetallicRoughness.baseColorTexture.extensions."
+             "'KHR_texture_transform' must be an object",
+             [](json& j) {
+               j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+                   {"KHR_texture_transform", 5}};
+             }),
+        make("material-extension-number",
+             "materials[0].extensions.'KHR_materials_emissive_strength' must be an object",
+             [](json& j) {
+               j["materials"][0]["extensions"] = {{"KHR_materials_emissive_strength", 5}};
+             }),
+        make("alpha-mode-case",
+             "materials[0].alphaMode must be one of OPAQUE MASK BLEND, not 'blend'",
+             [](json& j) { j["materials"][0]["alphaMode"] = "blend"; }),
+        make("alpha-cutoff-negative", "materials[0].alphaCutoff must be a number >= 0",
+             [](json& j) { j["materials"][0]["alphaCutoff"] = -1; }),
+        make("light-range-zero", "lights[0].range must be a number > 0",
+             [](json& j) {
+               withLight(j, {{"type", "point"}, {"range", 0}});
+             }),
+        make("sparse-count-wrap", "sparse.count must be an integer in [0, 2147483647]",
+             [](json& j) {
+               j["accessors"][2]["sparse"] = {
+                   {"count", 4294967297u},
+                   {"indices", {{"bufferView", 0}, {"componentType", 5123}}},
+                   {"values", {{"bufferView", 0}}}};
+             }),
+        make("color-not-normalized",
+             "COLOR_0 (accessor 4) must be VEC3 or VEC4 of floats or of normalized unsigned bytes",
+             [](json& j) {
+               j["accessors"].push_back(
+                   {{"bufferView", 0}, {"componentType", 5121}, {"count", 24}, {"type", "VEC4"}});
+               j["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 4;
+             }),
+        make("matrix-last-row", "nodes[0].matrix must be an affine TRS transform",
+             [](json& j) { j["nodes"][0]["matrix"][15] = 0; }),
         raw("number-overflow", ".gltf",
             R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [1e309]}]})",
             "not valid JSON: number overflow"),

@@ -1,4 +1,5 @@
 #include "scene/GltfLoader.hpp"
+#include "support/Hostile.hpp"
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
 
@@ -153,6 +154,19 @@ std::filesystem::path boxTexturedWith(const std::string& name, const std::string
   text.replace(open, close - open + 1, "[" + material + "]");
   std::ofstream(dir / "Box.gltf") << text;
   return dir / "Box.gltf";
+}
+
+// 500 textures of one image each copied its pixels (2.2 GB for a 1024^2 PNG): they share them.
+TEST(GltfLoaderTest, TexturesOfOneImageShareItsPixels) {
+  const auto file = mutatedBox("shared-image", [](nlohmann::json& j) {
+    for (int i = 0; i < 500; ++i) j["textures"].push_back({{"source", 0}});
+    j["materials"][0]["emissiveTexture"] = {{"index", 400}};
+  });
+  const Scene scene = loadGltf(file);
+  ASSERT_EQ(scene.textures.size(), 501u);
+  ASSERT_TRUE(scene.textures[0].rgba);
+  for (const TextureImage& t : scene.textures)
+    EXPECT_EQ(t.rgba.get(), scene.textures[0].rgba.get());
 }
 
 TEST(GltfLoaderTest, ImagesAreDecodedOnlyWhereAMaterialReadsThem) {

@@ -3,6 +3,7 @@
 // or a silent empty scene). The same files through `illum render` are in CliTest.
 #include "scene/SceneFile.hpp"
 #include "scene/SceneLimits.hpp"
+#include "scene/StrictJson.hpp"
 #include "support/Hostile.hpp"
 #include "support/Models.hpp"
 #include "util/Errors.hpp"
@@ -30,6 +31,23 @@ TEST(HostileInputTest, EveryGeneratedBadFileIsRefusedByName) {
           << "expected '" << c.fault << "' in: " << message;
     }
   }
+}
+
+// nlohmann's parser callback (which refused a key given twice) scanned the parent at every closing
+// brace: 400,000 `{}` in a glTF's extras took 26-45 s, 800,000 over 120 s. Parsing is linear now,
+// and a key given twice is still refused.
+TEST(HostileInputTest, LongFlatArraysParseInLinearTime) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto file = mutatedBox("flat-extras", [](nlohmann::json& j) {
+    j["asset"]["extras"] = nlohmann::json::array();
+    for (int i = 0; i < 400000; ++i) j["asset"]["extras"].push_back(nlohmann::json::object());
+  });
+  EXPECT_FALSE(loadScene(file).meshes.empty());
+  std::string many = "[";
+  for (int i = 0; i < 800000; ++i) many += i ? ",{}" : "{}";
+  EXPECT_EQ(parseStrictJson(many + "]").size(), 800000u);
+  EXPECT_THROW(parseStrictJson(many + R"(,{"a": 1, "a": 2}])"), Error);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 15.0);
 }
 
 // The valid original loads: the failures above come from the mutations alone.
