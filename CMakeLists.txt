@@ -12,7 +12,7 @@ option(ILLUM_BUILD_TESTS "Build the test suite" ON)
 # tools/build.sh --sanitize: the whole tree and its tests with AddressSanitizer + UndefinedBehaviorSanitizer.
 option(ILLUM_SANITIZE "Build with ASan and UBSan" OFF)
 # tools/fuzz.sh: the libFuzzer target tests/fuzz (needs clang).
-option(ILLUM_FUZZ "Build the libFuzzer target for scene loading (clang)" OFF)
+option(ILLUM_FUZZ "Build the libFuzzer targets for scene loading, scene files and images (clang)" OFF)
 if(ILLUM_SANITIZE OR ILLUM_FUZZ)
   # Any UB report stops the program, so a test or the fuzzer sees it as a failure.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -56,4 +56,7 @@ if(ILLUM_FUZZ)
   target_include_directories(illum_fuzz_scenefile PRIVATE tools/illum)
   target_link_libraries(illum_fuzz_scenefile PRIVATE illum_engine)
   target_link_options(illum_fuzz_scenefile PRIVATE -fsanitize=fuzzer)
+  add_executable(illum_fuzz_image tests/fuzz/FuzzImageDecoding.cpp)
+  target_link_libraries(illum_fuzz_image PRIVATE illum_engine)
+  target_link_options(illum_fuzz_image PRIVATE -fsanitize=fuzzer)
 endif()
