@@ -23,4 +23,4 @@ illum_embed_shaders(illum_engine ${ILLUM_SHADERS})
 target_include_directories(illum_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
 target_compile_options(illum_engine PRIVATE -Wall -Wextra)
 target_link_libraries(illum_engine PUBLIC glad glm::glm TinyGLTF::TinyGLTF fmt::fmt nlohmann_json::nlohmann_json
-  PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW stb)
+  PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW stb ZLIB::ZLIB)

@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libopenimageio-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libfmt-dev libimgui-dev
+  zlib1g-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri
   python3-glad libgtest-dev
   xvfb xauth python3-matplotlib clang-format-14

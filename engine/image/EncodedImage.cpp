@@ -3,8 +3,11 @@
 #include "util/Errors.hpp"
 
 #include <stb/stb_image.h>
+#include <zlib.h>
 #include <algorithm>
 #include <cstring>
+#include <limits>
+#include <memory>
 
 namespace illum {
 
@@ -44,8 +47,29 @@ void check(const ImageHeader& h, long double need, std::uint64_t have, std::uint
   if (static_cast<long double>(have) < need)
     refuse("its " + h.format + " header claims " + std::to_string(h.width) + "x" +
            std::to_string(h.height) + " pixels, which take at least " +
-           std::to_string(static_cast<std::uint64_t>(need)) + " bytes encoded; the image has " +
-           std::to_string(have));
+           std::to_string(static_cast<std::uint64_t>(need)) +
+           " bytes of image data encoded; the image has " + std::to_string(have));
+}
+
+// A PNG's bytes of image data: the IDAT chunks, walked from the signature (ancillary chunks, which
+// a padded file could fill, do not count).
+std::uint64_t idatBytes(std::span<const std::uint8_t> b) {
+  std::uint64_t total = 0;
+  for (std::size_t at = 8; at + 12 <= b.size();) {
+    const std::uint64_t length = bigEndian(b, at, 4);
+    if (length > b.size() - at - 12) break;  // cut short: what is there counts
+    if (std::memcmp(b.data() + at + 4, "IDAT", 4) == 0) total += length;
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  return total;
+}
+
+// The bytes a PNG's pixels take once inflated: each row a filter byte and its packed samples (an
+// interlaced image's seven passes add at most a filter byte and a partial byte per row and pass).
+std::uint64_t pngRawBytes(std::uint32_t w, std::uint32_t h, int channels, int depth,
+                          bool interlaced) {
+  const std::uint64_t rows = std::uint64_t{h} * (1 + (std::uint64_t{w} * channels * depth + 7) / 8);
+  return interlaced ? rows + std::uint64_t{h} * 14 + 64 : rows;
 }
 
 ImageHeader png(std::span<const std::uint8_t> b, std::uint64_t maxSide) {
@@ -70,10 +94,29 @@ ImageHeader png(std::span<const std::uint8_t> b, std::uint64_t maxSide) {
   if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu)
     refuse("a PNG of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
   ImageHeader header{"PNG", static_cast<int>(w), static_cast<int>(h), type == 3 ? 3 : channels};
-  // Each row: a filter byte and its packed samples; deflate expands at most 1032 times.
-  const std::uint64_t row = 1 + (std::uint64_t{w} * channels * depth + 7) / 8;
-  check(header, static_cast<long double>(row) * h / 1032, b.size(), maxSide);
+  header.rawBytes = pngRawBytes(w, h, channels, depth, b[28] != 0);
+  // Deflate expands at most 1032 times.
+  check(header, static_cast<long double>(header.rawBytes) / 1032, idatBytes(b), maxSide);
   return header;
+}
+
+// A JPEG's bytes of entropy-coded data: everything from its first scan (SOS) on, found by walking
+// the marker segments after the frame header (comments and tables, which a padded file could fill,
+// do not count). 0 where no scan follows.
+std::uint64_t scanBytes(std::span<const std::uint8_t> b, std::size_t at) {
+  while (at + 4 <= b.size() && b[at] == 0xff) {
+    const int marker = b[at + 1];
+    if (marker == 0xff) {
+      ++at;
+      continue;
+    }
+    if (marker == 0xd9) return 0;  // the end, before any scan
+    const std::size_t length = bigEndian(b, at + 2, 2);
+    if (length < 2) return 0;
+    if (marker == 0xda) return at + 2 + length <= b.size() ? b.size() - (at + 2 + length) : 0;
+    at += 2 + length;
+  }
+  return 0;
 }
 
 ImageHeader jpeg(std::span<const std::uint8_t> b, std::uint64_t maxSide) {
@@ -118,6 +161,7 @@ ImageHeader jpeg(std::span<const std::uint8_t> b, std::uint64_t maxSide) {
       hmax = std::max(hmax, s >> 4), vmax = std::max(vmax, s & 15);
     }
     ImageHeader header{"JPEG", static_cast<int>(w), static_cast<int>(h), n == 1 ? 1 : 3};
+    const std::uint64_t scanned = scanBytes(b, at + 2 + length);
     // Every 8x8 block of every component is coded, each with at least one bit (its DC code).
     std::uint64_t blocks = 0;
     for (int c = 0; c < n; ++c) {
@@ -126,10 +170,43 @@ ImageHeader jpeg(std::span<const std::uint8_t> b, std::uint64_t maxSide) {
       const std::uint64_t ch = (std::uint64_t{h} * (s & 15) + vmax - 1) / vmax;
       blocks += ((cw + 7) / 8) * ((ch + 7) / 8);
     }
-    check(header, static_cast<long double>(blocks) / 8, b.size(), maxSide);
+    check(header, static_cast<long double>(blocks) / 8, scanned, maxSide);
     return header;
   }
   refuse("a JPEG cut short before its frame header");
+}
+
+// Whether a PNG's IDAT stream inflates to at most `raw` bytes (and is valid zlib): stb_image
+// inflates all of it, up to gigabytes from a 1x1 header, before it compares the size. Streamed
+// through a small buffer, so nothing of that size is ever allocated.
+bool inflatesWithin(std::span<const std::uint8_t> b, std::uint64_t raw) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return false;
+  std::uint8_t out[1 << 16];
+  std::uint64_t total = 0;
+  int status = Z_OK;
+  for (std::size_t at = 8; at + 12 <= b.size() && status == Z_OK;) {
+    const std::uint64_t length = bigEndian(b, at, 4);
+    if (length > b.size() - at - 12) break;
+    if (std::memcmp(b.data() + at + 4, "IDAT", 4) == 0) {
+      z.next_in = const_cast<Bytef*>(b.data() + at + 8);
+      z.avail_in = static_cast<uInt>(length);
+      while (z.avail_in > 0 && status == Z_OK) {
+        z.next_out = out;
+        z.avail_out = sizeof out;
+        status = inflate(&z, Z_NO_FLUSH);
+        total += sizeof out - z.avail_out;
+        if (total > raw) status = Z_DATA_ERROR;
+        if (status == Z_BUF_ERROR) {  // no progress without more input: the next chunk
+          status = Z_OK;
+          break;
+        }
+      }
+    }
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  inflateEnd(&z);
+  return (status == Z_OK || status == Z_STREAM_END) && total <= raw;
 }
 
 }  // namespace
@@ -140,18 +217,25 @@ ImageHeader readImageHeader(std::span<const std::uint8_t> bytes, std::uint64_t m
   refuse(formatName(bytes) + ": glTF 2.0 images are PNG or JPEG");
 }
 
-std::vector<std::uint8_t> decodeRgba8(std::span<const std::uint8_t> bytes,
-                                      const ImageHeader& header) {
-  int w = 0, h = 0, c = 0;
+std::vector<std::uint8_t> decodeRgba8(std::span<const std::uint8_t> bytes) {
   if (bytes.size() > 0x7fffffff) return {};  // stb_image takes an int
-  unsigned char* pixels =
-      stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &c, 4);
-  if (!pixels) return {};
-  std::vector<std::uint8_t> out;
-  if (w == header.width && h == header.height)
-    out.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-  stbi_image_free(pixels);
-  return out;
+  ImageHeader header;
+  try {
+    header = readImageHeader(bytes, std::numeric_limits<std::uint64_t>::max());
+  } catch (const Error&) {
+    return {};
+  }
+  if (header.format == "PNG" && !inflatesWithin(bytes, header.rawBytes))
+    throw Error("its PNG data is not valid zlib, or inflates past the " +
+                std::to_string(header.rawBytes) + " bytes its " + std::to_string(header.width) +
+                "x" + std::to_string(header.height) + " pixels take (a decompression bomb)");
+  int w = 0, h = 0, c = 0;
+  const std::unique_ptr<unsigned char, void (*)(void*)> pixels(
+      stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &c, 4),
+      &stbi_image_free);
+  if (!pixels || w != header.width || h != header.height) return {};
+  return {pixels.get(),
+          pixels.get() + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4};
 }
 
 }  // namespace illum

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <thread>
 
@@ -83,7 +84,7 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   const auto& src = model.materials[index];
   Material m;
   m.name = src.name.empty() ? "material " + std::to_string(index) : src.name;
-  const std::string where = "material '" + m.name + "'";
+  const std::string where = "material " + excerpt(m.name);
   const auto& pbr = src.pbrMetallicRoughness;
   if (pbr.baseColorFactor.size() == 4)
     m.baseColor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
@@ -158,20 +159,35 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
         read[model.textures[t].source] = true;
   std::vector<std::shared_ptr<const std::vector<std::uint8_t>>> decoded(model.images.size());
   if (pixels) {
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < read.size(); ++i)
-      if (read[i]) todo.push_back(i);
+    // Images that name one file are decoded once (the first), and share its pixels.
+    std::vector<std::size_t> todo, same(model.images.size());
+    std::map<std::string, std::size_t> firstNaming;
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      same[i] = i;
+      if (!read[i]) continue;
+      const std::string& uri = model.images[i].uri;
+      if (!uri.empty()) same[i] = firstNaming.try_emplace(uri, i).first->second;
+      if (same[i] == i) todo.push_back(i);
+    }
     const std::size_t batch = std::max(1u, std::thread::hardware_concurrency());
     for (std::size_t first = 0; first < todo.size(); first += batch) {
       std::vector<std::future<std::vector<std::uint8_t>>> running;
       for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
         running.push_back(std::async(std::launch::async, [&image = model.images[todo[k]]] {
-          return decodeRgba8(image.image, {"", image.width, image.height, image.component});
+          return decodeRgba8(image.image);
         }));
-      for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k)
-        if (auto rgba = running[k - first].get(); !rgba.empty())
+      for (std::size_t k = first; k < std::min(todo.size(), first + batch); ++k) {
+        std::vector<std::uint8_t> rgba;
+        try {
+          rgba = running[k - first].get();
+        } catch (const Error& e) {
+          throw Error("image " + std::to_string(todo[k]) + ": " + e.what());
+        }
+        if (!rgba.empty())
           decoded[todo[k]] = std::make_shared<const std::vector<std::uint8_t>>(std::move(rgba));
+      }
     }
+    for (std::size_t i = 0; i < read.size(); ++i) decoded[i] = decoded[same[i]];
   }
   std::vector<TextureImage> out;
   for (std::size_t i = 0; i < model.textures.size(); ++i) {
@@ -188,8 +204,8 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
     }
     // A texture that silently went missing would render a plausible, wrong image.
     if ((!valid || (pixels && read[t.source])) && !image.rgba)
-      throw Error("texture " + std::to_string(i) + " ('" + image.name +
-                  "') has no usable image (missing or undecodable)");
+      throw Error("texture " + std::to_string(i) + " (" + excerpt(image.name) +
+                  ") has no usable image (missing or undecodable)");
     if (t.sampler >= static_cast<int>(model.samplers.size()))
       throw Error("texture " + std::to_string(i) + " refers to sampler " +
                   std::to_string(t.sampler) + ", which does not exist");
@@ -271,7 +287,7 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     throw Error(where + " " + std::to_string(index) + " does not exist");
   const auto& src = model.lights[index];
   const std::string name = src.name.empty() ? "light " + std::to_string(index) : src.name;
-  const std::string at = "light '" + name + "'";
+  const std::string at = "light " + excerpt(name);
 
   LightColor color;
   color.color = toVec3(src.color, glm::vec3(1.0f));
@@ -315,12 +331,12 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     d.direction = direction;
     return Light{name, d};
   }
-  log::warn("{}: unknown light type '{}' is ignored", at, src.type);
-  return std::nullopt;
+  throw Error(at + ": type must be directional, point or spot (KHR_lights_punctual), not " +
+              excerpt(src.type));
 }
 
 std::optional<glm::vec3> sceneAmbient(const tinygltf::Scene& scene) {
-  return IllumExtras(scene.extras, "scene '" + scene.name + "'").color("ambient");
+  return IllumExtras(scene.extras, "scene " + excerpt(scene.name)).color("ambient");
 }
 
 }  // namespace illum

@@ -84,12 +84,18 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
                const unsigned char* bytes, int size, void* user) {
   auto& files = *static_cast<GltfFiles*>(user);
   const std::string what = "image " + std::to_string(index);
+  if (!files.sampled(index)) return true;  // never read, so neither judged nor kept
   try {
+    if (const std::string mime = files.mimeType(index);
+        !mime.empty() && mime != "image/png" && mime != "image/jpeg")
+      throw Error("its mimeType is " + excerpt(mime) +
+                  "; glTF 2.0 images are image/png or image/jpeg");
     const std::span<const std::uint8_t> data(bytes, static_cast<std::size_t>(std::max(size, 0)));
     const ImageHeader header = readImageHeader(data, limits::kTextureSide);
-    files.budget().texels(
-        static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height),
-        what + " texels");
+    if (files.firstUse(index))
+      files.budget().texels(
+          static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height),
+          what + " texels");
     image->image.assign(data.begin(), data.end());
     image->width = header.width, image->height = header.height;
     image->component = header.channels, image->bits = 8;
@@ -110,6 +116,22 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
       budget_(budget),
       inputs_(inputs) {
   if (!root.is_object()) return;
+  if (root.contains("images") && root["images"].is_array())
+    for (const auto& image : root["images"]) {
+      auto text = [&](const char* key) {
+        return image.is_object() && image.contains(key) && image[key].is_string()
+                   ? image[key].get<std::string>()
+                   : std::string();
+      };
+      imageUris_.push_back(text("uri"));
+      mimeTypes_.push_back(text("mimeType"));
+    }
+  sampled_.resize(imageUris_.size());
+  if (root.contains("textures") && root["textures"].is_array())
+    for (const auto& t : root["textures"])
+      if (t.is_object() && t.contains("source") && t["source"].is_number_unsigned() &&
+          t["source"].get<std::uint64_t>() < sampled_.size())
+        sampled_[t["source"].get<std::size_t>()] = true;
   // A URI is relative to the glTF file (RFC 3986): tinygltf would join an absolute path or another
   // scheme to the folder; say what it is instead.
   for (const char* array : {"buffers", "images"})
@@ -129,8 +151,8 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
         if (uri.rfind("data:", 0) != 0 &&
             (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
           throw Error(
-              std::string(array) + " uri '" + uri +
-              "' is not a path relative to the glTF file (illum reads only files in its folder)");
+              std::string(array) + " uri " + excerpt(uri) +
+              " is not a path relative to the glTF file (illum reads only files in its folder)");
       }
   if (!root.contains("buffers") || !root["buffers"].is_array()) return;
   for (const auto& buffer : root["buffers"]) {
@@ -160,6 +182,12 @@ std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) con
             std::to_string(it->second);
   }
   return why.empty() ? why : "cannot read '" + path + "': " + why;
+}
+
+bool GltfFiles::firstUse(int index) {
+  const auto i = static_cast<std::size_t>(index);
+  return i >= imageUris_.size() || imageUris_[i].empty() ||
+         chargedUris_.insert(imageUris_[i]).second;
 }
 
 bool GltfFiles::refuse(const std::string& why, std::string* err) {

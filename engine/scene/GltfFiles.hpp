@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,22 @@ public:
   const std::string& refusal() const { return refusal_; }
   SceneBudget& budget() { return budget_; }
   std::vector<std::filesystem::path>& inputs() { return inputs_; }
+  // What the file says of image `index`: whether a texture samples it (an image none does is never
+  // checked or kept, e.g. an EXT_texture_webp source beside its PNG fallback), its mimeType, and
+  // whether its texels are still to be charged (images that name one file are charged once).
+  bool sampled(int index) const {
+    return index >= 0 && static_cast<std::size_t>(index) < sampled_.size() && sampled_[index];
+  }
+  std::string mimeType(int index) const {
+    return index >= 0 && static_cast<std::size_t>(index) < mimeTypes_.size() ? mimeTypes_[index]
+                                                                             : "";
+  }
+  bool firstUse(int index);
 
 private:
+  std::vector<bool> sampled_;
+  std::vector<std::string> imageUris_, mimeTypes_;
+  std::set<std::string> chargedUris_;
   std::filesystem::path folder_;
   bool confine_;
   // canonical path -> its buffer's byteLength

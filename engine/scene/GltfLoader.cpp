@@ -179,7 +179,7 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
   Mesh mesh{src.name.empty() ? "mesh " + std::to_string(index) : src.name, {}};
   for (std::size_t p = 0; p < src.primitives.size(); ++p) {
     const auto& prim = src.primitives[p];
-    const std::string where = "mesh '" + mesh.name + "' primitive " + std::to_string(p);
+    const std::string where = "mesh " + excerpt(mesh.name) + " primitive " + std::to_string(p);
     auto attribute = [&](const char* name) {
       auto it = prim.attributes.find(name);
       return it == prim.attributes.end() ? -1 : it->second;

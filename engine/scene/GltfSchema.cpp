@@ -130,7 +130,7 @@ const Shape kSparse = {{"count", Kind::Index}, {"indices", Kind::Object}, {"valu
 const Shape kSparseView = {
     {"bufferView", Kind::Index}, {"byteOffset", Kind::Size}, {"componentType", Kind::Index}};
 // KHR_lights_punctual: the lights of the file, and a node's use of one.
-const Shape kLight = {{"type", Kind::String},
+const Shape kLight = {{"type", {Kind::String, {"directional", "point", "spot"}}},
                       {"color", Kind::Vec3},
                       {"intensity", Kind::Number},
                       {"range", Kind::Positive},  // tinygltf reads a 0 as "no range"
@@ -277,32 +277,55 @@ void checkImageBufferViews(const json& root) {
 
 // Every `extensions` of the file is an object of objects (glTF's extension schema), wherever it
 // stands: an extension given as a number would otherwise read as absent. `extras` are the
-// application's and are not walked.
+// application's and are not walked. A path is built only for a message (each container visited
+// keeps its parent and its key), so the walk stays linear in the file whatever its keys' lengths.
 void checkExtensions(const json& root) {
   struct Visit {
     const json* value;
-    std::string where;
+    int parent;
+    const std::string* key;  // in its parent object; null in an array
+    std::size_t index;       // in its parent array
   };
-  std::vector<Visit> stack{{&root, ""}};
-  while (!stack.empty()) {
-    const Visit v = std::move(stack.back());
-    stack.pop_back();
-    if (v.value->is_array()) {
-      for (std::size_t i = 0; i < v.value->size(); ++i)
-        if ((*v.value)[i].is_structured())
-          stack.push_back({&(*v.value)[i], v.where + "[" + std::to_string(i) + "]"});
+  std::vector<Visit> visits{{&root, -1, nullptr, 0}};
+  const auto path = [&](int v, const std::string* last) {
+    std::vector<std::string> parts;
+    if (last) parts.push_back("." + (last->size() <= 80 ? *last : excerpt(*last)));
+    for (; v > 0; v = visits[v].parent) {
+      const std::string* key = visits[v].key;
+      parts.push_back(key ? "." + (key->size() <= 80 ? *key : excerpt(*key))
+                          : "[" + std::to_string(visits[v].index) + "]");
+    }
+    std::string out;
+    for (auto p = parts.rbegin(); p != parts.rend(); ++p) out += *p;
+    return out.substr(out.starts_with('.') ? 1 : 0);
+  };
+  std::vector<int> todo{0};
+  while (!todo.empty()) {
+    const int v = todo.back();
+    todo.pop_back();
+    const json& value = *visits[v].value;
+    if (value.is_array()) {
+      for (std::size_t i = 0; i < value.size(); ++i)
+        if (value[i].is_structured()) {
+          todo.push_back(static_cast<int>(visits.size()));
+          visits.push_back({&value[i], v, nullptr, i});
+        }
       continue;
     }
-    for (const auto& [key, value] : v.value->items()) {
-      const std::string at = v.where.empty() ? key : v.where + "." + key;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
       if (key == "extras") continue;
       if (key == "extensions") {
-        checkValue(value, Kind::Object, at);
-        for (const auto& [name, extension] : value.items())
-          if (!extension.is_object())
-            throw Error(at + "." + excerpt(name) + " must be an object (a glTF extension's value)");
+        if (!it->is_object()) throw Error(path(v, &key) + " must be an object");
+        for (auto e = it->begin(); e != it->end(); ++e)
+          if (!e->is_object())
+            throw Error(path(v, &key) + "." + excerpt(e.key()) +
+                        " must be an object (a glTF extension's value)");
       }
-      if (value.is_structured()) stack.push_back({&value, at});
+      if (it->is_structured()) {
+        todo.push_back(static_cast<int>(visits.size()));
+        visits.push_back({&*it, v, &key, 0});
+      }
     }
   }
 }
@@ -347,6 +370,8 @@ void checkGltfSchema(const json& root) {
         checkMember(element, "perspective", kPerspective, where);
         checkMember(element, "orthographic", kOrthographic, where);
       }
+      if (key == "accessors" && element.contains("byteOffset") && !element.contains("bufferView"))
+        throw Error(where + ".byteOffset needs a bufferView (glTF 3.6.2: zeros have no offset)");
       if (key == "accessors" && element.contains("sparse")) {
         checkObject(element["sparse"], kSparse, where + ".sparse");
         checkMember(element["sparse"], "indices", kSparseView, where + ".sparse");

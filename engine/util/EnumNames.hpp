@@ -20,7 +20,7 @@ E parseEnum(const EnumNames<E, N>& names, const std::string& value, const char* 
     if (value == name) return e;
     all += std::string(all.empty() ? "" : "|") + name;
   }
-  throw UsageError(std::string(option) + " must be " + all + ", not '" + value + "'");
+  throw UsageError(std::string(option) + " must be " + all + ", not " + excerpt(value));
 }
 
 template <class E, std::size_t N>

@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height) >
         (1u << 22))
       return 0;
-    const auto rgba = illum::decodeRgba8(bytes, header);
+    const auto rgba = illum::decodeRgba8(bytes);
     if (!rgba.empty() && rgba.size() != static_cast<std::size_t>(header.width) * header.height * 4)
       std::abort();
   } catch (const illum::Error&) {

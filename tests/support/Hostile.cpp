@@ -4,6 +4,7 @@
 #include "support/Models.hpp"
 
 #include <unistd.h>
+#include <zlib.h>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -82,6 +83,7 @@ namespace {
 std::function<void(json&)> zeroFilled(int index, std::uint64_t count) {
   return [=](json& j) {
     j["accessors"][index].erase("bufferView");
+    j["accessors"][index].erase("byteOffset");  // zeros have no offset
     j["accessors"][index]["count"] = count;
   };
 }
@@ -130,6 +132,27 @@ std::string bmpHeader() {
 std::string gifHeader() {
   return "GIF89a" + le16(16384) + le16(16384) + std::string(35 - 10, '\0');
 }
+// A PNG of width x height RGB8 whose IDAT holds `raw` deflated (rows the header need not back).
+std::string pngWith(std::uint32_t width, std::uint32_t height, const std::string& raw) {
+  auto chunk = [](const std::string& type, const std::string& data) {
+    std::string c;
+    for (int shift = 24; shift >= 0; shift -= 8)
+      c += static_cast<char>((data.size() >> shift) & 0xff);
+    const std::string body = type + data;
+    const auto crc =
+        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    c += body;
+    for (int shift = 24; shift >= 0; shift -= 8) c += static_cast<char>((crc >> shift) & 0xff);
+    return c;
+  };
+  std::string packed(compressBound(static_cast<uLong>(raw.size())), '\0');
+  uLongf size = static_cast<uLongf>(packed.size());
+  compress(reinterpret_cast<Bytef*>(packed.data()), &size,
+           reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()));
+  packed.resize(size);
+  return pngHeader(width, height) + chunk("IDAT", packed) + chunk("IEND", "");
+}
+
 // A baseline JPEG frame header (SOF0) claiming 16384 x 16384 YCbCr 4:2:0, padded to 694 bytes.
 std::string lyingJpeg() {
   std::string j("\xff\xd8\xff\xc0\0\x11\x08\x40\0\x40\0\x03\x01\x22\0\x02\x11\x01\x03\x11\x01", 21);
@@ -245,7 +268,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
              [](json& j) {
                withLight(j, {{"type", "spot"}, {"spot", {{"outerConeAngle", "0.5"}}}});
              }),
-        make("light-type-number", "lights[0].type must be a string",
+        make("light-type-number", "lights[0].type must be one of directional point spot",
              [](json& j) {
                withLight(j, {{"type", 3}});
              }),
@@ -302,7 +325,7 @@ const std::vector<HostileCase>& hostileGltfCases() {
         withImage("image-gif", "image 0: a GIF: glTF 2.0 images are PNG or JPEG", gifHeader()),
         withImage("image-lying-jpeg",
                   "image 0: its JPEG header claims 16384x16384 pixels, which take at least 786432 "
-                  "bytes encoded; the image has 694",
+                  "bytes of image data encoded; the image has 0",
                   lyingJpeg()),
         withImage("image-lying-png",
                   "image 0: its PNG header claims 16000x16000 pixels, which take at least",
@@ -311,6 +334,40 @@ const std::vector<HostileCase>& hostileGltfCases() {
                   pngHeader(30000, 30000)),
         withImage("image-cut-png", "a PNG whose IHDR header is missing or cut short",
                   pngHeader(64, 64).substr(0, 20)),
+        // Decompression bombs and padding: what counts is the image data, not the file's size.
+        withImage("image-png-bomb",
+                  "image 0: its PNG data is not valid zlib, or inflates past the 4 "
+                  "bytes its 1x1 pixels take",
+                  pngWith(1, 1, std::string(1 << 20, '\0'))),
+        withImage(
+            "image-padded-png",
+            "its PNG header claims 4096x4096 pixels, which take at least 48774 bytes of image "
+            "data encoded; the image has 0",
+            pngHeader(4096, 4096) + std::string("\0\x01\x86\xa0tEXt", 8) +
+                std::string(100000, 'x') + "crc!"),
+        withImage(
+            "image-padded-jpeg",
+            "its JPEG header claims 8192x8192 pixels, which take at least 131072 bytes of "
+            "image data encoded; the image has 0",
+            std::string("\xff\xd8\xff\xc0\0\x0b\x08\x20\0\x20\0\x01\x01\x11\0", 15) +
+                [] {
+                  std::string com;
+                  for (int i = 0; i < 3; ++i)
+                    com += std::string("\xff\xfe\xff\xff", 4) + std::string(65533, 'c');
+                  return com;
+                }() +
+                "\xff\xd9"),
+        make("image-mime-gif", "image 0: its mimeType is 'image/gif'",
+             [](json& j) { j["images"][0]["mimeType"] = "image/gif"; }),
+        make("light-type-case", "lights[0].type must be one of directional point spot, not 'Point'",
+             [](json& j) {
+               withLight(j, {{"type", "Point"}});
+             }),
+        make("accessor-offset-zeros", "accessors[2].byteOffset needs a bufferView",
+             [](json& j) {
+               j["accessors"][2].erase("bufferView");
+               j["accessors"][2]["byteOffset"] = 12;
+             }),
         make("image-data-uri-path", "images uri 'data:/../red.png' is not a data URI illum decodes",
              [](json& j) { j["images"][0]["uri"] = "data:/../red.png"; }),
         make("image-data-uri-gif", "is not a data URI illum decodes",

@@ -36,7 +36,7 @@ TEST(EncodedImageTest, PngAndJpegAreReadWithTheSizeTheyDecodeTo) {
   EXPECT_EQ(h.format, "PNG");
   EXPECT_EQ(h.width, 37);
   EXPECT_EQ(h.height, 21);
-  const auto rgba = decodeRgba8(bytesOf(png), h);
+  const auto rgba = decodeRgba8(bytesOf(png));
   ASSERT_EQ(rgba.size(), 37u * 21u * 4u);
   EXPECT_EQ(rgba[4 * 5 + 1], image.rgb[3 * 5 + 1]);
   EXPECT_EQ(rgba[4 * 5 + 3], 255);  // no alpha: opaque
@@ -44,7 +44,7 @@ TEST(EncodedImageTest, PngAndJpegAreReadWithTheSizeTheyDecodeTo) {
       contents(testData("gltf/LightsPunctualLamp/glTF/material0_basecolor.jpeg"));
   const ImageHeader j = readImageHeader(bytesOf(jpeg), 16384);
   EXPECT_EQ(j.format, "JPEG");
-  EXPECT_EQ(decodeRgba8(bytesOf(jpeg), j).size(),
+  EXPECT_EQ(decodeRgba8(bytesOf(jpeg)).size(),
             static_cast<std::size_t>(j.width) * static_cast<std::size_t>(j.height) * 4);
   // The side limit is the caller's, said as a size.
   EXPECT_THROW(readImageHeader(bytesOf(png), 36), Error);
@@ -73,7 +73,7 @@ TEST(EncodedImageTest, TheFuzzSeedsAreRefusedOrDecodeToTheirHeadersSize) {
     const std::string bytes = contents(e.path());
     try {
       const ImageHeader h = readImageHeader(bytesOf(bytes), 16384);
-      const auto rgba = decodeRgba8(bytesOf(bytes), h);
+      const auto rgba = decodeRgba8(bytesOf(bytes));
       EXPECT_EQ(rgba.size(),
                 static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.height) * 4);
     } catch (const Error& err) {

@@ -169,6 +169,22 @@ TEST(GltfLoaderTest, TexturesOfOneImageShareItsPixels) {
     EXPECT_EQ(t.rgba.get(), scene.textures[0].rgba.get());
 }
 
+// Sixty images naming one file were each decoded and uploaded: they share the first's pixels, and
+// its texels are charged once.
+TEST(GltfLoaderTest, ImagesNamingOneFileShareItsPixels) {
+  const auto file = mutatedBox("shared-file", [](nlohmann::json& j) {
+    for (int i = 1; i < 60; ++i) {
+      j["images"].push_back(j["images"][0]);
+      j["textures"].push_back({{"source", i}});
+    }
+    j["materials"][0]["emissiveTexture"] = {{"index", 59}};
+  });
+  const Scene scene = loadGltf(file);
+  ASSERT_EQ(scene.textures.size(), 60u);
+  ASSERT_TRUE(scene.textures[0].rgba);
+  EXPECT_EQ(scene.textures[59].rgba.get(), scene.textures[0].rgba.get());
+}
+
 TEST(GltfLoaderTest, ImagesAreDecodedOnlyWhereAMaterialReadsThem) {
   const auto textured =
       boxTexturedWith("read", R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}})");

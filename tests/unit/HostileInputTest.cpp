@@ -43,11 +43,29 @@ TEST(HostileInputTest, LongFlatArraysParseInLinearTime) {
     for (int i = 0; i < 400000; ++i) j["asset"]["extras"].push_back(nlohmann::json::object());
   });
   EXPECT_FALSE(loadScene(file).meshes.empty());
+  // A 1 MB key over 2,000 objects: the extensions walk built every path (11 s and 2.1 GB).
+  const auto longKey = mutatedBox("long-key", [](nlohmann::json& j) {
+    j[std::string(1 << 20, 'k')] = nlohmann::json::array();
+    for (int i = 0; i < 2000; ++i) j[std::string(1 << 20, 'k')].push_back({{"a", {{"b", 1}}}});
+  });
+  EXPECT_FALSE(loadScene(longKey).meshes.empty());
   std::string many = "[";
   for (int i = 0; i < 800000; ++i) many += i ? ",{}" : "{}";
   EXPECT_EQ(parseStrictJson(many + "]").size(), 800000u);
   EXPECT_THROW(parseStrictJson(many + R"(,{"a": 1, "a": 2}])"), Error);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 15.0);
+}
+
+// An image that no texture samples is neither judged nor kept: an EXT_texture_webp source beside
+// its PNG fallback loads (the WebP is never read).
+TEST(HostileInputTest, AnImageNoTextureSamplesIsNotRead) {
+  const auto file = mutatedBox("webp-fallback", [](nlohmann::json& j) {
+    j["extensionsUsed"] = {"EXT_texture_webp"};
+    j["images"].push_back({{"uri", "fallback.webp"}, {"mimeType", "image/webp"}});
+    j["textures"][0]["extensions"] = {{"EXT_texture_webp", {{"source", 1}}}};
+  });
+  std::ofstream(file.parent_path() / "fallback.webp") << "RIFF\x10\0\0\0WEBPVP8 junk";
+  EXPECT_EQ(loadScene(file).textures.size(), 1u);
 }
 
 // The valid original loads: the failures above come from the mutations alone.

@@ -52,7 +52,7 @@ void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
   int status = 0;
   if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
       waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw Error("plotting failed: " + script + " could not draw '" + png.string() + "'");
+    throw Error("plotting failed: " + script + " could not draw " + excerpt(png.string()));
 }
 
 }  // namespace
@@ -71,7 +71,7 @@ int benchCommand(const std::vector<std::string>& args) {
       a.value("--techniques"), bench::techniqueNames(), "--techniques", [](const std::string& s) {
         const auto& names = bench::techniqueNames();
         if (std::find(names.begin(), names.end(), s) == names.end())
-          throw UsageError("--techniques: unknown technique '" + s + "'");
+          throw UsageError("--techniques: unknown technique " + excerpt(s));
         return s;
       });
   o.lights = parsed<int>(a.value("--lights"), {}, "--lights", [](const std::string& s) {
@@ -87,7 +87,8 @@ int benchCommand(const std::vector<std::string>& args) {
                             ? parseNumber(s, "--cutoffs", 0.0, 1.0)
                             : parseNumber(s.substr(0, slash), "--cutoffs", 0.0, 1e9) /
                                   parseNumber(s.substr(slash + 1), "--cutoffs", 1e-9, 1e9);
-        if (!(c > 0.0f && c <= 1.0f)) throw UsageError("--cutoffs: '" + s + "' is outside (0, 1]");
+        if (!(c > 0.0f && c <= 1.0f))
+          throw UsageError("--cutoffs: " + excerpt(s) + " is outside (0, 1]");
         return c;
       });
   o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs",
@@ -100,7 +101,7 @@ int benchCommand(const std::vector<std::string>& args) {
   o.fullLayouts =
       parsed<bool>(a.value("--layouts"), {false}, "--layouts", [](const std::string& s) {
         if (s != "derived" && s != "full")
-          throw UsageError("--layouts must be derived or full, not '" + s + "'");
+          throw UsageError("--layouts must be derived or full, not " + excerpt(s));
         return s == "full";
       });
   o.clock = a.value("--clock").value_or("auto");

@@ -18,7 +18,7 @@ std::string onOff(bool on) { return on ? "on" : "off"; }
 
 bool flagValue(const std::string& v, const char* option) {
   if (v != "on" && v != "off")
-    throw UsageError(std::string(option) + " is on or off, not '" + v + "'");
+    throw UsageError(std::string(option) + " is on or off, not " + excerpt(v));
   return v == "on";
 }
 
@@ -41,7 +41,7 @@ std::vector<FrameOption> makeOptions() {
        [](RenderSettings& s, const std::string& v) {
          s.model = parseShadingModel(v);
          if (!s.model && v != "material")
-           throw UsageError("--model must be material|phong|blinn-phong|toon, not '" + v + "'");
+           throw UsageError("--model must be material|phong|blinn-phong|toon, not " + excerpt(v));
        }},
       {"--lighting", "lighting", Kind::Choice, lightingNames(), 0, 0, 0, 0,
        [](const RenderSettings& s) { return std::string(toString(s.lighting)); },

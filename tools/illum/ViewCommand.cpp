@@ -16,7 +16,7 @@ std::filesystem::path screenshotFile(const std::string& option, const std::strin
   const std::filesystem::path file(value);
   if (file.extension() != ".png" && !(radiance && file.extension() == ".exr"))
     throw UsageError(option + " must name a " + (radiance ? ".png or .exr" : ".png") +
-                     " file, not '" + value + "'");
+                     " file, not " + excerpt(value));
   if (file.extension() == ".exr" && settings.gbufferView())
     throw UsageError("--view " + std::string(toString(settings.view)) +
                      " is not radiance: write it to a .png");
@@ -59,7 +59,8 @@ int viewCommand(const std::vector<std::string>& args) {
       planned.plan(**shot);
     }
   if (auto shaders = a.value("--shaders")) {
-    if (!std::filesystem::is_directory(*shaders))
+    std::error_code ec;  // a name too long for the system is not a folder either
+    if (!std::filesystem::is_directory(*shaders, ec))
       throw UsageError("--shaders must name a folder of shader files, not '" + *shaders + "'");
     options.shaderFolder = *shaders;
     readShadersFrom(options.shaderFolder);
@@ -70,7 +71,8 @@ int viewCommand(const std::vector<std::string>& args) {
   applySceneDefaults(settings, scene, a);
   planned.protect(scene.inputs);
   viewer::run(
-      std::move(scene), [&](const std::filesystem::path& file) { return loadScene(a, file); },
+      std::move(scene),
+      [&](const std::filesystem::path& file, bool pixels) { return loadScene(a, file, pixels); },
       settings, options);
   return 0;
 }

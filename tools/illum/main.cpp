@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     if (command == "report") return illum::cli::reportCommand(args);
     if (command == "view") return illum::cli::viewCommand(args);
     if (command == "bench") return illum::cli::benchCommand(args);
-    throw illum::UsageError("unknown command '" + command + "'");
+    throw illum::UsageError("unknown command " + illum::excerpt(command));
   } catch (const illum::UsageError& e) {
     illum::log::error("{}", e.what());
     std::fputs(kUsage, stderr);

@@ -84,8 +84,8 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
       if (key == "+") key = "=", e.mods |= GLFW_MOD_SHIFT;  // as a US keyboard types it
       const auto code = keyCode(key);
       if (!code)
-        fail("unknown key '" + target +
-             "' (A-Z, 0-9, F1-F12, Tab, Esc, arrows, PageUp/Down, + = - [ ] ; ' , ., with "
+        fail("unknown key " + excerpt(target) +
+             " (A-Z, 0-9, F1-F12, Tab, Esc, arrows, PageUp/Down, + = - [ ] ; ' , ., with "
              "Shift+ or Ctrl+)");
       e.key = *code;
     } else if (verb == "drop" || verb == "wait") {  // a path: the rest of the line
@@ -115,9 +115,9 @@ InputScript InputScript::parse(std::string_view text, const std::string& name) {
         fail("a drag moves [-10000, 10000] pixels, not " + excerpt(dx));
       e.dx = static_cast<float>(v);
     } else {
-      fail("unknown event '" + verb + "' (key, click, drag, scroll, drop, wait)");
+      fail("unknown event " + excerpt(verb) + " (key, click, drag, scroll, drop, wait)");
     }
-    if (words >> extra) fail("unexpected '" + extra + "'");
+    if (words >> extra) fail("unexpected " + excerpt(extra));
     if (script.events_.size() >= kMaxEvents) fail(fmt::format("over {} events", kMaxEvents));
     if (const int frames = e.pointerFrames()) {  // one pointer, one gesture at a time
       for (const auto& other : script.events_)

@@ -32,7 +32,8 @@ nlohmann::json savedScene(const Scene& scene, const std::optional<nlohmann::json
 using LoadBack = std::function<Scene(const std::filesystem::path&)>;
 std::filesystem::path saveScene(
     const Scene& scene, const std::optional<nlohmann::json>& source, const Camera& camera,
-    float time, float lightScale,
-    const LoadBack& load = [](const std::filesystem::path& file) { return loadScene(file); });
+    float time, float lightScale, const LoadBack& load = [](const std::filesystem::path& file) {
+      return loadScene(file, {.pixels = false});
+    });
 
 }  // namespace illum::viewer

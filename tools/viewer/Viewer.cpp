@@ -149,7 +149,7 @@ public:
       else if (options_.input && !held)
         options_.input->pointerAt(frame_, {});  // a click on a hidden panel is an error
       if (end && options_.screenshotUi)
-        screenshot(*renderer_, *scene_, *options_.screenshotUi, *options_.outputs);
+        screenshot(*renderer_, *scene_, *options_.screenshotUi, outputs_);
       window_.swapBuffers();
       if (now - titled > std::chrono::milliseconds(500)) {
         window_.setTitle(fmt::format("illum - {:.1f} ms - {} - t {:.1f} s", averageMs_,
@@ -158,7 +158,7 @@ public:
       }
       if (end) {
         // --screenshot and --screenshot-ui: both, or neither.
-        if (options_.outputs) options_.outputs->commit();
+        outputs_.commit();
         for (const auto* shot : {&options_.screenshot, &options_.screenshotUi})
           if (*shot) log::info("screenshot -> {}", (*shot)->string());
         break;
@@ -217,7 +217,8 @@ private:
     state_.save = false;
     try {
       report("saved " + saveScene(*scene_, sourceFile_, camera_.camera(), state_.time,
-                                  state_.lightScale, load_)
+                                  state_.lightScale,
+                                  [this](const fs::path& f) { return load_(f, false); })
                             .string(),
              false);
     } catch (const std::exception& e) {
@@ -242,7 +243,7 @@ private:
     try {
       if (file && !isScene(*file))
         throw Error(file->string() + ": not a scene (.gltf, .glb or .scene.json)");
-      std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load_(*file)) : nullptr;
+      std::unique_ptr<Scene> next = file ? std::make_unique<Scene>(load_(*file, true)) : nullptr;
       const bool other = next && next->source != scene_->source;  // with a camera of its own
       const float lightScale = other ? 1.0f : state_.lightScale;  // L's count, kept over a reload
       if (next && !next->generators.empty() && lightScale != 1.0f)
@@ -302,23 +303,22 @@ private:
                            s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
 
-  // F12's, or --screenshot's at the end: before the panel and the swap.
+  // F12's, and --screenshot's at the end: before the panel and the swap. F12's failure is shown
+  // and the viewer goes on; --screenshot's fails the command.
   void takeScreenshot(bool end) {
-    try {
-      if (end && options_.screenshot) {
-        screenshot(*renderer_, *scene_, *options_.screenshot, *options_.outputs);
-      } else {
+    if (state_.screenshot) {
+      state_.screenshot = false;
+      try {
         OutputFiles out(options_.inputs);
         const fs::path file = nextScreenshot(screenshots_);
         screenshot(*renderer_, *scene_, file, out);
         out.commit();
         log::info("screenshot -> {}", file.string());
+      } catch (const Error& e) {
+        report(e.what(), true);
       }
-    } catch (const Error& e) {
-      if (!state_.screenshot) throw;  // --screenshot failed: the command fails
-      report(e.what(), true);
     }
-    state_.screenshot = false;
+    if (end && options_.screenshot) screenshot(*renderer_, *scene_, *options_.screenshot, outputs_);
   }
 
   void drawPanel(bool held) {
@@ -341,6 +341,8 @@ private:
   }
 
   const ViewOptions& options_;
+  OutputFiles ownOutputs_;
+  OutputFiles& outputs_ = options_.outputs ? *options_.outputs : ownOutputs_;  // --screenshot's
   const SceneLoader& load_;
   GlfwWindow window_;
   std::unique_ptr<Scene> scene_;

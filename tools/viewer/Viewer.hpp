@@ -27,8 +27,10 @@ struct ViewOptions {
   std::optional<std::filesystem::path> shaderFolder;
 };
 
-// How the viewer loads a scene: a dropped file, or its own source again when that changes.
-using SceneLoader = std::function<Scene(const std::filesystem::path&)>;
+// How the viewer loads a scene: a dropped file, or its own source again when that changes (with its
+// images' pixels), or Ctrl+S's file to check that it loads back (without: nothing there needs a
+// texel).
+using SceneLoader = std::function<Scene(const std::filesystem::path&, bool pixels)>;
 
 // Opens a window on `scene` and runs it until closed (or for `frames` frames).
 void run(Scene scene, const SceneLoader& load, const RenderSettings& settings,
