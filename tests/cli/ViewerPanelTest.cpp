@@ -273,6 +273,24 @@ TEST(ViewerPanelTest, TheViewersOutputsAreOneTransactionAndNeverAnInput) {
   for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"go", "ui.png"}));  // no temporary either
+  // --screenshot's target turned into a directory on a frame where F12 was also pressed: F12's
+  // failure was taken for --screenshot's (shown, exit 0).
+  fs::remove_all(ui);
+  fs::remove(go);
+  Running f12(kScene + " --size 64x48 --frames 3 --input " +
+                  script("f12.input", "1 wait " + go.string() + "\n2 key F12").string() +
+                  " --screenshot " + shot.string(),
+              "f12.log");
+  ASSERT_TRUE(f12.waitFor("watching")) << contents(f12.log);
+  fs::create_directories(shot);
+  std::ofstream(go) << "go";
+  EXPECT_EQ(f12.done.get().status, 1) << contents(f12.log);
+  EXPECT_NE(contents(f12.log).find("s.png': it is a directory"), std::string::npos)
+      << contents(f12.log);
+  std::smatch taken;  // F12's own screenshot, in the working folder
+  const std::string log = contents(f12.log);
+  if (std::regex_search(log, taken, std::regex("screenshot -> (illum-screenshot-[0-9]+\\.png)")))
+    fs::remove(taken[1].str());
   const fs::path events = script("events.png", "0 key F1\n");
   const Outcome same = illum("view " + kScene + " --frames 1 --input " + events.string() +
                              " --screenshot " + events.string());
