@@ -1,6 +1,7 @@
 // Emissive and ambient, counted once per pixel (not per light): the first write of the HDR target.
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/light_terms.glsl"
 
 layout(location = 0) out vec4 outRadiance;
 
@@ -10,5 +11,5 @@ void main() {
   if (!hasGeometry(pixel)) discard;  // no depth test when the depth buffer is being read
 #endif
   Surface s = readGBuffer(pixel);
-  outRadiance = vec4(frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb, 1.0);
+  outRadiance = vec4(unlitRadiance(s), 1.0);
 }

@@ -3,6 +3,7 @@
 // Per-vertex shading has no texel for a normal map to perturb (docs/lighting.md).
 #undef HAS_NORMAL_MAPS
 #include "common/material.glsl"
+#include "common/light_terms.glsl"
 
 #ifdef FLAT
 #define INTERPOLATION flat
@@ -39,7 +40,7 @@ void main() {
   Surface s;
   if (!materialSurface(f, s)) discard;
   int side = (uDoubleSided != 0 && !gl_FrontFacing) ? 1 : 0;
-  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb +
-                  frame.terms.z * s.kd * vDiffuse[side] + frame.terms.w * s.ks * vSpecular[side];
+  // the vertices' unit-colour terms times this fragment's colours
+  vec3 radiance = unlitRadiance(s) + weighted(Terms(s.kd * vDiffuse[side], s.ks * vSpecular[side]));
   outRadiance = vec4(radiance, 1.0);
 }

@@ -2,7 +2,7 @@
 // sums each light's diffuse and specular factors (Lk·k and Lk·S); gouraud.frag multiplies them by the
 // material's colours, which for an untextured material is the per-vertex colour exactly.
 #include "common/frame.glsl"
-#include "common/lighting.glsl"
+#include "common/light_terms.glsl"
 #include "common/material_params.glsl"
 
 #ifdef FLAT
@@ -37,7 +37,7 @@ void sumLights(Surface s, out vec3 diffuse, out vec3 specular) {
   diffuse = vec3(0.0);
   specular = vec3(0.0);
   for (int i = 0; i < uLightCount; ++i) {
-    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
+    Terms t = lightTerms(s, incident(lights[i], s.p));
     diffuse += t.diffuse;
     specular += t.specular;
   }

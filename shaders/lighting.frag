@@ -1,6 +1,7 @@
 // One light's contribution at the G-buffer pixel under this fragment, added to the HDR target.
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/light_terms.glsl"
 
 flat in int vLight;
 
@@ -16,7 +17,6 @@ void main() {
 #ifdef LIGHT_COUNT
   outRadiance = vec4(1.0, reaches(light) ? 1.0 : 0.0, 0.0, 0.0);  // the pair shaded; lit or not
 #else
-  Terms t = shade(s, light, frame.options.y != 0);
-  outRadiance = vec4(frame.terms.z * t.diffuse + frame.terms.w * t.specular, 0.0);
+  outRadiance = vec4(weighted(lightTerms(s, light)), 0.0);
 #endif
 }

@@ -2,6 +2,7 @@
 // tutorial's deferred shading; what the light volumes and tiles improve on).
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/light_terms.glsl"
 
 uniform int uLightCount;
 
@@ -13,13 +14,12 @@ void main() {
   if (!hasGeometry(pixel)) discard;  // no depth test when the depth buffer is being read
 #endif
   Surface s = readGBuffer(pixel);
-  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+  vec3 radiance = unlitRadiance(s);
   float lit = 0.0;
   for (int i = 0; i < uLightCount; ++i) {
     Incident light = incident(lights[i], s.p);
     if (reaches(light)) lit += 1.0;
-    Terms t = shade(s, light, frame.options.y != 0);
-    radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
+    radiance += weighted(lightTerms(s, light));
   }
 #ifdef LIGHT_COUNT
   radiance = vec3(float(uLightCount), lit, 0.0);  // pairs shaded, pairs the light reaches

@@ -4,6 +4,7 @@
 // LightBinPass (its screen tile, and its depth slice where the bins have several).
 #include "common/frame.glsl"
 #include "common/material.glsl"
+#include "common/light_terms.glsl"
 #include "common/mesh_fragment.glsl"
 #ifdef LIGHT_BINS
 #include "common/light_bins.glsl"
@@ -15,8 +16,7 @@ uniform int uLightCount;
 layout(location = 0) out vec4 outRadiance;
 
 vec3 lightRadiance(Surface s, int i) {
-  Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
-  return frame.terms.z * t.diffuse + frame.terms.w * t.specular;
+  return weighted(lightTerms(s, incident(lights[i], s.p)));
 }
 
 void main() {
@@ -24,7 +24,7 @@ void main() {
   Surface s;
   materialSurface(f, s);  // BLEND has no alpha cutoff
   float alpha = clamp(baseColor(f).a, 0.0, 1.0);
-  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+  vec3 radiance = unlitRadiance(s);
 #ifdef LIGHT_BINS
   for (int i = 0; i < uDirectionalCount; ++i) radiance += lightRadiance(s, i);
   BinList list = binList(uvec2(gl_FragCoord.xy) / uint(BIN_TILE), sliceOf(-s.p.z),

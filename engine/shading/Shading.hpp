@@ -101,6 +101,11 @@ inline Terms shade(const Surface& s, const Incident& in) {
   return {in.radiance * s.kd * k, in.radiance * s.ks * spec};
 }
 
-inline dvec3 ambient(const Surface& s, const dvec3& La) { return s.emissive + s.ka * La; }
+// One light's terms at s, as every technique forms them (shaders/common/light_terms.glsl): where a
+// lighting feature that applies to each light, its visibility, lands once.
+inline Terms lightTerms(const Surface& s, const Incident& in) { return shade(s, in); }
+
+// What lights s before any light does: its emission and the ambient La.
+inline dvec3 unlitRadiance(const Surface& s, const dvec3& La) { return s.emissive + s.ka * La; }
 
 }  // namespace illum::reference

@@ -4,6 +4,8 @@
 // per-invocation fetch lane by lane, a broadcast is a register move. Every invocation of the
 // subgroup must run this together: an inactive lane has nothing to hand out.
 
+#include "common/light_terms.glsl"
+
 GpuLight fromLane(GpuLight light, uint lane) {
   GpuLight l;
   l.positionRange = readInvocationARB(light.positionRange, lane);
@@ -21,20 +23,17 @@ void shadeBatch(Surface s, GpuLight mine, uint lanes, bool applies, inout vec3 r
                 inout float lit) {
   for (uint lane = 0u; lane < lanes; ++lane) {
     Incident light = incidentPunctual(fromLane(mine, lane), s.p);
-    Terms t = shade(s, light, frame.options.y != 0);
+    Terms t = lightTerms(s, light);
     if (!applies) continue;
     if (reaches(light)) lit += 1.0;
-    radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
+    radiance += weighted(t);
   }
 }
 
 // What lights every pixel before any list: emission, ambient and the directional lights
 // lights[0, directionalCount) (LightList puts them first).
 vec3 unlistedRadiance(Surface s, int directionalCount) {
-  vec3 radiance = frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
-  for (int i = 0; i < directionalCount; ++i) {
-    Terms t = shade(s, incident(lights[i], s.p), frame.options.y != 0);
-    radiance += frame.terms.z * t.diffuse + frame.terms.w * t.specular;
-  }
+  vec3 radiance = unlitRadiance(s);
+  for (int i = 0; i < directionalCount; ++i) radiance += weighted(lightTerms(s, incident(lights[i], s.p)));
   return radiance;
 }

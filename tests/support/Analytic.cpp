@@ -78,9 +78,9 @@ dvec3 referenceRadiance(const Scene& scene, const RenderSettings& settings, cons
                         const dvec3& n) {
   const dvec3 La = dvec3(settings.ambient.value_or(scene.ambient.value_or(glm::vec3(0.03f))));
   const reference::Surface s = referenceSurface(scene.materials[0], settings, p, n);
-  dvec3 L = reference::ambient(s, La);
+  dvec3 L = reference::unlitRadiance(s, La);
   for (const auto& light : scene.lights) {
-    const auto terms = reference::shade(s, referenceIncident(light, p, settings.cutoff));
+    const auto terms = reference::lightTerms(s, referenceIncident(light, p, settings.cutoff));
     L += terms.diffuse + terms.specular;
   }
   return L;

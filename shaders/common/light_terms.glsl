@@ -1,0 +1,20 @@
+// The one place where a light's contribution, and the frame's sum of the terms, are formed, for
+// every technique: light volumes (lighting.frag), the fullscreen loop (lighting_all.frag), tiles and
+// clusters (light_batch.glsl), forward (forward_phong.frag), Gouraud (gouraud.vert) and blended
+// surfaces (transparent.frag). A lighting feature written here (a light's visibility, LIGHTING.md
+// "Shadows") lands in all of them at once. engine/shading/Shading.hpp's lightTerms and
+// unlitRadiance are the same in double precision.
+#include "common/frame.glsl"
+#include "common/lighting.glsl"
+
+// One light's diffuse and specular terms at s, as it arrives there.
+Terms lightTerms(Surface s, Incident light) { return shade(s, light, frame.options.y != 0); }
+
+// The terms as the frame adds them up: each weighted by the view's switches (the ambient, diffuse
+// and specular views show one alone).
+vec3 weighted(Terms t) { return frame.terms.z * t.diffuse + frame.terms.w * t.specular; }
+
+// What lights a surface before any light does: its emission and the ambient.
+vec3 unlitRadiance(Surface s) {
+  return frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
+}
