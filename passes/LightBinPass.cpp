@@ -7,9 +7,11 @@ namespace illum {
 void LightBinPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   io.read(resource::kLights);
   io.createBuffer(resource::kLightBins, bins_.bytes(setup.settings.width, setup.settings.height));
+  io.createData(resource::kLightBinShape);  // the one place the readers learn it
 }
 
 void LightBinPass::execute(const FrameContext& frame) {
+  frame.publish(resource::kLightBinShape, bins_);
   frame.bindLights();
   const auto& program = frame.shaders.compute("light_bins.comp", bins_.defines());
   program.use();

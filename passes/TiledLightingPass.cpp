@@ -11,10 +11,12 @@ static_assert(kTileBins.tile % TILE_SIZE == 0 && kTileBins.slices == 1,
 void TiledLightingPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   declareDeferredLighting(setup, io);
   io.read(resource::kLightBins);
+  io.read(resource::kLightBinShape);
 }
 
 void TiledLightingPass::execute(const FrameContext& frame) {
-  dispatchComputeLighting(frame, "lighting_tiled.comp", kTileBins);
+  dispatchComputeLighting(frame, "lighting_tiled.comp",
+                          frame.data<LightBins>(resource::kLightBinShape));
 }
 
 }  // namespace illum

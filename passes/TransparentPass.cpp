@@ -6,7 +6,9 @@ void TransparentPass::declare(const FrameSetup&, PassBuilder& io) const {
   io.read(resource::kScene);
   io.read(resource::kLights);
   io.read(resource::kDepth);
-  if (bins_) io.read(resource::kLightBins);
+  // A frame that bins its lights (tiled, clustered) gives each fragment its bin's list.
+  io.readIfPresent(resource::kLightBins);
+  io.readIfPresent(resource::kLightBinShape);
   io.write(resource::kHdr);
 }
 
@@ -20,13 +22,16 @@ void TransparentPass::execute(const FrameContext& frame) {
                   .blend = gl::RenderState::kPremultipliedOver}
       .apply();
   frame.bindLights();
+  const LightBins* bins = frame.has(resource::kLightBinShape)
+                              ? &frame.data<LightBins>(resource::kLightBinShape)
+                              : nullptr;
   std::vector<std::string> defines;
-  if (bins_) {
-    defines = bins_->defines();
+  if (bins) {
+    defines = bins->defines();
     defines.push_back("LIGHT_BINS");
   }
   const gl::Program& program = frame.shaders.program("mesh.vert", "transparent.frag", defines);
-  if (bins_) bins_->bind(frame, program);
+  if (bins) bins->bind(frame, program);
   program.set("uDirectionalCount", frame.lights().directional.count);
   program.set("uLightCount", frame.lights().size());
   frame.scene().draw(program, frame.view, DrawQueue::Blend, frame.settings.modelViewNormals);

@@ -2,6 +2,7 @@
 
 #include "shared/bindings.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace illum {
@@ -29,6 +30,10 @@ const gl::Texture2D& FrameContext::texture(const std::string& name) const {
 const gl::Buffer& FrameContext::buffer(const std::string& name) const {
   check(name);
   return resources_.buffer(name);
+}
+
+bool FrameContext::has(const std::string& name) const {
+  return io && std::find(io->reads.begin(), io->reads.end(), name) != io->reads.end();
 }
 
 const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors,

@@ -7,9 +7,12 @@
 #include "gpu/LightList.hpp"
 #include "gpu/ShaderLibrary.hpp"
 
+#include <any>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <map>
+#include <stdexcept>
 
 namespace illum {
 
@@ -44,6 +47,24 @@ public:
   const LightList& lights() const;
   const gl::Texture2D& texture(const std::string& name) const;
   const gl::Buffer& buffer(const std::string& name) const;
+  // Whether the executing pass reads `name`: an optional read (PassBuilder::readIfPresent) that
+  // this frame satisfies.
+  bool has(const std::string& name) const;
+  // The frame's blackboard: a value the executing pass created (PassBuilder::createData) for later
+  // passes, and one an earlier pass published that the executing pass reads.
+  template <class T>
+  void publish(const std::string& name, T value) const {
+    check(name);
+    data_[name] = std::move(value);
+  }
+  template <class T>
+  const T& data(const std::string& name) const {
+    check(name);
+    const auto it = data_.find(name);
+    if (it == data_.end())
+      throw std::logic_error("no pass published the frame data '" + name + "' before it was read");
+    return std::any_cast<const T&>(it->second);
+  }
   int width() const { return resources_.width(); }
   int height() const { return resources_.height(); }
   const gl::Framebuffer& target(const std::vector<std::string>& colors,
@@ -68,6 +89,7 @@ private:
   const GpuScene& scene_;
   const LightList& lights_;
   const FrameResources& resources_;
+  mutable std::map<std::string, std::any> data_;  // the blackboard, by name
 };
 
 }  // namespace illum

@@ -46,6 +46,8 @@ FramePlan::FramePlan(const std::vector<std::unique_ptr<Pass>>& passes, const Fra
   for (const auto& pass : passes) {
     Step step{pass.get(), {}};
     pass->declare(setup, step.io);
+    for (const auto& name : step.io.optionalReads)
+      if (made.count(name)) step.io.reads.push_back(name);
     for (const auto& [name, desc] : step.io.creates)
       if (!made.insert(name).second)
         broken(pass->name(),
@@ -126,6 +128,7 @@ nlohmann::json FramePlan::describe(int width, int height) const {
   for (const auto& r : resources_) {
     const char* kind = r.desc.kind == ResourceDesc::Kind::Texture  ? "texture"
                        : r.desc.kind == ResourceDesc::Kind::Buffer ? "buffer"
+                       : r.desc.kind == ResourceDesc::Kind::Data   ? "data"
                                                                    : "imported";
     json entry = {
         {"name", r.name},         {"kind", kind},        {"bytes", r.desc.size(width, height)},

@@ -22,6 +22,9 @@ struct FrameSetup {
 // FrameGraph::Builder, reduced to what this engine needs).
 struct PassBuilder {
   void read(const std::string& name) { reads.push_back(name); }
+  // Reads `name` where an earlier pass of the frame creates it, and does without it elsewhere
+  // (FrameContext::has says which): a pass needs no predicate shared with the frame's composition.
+  void readIfPresent(const std::string& name) { optionalReads.push_back(name); }
   // Changes what an earlier pass made.
   void write(const std::string& name) { writes.push_back(name); }
   void createTexture(const std::string& name, GLenum format) {
@@ -30,10 +33,15 @@ struct PassBuilder {
   void createBuffer(const std::string& name, std::size_t bytes) {
     creates.push_back({name, {ResourceDesc::Kind::Buffer, 0, bytes}});
   }
+  // A value for later passes, set with FrameContext::publish.
+  void createData(const std::string& name) {
+    creates.push_back({name, {ResourceDesc::Kind::Data, 0, 0}});
+  }
 
   bool uses(const std::string& name) const;  // reads, writes or creates it
 
   std::vector<std::string> reads, writes;
+  std::vector<std::string> optionalReads;  // FramePlan moves those present into `reads`
   std::vector<std::pair<std::string, ResourceDesc>> creates;
 };
 

@@ -12,6 +12,7 @@ int bytesPerTexel(GLenum format) {
 }
 
 std::size_t ResourceDesc::size(int width, int height) const {
+  if (kind == Kind::Data) return 0;
   if (kind != Kind::Texture) return bytes;
   return static_cast<std::size_t>(bytesPerTexel(format)) * static_cast<std::size_t>(width) *
          static_cast<std::size_t>(height);

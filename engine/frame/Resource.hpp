@@ -12,6 +12,8 @@ inline const std::string kScene = "scene";  // imported: the scene's meshes and 
 inline const std::string kLights =
     "lights";  // imported: the light list, uploaded before the passes (LightList)
 inline const std::string kLightBins = "lightBins";  // per screen tile or cluster (LightBinPass)
+// data: the LightBins shape of lightBins, for the passes that read it
+inline const std::string kLightBinShape = "lightBins.shape";
 inline const std::string kDepth = "depth";
 inline const std::string kHdr = "hdr";                // linear radiance
 inline const std::string kLdr = "ldr";                // 8-bit sRGB, what a PNG holds
@@ -19,10 +21,11 @@ inline const std::string kThumbnails = "thumbnails";  // the viewer's G-buffer s
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }
 }  // namespace resource
 
-// What a resource is: a texture the size of the output, a buffer of a fixed size, or imported
-// (owned outside the frame, there before the first pass).
+// What a resource is: a texture the size of the output, a buffer of a fixed size, imported (owned
+// outside the frame, there before the first pass), or data: a value one pass publishes for later
+// ones (the frame's blackboard: FrameContext::publish and data), which takes no GPU memory.
 struct ResourceDesc {
-  enum class Kind { Texture, Buffer, Imported };
+  enum class Kind { Texture, Buffer, Imported, Data };
   Kind kind = Kind::Texture;
   GLenum format = 0;      // Texture
   std::size_t bytes = 0;  // Buffer; Imported: what it costs outside the frame

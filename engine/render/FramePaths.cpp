@@ -30,14 +30,12 @@ void append(Passes& frame) {
 // The frame of every path, in execution order: the one place a pass joins a frame.
 Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
   Passes frame;
-  std::optional<LightBins> bins;
   switch (s.path) {
     case RenderPath::Deferred:
       if (lighting == Lighting::Tiled || lighting == Lighting::Clustered) {
         const bool tiled = lighting == Lighting::Tiled;
-        bins = tiled ? kTileBins : kClusterBins;
         append<GBufferPass>(frame);
-        frame.push_back(std::make_unique<LightBinPass>(*bins));
+        frame.push_back(std::make_unique<LightBinPass>(tiled ? kTileBins : kClusterBins));
         if (tiled)
           append<TiledLightingPass>(frame);
         else
@@ -52,7 +50,7 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
     case RenderPath::GouraudFlat: append<ForwardGouraudPass>(frame); break;
   }
   // Blended surfaces are radiance over the lit image: not in the G-buffer, so in no channel view.
-  if (transparent && !s.gbufferView()) frame.push_back(std::make_unique<TransparentPass>(bins));
+  if (transparent && !s.gbufferView()) append<TransparentPass>(frame);
   if (s.gbufferView())
     append<DebugViewPass>(frame);
   else

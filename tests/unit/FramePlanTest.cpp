@@ -3,8 +3,10 @@
 #include "frame/FramePlan.hpp"
 #include "render/FramePaths.hpp"
 #include "scene/SceneFile.hpp"
+#include "support/Models.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 
 namespace illum::test {
 namespace {
@@ -125,6 +127,64 @@ TEST(FramePlanTest, BytesAreWhatEachResourceCostsAtTheOutputSize) {
 
 // Every path, technique, view and layout plans a valid frame (the rules above hold for each),
 // delivers the 8-bit image, and makes the HDR target exactly when the view shows radiance.
+// A pass reading a resource if present: a read where an earlier pass makes it (which that keeps),
+// nothing where none does; and frame data is a resource that takes no memory.
+class OptionalReader : public Pass {
+public:
+  const char* name() const override { return "Reader"; }
+  void declare(const FrameSetup&, PassBuilder& io) const override {
+    io.readIfPresent("bins");
+    io.readIfPresent("bins.shape");
+    io.createTexture("ldr", GL_RGBA8);
+  }
+  void execute(const FrameContext&) override {}
+};
+class DataMaker : public Pass {
+public:
+  const char* name() const override { return "Maker"; }
+  void declare(const FrameSetup&, PassBuilder& io) const override {
+    io.createBuffer("bins", 256);
+    io.createData("bins.shape");
+  }
+  void execute(const FrameContext&) override {}
+};
+
+TEST(FramePlanTest, OptionalReadsAreReadsWherePresentAndNothingElsewhere) {
+  Plan alone;
+  alone.passes.push_back(std::make_unique<OptionalReader>());
+  const FramePlan without = alone.build();
+  ASSERT_EQ(without.steps().size(), 1u);
+  EXPECT_TRUE(without.steps()[0].io.reads.empty());
+  Plan both;
+  both.passes.push_back(std::make_unique<DataMaker>());
+  both.passes.push_back(std::make_unique<OptionalReader>());
+  const FramePlan with = both.build();
+  EXPECT_EQ(names(with), (std::vector<std::string>{"Maker", "Reader"}));
+  EXPECT_EQ(with.steps()[1].io.reads, (std::vector<std::string>{"bins", "bins.shape"}));
+  ASSERT_NE(with.find("bins.shape"), nullptr);
+  EXPECT_EQ(with.find("bins.shape")->readers, std::vector<std::string>{"Reader"});
+  EXPECT_EQ(with.frameBytes(64, 64), 256u + 64u * 64u * 4u);  // the data costs nothing
+}
+
+// Every frame that bins its lights gives the transparent pass the bins, and no other frame does:
+// through optional reads, with no predicate shared between the pass and the frame's composition.
+TEST(FramePlanTest, TheTransparentPassReadsTheBinsOfFramesThatHaveThem) {
+  const Scene scene = loadScene(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"),
+                                {.pixels = false});
+  for (const Lighting lighting :
+       {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered}) {
+    RenderSettings s;
+    s.lighting = lighting;
+    const Frame frame = buildFrame(scene, s);
+    const auto* shape = frame.plan.find(resource::kLightBinShape);
+    const bool binned = lighting == Lighting::Tiled || lighting == Lighting::Clustered;
+    ASSERT_EQ(shape != nullptr, binned) << toString(lighting);
+    if (binned)
+      EXPECT_NE(std::find(shape->readers.begin(), shape->readers.end(), "TransparentPass"),
+                shape->readers.end());
+  }
+}
+
 TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
   const Scene scene =
       loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
