@@ -9,7 +9,7 @@
 
 namespace illum {
 
-struct FrameContext;
+class FrameContext;
 
 // What a pass's declaration may depend on: known before any GL object exists (`illum info` plans
 // frames without a context).

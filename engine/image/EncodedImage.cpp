@@ -51,14 +51,20 @@ void check(const ImageHeader& h, long double need, std::uint64_t have, std::uint
            " bytes of image data encoded; the image has " + std::to_string(have));
 }
 
-// A PNG's bytes of image data: the IDAT chunks, walked from the signature (ancillary chunks, which
-// a padded file could fill, do not count).
+// A PNG's bytes of image data: the IDAT chunks, walked from the signature to IEND (ancillary
+// chunks, which a padded file could fill, do not count). A chunk whose length runs past the data is
+// refused: stb_image allocates a chunk's claimed length before it reads it (gigabytes from a
+// 158-byte file, found by fuzzing).
 std::uint64_t idatBytes(std::span<const std::uint8_t> b) {
   std::uint64_t total = 0;
-  for (std::size_t at = 8; at + 12 <= b.size();) {
+  for (std::size_t at = 8; at + 8 <= b.size();) {
     const std::uint64_t length = bigEndian(b, at, 4);
-    if (length > b.size() - at - 12) break;  // cut short: what is there counts
-    if (std::memcmp(b.data() + at + 4, "IDAT", 4) == 0) total += length;
+    const std::string type(reinterpret_cast<const char*>(b.data() + at + 4), 4);
+    if (b.size() - at < 12 || length > b.size() - at - 12)
+      refuse("a PNG whose " + excerpt(type) + " chunk claims " + std::to_string(length) +
+             " bytes, past the end of its " + std::to_string(b.size()) + "-byte data");
+    if (type == "IDAT") total += length;
+    if (type == "IEND") break;
     at += 12 + static_cast<std::size_t>(length);
   }
   return total;

@@ -339,6 +339,10 @@ const std::vector<HostileCase>& hostileGltfCases() {
                   "image 0: its PNG data is not valid zlib, or inflates past the 4 "
                   "bytes its 1x1 pixels take",
                   pngWith(1, 1, std::string(1 << 20, '\0'))),
+        // Found by fuzzing: stb_image allocated an IDAT's claimed 2 GB before reading it.
+        withImage("image-png-chunk-past-end",
+                  "image 0: a PNG whose 'IDAT' chunk claims 2147483647 bytes, past the end of its",
+                  pngHeader(64, 64) + std::string("\x7f\xff\xff\xffIDAT\x78\x01", 10)),
         withImage(
             "image-padded-png",
             "its PNG header claims 4096x4096 pixels, which take at least 48774 bytes of image "

@@ -1,7 +1,8 @@
 // The image header checks (engine/image/EncodedImage): what glTF allows is read with the size its
 // data decodes to, and what lies is refused before anything is allocated. The fuzzer's seeds in
-// tests/fuzz/corpus-image (the lying headers of issue 21) are refused or decode to their header's
-// size.
+// tests/fuzz/corpus-image (the lying headers of issue 21, and the fuzzer's findings: PNG chunks
+// whose length runs past the file, for which stb_image allocated 2 GB) are refused or decode to
+// their header's size.
 #include "image/EncodedImage.hpp"
 #include "image/Image.hpp"
 #include "support/Files.hpp"
