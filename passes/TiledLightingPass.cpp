@@ -15,8 +15,11 @@ void TiledLightingPass::declare(const FrameSetup& setup, PassBuilder& io) const 
 }
 
 void TiledLightingPass::execute(const FrameContext& frame) {
-  dispatchComputeLighting(frame, "lighting_tiled.comp",
-                          frame.data<LightBins>(resource::kLightBinShape));
+  const LightBins& bins = frame.data<LightBins>(resource::kLightBinShape);
+  // lighting_tiled.comp refines 2D bins by whole compute tiles
+  if (bins.slices != 1 || bins.tile % TILE_SIZE != 0)
+    throw std::logic_error("TiledLightingPass needs 2D light bins of whole tiles");
+  dispatchComputeLighting(frame, "lighting_tiled.comp", bins);
 }
 
 }  // namespace illum

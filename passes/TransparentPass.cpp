@@ -22,7 +22,7 @@ void TransparentPass::execute(const FrameContext& frame) {
                   .blend = gl::RenderState::kPremultipliedOver}
       .apply();
   frame.bindLights();
-  const LightBins* bins = frame.has(resource::kLightBinShape)
+  const LightBins* bins = frame.has(resource::kLightBins) && frame.has(resource::kLightBinShape)
                               ? &frame.data<LightBins>(resource::kLightBinShape)
                               : nullptr;
   std::vector<std::string> defines;

@@ -32,6 +32,14 @@ const gl::Buffer& FrameContext::buffer(const std::string& name) const {
   return resources_.buffer(name);
 }
 
+void FrameContext::checkCreatesData(const std::string& name) const {
+  if (io && std::none_of(io->creates.begin(), io->creates.end(), [&](const auto& c) {
+        return c.first == name && c.second.kind == ResourceDesc::Kind::Data;
+      }))
+    throw std::logic_error("a pass published the frame data '" + name +
+                           "' without creating it (PassBuilder::createData)");
+}
+
 bool FrameContext::has(const std::string& name) const {
   return io && std::find(io->reads.begin(), io->reads.end(), name) != io->reads.end();
 }

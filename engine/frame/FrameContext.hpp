@@ -54,7 +54,7 @@ public:
   // passes, and one an earlier pass published that the executing pass reads.
   template <class T>
   void publish(const std::string& name, T value) const {
-    check(name);
+    checkCreatesData(name);
     data_[name] = std::move(value);
   }
   template <class T>
@@ -63,7 +63,8 @@ public:
     const auto it = data_.find(name);
     if (it == data_.end())
       throw std::logic_error("no pass published the frame data '" + name + "' before it was read");
-    return std::any_cast<const T&>(it->second);
+    if (const T* value = std::any_cast<T>(&it->second)) return *value;
+    throw std::logic_error("the frame data '" + name + "' was read as another type than published");
   }
   int width() const { return resources_.width(); }
   int height() const { return resources_.height(); }
@@ -86,6 +87,7 @@ public:
 
 private:
   void check(const std::string& name) const;
+  void checkCreatesData(const std::string& name) const;  // only its creator publishes it
   const GpuScene& scene_;
   const LightList& lights_;
   const FrameResources& resources_;

@@ -61,6 +61,17 @@ FramePlan::FramePlan(const std::vector<std::unique_ptr<Pass>>& passes, const Fra
   for (const auto& name : outputs)
     if (!made.count(name))
       throw std::logic_error("frame plan: no pass creates the output '" + name + "'");
+  // An optional read that was not found earlier must not be made by this pass or a later one: a
+  // pass-order mistake would silently drop it.
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (const auto& name : all[i].io.optionalReads)
+      for (std::size_t j = i; j < all.size(); ++j)
+        if (std::find(all[i].io.reads.begin(), all[i].io.reads.end(), name) ==
+                all[i].io.reads.end() &&
+            std::any_of(all[j].io.creates.begin(), all[j].io.creates.end(),
+                        [&](const auto& c) { return c.first == name; }))
+          broken(all[i].pass->name(), "reads '" + name + "' if present, but " +
+                                          all[j].pass->name() + " creates it only later");
 
   // Culling, from the outputs back: a pass is kept when something still needed is written or
   // created by it; then what it reads, and the earlier state of what it changes, is needed in turn.
@@ -94,7 +105,9 @@ FramePlan::FramePlan(const std::vector<std::unique_ptr<Pass>>& passes, const Fra
     for (const auto& step : steps_)
       if (std::find(step.io.reads.begin(), step.io.reads.end(), r.name) != step.io.reads.end())
         r.readers.push_back(step.pass->name());
-    if (r.creator != "imported" && r.readers.empty() && !r.output)
+    // (frame data takes no memory: a frame may leave some unread)
+    if (r.creator != "imported" && r.desc.kind != ResourceDesc::Kind::Data && r.readers.empty() &&
+        !r.output)
       broken(r.creator.c_str(),
              "creates '" + r.name + "', which nothing reads: it would be allocated for nothing");
   }

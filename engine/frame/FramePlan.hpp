@@ -9,9 +9,11 @@
 namespace illum {
 
 // A frame built from its passes' declarations, checked once when built:
-// - what a pass reads or writes was created or imported before it, or by the pass itself;
+// - what a pass reads or writes was created or imported before it, or by the pass itself; what it
+//   reads if present is read where made earlier, and must not be made by it or a later pass;
 // - a pass none of whose results reaches the frame's outputs is dropped, with its resources;
-// - what a kept pass creates is read by a kept pass or is an output: nothing is made unread.
+// - what a kept pass creates is read by a kept pass or is an output: nothing is made unread
+//   (frame data, which takes no memory, excepted).
 // A frame that breaks a rule is a programming error (std::logic_error naming pass and resource).
 class FramePlan {
 public:

@@ -22,7 +22,7 @@ struct FrameSetup {
 // FrameGraph::Builder, reduced to what this engine needs).
 struct PassBuilder {
   void read(const std::string& name) { reads.push_back(name); }
-  // Reads `name` where an earlier pass of the frame creates it, and does without it elsewhere
+  // Reads `name` where an earlier pass (or an import) makes it, and does without it elsewhere
   // (FrameContext::has says which): a pass needs no predicate shared with the frame's composition.
   void readIfPresent(const std::string& name) { optionalReads.push_back(name); }
   // Changes what an earlier pass made.
@@ -41,7 +41,7 @@ struct PassBuilder {
   bool uses(const std::string& name) const;  // reads, writes or creates it
 
   std::vector<std::string> reads, writes;
-  std::vector<std::string> optionalReads;  // FramePlan moves those present into `reads`
+  std::vector<std::string> optionalReads;  // FramePlan copies those present into `reads`
   std::vector<std::pair<std::string, ResourceDesc>> creates;
 };
 

@@ -1,9 +1,9 @@
 // The one place where a light's contribution, and the frame's sum of the terms, are formed, for
 // every technique: light volumes (lighting.frag), the fullscreen loop (lighting_all.frag), tiles and
 // clusters (light_batch.glsl), forward (forward_phong.frag), Gouraud (gouraud.vert) and blended
-// surfaces (transparent.frag). A lighting feature written here (a light's visibility, LIGHTING.md
-// "Shadows") lands in all of them at once. engine/shading/Shading.hpp's lightTerms and
-// unlitRadiance are the same in double precision.
+// surfaces (transparent.frag). A lighting feature written here (a light's visibility, for shadows)
+// lands in all of them at once; the light-count view's "lit" count (reaches) is apart.
+// engine/shading/Shading.hpp's lightTerms and unlitRadiance are the same in double precision.
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 

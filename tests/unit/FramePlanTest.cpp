@@ -125,8 +125,6 @@ TEST(FramePlanTest, BytesAreWhatEachResourceCostsAtTheOutputSize) {
   EXPECT_EQ(plan.frameBytes(10, 20), 2u * 10u * 20u * 8u);         // imports are not the frame's
 }
 
-// Every path, technique, view and layout plans a valid frame (the rules above hold for each),
-// delivers the 8-bit image, and makes the HDR target exactly when the view shows radiance.
 // A pass reading a resource if present: a read where an earlier pass makes it (which that keeps),
 // nothing where none does; and frame data is a resource that takes no memory.
 class OptionalReader : public Pass {
@@ -164,6 +162,14 @@ TEST(FramePlanTest, OptionalReadsAreReadsWherePresentAndNothingElsewhere) {
   ASSERT_NE(with.find("bins.shape"), nullptr);
   EXPECT_EQ(with.find("bins.shape")->readers, std::vector<std::string>{"Reader"});
   EXPECT_EQ(with.frameBytes(64, 64), 256u + 64u * 64u * 4u);  // the data costs nothing
+  // The reader before the maker: a pass-order mistake, refused rather than read as "absent".
+  Plan reversed;
+  reversed.passes.push_back(std::make_unique<OptionalReader>());
+  reversed.passes.push_back(std::make_unique<DataMaker>());
+  EXPECT_NE(
+      planError(reversed).find("Reader reads 'bins' if present, but Maker creates it only later"),
+      std::string::npos)
+      << planError(reversed);
 }
 
 // Every frame that bins its lights gives the transparent pass the bins, and no other frame does:
@@ -185,6 +191,8 @@ TEST(FramePlanTest, TheTransparentPassReadsTheBinsOfFramesThatHaveThem) {
   }
 }
 
+// Every path, technique, view and layout plans a valid frame (the rules above hold for each),
+// delivers the 8-bit image, and makes the HDR target exactly when the view shows radiance.
 TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
   const Scene scene =
       loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
