@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace illum {
 
@@ -51,22 +52,28 @@ void check(const ImageHeader& h, long double need, std::uint64_t have, std::uint
            " bytes of image data encoded; the image has " + std::to_string(have));
 }
 
-// A PNG's bytes of image data: the IDAT chunks, walked from the signature to IEND (ancillary
+// A PNG's image data: its IDAT chunks, walked from the signature to IEND (ancillary
 // chunks, which a padded file could fill, do not count). A chunk whose length runs past the data is
 // refused: stb_image allocates a chunk's claimed length before it reads it (gigabytes from a
 // 158-byte file, found by fuzzing).
-std::uint64_t idatBytes(std::span<const std::uint8_t> b) {
-  std::uint64_t total = 0;
+std::vector<std::span<const std::uint8_t>> idatChunks(std::span<const std::uint8_t> b) {
+  std::vector<std::span<const std::uint8_t>> idat;
   for (std::size_t at = 8; at + 8 <= b.size();) {
     const std::uint64_t length = bigEndian(b, at, 4);
     const std::string type(reinterpret_cast<const char*>(b.data() + at + 4), 4);
     if (b.size() - at < 12 || length > b.size() - at - 12)
       refuse("a PNG whose " + excerpt(type) + " chunk claims " + std::to_string(length) +
              " bytes, past the end of its " + std::to_string(b.size()) + "-byte data");
-    if (type == "IDAT") total += length;
+    if (type == "IDAT") idat.push_back(b.subspan(at + 8, static_cast<std::size_t>(length)));
     if (type == "IEND") break;
     at += 12 + static_cast<std::size_t>(length);
   }
+  return idat;
+}
+
+std::uint64_t idatBytes(std::span<const std::uint8_t> b) {
+  std::uint64_t total = 0;
+  for (const auto& chunk : idatChunks(b)) total += chunk.size();
   return total;
 }
 
@@ -191,25 +198,21 @@ bool inflatesWithin(std::span<const std::uint8_t> b, std::uint64_t raw) {
   std::uint8_t out[1 << 16];
   std::uint64_t total = 0;
   int status = Z_OK;
-  for (std::size_t at = 8; at + 12 <= b.size() && status == Z_OK;) {
-    const std::uint64_t length = bigEndian(b, at, 4);
-    if (length > b.size() - at - 12) break;
-    if (std::memcmp(b.data() + at + 4, "IDAT", 4) == 0) {
-      z.next_in = const_cast<Bytef*>(b.data() + at + 8);
-      z.avail_in = static_cast<uInt>(length);
-      while (z.avail_in > 0 && status == Z_OK) {
-        z.next_out = out;
-        z.avail_out = sizeof out;
-        status = inflate(&z, Z_NO_FLUSH);
-        total += sizeof out - z.avail_out;
-        if (total > raw) status = Z_DATA_ERROR;
-        if (status == Z_BUF_ERROR) {  // no progress without more input: the next chunk
-          status = Z_OK;
-          break;
-        }
+  for (const auto& chunk : idatChunks(b)) {
+    z.next_in = const_cast<Bytef*>(chunk.data());
+    z.avail_in = static_cast<uInt>(chunk.size());
+    while (z.avail_in > 0 && status == Z_OK) {
+      z.next_out = out;
+      z.avail_out = sizeof out;
+      status = inflate(&z, Z_NO_FLUSH);
+      total += sizeof out - z.avail_out;
+      if (total > raw) status = Z_DATA_ERROR;
+      if (status == Z_BUF_ERROR) {  // no progress without more input: the next chunk
+        status = Z_OK;
+        break;
       }
     }
-    at += 12 + static_cast<std::size_t>(length);
+    if (status != Z_OK) break;
   }
   inflateEnd(&z);
   return (status == Z_OK || status == Z_STREAM_END) && total <= raw;
