@@ -42,6 +42,7 @@ include(cmake/Glad.cmake)
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(engine)
+add_subdirectory(passes)
 add_subdirectory(tools)
 add_subdirectory(samples)
 

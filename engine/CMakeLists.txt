@@ -1,5 +1,7 @@
-# illum_engine: everything but the command line, so tests and samples link the same code.
-add_library(illum_engine STATIC
+# illum_core: the engine below the passes (GL wrappers, scene, GPU data, the frame's machinery).
+# Its include path is engine/ and shaders/ alone, so a file here that includes a pass or the
+# renderer does not build (passes/CMakeLists.txt holds the layers above).
+add_library(illum_core STATIC
   util/Log.cpp util/OutputFiles.cpp
   gl/Buffer.cpp gl/Texture.cpp gl/Framebuffer.cpp gl/Program.cpp gl/RenderState.cpp gl/Debug.cpp
   context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp context/GlfwWindow.cpp
@@ -8,19 +10,14 @@ add_library(illum_engine STATIC
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/Tangents.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
   frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
-  render/FramePaths.cpp render/Renderer.cpp
   image/Image.cpp image/ImageMetrics.cpp image/EncodedImage.cpp)
-
-# A pass is a file pair in passes/: found here, so adding one needs no edit of this file.
-file(GLOB ILLUM_PASSES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/passes/*.cpp)
-target_sources(illum_engine PRIVATE ${ILLUM_PASSES})
 
 file(GLOB_RECURSE ILLUM_SHADERS CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.comp
   ${CMAKE_SOURCE_DIR}/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/shared/*.h)
-illum_embed_shaders(illum_engine ${ILLUM_SHADERS})
+illum_embed_shaders(illum_core ${ILLUM_SHADERS})
 
-target_include_directories(illum_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
-target_compile_options(illum_engine PRIVATE -Wall -Wextra)
-target_link_libraries(illum_engine PUBLIC glad glm::glm TinyGLTF::TinyGLTF fmt::fmt nlohmann_json::nlohmann_json
+target_include_directories(illum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
+target_compile_options(illum_core PRIVATE -Wall -Wextra)
+target_link_libraries(illum_core PUBLIC glad glm::glm TinyGLTF::TinyGLTF fmt::fmt nlohmann_json::nlohmann_json
   PkgConfig::OIIO PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW stb ZLIB::ZLIB)

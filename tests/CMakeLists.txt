@@ -54,3 +54,18 @@ gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME BenchCompareTest COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_compare.py
          ${CMAKE_SOURCE_DIR}/tools/bench_compare.py)
+
+# The layers (engine/ < passes/ < passes/render/): an upward include is not found on a lower
+# layer's include path, so it cannot build. Each test preprocesses one such include there and
+# passes only on that very error.
+foreach(layer core:IncludesAPass:passes/GBufferPass.hpp passes:IncludesTheRenderer:render/Renderer.hpp)
+  string(REPLACE ":" ";" parts ${layer})
+  list(GET parts 0 target)
+  list(GET parts 1 source)
+  list(GET parts 2 header)
+  add_test(NAME Layers.${target}.${source}
+           COMMAND ${CMAKE_CXX_COMPILER} -E -x c++ "-I$<JOIN:$<TARGET_PROPERTY:illum_${target},INCLUDE_DIRECTORIES>,;-I>"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layers/${source}.cpp
+           COMMAND_EXPAND_LISTS)
+  set_tests_properties(Layers.${target}.${source} PROPERTIES PASS_REGULAR_EXPRESSION "${header}: No such file")
+endforeach()
