@@ -22,7 +22,7 @@ const LightList& FrameContext::lights() const {
   return lights_;
 }
 
-const gl::Texture2D& FrameContext::texture(const std::string& name) const {
+const gl::Texture& FrameContext::texture(const std::string& name) const {
   check(name);
   return resources_.texture(name);
 }
@@ -45,10 +45,10 @@ bool FrameContext::has(const std::string& name) const {
 }
 
 const gl::Framebuffer& FrameContext::target(const std::vector<std::string>& colors,
-                                            const std::string& depth) const {
+                                            const std::string& depth, int layer) const {
   for (const auto& c : colors) check(c);
   if (!depth.empty()) check(depth);
-  return resources_.framebuffer(colors, depth);
+  return resources_.framebuffer(colors, depth, layer);
 }
 
 void FrameContext::drawFullscreen(int instances) const {
@@ -67,7 +67,7 @@ void FrameContext::bindLights() const {
 }
 
 void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access) const {
-  const gl::Texture2D& t = texture(name);
+  const gl::Texture& t = texture(name);
   glBindImageTexture(unit, t.id(), 0, GL_FALSE, 0, access, t.format());
 }
 

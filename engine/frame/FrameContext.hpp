@@ -45,7 +45,7 @@ public:
   // Each throws if the executing pass did not declare what it reaches.
   const GpuScene& scene() const;
   const LightList& lights() const;
-  const gl::Texture2D& texture(const std::string& name) const;
+  const gl::Texture& texture(const std::string& name) const;
   const gl::Buffer& buffer(const std::string& name) const;
   // Whether the executing pass reads `name`: an optional read (PassBuilder::readIfPresent) that
   // this frame satisfies.
@@ -68,8 +68,9 @@ public:
   }
   int width() const { return resources_.width(); }
   int height() const { return resources_.height(); }
+  // The framebuffer a pass draws into; of layered textures (a shadow map array), one layer.
   const gl::Framebuffer& target(const std::vector<std::string>& colors,
-                                const std::string& depth = {}) const;
+                                const std::string& depth = {}, int layer = 0) const;
   void drawFullscreen(int instances = 1) const;
   void bindGBuffer() const;  // every channel at UNIT_GBUFFER + its index, the depth at UNIT_DEPTH
   void bindLights() const;   // the light list at BINDING_LIGHTS

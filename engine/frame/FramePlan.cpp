@@ -23,6 +23,7 @@ std::string formatName(GLenum format) {
     case GL_RGBA16F: return "rgba16f";
     case GL_RGBA32F: return "rgba32f";
     case GL_R11F_G11F_B10F: return "r11g11b10f";
+    case GL_DEPTH_COMPONENT16: return "depth16";
     case GL_DEPTH_COMPONENT24: return "depth24";
     case GL_DEPTH_COMPONENT32F: return "depth32f";
     default: return "format 0x" + std::to_string(format);
@@ -146,7 +147,10 @@ nlohmann::json FramePlan::describe(int width, int height) const {
     json entry = {
         {"name", r.name},         {"kind", kind},        {"bytes", r.desc.size(width, height)},
         {"createdBy", r.creator}, {"readBy", r.readers}, {"output", r.output}};
-    if (r.desc.kind == ResourceDesc::Kind::Texture) entry["format"] = formatName(r.desc.format);
+    if (r.desc.kind == ResourceDesc::Kind::Texture) {
+      entry["format"] = formatName(r.desc.format);
+      entry["extent"] = r.desc.extent.describe();
+    }
     resources.push_back(entry);
   }
   return {{"size", {width, height}},

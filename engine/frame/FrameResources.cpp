@@ -11,8 +11,9 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
   const bool resized = width != width_ || height != height_;
   const auto unchanged = [&](const auto& entries, const FramePlan::Resource& r) {
     const auto it = entries.find(r.name);
-    return !resized && it != entries.end() && it->second.desc.format == r.desc.format &&
-           it->second.desc.bytes == r.desc.bytes;
+    // A fixed-size texture (a shadow map's) outlives a resize of the output.
+    const bool sized = !resized || r.desc.extent.width > 0;
+    return sized && it != entries.end() && it->second.desc == r.desc;
   };
   // What is new is made first; only once all of it exists are the old objects given up, so a
   // failure leaves the frame as it was.
@@ -23,8 +24,10 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
   try {
     for (const auto& r : plan.resources()) {
       if (r.desc.kind == ResourceDesc::Kind::Texture && !unchanged(textures_, r))
-        textures.emplace(
-            r.name, Texture{r.desc, gl::Texture2D::renderTarget(r.desc.format, width, height)});
+        textures.emplace(r.name, Texture{r.desc, gl::Texture::renderTarget(
+                                                     r.desc.format, r.desc.extent.widthAt(width),
+                                                     r.desc.extent.heightAt(height),
+                                                     r.desc.extent.layers, r.desc.extent.cube)});
       if (r.desc.kind == ResourceDesc::Kind::Buffer && !unchanged(buffers_, r)) {
         gl::Buffer buffer;
         buffer.upload(nullptr, r.desc.bytes);
@@ -52,7 +55,7 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
   if (changed) framebuffers_.clear();
 }
 
-const gl::Texture2D& FrameResources::texture(const std::string& name) const {
+const gl::Texture& FrameResources::texture(const std::string& name) const {
   const auto it = textures_.find(name);
   if (it == textures_.end()) throw std::logic_error("the frame has no texture '" + name + "'");
   return it->second.texture;
@@ -65,16 +68,17 @@ const gl::Buffer& FrameResources::buffer(const std::string& name) const {
 }
 
 const gl::Framebuffer& FrameResources::framebuffer(const std::vector<std::string>& colors,
-                                                   const std::string& depth) const {
+                                                   const std::string& depth, int layer) const {
   std::string key;
   for (const auto& c : colors) key += c + ",";
-  key += "|" + depth;
+  key += "|" + depth + "@" + std::to_string(layer);
   auto it = framebuffers_.find(key);
   if (it == framebuffers_.end()) {
-    std::vector<const gl::Texture2D*> attachments;
+    std::vector<const gl::Texture*> attachments;
     for (const auto& c : colors) attachments.push_back(&texture(c));
     it = framebuffers_
-             .emplace(key, gl::Framebuffer(attachments, depth.empty() ? nullptr : &texture(depth)))
+             .emplace(key, gl::Framebuffer(attachments, depth.empty() ? nullptr : &texture(depth),
+                                           layer))
              .first;
   }
   return it->second;

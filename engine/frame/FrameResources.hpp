@@ -17,12 +17,13 @@ class FrameResources {
 public:
   void allocate(const FramePlan& plan, int width, int height);
 
-  const gl::Texture2D& texture(const std::string& name) const;
+  const gl::Texture& texture(const std::string& name) const;
   const gl::Buffer& buffer(const std::string& name) const;
   bool has(const std::string& name) const { return textures_.count(name) || buffers_.count(name); }
-  // A framebuffer over these textures (colour i at attachment i), made once per combination.
+  // A framebuffer over these textures (colour i at attachment i; of layered ones, `layer`), made
+  // once per combination.
   const gl::Framebuffer& framebuffer(const std::vector<std::string>& colors,
-                                     const std::string& depth = {}) const;
+                                     const std::string& depth = {}, int layer = 0) const;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -31,7 +32,7 @@ public:
 private:
   struct Texture {
     ResourceDesc desc;
-    gl::Texture2D texture;
+    gl::Texture texture;
   };
   struct Buffer {
     ResourceDesc desc;

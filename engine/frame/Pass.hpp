@@ -27,8 +27,9 @@ struct PassBuilder {
   void readIfPresent(const std::string& name) { optionalReads.push_back(name); }
   // Changes what an earlier pass made.
   void write(const std::string& name) { writes.push_back(name); }
-  void createTexture(const std::string& name, GLenum format) {
-    creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0}});
+  // A texture of the output's size, unless `extent` says otherwise.
+  void createTexture(const std::string& name, GLenum format, const Extent& extent = {}) {
+    creates.push_back({name, {ResourceDesc::Kind::Texture, format, 0, extent}});
   }
   void createBuffer(const std::string& name, std::size_t bytes) {
     creates.push_back({name, {ResourceDesc::Kind::Buffer, 0, bytes}});

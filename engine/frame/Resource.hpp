@@ -21,17 +21,39 @@ inline const std::string kThumbnails = "thumbnails";  // the viewer's G-buffer s
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }
 }  // namespace resource
 
-// What a resource is: a texture the size of the output, a buffer of a fixed size, imported (owned
-// outside the frame, there before the first pass), or data: a value one pass publishes for later
-// ones (the frame's blackboard: FrameContext::publish and data), which takes no GPU memory.
+// A texture's size and shape: a fraction of the output's size (the default: all of it), or a fixed
+// size (a shadow map's); one 2D image, or an array of layers or of cube maps.
+struct Extent {
+  double scale = 1.0;         // of the output's size, unless `width` is set
+  int width = 0, height = 0;  // fixed, where width > 0
+  int layers = 0;             // 0: a 2D texture; else array layers, or cube maps with `cube`
+  bool cube = false;          // each layer a cube map of 6 faces
+
+  static Extent fraction(double scale) { return {scale, 0, 0, 0, false}; }
+  static Extent fixed(int width, int height, int layers = 0, bool cube = false) {
+    return {1.0, width, height, layers, cube};
+  }
+  int widthAt(int outputWidth) const;    // at least 1
+  int heightAt(int outputHeight) const;  // at least 1
+  std::size_t images() const { return layers == 0 ? 1 : std::size_t(layers) * (cube ? 6 : 1); }
+  std::string describe() const;  // "output", "1/2 output", "2048x2048x4", "512x512 cube x2"
+  bool operator==(const Extent&) const = default;
+};
+
+// What a resource is: a texture (the output's size unless its extent says otherwise), a buffer of a
+// fixed size, imported (owned outside the frame, there before the first pass), or data: a value
+// one pass publishes for later ones (the frame's blackboard: FrameContext::publish and data), which
+// takes no GPU memory.
 struct ResourceDesc {
   enum class Kind { Texture, Buffer, Imported, Data };
   Kind kind = Kind::Texture;
-  GLenum format = 0;      // Texture
+  GLenum format = 0;      // Texture: colour or depth (GL_DEPTH_COMPONENT*)
   std::size_t bytes = 0;  // Buffer; Imported: what it costs outside the frame
+  Extent extent{};        // Texture
 
   // GPU memory at a width x height output.
   std::size_t size(int width, int height) const;
+  bool operator==(const ResourceDesc&) const = default;
 };
 
 int bytesPerTexel(GLenum format);

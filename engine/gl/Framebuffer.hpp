@@ -8,11 +8,11 @@
 namespace illum::gl {
 
 // A framebuffer over textures owned elsewhere (the frame's resources); colour i goes to draw buffer
-// i.
+// i. Of layered textures it draws into one layer (`layer`); with no colour it writes depth alone.
 class Framebuffer {
 public:
   Framebuffer() = default;
-  Framebuffer(const std::vector<const Texture2D*>& colors, const Texture2D* depth);
+  Framebuffer(const std::vector<const Texture*>& colors, const Texture* depth, int layer = 0);
 
   void bind() const;
   GLuint id() const { return handle_.id(); }

@@ -6,21 +6,27 @@
 namespace illum::gl {
 
 namespace {
-TextureHandle create2D() {
+TextureHandle create(GLenum target) {
   GLuint id = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &id);
+  glCreateTextures(target, 1, &id);
   return TextureHandle(id);
 }
 }  // namespace
 
-Texture2D Texture2D::renderTarget(GLenum internalFormat, int width, int height) {
-  Texture2D t;
-  t.handle_ = create2D();
+Texture Texture::renderTarget(GLenum internalFormat, int width, int height, int layers, bool cube) {
+  Texture t;
+  t.handle_ = create(layers == 0 ? GL_TEXTURE_2D
+                     : cube      ? GL_TEXTURE_CUBE_MAP_ARRAY
+                                 : GL_TEXTURE_2D_ARRAY);
   t.format_ = internalFormat;
   t.width_ = width;
   t.height_ = height;
+  t.layers_ = layers * (cube ? 6 : 1);
   const GLuint id = t.handle_.id();
-  glTextureStorage2D(id, 1, internalFormat, width, height);
+  if (layers == 0)
+    glTextureStorage2D(id, 1, internalFormat, width, height);
+  else
+    glTextureStorage3D(id, 1, internalFormat, width, height, t.layers_);
   // Targets are read with texelFetch, one texel per pixel: no filtering, no wrap.
   glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -29,9 +35,9 @@ Texture2D Texture2D::renderTarget(GLenum internalFormat, int width, int height) 
   return t;
 }
 
-Texture2D Texture2D::image(const std::uint8_t* rgba8, int width, int height, bool srgb) {
-  Texture2D t;
-  t.handle_ = create2D();
+Texture Texture::image(const std::uint8_t* rgba8, int width, int height, bool srgb) {
+  Texture t;
+  t.handle_ = create(GL_TEXTURE_2D);
   t.format_ = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   t.width_ = width;
   t.height_ = height;

@@ -24,24 +24,28 @@ private:
   SamplerHandle handle_;
 };
 
-// A 2D texture with immutable storage: a render target (one level) or an RGBA8 image with mipmaps,
-// sampled through a Sampler.
-class Texture2D {
+// A texture with immutable storage: a render target (one level; 2D, a 2D array or an array of
+// cube maps) or a 2D RGBA8 image with mipmaps, sampled through a Sampler.
+class Texture {
 public:
-  Texture2D() = default;
-  static Texture2D renderTarget(GLenum internalFormat, int width, int height);
-  static Texture2D image(const std::uint8_t* rgba8, int width, int height, bool srgb);
+  Texture() = default;
+  // `layers` 0: a 2D texture; else a 2D array of that many layers, or with `cube` that many cube
+  // maps (6 layers each, face f of cube c at layer 6c + f).
+  static Texture renderTarget(GLenum internalFormat, int width, int height, int layers = 0,
+                              bool cube = false);
+  static Texture image(const std::uint8_t* rgba8, int width, int height, bool srgb);
 
   void bind(GLuint unit) const { glBindTextureUnit(unit, handle_.id()); }
   GLuint id() const { return handle_.id(); }
   GLenum format() const { return format_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  int layers() const { return layers_; }  // 0: not layered
 
 private:
   TextureHandle handle_;
   GLenum format_ = 0;
-  int width_ = 0, height_ = 0;
+  int width_ = 0, height_ = 0, layers_ = 0;
 };
 
 }  // namespace illum::gl

@@ -41,7 +41,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     if (!t.rgba || t.width > maxSize || t.height > maxSize) continue;
     auto upload = [&](bool srgb) {
       const auto [it, added] = uploads.try_emplace({t.rgba.get(), srgb}, images_.size());
-      if (added) images_.push_back(gl::Texture2D::image(t.rgba->data(), t.width, t.height, srgb));
+      if (added) images_.push_back(gl::Texture::image(t.rgba->data(), t.width, t.height, srgb));
       return it->second;
     };
     if (asColor[i]) g.srgb = upload(true);

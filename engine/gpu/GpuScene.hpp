@@ -68,7 +68,7 @@ private:
     int srgb = -1, linear = -1, sampler = -1;
   };
   std::vector<GpuTexture> textures_;
-  std::vector<gl::Texture2D> images_;
+  std::vector<gl::Texture> images_;
   std::vector<gl::Sampler> samplers_;
 };
 

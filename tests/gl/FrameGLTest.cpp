@@ -141,5 +141,53 @@ TEST_F(FrameGLTest, ResourcesFollowThePlan) {
   EXPECT_EQ(resources.bytes(), 4096u + 64u * 16u * 4u);
 }
 
+// A pass with textures of their own size and shape: a half-size colour target, and a fixed depth
+// array (a shadow map's) drawn into one layer at a time.
+class ShapedPass : public Pass {
+public:
+  const char* name() const override { return "ShapedPass"; }
+  void declare(const FrameSetup&, PassBuilder& io) const override {
+    io.createTexture("half", GL_RGBA8, Extent::fraction(0.5));
+    io.createTexture("maps", GL_DEPTH_COMPONENT32F, Extent::fixed(16, 8, 3));
+    io.read("half");
+    io.read("maps");
+    io.createTexture(resource::kLdr, GL_RGBA8);
+  }
+  void execute(const FrameContext&) override {}
+};
+
+// Each layer is a framebuffer of its own that clears only that layer, and a fixed-size texture
+// outlives a resize of the output.
+TEST_F(FrameGLTest, TexturesHaveTheirOwnExtentAndLayers) {
+  RenderSettings s;
+  const GBufferLayout layout = GBufferLayout::make(s.normals, s.positions, FrameNeeds::all());
+  std::vector<std::unique_ptr<Pass>> passes;
+  passes.push_back(std::make_unique<ShapedPass>());
+  const FramePlan plan(passes, FrameSetup{s, layout}, {}, {resource::kLdr});
+  FrameResources resources;
+  resources.allocate(plan, 40, 30);
+  EXPECT_EQ(resources.texture("half").width(), 20);
+  EXPECT_EQ(resources.texture("half").height(), 15);
+  const gl::Texture& maps = resources.texture("maps");
+  EXPECT_EQ(maps.layers(), 3);
+  EXPECT_EQ(resources.bytes(), plan.frameBytes(40, 30));
+  gl::RenderState{.depthWrite = true}.apply();  // clears write through the depth mask
+  for (int layer = 0; layer < 3; ++layer) {
+    const gl::Framebuffer& target = resources.framebuffer({}, "maps", layer);
+    const float depth = 0.25f * static_cast<float>(layer + 1);
+    glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &depth);
+  }
+  std::vector<float> texels(16 * 8 * 3);
+  glGetTextureImage(maps.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                    static_cast<GLsizei>(texels.size() * sizeof(float)), texels.data());
+  for (int layer = 0; layer < 3; ++layer)
+    EXPECT_EQ(texels[static_cast<std::size_t>(layer * 16 * 8 + 5)], 0.25f * (layer + 1)) << layer;
+
+  const GLuint id = maps.id();
+  resources.allocate(plan, 80, 60);
+  EXPECT_EQ(resources.texture("maps").id(), id);
+  EXPECT_EQ(resources.texture("half").width(), 40);
+}
+
 }  // namespace
 }  // namespace illum::test

@@ -125,6 +125,24 @@ TEST(FramePlanTest, BytesAreWhatEachResourceCostsAtTheOutputSize) {
   EXPECT_EQ(plan.frameBytes(10, 20), 2u * 10u * 20u * 8u);         // imports are not the frame's
 }
 
+// A texture's extent: a fraction of the output, a fixed size that no output changes, layers and
+// cube faces, each counted in its bytes.
+TEST(FramePlanTest, ATexturesExtentSetsItsBytes) {
+  const auto bytes = [](GLenum format, const Extent& e, int w, int h) {
+    return ResourceDesc{ResourceDesc::Kind::Texture, format, 0, e}.size(w, h);
+  };
+  EXPECT_EQ(bytes(GL_RGBA16F, Extent::fraction(0.5), 100, 41), 50u * 21u * 8u);  // rounded
+  EXPECT_EQ(bytes(GL_RGBA16F, Extent::fraction(0.001), 100, 40), 8u);            // never below 1x1
+  EXPECT_EQ(bytes(GL_DEPTH_COMPONENT32F, Extent::fixed(256, 128), 7, 9), 256u * 128u * 4u);
+  EXPECT_EQ(bytes(GL_DEPTH_COMPONENT16, Extent::fixed(64, 64, 3), 7, 9), 64u * 64u * 2u * 3u);
+  EXPECT_EQ(bytes(GL_DEPTH_COMPONENT32F, Extent::fixed(32, 32, 2, true), 7, 9),
+            32u * 32u * 4u * 12u);
+  EXPECT_EQ(Extent::fixed(2048, 2048, 4).describe(), "2048x2048x4");
+  EXPECT_EQ(Extent::fixed(512, 512, 2, true).describe(), "512x512 cube x2");
+  EXPECT_EQ(Extent::fraction(0.5).describe(), "0.5 output");
+  EXPECT_EQ(Extent{}.describe(), "output");
+}
+
 // A pass reading a resource if present: a read where an earlier pass makes it (which that keeps),
 // nothing where none does; and frame data is a resource that takes no memory.
 class OptionalReader : public Pass {

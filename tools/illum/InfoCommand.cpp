@@ -147,12 +147,16 @@ void printGraph(const nlohmann::json& f) {
   if (!g["dropped"].empty())
     say("    not run (nothing reads what they make): %s\n", joined(g["dropped"]).c_str());
   say("  resources:\n");
-  for (const auto& r : g["resources"])
-    say("    %-16s %-10s %10s  %s -> %s%s\n", r["name"].get<std::string>().c_str(),
+  for (const auto& r : g["resources"]) {
+    // A texture not of the output's size says its own (a shadow map's "2048x2048x4").
+    const bool sized = r.contains("extent") && r["extent"] != "output";
+    say("    %-16s %-10s %10s  %s -> %s%s%s\n", r["name"].get<std::string>().c_str(),
         r.contains("format") ? r["format"].get<std::string>().c_str()
                              : r["kind"].get<std::string>().c_str(),
         mib(r["bytes"].get<std::size_t>()).c_str(), r["createdBy"].get<std::string>().c_str(),
-        joined(r["readBy"]).c_str(), r["output"].get<bool>() ? " (output)" : "");
+        joined(r["readBy"]).c_str(), r["output"].get<bool>() ? " (output)" : "",
+        sized ? (", " + r["extent"].get<std::string>()).c_str() : "");
+  }
 }
 
 void printText(const nlohmann::json& j) {
