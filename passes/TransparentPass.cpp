@@ -1,5 +1,7 @@
 #include "passes/TransparentPass.hpp"
 
+#include "passes/SceneDraw.hpp"
+
 namespace illum {
 
 void TransparentPass::declare(const FrameSetup&, PassBuilder& io) const {
@@ -34,7 +36,8 @@ void TransparentPass::execute(const FrameContext& frame) {
   if (bins) bins->bind(frame, program);
   program.set("uDirectionalCount", frame.lights().directional.count);
   program.set("uLightCount", frame.lights().size());
-  frame.scene().draw(program, frame.view, DrawQueue::Blend, frame.settings.modelViewNormals);
+  frame.scene().draw(program, cameraView(frame), DrawQueue::Blend,
+                     {.modelViewNormals = frame.settings.modelViewNormals});
 }
 
 }  // namespace illum

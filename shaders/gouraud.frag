@@ -33,13 +33,13 @@ void main() {
   f.uv1 = vTexcoord1;
 #endif
 #ifdef HAS_VERTEX_COLORS
-  f.color = uVertexColors != 0 ? vColor : vec4(1.0);
+  f.color = vertexColors() ? vColor : vec4(1.0);
 #else
   f.color = vec4(1.0);
 #endif
   Surface s;
   if (!materialSurface(f, s)) discard;
-  int side = (uDoubleSided != 0 && !gl_FrontFacing) ? 1 : 0;
+  int side = (doubleSided() && !gl_FrontFacing) ? 1 : 0;
   // the vertices' unit-colour terms times this fragment's colours
   vec3 radiance = unlitRadiance(s) + weighted(Terms(s.kd * vDiffuse[side], s.ks * vSpecular[side]));
   outRadiance = vec4(radiance, 1.0);

@@ -26,6 +26,7 @@ INTERPOLATION out vec4 vColor;  // the provoking vertex's too where the lighting
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;
 uniform int uLightCount;
+layout(std140, binding = BINDING_VIEW) uniform View { ViewData drawView; };
 
 // [0]: the front side; [1]: the back side of a double-sided material, whose normal is flipped.
 INTERPOLATION out vec3 vDiffuse[2];
@@ -50,13 +51,13 @@ void main() {
   s.n = safeNormalize(uNormalMatrix * aNormal);
   s.kd = vec3(1.0);  // unit colours: the factors alone
   s.ks = vec3(1.0);
-  s.shininess = uShininess;
+  s.shininess = material.shading.x;
   s.model = shadingModel();
-  s.toonBands = uToonBands;
+  s.toonBands = material.shading.y;
   sumLights(s, vDiffuse[0], vSpecular[0]);
   vDiffuse[1] = vec3(0.0);
   vSpecular[1] = vec3(0.0);
-  if (uDoubleSided != 0) {
+  if (doubleSided()) {
     s.n = -s.n;
     sumLights(s, vDiffuse[1], vSpecular[1]);
   }
@@ -67,5 +68,5 @@ void main() {
 #ifdef HAS_VERTEX_COLORS
   vColor = aColor;
 #endif
-  gl_Position = frame.projection * p;
+  gl_Position = drawView.projection * p;
 }

@@ -1,5 +1,6 @@
 // Shared by every pass that draws the scene's meshes, so they all rasterise the same pixels.
 #include "common/frame.glsl"
+#include "shared/draw_data.h"
 
 layout(location = ATTRIB_POSITION) in vec3 aPosition;
 layout(location = ATTRIB_NORMAL) in vec3 aNormal;
@@ -20,6 +21,7 @@ out vec4 vLocalTangent;
 
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;  // transpose(inverse(mat3(modelView)))
+layout(std140, binding = BINDING_VIEW) uniform View { ViewData drawView; };  // the pass's
 
 out vec3 vPosition;  // view space
 out vec3 vNormal;    // view space, not normalised (interpolation)
@@ -41,5 +43,5 @@ void main() {
   vLocalNormal = aNormal;
   vLocalTangent = aTangent;
 #endif
-  gl_Position = frame.projection * p;
+  gl_Position = drawView.projection * p;
 }

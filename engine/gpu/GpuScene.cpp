@@ -2,10 +2,12 @@
 
 #include "scene/Bounds.hpp"
 #include "shared/bindings.h"
+#include "shared/draw_data.h"
 #include "util/Log.hpp"
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <glm/matrix.hpp>
 #include <map>
 #include <type_traits>
@@ -16,9 +18,42 @@ namespace {
 GLenum orDefault(int value, GLenum fallback) {
   return value > 0 ? static_cast<GLenum>(value) : fallback;
 }
+
+gpu::GpuMaterial pack(const Material& m) {
+  gpu::GpuMaterial g{};
+  g.baseColor = glm::vec4(m.diffuseFactor(), m.baseColor.a);
+  g.emissiveMetallic = glm::vec4(m.emissive, m.metallic);
+  g.ka = glm::vec4(m.ka.value_or(glm::vec3(0.0f)), m.ka ? 1.0f : 0.0f);
+  g.ks = glm::vec4(m.ks.value_or(glm::vec3(0.0f)), m.ks ? 1.0f : 0.0f);
+  g.shading = glm::vec4(m.specularExponent(), static_cast<float>(m.toonBands), m.normalScale,
+                        m.occlusionStrength);
+  g.alpha = glm::vec4(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f, 0.0f, 0.0f, 0.0f);
+  g.flags = glm::ivec4(static_cast<int>(m.shadingModel()), m.doubleSided ? 1 : 0, 0, 0);
+  const TextureSlot* slots[4] = {};
+  slots[SLOT_BASE_COLOR] = &m.baseColorTexture;
+  slots[SLOT_EMISSIVE] = &m.emissiveTexture;
+  slots[SLOT_NORMAL] = &m.normalTexture;
+  slots[SLOT_OCCLUSION] = &m.occlusionTexture;
+  for (int s = 0; s < 4; ++s) g.uvTransforms[s] = glm::mat4(slots[s]->uvTransform);
+  return g;
+}
 }  // namespace
 
 GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
+  // Each material at an offset a uniform-block binding may start at; index -1 (a primitive with
+  // none) is the default material, stored last.
+  GLint alignment = 16;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+  const auto align = static_cast<std::size_t>(std::max(alignment, 16));
+  materialStride_ = (sizeof(gpu::GpuMaterial) + align - 1) / align * align;
+  std::vector<std::byte> packed((scene.materials.size() + 1) * materialStride_);
+  for (std::size_t i = 0; i <= scene.materials.size(); ++i) {
+    const gpu::GpuMaterial g =
+        pack(scene.material(i < scene.materials.size() ? static_cast<int>(i) : -1));
+    std::memcpy(packed.data() + i * materialStride_, &g, sizeof g);
+  }
+  materials_.upload(packed.data(), packed.size());
+  view_.upload(nullptr, sizeof(gpu::ViewData));
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   std::vector<bool> asColor(scene.textures.size()), asData(scene.textures.size());
@@ -136,7 +171,6 @@ void GpuScene::sort(const glm::dmat4& view) {
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
   int textures = 0, uvSets = 0;
-  glm::mat3 uvTransforms[4];
   // Binds the slot's texture of `set` to `unit` where the primitive has the UVs it reads.
   auto use = [&](const TextureSlot& t, bool srgb, int unit, int slot) {
     const bool uvs = t.texCoord == 0 ? primitive.hasTexcoords : primitive.hasTexcoords1;
@@ -148,36 +182,26 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
     samplers_[static_cast<std::size_t>(g.sampler)].bind(unit);
     textures |= 1 << slot;
     uvSets |= t.texCoord << slot;
-    uvTransforms[slot] = t.uvTransform;
   };
   use(m.baseColorTexture, true, UNIT_BASE_COLOR, SLOT_BASE_COLOR);
   use(m.emissiveTexture, true, UNIT_EMISSIVE, SLOT_EMISSIVE);
   if (primitive.hasTangents) use(m.normalTexture, false, UNIT_NORMAL_MAP, SLOT_NORMAL);
   use(m.occlusionTexture, false, UNIT_OCCLUSION, SLOT_OCCLUSION);
-  program.set("uUvSets", uvSets);
-  program.set("uUvTransforms", std::span<const glm::mat3>(uvTransforms));
+  const std::size_t index = primitive.material >= 0 ? static_cast<std::size_t>(primitive.material)
+                                                    : scene_.materials.size();
+  glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_MATERIAL, materials_.id(),
+                    static_cast<GLintptr>(index * materialStride_), sizeof(gpu::GpuMaterial));
   // Not a constant 1 interpolated where it has none: perspective-correct interpolation of a
   // constant is not exact.
-  program.set("uVertexColors", primitive.hasColors ? 1 : 0);
-  program.set("uNormalScale", m.normalScale);
-  program.set("uOcclusionStrength", m.occlusionStrength);
-  program.set("uBaseColor", glm::vec4(m.diffuseFactor(), m.baseColor.a));
-  program.set("uEmissive", m.emissive);
-  program.set("uMetallic", m.metallic);
-  program.set("uKa", m.ka.value_or(glm::vec3(0.0f)));
-  program.set("uKs", m.ks.value_or(glm::vec3(0.0f)));
-  program.set("uGiven", (m.ka ? 1 : 0) | (m.ks ? 2 : 0));
-  program.set("uShininess", m.specularExponent());
-  program.set("uModel", static_cast<int>(m.shadingModel()));
-  program.set("uToonBands", static_cast<float>(m.toonBands));
-  program.set("uTextures", textures);
-  program.set("uAlphaCutoff", m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
-  program.set("uDoubleSided", m.doubleSided ? 1 : 0);
+  program.set("uDraw", glm::ivec4(textures, primitive.hasColors ? 1 : 0, uvSets, 0));
 }
 
-void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue,
-                    bool modelViewNormals) const {
+void GpuScene::draw(const gl::Program& program, const DrawView& view, DrawQueue queue,
+                    const DrawOptions& options) const {
   program.use();
+  const gpu::ViewData viewData{view.projection};
+  glNamedBufferSubData(view_.id(), 0, sizeof viewData, &viewData);
+  glBindBufferBase(GL_UNIFORM_BUFFER, BINDING_VIEW, view_.id());
   // Transforms and materials are set where they change from the draw before.
   int current = -1;
   const GpuPrimitive* last = nullptr;  // the one whose material is set
@@ -185,9 +209,10 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
     const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
     if (d.instance != current) {
       current = d.instance;
-      const glm::mat4 modelView(view * glm::dmat4(instance.world));  // in double: see Light.cpp
+      const glm::mat4 modelView(view.view *
+                                glm::dmat4(instance.world));  // in double: see Light.cpp
       program.set("uModelView", modelView);
-      program.set("uNormalMatrix", modelViewNormals
+      program.set("uNormalMatrix", options.modelViewNormals
                                        ? glm::mat3(modelView)
                                        : glm::transpose(glm::inverse(glm::mat3(modelView))));
     }
@@ -196,9 +221,10 @@ void GpuScene::draw(const gl::Program& program, const glm::dmat4& view, DrawQueu
     // Single-sided back faces are culled (glTF; the pass's state leaves the cull face at the back);
     // a mirroring transform reverses which winding is front.
     glFrontFace(instance.mirrored() ? GL_CW : GL_CCW);
-    scene_.material(primitive.material).doubleSided ? glDisable(GL_CULL_FACE)
-                                                    : glEnable(GL_CULL_FACE);
-    if (!last || primitive.materialKey() != last->materialKey()) {
+    options.cullBackFaces && !scene_.material(primitive.material).doubleSided
+        ? glEnable(GL_CULL_FACE)
+        : glDisable(GL_CULL_FACE);
+    if (options.materials && (!last || primitive.materialKey() != last->materialKey())) {
       last = &primitive;
       setMaterial(program, primitive);
     }

@@ -20,9 +20,26 @@ static_assert(static_cast<int>(DrawQueue::Opaque) == static_cast<int>(AlphaMode:
               static_cast<int>(DrawQueue::Mask) == static_cast<int>(AlphaMode::Mask) &&
               static_cast<int>(DrawQueue::Blend) == static_cast<int>(AlphaMode::Blend));
 
-// The scene's meshes and textures on the GPU, and the one way to draw them: every pass that draws
-// geometry (G-buffer, forward) goes through draw(), so they set the same uniforms and cull the same
-// faces.
+// Where a pass draws the scene from: the camera, or a light for its shadow map. The model-view
+// matrix of each draw is formed from `view` in double precision.
+struct DrawView {
+  glm::dmat4 view{1.0};
+  glm::mat4 projection{1.0f};
+};
+
+// What a draw sets besides the transforms.
+struct DrawOptions {
+  bool materials = true;      // bind each draw's material (a depth-only opaque draw reads none)
+  bool cullBackFaces = true;  // single-sided back faces (glTF); a shadow map keeps both sides
+  // Normals by the model-view matrix instead of the normal matrix: wrong under non-uniform scale,
+  // and there only to show why (the report's picture).
+  bool modelViewNormals = false;
+};
+
+// The scene's meshes, materials and textures on the GPU, and the one way to draw them: every pass
+// that draws geometry (G-buffer, forward, shadow maps) goes through draw(), so they transform and
+// cull alike. The materials are one uniform buffer, uploaded with the scene, of which each draw
+// binds its own (BINDING_MATERIAL); the pass's projection is a uniform block (BINDING_VIEW).
 class GpuScene {
 public:
   explicit GpuScene(const Scene& scene);
@@ -37,12 +54,11 @@ public:
   void sort(const glm::dmat4& view);
   const std::vector<Draw>& queue(DrawQueue queue) const { return queues_[static_cast<int>(queue)]; }
 
-  // Draws a queue with `program` (a mesh-drawing vertex stage + a material.glsl fragment stage).
-  // Culls single-sided back faces per draw, over the pass's render state; the next pass applies its
-  // own. `modelViewNormals` transforms normals by the model-view matrix instead of the normal
-  // matrix: wrong under non-uniform scale, and there only to show why (the report's picture).
-  void draw(const gl::Program& program, const glm::dmat4& view, DrawQueue queue,
-            bool modelViewNormals = false) const;
+  // Draws a queue with `program` (a mesh-drawing vertex stage, and a fragment stage that reads
+  // material_params.glsl where options.materials is set) from `view`. Culling is set per draw over
+  // the pass's render state; the next pass applies its own.
+  void draw(const gl::Program& program, const DrawView& view, DrawQueue queue,
+            const DrawOptions& options = {}) const;
 
 private:
   struct GpuPrimitive {
@@ -59,6 +75,10 @@ private:
   void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
 
   const Scene& scene_;
+  gl::Buffer
+      materials_;  // GpuMaterial per Scene::materials (and the default), materialStride_ apart
+  std::size_t materialStride_ = 0;
+  mutable gl::Buffer view_;                        // ViewData of the current draw()
   std::vector<Draw> queues_[3];                    // by DrawQueue
   std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
   // Per Scene::textures: its image uploaded as colour (sRGB: base colour, emissive) and as data

@@ -1,23 +1,12 @@
-// A mesh material as per-draw uniforms, set by GpuScene::setMaterial (vertex and fragment stages).
+// A mesh material: its parameters (GpuMaterial, uploaded once per scene, the block bound per draw
+// by GpuScene::draw), what the draw's primitive brings (uDraw), and its textures.
 #include "common/frame.glsl"
+#include "shared/draw_data.h"
 
-uniform vec4 uBaseColor;       // baseColorFactor, rgb replaced by kd when given
-uniform vec3 uEmissive;
-uniform float uMetallic;
-uniform vec3 uKa;
-uniform vec3 uKs;
-uniform int uGiven;            // bit 0: ka given, bit 1: ks given
-uniform float uShininess;      // clamped to [1, 10000]
-uniform int uModel;
-uniform float uToonBands;
-uniform int uTextures;         // TEXTURE_* bits: what the draw samples (only with texcoords)
-uniform int uVertexColors;     // the primitive has COLOR_0
-uniform int uUvSets;           // TEXTURE_* bits: the slots that read TEXCOORD_1
-uniform mat3 uUvTransforms[4];  // per SLOT_*: KHR_texture_transform
-uniform float uNormalScale;    // normalTexture.scale
-uniform float uOcclusionStrength;
-uniform float uAlphaCutoff;    // < 0: no alpha test
-uniform int uDoubleSided;
+layout(std140, binding = BINDING_MATERIAL) uniform MaterialBlock { GpuMaterial material; };
+// x: TEXTURE_* bits, what the draw samples (only with the UVs they read); y: the primitive has
+// COLOR_0; z: TEXTURE_* bits, the slots that read TEXCOORD_1
+uniform ivec4 uDraw;
 
 layout(binding = UNIT_BASE_COLOR) uniform sampler2D uBaseColorTexture;
 layout(binding = UNIT_EMISSIVE) uniform sampler2D uEmissiveTexture;
@@ -25,4 +14,6 @@ layout(binding = UNIT_NORMAL_MAP) uniform sampler2D uNormalTexture;
 layout(binding = UNIT_OCCLUSION) uniform sampler2D uOcclusionTexture;
 
 // The material's shading model, unless the command line overrides it for the whole scene.
-int shadingModel() { return frame.options.x >= 0 ? frame.options.x : uModel; }
+int shadingModel() { return frame.options.x >= 0 ? frame.options.x : material.flags.x; }
+bool doubleSided() { return material.flags.y != 0; }
+bool vertexColors() { return uDraw.y != 0; }

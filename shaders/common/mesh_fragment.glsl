@@ -22,7 +22,7 @@ MeshFragment meshFragment() {
   f.uv1 = vTexcoord1;
 #endif
 #ifdef HAS_VERTEX_COLORS
-  f.color = uVertexColors != 0 ? vColor : vec4(1.0);
+  f.color = vertexColors() ? vColor : vec4(1.0);
 #else
   f.color = vec4(1.0);
 #endif

@@ -7,6 +7,8 @@
 
 // Buffer binding points.
 #define BINDING_FRAME 0       // uniform block: FrameData, once per frame
+#define BINDING_VIEW 1        // uniform block: ViewData, the projection of the pass that draws
+#define BINDING_MATERIAL 2    // uniform block: the drawn GpuMaterial (GpuScene)
 #define BINDING_LIGHTS 0      // storage buffer: GpuLight[], the frame's light list
 #define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
 
@@ -21,8 +23,8 @@
 #define UNIT_NORMAL_MAP 11
 #define UNIT_OCCLUSION 12
 
-// A material's texture slots (uUvTransforms[SLOT_*]), and the bit of each in uTextures (what a
-// draw samples, GpuScene::setMaterial) and uUvSets (which read TEXCOORD_1).
+// A material's texture slots (GpuMaterial::uvTransforms[SLOT_*]), and the bit of each in uDraw.x
+// (what a draw samples, GpuScene::setMaterial) and uDraw.z (which read TEXCOORD_1).
 #define SLOT_BASE_COLOR 0
 #define SLOT_EMISSIVE 1
 #define SLOT_NORMAL 2
