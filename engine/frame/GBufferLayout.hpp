@@ -1,4 +1,5 @@
 #pragma once
+#include "frame/FrameNeeds.hpp"
 #include "gl/Gl.hpp"
 
 #include <optional>
@@ -6,8 +7,6 @@
 #include <vector>
 
 namespace illum {
-
-struct Scene;
 
 // How the G-buffer stores normals and positions: the precision knobs whose trade `illum bench`
 // measures.
@@ -18,26 +17,6 @@ enum class PositionEncoding {
   Depth24,
   Depth32
 };  // Depth*: rebuilt from the depth buffer
-
-// What the scene uses: a G-buffer channel nothing reads is left out, and the shaders are compiled
-// only for the shading models and light types present (the reasons go to `illum info`).
-struct FrameNeeds {
-  bool specular = true;      // some material has a non-zero specular colour
-  bool ambient = true;       // some material's rho_a differs from rho_d (extras.illum.ka)
-  bool emissive = true;      // some material emits
-  unsigned models = 7;       // bit MODEL_*: the shading models in use
-  unsigned lightTypes = 7;   // bit LIGHT_*: the light types in the scene
-  bool normalMaps = true;    // some primitive has a normal map and the tangents to orient it
-  bool vertexColors = true;  // some primitive has COLOR_0
-  bool texcoords1 = true;    // some primitive has TEXCOORD_1 (kept only where a material reads it)
-  bool textureTransforms = true;  // some material's texture has a KHR_texture_transform
-  bool transparent = true;  // some primitive's material is BLEND: a TransparentPass, not a layout
-                            // matter (so the full layout keeps the scene's)
-  std::vector<std::string> reasons;
-  // `modelOverride`: --model, which replaces every material's model.
-  static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);
-  static FrameNeeds all();
-};
 
 // The G-buffer, one row per render target; the row's index is its attachment, fragment output
 // location and texture unit. The FBO, the GLSL #defines and the debug-view names all come from this
@@ -55,12 +34,10 @@ struct GBufferLayout {
   NormalEncoding normal = NormalEncoding::Rgba16f;
   PositionEncoding position = PositionEncoding::Rgba32f;
 
-  unsigned models = 7, lightTypes = 7;  // the shader variants (FrameNeeds)
-  bool normalMaps = true, vertexColors = true, texcoords1 = true, textureTransforms = true;
-
   static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
                             const FrameNeeds& needs);
-  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader
+  // "#define GBUFFER_ALBEDO 0\n..." and the encodings, for every shader (the variants are
+  // ShaderVariants')
   std::string defines() const;
   int bytesPerPixel() const;  // colour channels and depth
   bool positionFromDepth() const {

@@ -108,8 +108,9 @@ Lighting sceneLighting(const Scene& scene, const RenderSettings& settings, const
 }
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
-  Frame f{needsOf(scene, settings), {}, sceneLighting(scene, settings, crossovers), {}, {}};
+  Frame f{needsOf(scene, settings), {}, {}, sceneLighting(scene, settings, crossovers), {}, {}};
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);
+  f.variants = ShaderVariants::of(f.needs);
   f.passes = passesOf(settings, f.lighting, f.needs.transparent);
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
   // them.

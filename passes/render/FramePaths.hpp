@@ -1,5 +1,6 @@
 #pragma once
 #include "frame/FramePlan.hpp"
+#include "frame/ShaderVariants.hpp"
 #include "scene/Scene.hpp"
 
 #include <limits>
@@ -14,7 +15,8 @@ namespace illum {
 struct Frame {
   FrameNeeds needs;  // what the scene uses, and why (`illum info`)
   GBufferLayout layout;
-  Lighting lighting;  // the deferred technique, Auto resolved
+  ShaderVariants variants;  // what the shaders compile in, from `needs`
+  Lighting lighting;        // the deferred technique, Auto resolved
   std::vector<std::unique_ptr<Pass>> passes;
   FramePlan plan;
 };

@@ -112,7 +112,7 @@ void Renderer::rebuildFrame(const RenderSettings& settings) {
   settings_ = settings;
   frame_ = std::move(frame);
   // New variants: the programs built so far are for another layout.
-  const std::string defines = frame_.layout.defines();
+  const std::string defines = frame_.layout.defines() + frame_.variants.source();
   if (defines != shaderDefines_) {
     shaders_ = ShaderLibrary(defines, shaderFiles_);
     shaderDefines_ = defines;
@@ -128,7 +128,7 @@ void Renderer::render() {
   // that changes what Auto picks, means a new frame.
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
-  if ((types & ~frame_.layout.lightTypes) ||
+  if ((types & ~frame_.needs.lightTypes) ||
       sceneLighting(scene_, settings_, crossovers_) != frame_.lighting)
     rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);

@@ -1,5 +1,6 @@
 // The frame's contract with its passes: whole render states, declared uniforms, sorted draw queues.
 #include "frame/FrameResources.hpp"
+#include "frame/ShaderVariants.hpp"
 #include "gl/RenderState.hpp"
 #include "gpu/GpuScene.hpp"
 #include "gpu/ShaderLibrary.hpp"
@@ -20,7 +21,8 @@ class FrameGLTest : public GLTest {};
 TEST_F(FrameGLTest, SettingAUniformTheProgramDoesNotDeclareThrows) {
   ShaderLibrary shaders(
       GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all())
-          .defines());
+          .defines() +
+      ShaderVariants::of(FrameNeeds::all()).source());
   const gl::Program& program =
       shaders.program("fullscreen.vert", "tonemap.frag", {"HDR_IMAGE_FORMAT rgba16f"});
   EXPECT_NO_THROW(program.set("uExposure", 1.0f));

@@ -1,4 +1,5 @@
 #include "frame/GBufferLayout.hpp"
+#include "frame/ShaderVariants.hpp"
 #include "render/Renderer.hpp"
 #include "scene/Shapes.hpp"
 
@@ -27,6 +28,22 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   EXPECT_FALSE(FrameNeeds::of(scene).ambient);
   // The model override decides the shading-model variants.
   EXPECT_EQ(FrameNeeds::of(scene, MODEL_TOON).models, 1u << MODEL_TOON);
+}
+
+// The variants are the scene's needs through the registry: a toon sphere under the default light
+// compiles in toon and directional lights alone; the full set is every row.
+TEST(FrameNeedsTest, ShaderVariantsAreWhatTheSceneUses) {
+  Material toon;
+  toon.model = ShadingModel::Toon;
+  Scene scene = shapeScene(makeSphere(4, 8, 0), toon, 3.0f);
+  scene.lights = {Light{"sun", DirectionalLight{}}};
+  const ShaderVariants v = ShaderVariants::of(FrameNeeds::of(scene));
+  EXPECT_EQ(v.defines, (std::vector<std::string>{"HAS_TOON", "HAS_DIRECTIONAL"}));
+  EXPECT_EQ(v.source(), "#define HAS_TOON\n#define HAS_DIRECTIONAL\n");
+  const ShaderVariants all = ShaderVariants::of(FrameNeeds::all());
+  EXPECT_EQ(all.defines.size(), ShaderVariants::registry().size());
+  EXPECT_TRUE(all.has("HAS_NORMAL_MAPS"));
+  EXPECT_FALSE(v.has("HAS_NORMAL_MAPS"));
 }
 
 // The default technique follows the light count: volumes for a few lights, tiles for many; a

@@ -101,6 +101,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
             {"gbufferBytesPerPixel", layout.bytesPerPixel()},
             {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
             {"gbufferWhy", reasons(frame.needs, settings)},
+            {"shaderVariants", frame.variants.defines},
             {"lightDraws",
              {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
@@ -185,6 +186,7 @@ void printText(const nlohmann::json& j) {
   say("    G-buffer, %d bytes per pixel with depth (the full layout: %d):\n",
       f["gbufferBytesPerPixel"].get<int>(), f["fullGbufferBytesPerPixel"].get<int>());
   for (const auto& why : f["gbufferWhy"]) say("      - %s\n", why.get<std::string>().c_str());
+  say("    shader variants: %s\n", joined(f["shaderVariants"]).c_str());
   for (const auto& c : f["gbuffer"])
     say("      %-9s %2d B  %s\n", c["name"].get<std::string>().c_str(),
         c["bytesPerPixel"].get<int>(), c["holds"].get<std::string>().c_str());

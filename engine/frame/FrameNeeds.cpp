@@ -1,0 +1,82 @@
+#include "frame/FrameNeeds.hpp"
+
+#include "scene/Scene.hpp"
+
+#include <set>
+
+namespace illum {
+
+FrameNeeds FrameNeeds::all() {
+  return {true,
+          true,
+          true,
+          7,
+          7,
+          true,
+          true,
+          true,
+          true,
+          true,
+          {"full layout: every channel and shader variant"}};
+}
+
+FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
+  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, {}};
+  // The materials the primitives draw with, the glTF default one (-1) included where it is used.
+  std::set<int> used;
+  bool occlusion = false;
+  for (const auto& mesh : scene.meshes)
+    for (const auto& p : mesh.primitives) {
+      used.insert(p.material);
+      const Material& m = scene.material(p.material);
+      n.normalMaps = n.normalMaps || (m.normalTexture.used() && !p.tangents.empty());
+      n.vertexColors = n.vertexColors || !p.colors.empty();
+      n.texcoords1 = n.texcoords1 || !p.texcoords1.empty();
+      for (const TextureSlot* t :
+           {&m.baseColorTexture, &m.emissiveTexture, &m.normalTexture, &m.occlusionTexture})
+        n.textureTransforms =
+            n.textureTransforms || (t->used() && t->uvTransform != glm::mat3(1.0f));
+      n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
+      const bool occlusionUvs =
+          m.occlusionTexture.texCoord == 1 ? !p.texcoords1.empty() : p.hasTexcoords;
+      occlusion = occlusion || (m.occlusionTexture.used() && occlusionUvs);
+    }
+  for (const int index : used) {
+    const Material& m = scene.material(index);
+    n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
+    n.ambient = n.ambient || m.ka.has_value() || occlusion;
+    n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
+    n.models |= 1u << (modelOverride ? *modelOverride : static_cast<int>(m.shadingModel()));
+  }
+  for (const auto& light : scene.lights) n.lightTypes |= 1u << light.type();
+  static const char* modelNames[] = {"phong", "blinn-phong", "toon"};
+  static const char* lightNames[] = {"directional", "point", "spot"};
+  std::string models, lights;
+  for (int i = 0; i < 3; ++i) {
+    if (n.models & (1u << i)) models += std::string(models.empty() ? "" : ", ") + modelNames[i];
+    if (n.lightTypes & (1u << i)) lights += std::string(lights.empty() ? "" : ", ") + lightNames[i];
+  }
+  n.reasons.push_back("shaders compiled for the models " + models + " and the lights " +
+                      (lights.empty() ? "(none)" : lights));
+  n.reasons.push_back(n.specular ? "specular: some material has a specular colour"
+                                 : "no specular channel: every ks is 0");
+  n.reasons.push_back(n.ambient ? (occlusion ? "ambient: some material has an occlusion texture"
+                                             : "ambient: some material sets ka")
+                                : "no ambient channel: rho_a = rho_d everywhere");
+  n.reasons.push_back(n.normalMaps
+                          ? "normal maps: some primitive has one, with tangents"
+                          : "no normal maps: no material has one (on a primitive with UVs)");
+  n.reasons.push_back(n.vertexColors ? "vertex colours: some primitive has COLOR_0"
+                                     : "no vertex colours: no primitive has COLOR_0");
+  n.reasons.push_back(n.texcoords1 ? "TEXCOORD_1: some texture reads it"
+                                   : "no TEXCOORD_1: no texture reads it");
+  n.reasons.push_back(n.textureTransforms ? "texture transforms: some texture has one"
+                                          : "no texture transforms");
+  n.reasons.push_back(n.transparent ? "TransparentPass: some material is BLEND"
+                                    : "no TransparentPass: no material is BLEND");
+  n.reasons.push_back(n.emissive ? "emissive: some material emits"
+                                 : "no emissive channel: nothing emits");
+  return n;
+}
+
+}  // namespace illum
