@@ -7,7 +7,7 @@ namespace illum {
 void declareDeferredLighting(const FrameSetup& setup, PassBuilder& io) {
   for (const auto& c : setup.layout.channels) io.read(resource::gbuffer(c.name));
   io.read(resource::kDepth);
-  io.read(resource::kLights);
+  io.readLights();
   io.createTexture(resource::kHdr, setup.settings.hdrFormat);
 }
 

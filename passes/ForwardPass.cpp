@@ -6,7 +6,7 @@ namespace illum {
 
 void declareForward(const FrameSetup& setup, PassBuilder& io) {
   io.read(resource::kScene);
-  io.read(resource::kLights);
+  io.readLights();
   io.createTexture(resource::kHdr, setup.settings.hdrFormat);
   io.createTexture(resource::kDepth, setup.layout.depthFormat);
   io.read(resource::kDepth);  // its own depth test

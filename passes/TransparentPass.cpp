@@ -6,7 +6,7 @@ namespace illum {
 
 void TransparentPass::declare(const FrameSetup&, PassBuilder& io) const {
   io.read(resource::kScene);
-  io.read(resource::kLights);
+  io.readLights();
   io.read(resource::kDepth);
   // A frame that bins its lights (tiled, clustered) gives each fragment its bin's list.
   io.readIfPresent(resource::kLightBins);

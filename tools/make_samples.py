@@ -137,8 +137,9 @@ def spot_and_sun():
     b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
     b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
         {"name": "spot", "type": "spot", "color": [1.0, 0.85, 0.6], "intensity": 24.0,
-         "spot": {"innerConeAngle": 0.35, "outerConeAngle": 0.6}},
-        {"name": "sun", "type": "directional", "color": [0.55, 0.65, 1.0], "intensity": 0.5},
+         "spot": {"innerConeAngle": 0.35, "outerConeAngle": 0.6}, "extras": {"illum": {"castShadows": True}}},
+        {"name": "sun", "type": "directional", "color": [0.55, 0.65, 1.0], "intensity": 0.5,
+         "extras": {"illum": {"castShadows": True}}},
     ]}}
     spot_pos = [0.5, 5.0, 2.5]
     b.node(name="spot", translation=spot_pos, rotation=look_rotation(normalize([-0.6 - spot_pos[0], -spot_pos[1], -spot_pos[2]])),

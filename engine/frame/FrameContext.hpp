@@ -21,10 +21,12 @@ namespace illum {
 // only those the pass declared.
 class FrameContext {
 public:
-  FrameContext(const RenderSettings& settings, const GBufferLayout& layout, const GpuScene& scene,
-               const LightList& lights, const FrameResources& resources, ShaderLibrary& shaders)
+  FrameContext(const RenderSettings& settings, const GBufferLayout& layout,
+               const ShadowLayout& shadows, const GpuScene& scene, const LightList& lights,
+               const FrameResources& resources, ShaderLibrary& shaders)
       : settings(settings),
         layout(layout),
+        shadows(shadows),
         shaders(shaders),
         scene_(scene),
         lights_(lights),
@@ -32,6 +34,7 @@ public:
 
   const RenderSettings& settings;
   const GBufferLayout& layout;
+  const ShadowLayout& shadows;  // which lights cast, and their layers in the shadow maps
   ShaderLibrary& shaders;
   glm::dmat4 view{1.0};
   glm::mat4 projection{1.0f};
@@ -73,7 +76,9 @@ public:
                                 const std::string& depth = {}, int layer = 0) const;
   void drawFullscreen(int instances = 1) const;
   void bindGBuffer() const;  // every channel at UNIT_GBUFFER + its index, the depth at UNIT_DEPTH
-  void bindLights() const;   // the light list at BINDING_LIGHTS
+  // the light list at BINDING_LIGHTS, and the shadow maps where the pass reads them
+  // (PassBuilder::readLights)
+  void bindLights() const;
   void bindImage(GLuint unit, const std::string& name, GLenum access) const;
   // The HDR target as shaders that load or store it as an image see it: the "HDR_IMAGE_FORMAT
   // <layout qualifier>" define, and the largest finite value it holds (sums beyond it saturate

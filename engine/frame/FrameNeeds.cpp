@@ -7,21 +7,12 @@
 namespace illum {
 
 FrameNeeds FrameNeeds::all() {
-  return {true,
-          true,
-          true,
-          7,
-          7,
-          true,
-          true,
-          true,
-          true,
-          true,
-          {"full layout: every channel and shader variant"}};
+  return {true, true, true, 7,    7,    true,
+          true, true, true, true, true, {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, {}};
+  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, false, {}};
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
   bool occlusion = false;

@@ -21,6 +21,7 @@ struct FrameNeeds {
   bool textureTransforms = true;  // some material's texture has a KHR_texture_transform
   bool transparent = true;  // some primitive's material is BLEND: a TransparentPass, not a layout
                             // matter (so the full layout keeps the scene's)
+  bool shadows = false;     // some light casts (ShadowLayout, set by the frame): a ShadowPass
   std::vector<std::string> reasons;
   // `modelOverride`: --model, which replaces every material's model.
   static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);

@@ -2,6 +2,7 @@
 #include "frame/GBufferLayout.hpp"
 #include "frame/RenderSettings.hpp"
 #include "frame/Resource.hpp"
+#include "frame/ShadowLayout.hpp"
 
 #include <string>
 #include <utility>
@@ -16,6 +17,7 @@ class FrameContext;
 struct FrameSetup {
   const RenderSettings& settings;
   const GBufferLayout& layout;
+  const ShadowLayout& shadows;
 };
 
 // The resources one pass reads, writes and creates, recorded by Pass::declare (Filament's
@@ -25,6 +27,13 @@ struct PassBuilder {
   // Reads `name` where an earlier pass (or an import) makes it, and does without it elsewhere
   // (FrameContext::has says which): a pass needs no predicate shared with the frame's composition.
   void readIfPresent(const std::string& name) { optionalReads.push_back(name); }
+  // The light list, and their shadow maps where the frame has them: what a pass that shades with
+  // the lights reads (FrameContext::bindLights binds both).
+  void readLights() {
+    read(resource::kLights);
+    readIfPresent(resource::kShadowMaps);
+    readIfPresent(resource::kShadowViews);
+  }
   // Changes what an earlier pass made.
   void write(const std::string& name) { writes.push_back(name); }
   // A texture of the output's size, unless `extent` says otherwise.

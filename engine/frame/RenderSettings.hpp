@@ -29,6 +29,20 @@ enum class ToneMap { Clamp, Reinhard, Aces };
 // lights and tiles for many (lightingFor, render/FramePaths.hpp).
 enum class Lighting { Auto, Volumes, Fullscreen, Tiled, Clustered };
 
+// How shadow maps approximate a casting light's visibility (docs/lighting.md, "Shadows"): the
+// knobs whose trade `illum bench` measures.
+struct ShadowSettings {
+  bool enabled = true;        // --shadows off: no light casts, whatever the scene says
+  int resolution = 1024;      // texels a side of every map
+  int pcf = 3;                // filter kernel side, 1, 3 or 5: k x k bilinear depth compares
+  int cascades = 4;           // per directional light, 1 to 4
+  float split = 0.75f;        // where cascades split: 0 evenly in depth, 1 logarithmically
+  float slopeBias = 1.5f;     // depth bias while the maps render: glPolygonOffset factor ...
+  float constantBias = 1.0f;  // ... and units
+  float normalOffset = 1.5f;  // the lookup moves this many map texels along the surface normal
+  bool operator==(const ShadowSettings&) const = default;
+};
+
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.
 struct RenderSettings {
   int width = 1280, height = 720;
@@ -48,6 +62,7 @@ struct RenderSettings {
   bool fullGBuffer = false;       // every channel, even those the scene's materials never read
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
   bool thumbnails = false;        // the viewer's strip of G-buffer channels (ThumbnailPass)
+  ShadowSettings shadows;
 
   bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
   bool operator==(const RenderSettings&) const = default;

@@ -14,6 +14,9 @@ inline const std::string kLights =
 inline const std::string kLightBins = "lightBins";  // per screen tile or cluster (LightBinPass)
 // data: the LightBins shape of lightBins, for the passes that read it
 inline const std::string kLightBinShape = "lightBins.shape";
+// the depth array of every shadow map, and a GpuShadowMap per layer (ShadowPass)
+inline const std::string kShadowMaps = "shadowMaps";
+inline const std::string kShadowViews = "shadowMaps.views";
 inline const std::string kDepth = "depth";
 inline const std::string kHdr = "hdr";                // linear radiance
 inline const std::string kLdr = "ldr";                // 8-bit sRGB, what a PNG holds

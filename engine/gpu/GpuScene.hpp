@@ -53,6 +53,7 @@ public:
   // Orders the queues for this view, by the distance of each draw's bounds centre (once per frame).
   void sort(const glm::dmat4& view);
   const std::vector<Draw>& queue(DrawQueue queue) const { return queues_[static_cast<int>(queue)]; }
+  Bounds bounds() const { return scene_.bounds(); }  // world space, of every instance
 
   // Draws a queue with `program` (a mesh-drawing vertex stage, and a fragment stage that reads
   // material_params.glsl where options.materials is set) from `view`. Culling is set per draw over

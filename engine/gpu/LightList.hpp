@@ -1,4 +1,5 @@
 #pragma once
+#include "frame/ShadowLayout.hpp"
 #include "gl/Buffer.hpp"
 #include "scene/Light.hpp"
 #include "shared/bindings.h"
@@ -24,9 +25,16 @@ public:
   };  // also the group order
   static Volume volumeOf(const Light& light);
 
-  void update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff);
+  // `shadows` gives each casting light its first shadow map (GpuLight::radiance.w).
+  void update(const std::vector<Light>& lights, const glm::dmat4& view, float cutoff,
+              const ShadowLayout& shadows);
 
   const gl::Buffer& buffer() const { return buffer_; }
+  // The scene's light `index` as packed (view space), and the view it was packed for.
+  const gpu::GpuLight& light(int index) const {
+    return packed_[static_cast<std::size_t>(slots_[static_cast<std::size_t>(index)])];
+  }
+  const glm::dmat4& view() const { return view_; }
   Range directional, spheres, cones;
   int size() const { return static_cast<int>(packed_.size()); }
 
@@ -38,6 +46,8 @@ public:
 
 private:
   std::vector<gpu::GpuLight> packed_;
+  std::vector<int> slots_;  // per scene light: its index in packed_
+  glm::dmat4 view_{1.0};
   gl::Buffer buffer_;
 };
 

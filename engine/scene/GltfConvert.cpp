@@ -288,6 +288,14 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
   const auto& src = model.lights[index];
   const std::string name = src.name.empty() ? "light " + std::to_string(index) : src.name;
   const std::string at = "light " + excerpt(name);
+  // Shadows are asked for on the light, or on its node (docs/lighting.md, "Shadows").
+  auto casts = IllumExtras(src.extras, at).boolean("castShadows");
+  if (!casts) casts = IllumExtras(node.extras, where).boolean("castShadows");
+  const auto made = [&](auto kind) {
+    Light light{name, kind};
+    light.castShadows = casts.value_or(false);
+    return light;
+  };
 
   LightColor color;
   color.color = toVec3(src.color, glm::vec3(1.0f));
@@ -308,7 +316,7 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
   if (src.type == "point") {
     PointLight p;
     local(p);
-    return Light{name, p};
+    return made(p);
   }
   if (src.type == "spot") {
     SpotLight s;
@@ -323,13 +331,13 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     if (!exponent) exponent = IllumExtras(node.extras, where).number("spotExponent");
     if (exponent && *exponent < 0) throw Error(at + ": spotExponent must be >= 0");
     s.exponent = static_cast<float>(exponent.value_or(0.0));
-    return Light{name, s};
+    return made(s);
   }
   if (src.type == "directional") {
     DirectionalLight d;
     static_cast<LightColor&>(d) = color;
     d.direction = direction;
-    return Light{name, d};
+    return made(d);
   }
   throw Error(at + ": type must be directional, point or spot (KHR_lights_punctual), not " +
               excerpt(src.type));

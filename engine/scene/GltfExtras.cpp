@@ -45,4 +45,11 @@ std::optional<std::string> IllumExtras::string(const char* key) const {
   return v.Get<std::string>();
 }
 
+std::optional<bool> IllumExtras::boolean(const char* key) const {
+  if (!illum_ || !illum_->Has(key)) return std::nullopt;
+  const auto& v = illum_->Get(key);
+  if (!v.IsBool()) throw Error(where_ + ": extras.illum." + key + " must be true or false");
+  return v.Get<bool>();
+}
+
 }  // namespace illum

@@ -18,6 +18,7 @@ public:
   std::optional<double> number(const char* key) const;
   std::optional<glm::vec3> color(const char* key) const;
   std::optional<std::string> string(const char* key) const;
+  std::optional<bool> boolean(const char* key) const;
 
 private:
   const tinygltf::Value* illum_ = nullptr;

@@ -51,6 +51,8 @@ public:
 struct Light {
   std::string name;
   std::variant<PointLight, SpotLight, DirectionalLight> kind;
+  // extras.illum.castShadows (glTF) or "castShadows" (scene files): its visibility is modelled
+  bool castShadows = false;
 
   int type() const;  // LIGHT_* constant
   gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const {

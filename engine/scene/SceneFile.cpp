@@ -201,6 +201,7 @@ Light lightOf(const JsonObject& o) {
     o.fail("direction", "must not be zero (or equal to the position)");
   direction = glm::normalize(direction);
   Light light{o.string("name").value_or(*type), PointLight{}};
+  light.castShadows = o.boolean("castShadows").value_or(false);
   if (*type == "point") {
     PointLight p;
     static_cast<LocalLight&>(p) = base;
@@ -302,10 +303,12 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
       s->fail("sunrise", "must not be parallel to the axis");
     if (auto a = s->vec3("dayAmbient", 0.0f, 1e3f)) sun.dayAmbient = *a;
     if (auto a = s->vec3("nightAmbient", 0.0f, 1e3f)) sun.nightAmbient = *a;
+    Light light{"sun", DirectionalLight{}};
+    light.castShadows = s->boolean("castShadows").value_or(false);
     s->finish();
     scene.animation.sun = sun;
     scene.animation.sunLight = static_cast<int>(scene.lights.size());
-    scene.lights.push_back({"sun", DirectionalLight{}});
+    scene.lights.push_back(light);
   }
   scene.fixedLights = scene.lights.size();
   regenerateLights(scene, 1.0f);

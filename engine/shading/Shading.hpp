@@ -24,10 +24,12 @@ struct Surface {
 };
 
 // The light as it reaches p: unit direction toward it and its colour there (Lk =
-// colour·I·att·spot).
+// colour·I·att·spot), and its visibility V there (shading/Visibility.hpp; 1 for a light that casts
+// no shadow).
 struct Incident {
   dvec3 l;
   dvec3 radiance;
+  double visibility = 1.0;
 };
 
 inline dvec3 safeNormalize(const dvec3& x) {
@@ -101,9 +103,12 @@ inline Terms shade(const Surface& s, const Incident& in) {
   return {in.radiance * s.kd * k, in.radiance * s.ks * spec};
 }
 
-// One light's terms at s, as every technique forms them (shaders/common/light_terms.glsl): where a
-// lighting feature that applies to each light, its visibility, lands once.
-inline Terms lightTerms(const Surface& s, const Incident& in) { return shade(s, in); }
+// One light's terms at s, as every technique forms them (shaders/common/light_terms.glsl): Lk
+// times its visibility.
+inline Terms lightTerms(const Surface& s, const Incident& in) {
+  const Terms t = shade(s, in);
+  return {t.diffuse * in.visibility, t.specular * in.visibility};
+}
 
 // What lights s before any light does: its emission and the ambient La.
 inline dvec3 unlitRadiance(const Surface& s, const dvec3& La) { return s.emissive + s.ka * La; }

@@ -14,6 +14,7 @@
 #include "passes/ToneMapPass.hpp"
 #include "passes/TransparentPass.hpp"
 
+#include <fmt/format.h>
 #include <set>
 
 namespace illum {
@@ -28,7 +29,7 @@ void append(Passes& frame) {
 }
 
 // The frame of every path, in execution order: the one place a pass joins a frame.
-Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
+Passes passesOf(const RenderSettings& s, Lighting lighting, const FrameNeeds& needs) {
   Passes frame;
   switch (s.path) {
     case RenderPath::Deferred:
@@ -50,7 +51,7 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
     case RenderPath::GouraudFlat: append<ForwardGouraudPass>(frame); break;
   }
   // Blended surfaces are radiance over the lit image: not in the G-buffer, so in no channel view.
-  if (transparent && !s.gbufferView()) append<TransparentPass>(frame);
+  if (needs.transparent && !s.gbufferView()) append<TransparentPass>(frame);
   if (s.gbufferView())
     append<DebugViewPass>(frame);
   else
@@ -59,14 +60,22 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, bool transparent) {
   return frame;
 }
 
-FrameNeeds needsOf(const Scene& scene, const RenderSettings& s) {
+FrameNeeds needsOf(const Scene& scene, const RenderSettings& s, const ShadowLayout& shadows) {
   const auto model = s.model ? std::optional<int>(static_cast<int>(*s.model)) : std::nullopt;
   FrameNeeds needs = FrameNeeds::of(scene, model);
-  if (!s.fullGBuffer) return needs;
-  // Every channel and variant, but a pass only for what the scene draws.
-  FrameNeeds all = FrameNeeds::all();
-  all.transparent = needs.transparent;
-  return all;
+  if (s.fullGBuffer) {
+    // Every channel and variant, but a pass only for what the scene draws.
+    const bool transparent = needs.transparent;
+    needs = FrameNeeds::all();
+    needs.transparent = transparent;
+  }
+  needs.shadows = !shadows.casters.empty();
+  needs.reasons.push_back(needs.shadows ? fmt::format("ShadowPass: {} lights cast ({} map layers)",
+                                                      shadows.casters.size(), shadows.layers)
+                          : s.shadows.enabled ? std::string("no ShadowPass: no light casts shadows")
+                                              : std::string("no ShadowPass: --shadows off"));
+  for (const auto& d : shadows.dropped) needs.reasons.push_back(d);
+  return needs;
 }
 
 std::size_t sceneBytes(const Scene& scene) {
@@ -108,10 +117,13 @@ Lighting sceneLighting(const Scene& scene, const RenderSettings& settings, const
 }
 
 Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
-  Frame f{needsOf(scene, settings), {}, {}, sceneLighting(scene, settings, crossovers), {}, {}};
+  Frame f;
+  f.shadows = ShadowLayout::of(scene.lights, settings.shadows);
+  f.needs = needsOf(scene, settings, f.shadows);
+  f.lighting = sceneLighting(scene, settings, crossovers);
   f.layout = GBufferLayout::make(settings.normals, settings.positions, f.needs);
   f.variants = ShaderVariants::of(f.needs);
-  f.passes = passesOf(settings, f.lighting, f.needs.transparent);
+  f.passes = passesOf(settings, f.lighting, f.needs);
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
   // them.
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
@@ -123,7 +135,7 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Cross
       {resource::kScene, {ResourceDesc::Kind::Imported, 0, sceneBytes(scene)}},
       {resource::kLights,
        {ResourceDesc::Kind::Imported, 0, scene.lights.size() * sizeof(gpu::GpuLight)}}};
-  f.plan = FramePlan(f.passes, FrameSetup{settings, f.layout}, imports, outputs);
+  f.plan = FramePlan(f.passes, FrameSetup{settings, f.layout, f.shadows}, imports, outputs);
   return f;
 }
 

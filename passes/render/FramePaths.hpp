@@ -16,6 +16,7 @@ struct Frame {
   FrameNeeds needs;  // what the scene uses, and why (`illum info`)
   GBufferLayout layout;
   ShaderVariants variants;  // what the shaders compile in, from `needs`
+  ShadowLayout shadows;     // the lights that cast, and their maps
   Lighting lighting;        // the deferred technique, Auto resolved
   std::vector<std::unique_ptr<Pass>> passes;
   FramePlan plan;

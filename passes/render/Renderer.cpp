@@ -129,7 +129,8 @@ void Renderer::render() {
   unsigned types = 0;
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if ((types & ~frame_.needs.lightTypes) ||
-      sceneLighting(scene_, settings_, crossovers_) != frame_.lighting)
+      sceneLighting(scene_, settings_, crossovers_) != frame_.lighting ||
+      ShadowLayout::of(scene_.lights, settings_.shadows) != frame_.shadows)
     rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
   const glm::dmat4 view = camera_.view();
@@ -140,7 +141,7 @@ void Renderer::render() {
                                        settings_.toonSpecular, 0, 0)};
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
-  lights_.update(scene_.lights, view, settings_.cutoff);
+  lights_.update(scene_.lights, view, settings_.cutoff, frame_.shadows);
   gpuScene_.sort(view);
   const char* warning = accuracyWarning(
       settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));
@@ -149,7 +150,8 @@ void Renderer::render() {
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f),
                              0.0f);
-  FrameContext frame(settings_, frame_.layout, gpuScene_, lights_, resources_, shaders_);
+  FrameContext frame(settings_, frame_.layout, frame_.shadows, gpuScene_, lights_, resources_,
+                     shaders_);
   frame.view = view;
   frame.projection = projection;
   frame.background = background;

@@ -6,9 +6,23 @@
 // engine/shading/Shading.hpp's lightTerms and unlitRadiance are the same in double precision.
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
+#ifdef HAS_SHADOWS
+#include "common/shadows.glsl"
+#endif
 
-// One light's diffuse and specular terms at s, as it arrives there.
-Terms lightTerms(Surface s, Incident light) { return shade(s, light, frame.options.y != 0); }
+// One light's diffuse and specular terms at s, as it arrives there: Lk times its visibility V_k
+// where the light casts shadows (docs/lighting.md, "Shadows"), looked up only where it lights s.
+Terms lightTerms(Surface s, Incident light) {
+  Terms t = shade(s, light, frame.options.y != 0);
+#ifdef HAS_SHADOWS
+  if (light.shadow >= 0 && any(greaterThan(t.diffuse + t.specular, vec3(0.0)))) {
+    float v = visibility(s, light.shadow);
+    t.diffuse *= v;
+    t.specular *= v;
+  }
+#endif
+  return t;
+}
 
 // The terms as the frame adds them up: each weighted by the view's switches (the ambient, diffuse
 // and specular views show one alone).

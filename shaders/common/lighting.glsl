@@ -41,17 +41,20 @@ struct Surface {
   float toonBands;
 };
 
-// Unit direction toward the light and the light's colour arriving at p: Lk = colour·I·att·spot.
+// Unit direction toward the light and the light's colour arriving at p: Lk = colour·I·att·spot;
+// and the light's first shadow map (-1: it casts none), for its visibility (light_terms.glsl).
 struct Incident {
   vec3 l;
   vec3 radiance;
+  int shadow;
 };
 
 // A point or spot light (the light volumes and tiles hold no directional light).
 Incident incidentPunctual(GpuLight light, vec3 p) {
   vec3 toLight = light.positionRange.xyz - p;
   float d = length(toLight);
-  Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w));
+  Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w),
+                             int(light.radiance.w));
 #ifdef HAS_SPOT
   if (int(light.directionType.w) == LIGHT_SPOT)
     result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);
@@ -62,7 +65,7 @@ Incident incidentPunctual(GpuLight light, vec3 p) {
 Incident incident(GpuLight light, vec3 p) {
 #ifdef HAS_DIRECTIONAL
   if (int(light.directionType.w) == LIGHT_DIRECTIONAL)
-    return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb);
+    return Incident(safeNormalize(-light.directionType.xyz), light.radiance.rgb, int(light.radiance.w));
 #endif
   return incidentPunctual(light, p);
 }

@@ -6,11 +6,12 @@
 #endif
 
 // Buffer binding points.
-#define BINDING_FRAME 0       // uniform block: FrameData, once per frame
-#define BINDING_VIEW 1        // uniform block: ViewData, the projection of the pass that draws
-#define BINDING_MATERIAL 2    // uniform block: the drawn GpuMaterial (GpuScene)
-#define BINDING_LIGHTS 0      // storage buffer: GpuLight[], the frame's light list
-#define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
+#define BINDING_FRAME 0        // uniform block: FrameData, once per frame
+#define BINDING_VIEW 1         // uniform block: ViewData, the projection of the pass that draws
+#define BINDING_MATERIAL 2     // uniform block: the drawn GpuMaterial (GpuScene)
+#define BINDING_LIGHTS 0       // storage buffer: GpuLight[], the frame's light list
+#define BINDING_LIGHT_BINS 1   // storage buffer: the light lists of screen tiles (LightBinPass)
+#define BINDING_SHADOW_MAPS 2  // storage buffer: GpuShadowMap[], one per map layer (ShadowPass)
 
 // Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
 // a texture the pass is drawing into.
@@ -22,6 +23,7 @@
 #define UNIT_EMISSIVE 10
 #define UNIT_NORMAL_MAP 11
 #define UNIT_OCCLUSION 12
+#define UNIT_SHADOW_MAPS 13  // the shadow-map depth array, with depth compare (ShadowPass)
 
 // A material's texture slots (GpuMaterial::uvTransforms[SLOT_*]), and the bit of each in uDraw.x
 // (what a draw samples, GpuScene::setMaterial) and uDraw.z (which read TEXCOORD_1).

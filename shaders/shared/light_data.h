@@ -22,8 +22,18 @@ using glm::vec4;
 struct GpuLight {
   vec4 positionRange;  // xyz: position; w: range (attenuation window and light-volume radius)
   vec4 directionType;  // xyz: unit direction the light shines along; w: LIGHT_* type
-  vec4 radiance;       // rgb: colour x intensity
+  vec4 radiance;       // rgb: colour x intensity; w: its first shadow map (ShadowLayout), -1: none
   vec4 spot;  // x: cone scale, y: cone offset, z: exponent, w: tan(outer) for the cone volume
+};
+
+// One layer of the shadow-map array (storage buffer at BINDING_SHADOW_MAPS, ShadowPass): a
+// cascade of a directional light, a spot's map or a cube face.
+struct GpuShadowMap {
+  mat4 viewToMap;  // camera view space to the map's clip space (orthographic or perspective)
+  // x: a map texel's size in the world at clip w = 1 (w is 1 for orthographic maps, the distance
+  // along the light's axis for perspective ones); y: the PCF kernel's radius in texels; z: the
+  // normal offset in texels; w: on a light's first layer, its number of layers
+  vec4 info;
 };
 
 // Per-frame constants (uniform buffer, std140).
@@ -37,6 +47,7 @@ struct FrameData {
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 64);
+static_assert(sizeof(GpuShadowMap) == 80);
 static_assert(sizeof(FrameData) == 2 * 64 + 3 * 16);
 }  // namespace illum::gpu
 #endif

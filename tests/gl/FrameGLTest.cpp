@@ -137,7 +137,7 @@ TEST_F(FrameGLTest, ResourcesFollowThePlan) {
 
   std::vector<std::unique_ptr<Pass>> passes;
   passes.push_back(std::make_unique<TileListPass>());
-  const FramePlan tiles(passes, FrameSetup{s, wide.layout}, {}, {resource::kLdr});
+  const FramePlan tiles(passes, FrameSetup{s, wide.layout, wide.shadows}, {}, {resource::kLdr});
   resources.allocate(tiles, 64, 16);
   EXPECT_EQ(resources.buffer("tiles").size(), 4096u);
   EXPECT_EQ(resources.bytes(), 4096u + 64u * 16u * 4u);
@@ -165,7 +165,7 @@ TEST_F(FrameGLTest, TexturesHaveTheirOwnExtentAndLayers) {
   const GBufferLayout layout = GBufferLayout::make(s.normals, s.positions, FrameNeeds::all());
   std::vector<std::unique_ptr<Pass>> passes;
   passes.push_back(std::make_unique<ShapedPass>());
-  const FramePlan plan(passes, FrameSetup{s, layout}, {}, {resource::kLdr});
+  const FramePlan plan(passes, FrameSetup{s, layout, {}}, {}, {resource::kLdr});
   FrameResources resources;
   resources.allocate(plan, 40, 30);
   EXPECT_EQ(resources.texture("half").width(), 20);

@@ -260,6 +260,10 @@ const std::vector<HostileCase>& hostileGltfCases() {
              [](json& j) {
                withLight(j, {{"type", "point"}, {"color", "red"}});
              }),
+        make("light-casts-string", "extras.illum.castShadows must be true or false",
+             [](json& j) {
+               withLight(j, {{"type", "point"}, {"extras", {{"illum", {{"castShadows", "yes"}}}}}});
+             }),
         make("light-colour-two", "lights[0].color must be an array of 3 numbers",
              [](json& j) {
                withLight(j, {{"type", "point"}, {"color", {1, 1}}});

@@ -41,6 +41,7 @@ const Documented kDocumented[] = {
     {"G", "next", {Action::NextView}},
     {"Shift+G", "previous view", {Action::PreviousView}},
     {"T", "next tone map", {Action::NextToneMap}},
+    {"V", "shadows on/off", {Action::ToggleShadows}},
     {"Tab", "select the next light", {Action::NextLight}},
     {"arrows",
      "move it in x, z",

@@ -76,6 +76,25 @@ TEST(FrameOptionsTest, TheTableIsTheCommandLinesOptions) {
   EXPECT_THROW(apply({"--cutoff", "2"}, *std::make_unique<RenderSettings>()), UsageError);
   EXPECT_THROW(apply({"--path", "bogus"}, *std::make_unique<RenderSettings>()), UsageError);
   EXPECT_THROW(fromCommandLine({{"--exposure", "-1"}}), UsageError);
+  // The shadow knobs' absurd values: a size of 0 or 1e9, a NaN bias, nine cascades.
+  for (const auto& [option, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--shadow-resolution", "0"},
+                                                        {"--shadow-resolution", "1e9"},
+                                                        {"--shadow-resolution", "1000"},
+                                                        {"--shadow-slope-bias", "nan"},
+                                                        {"--shadow-constant-bias", "-1"},
+                                                        {"--shadow-normal-offset", "inf"},
+                                                        {"--shadow-split", "2"},
+                                                        {"--shadow-cascades", "9"},
+                                                        {"--shadow-pcf", "2"},
+                                                        {"--shadows", "maybe"}})
+    EXPECT_THROW(apply({option, value}, *std::make_unique<RenderSettings>()), UsageError)
+        << option << " " << value;
+  RenderSettings s;
+  apply({"--shadow-resolution", "2048"}, s);
+  apply({"--shadows", "off"}, s);
+  EXPECT_EQ(s.shadows.resolution, 2048);
+  EXPECT_FALSE(s.shadows.enabled);
 }
 
 TEST(FrameOptionsTest, NextAndPreviousCycleThroughWhatIsAllowed) {
@@ -117,6 +136,7 @@ TEST(FrameOptionsTest, EveryKeySetsWhatItsOptionsSet) {
       {Action::NextToneMap, {{"--tonemap", "reinhard"}}},
       {Action::NextView, {{"--view", "albedo"}}},
       {Action::PreviousView, {{"--view", "light-count"}}},
+      {Action::ToggleShadows, {{"--shadows", "off"}}},
   };
   for (const auto& [action, options] : keys) {
     Scene scene;

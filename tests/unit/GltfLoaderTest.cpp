@@ -95,6 +95,12 @@ TEST(GltfLoaderTest, PunctualLightsComeFromTheirNodes) {
 TEST(GltfLoaderTest, SampleSpotHasItsConeAndTheCameraIsTheFiles) {
   const Scene s = loadGltf(sample("spot_and_sun.gltf"));
   ASSERT_EQ(s.lights.size(), 2u);
+  // extras.illum.castShadows on each KHR light; a light without it casts none.
+  EXPECT_TRUE(s.lights[0].castShadows);
+  EXPECT_TRUE(s.lights[1].castShadows);
+  EXPECT_FALSE(loadGltf(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"))
+                   .lights[0]
+                   .castShadows);
   const auto& spot = std::get<SpotLight>(s.lights[0].kind);
   EXPECT_NEAR(spot.innerCone, 0.35f, 1e-6f);
   EXPECT_NEAR(spot.outerCone, 0.6f, 1e-6f);

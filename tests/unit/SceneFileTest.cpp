@@ -54,6 +54,9 @@ const BadCase kBad[] = {
     {"orbit", R"({"lights": [{"generate": "random", "orbit": {"speed": 2}}]})",
      "lights[0].orbit.speed: unknown key"},
     {"sun", R"({"sun": {"period": 0}})", "sun.period: expected a number in [0.01,"},
+    {"castshadows", R"({"lights": [{"type": "spot", "castShadows": "yes"}]})",
+     "lights[0].castShadows: expected true or false"},
+    {"suncasts", R"({"sun": {"castShadows": 1}})", "sun.castShadows: expected true or false"},
     {"camera", R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})",
      "camera.target: must differ"},
     {"path", R"({"path": "raytraced"})", "path: expected deferred|forward|gouraud|gouraud-flat"},
@@ -111,13 +114,19 @@ INSTANTIATE_TEST_SUITE_P(Cases, SceneFileErrorTest, ::testing::ValuesIn(kBad),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SceneFileTest, EverySampleLoads) {
-  const std::pair<const char*, std::size_t> samples[] = {{"tp3.scene.json", 1},
-                                                         {"many_lights.scene.json", 400},
-                                                         {"sun.scene.json", 4},
-                                                         {"spots.scene.json", 4}};
-  for (const auto& [name, lights] : samples) {
+  // the lights, and how many cast shadows: the sun and its lamps, the spots, none of the 400
+  const std::tuple<const char*, std::size_t, std::size_t> samples[] = {
+      {"tp3.scene.json", 1, 0},
+      {"many_lights.scene.json", 400, 0},
+      {"sun.scene.json", 4, 4},
+      {"spots.scene.json", 4, 3}};
+  for (const auto& [name, lights, casting] : samples) {
     const Scene s = loadScene(sample(name));
     EXPECT_EQ(s.lights.size(), lights) << name;
+    EXPECT_EQ(static_cast<std::size_t>(std::count_if(s.lights.begin(), s.lights.end(),
+                                                     [](const Light& l) { return l.castShadows; })),
+              casting)
+        << name;
     EXPECT_TRUE(s.camera) << name;
     EXPECT_GT(s.triangleCount(), 1000u) << name;
   }

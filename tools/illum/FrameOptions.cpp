@@ -22,6 +22,15 @@ bool flagValue(const std::string& v, const char* option) {
   return v == "on";
 }
 
+std::string choiceValue(const std::string& v, const char* option,
+                        const std::vector<std::string>& choices) {
+  for (const auto& c : choices)
+    if (c == v) return c;
+  std::string all;
+  for (const auto& c : choices) all += (all.empty() ? "" : "|") + c;
+  throw UsageError(std::string(option) + " must be " + all + ", not " + excerpt(v));
+}
+
 std::vector<std::string> modelNames() {
   std::vector<std::string> names{"material"};  // each material's own
   for (auto m : {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon})
@@ -96,6 +105,104 @@ std::vector<FrameOption> makeOptions() {
        [](const RenderSettings& s) { return onOff(s.fullGBuffer); },
        [](RenderSettings& s, const std::string& v) {
          s.fullGBuffer = flagValue(v, "--full-gbuffer");
+       }},
+      // Shadows (docs/lighting.md, "Shadows"): on for the lights the scene makes cast.
+      {"--shadows",
+       "shadows",
+       Kind::Choice,
+       {"on", "off"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return onOff(s.shadows.enabled); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.enabled = choiceValue(v, "--shadows", {"on", "off"}) == "on";
+       }},
+      {"--shadow-resolution",
+       "shadow map size",
+       Kind::Choice,
+       {"256", "512", "1024", "2048", "4096", "8192"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return std::to_string(s.shadows.resolution); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.resolution = std::stoi(
+             choiceValue(v, "--shadow-resolution", {"256", "512", "1024", "2048", "4096", "8192"}));
+       }},
+      {"--shadow-pcf",
+       "shadow filter (PCF)",
+       Kind::Choice,
+       {"1", "3", "5"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return std::to_string(s.shadows.pcf); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.pcf = std::stoi(choiceValue(v, "--shadow-pcf", {"1", "3", "5"}));
+       }},
+      {"--shadow-cascades",
+       "sun cascades",
+       Kind::Choice,
+       {"1", "2", "3", "4"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return std::to_string(s.shadows.cascades); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.cascades = std::stoi(choiceValue(v, "--shadow-cascades", {"1", "2", "3", "4"}));
+       }},
+      {"--shadow-split",
+       "cascade split",
+       Kind::Number,
+       {},
+       0.0,
+       1.0,
+       0.01,
+       1.0,
+       [](const RenderSettings& s) { return number(s.shadows.split); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.split = parseNumber(v, "--shadow-split", 0.0, 1.0);
+       }},
+      {"--shadow-slope-bias",
+       "shadow slope bias",
+       Kind::Number,
+       {},
+       0.0,
+       64.0,
+       0.01,
+       16.0,
+       [](const RenderSettings& s) { return number(s.shadows.slopeBias); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.slopeBias = parseNumber(v, "--shadow-slope-bias", 0.0, 64.0);
+       }},
+      {"--shadow-constant-bias",
+       "shadow constant bias",
+       Kind::Number,
+       {},
+       0.0,
+       1e4,
+       0.01,
+       100.0,
+       [](const RenderSettings& s) { return number(s.shadows.constantBias); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.constantBias = parseNumber(v, "--shadow-constant-bias", 0.0, 1e4);
+       }},
+      {"--shadow-normal-offset",
+       "shadow normal offset",
+       Kind::Number,
+       {},
+       0.0,
+       16.0,
+       0.01,
+       16.0,
+       [](const RenderSettings& s) { return number(s.shadows.normalOffset); },
+       [](RenderSettings& s, const std::string& v) {
+         s.shadows.normalOffset = parseNumber(v, "--shadow-normal-offset", 0.0, 16.0);
        }},
       {"--no-toon-specular",
        "no toon specular",

@@ -24,6 +24,7 @@ std::optional<Action> actionFor(int key, int mods) {
     case GLFW_KEY_5: return shift ? Action::ToggleToonSpecular : Action::Toon;
     case GLFW_KEY_G: return shift ? Action::PreviousView : Action::NextView;
     case GLFW_KEY_T: return Action::NextToneMap;
+    case GLFW_KEY_V: return Action::ToggleShadows;
     case GLFW_KEY_TAB: return Action::NextLight;
     case GLFW_KEY_LEFT: return Action::LightLeft;
     case GLFW_KEY_RIGHT: return Action::LightRight;
@@ -133,6 +134,7 @@ std::vector<cli::Change> changesOf(Action action) {
     case Action::NextView: return {{"--view", "next"}};
     case Action::PreviousView: return {{"--view", "previous"}};
     case Action::NextToneMap: return {{"--tonemap", "next"}};
+    case Action::ToggleShadows: return {{"--shadows", "next"}};
     default: return {};
   }
 }

@@ -22,6 +22,7 @@ enum class Action {
   NextView,
   PreviousView,
   NextToneMap,
+  ToggleShadows,
   NextLight,
   LightLeft,
   LightRight,

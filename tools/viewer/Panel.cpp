@@ -319,6 +319,9 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
           }
         },
         scene.lights[index].kind);
+    // The renderer rebuilds its frame when the casting lights change (a ShadowPass, or none).
+    ImGui::Checkbox("casts shadows", &scene.lights[index].castShadows);
+    remember("casts-shadows");
     if (edited) keepInRange(scene.lights[index]);
   }
   if (scene.animation.sun) {

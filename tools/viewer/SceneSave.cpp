@@ -47,6 +47,7 @@ json lightJson(const Light& light) {
   const int type = light.type();
   j["type"] = type == LIGHT_POINT ? "point" : type == LIGHT_SPOT ? "spot" : "directional";
   if (!light.name.empty()) j["name"] = light.name;
+  if (light.castShadows) j["castShadows"] = true;
   return j;
 }
 
