@@ -9,6 +9,7 @@
 #include "passes/GBufferPass.hpp"
 #include "passes/LightBinPass.hpp"
 #include "passes/LightingPass.hpp"
+#include "passes/ShadowPass.hpp"
 #include "passes/ThumbnailPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
@@ -31,6 +32,7 @@ void append(Passes& frame) {
 // The frame of every path, in execution order: the one place a pass joins a frame.
 Passes passesOf(const RenderSettings& s, Lighting lighting, const FrameNeeds& needs) {
   Passes frame;
+  if (needs.shadows) append<ShadowPass>(frame);
   switch (s.path) {
     case RenderPath::Deferred:
       if (lighting == Lighting::Tiled || lighting == Lighting::Clustered) {

@@ -4,6 +4,7 @@
 #include "render/FramePaths.hpp"
 #include "scene/SceneFile.hpp"
 #include "support/Models.hpp"
+#include "util/Errors.hpp"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -33,6 +34,8 @@ private:
   std::vector<std::string> reads_, writes_, creates_;
 };
 
+const ShadowLayout kNoShadows;
+
 struct Plan {
   std::vector<std::unique_ptr<Pass>> passes;
   Plan& add(const char* name, std::vector<std::string> reads, std::vector<std::string> writes,
@@ -45,7 +48,7 @@ struct Plan {
     const RenderSettings settings;
     const GBufferLayout layout =
         GBufferLayout::make(settings.normals, settings.positions, FrameNeeds::all());
-    return FramePlan(passes, FrameSetup{settings, layout},
+    return FramePlan(passes, FrameSetup{settings, layout, kNoShadows},
                      {{"lights", {ResourceDesc::Kind::Imported, 0, 64}}}, outputs);
   }
 };
@@ -243,6 +246,81 @@ TEST(FramePlanTest, EveryFrameTheEngineBuildsHoldsTheRules) {
                         path == RenderPath::Deferred);
           }
   EXPECT_EQ(frames, 5 * 10 * 2 * 2 + 3 * 5 * 4 * 2 * 2);
+}
+
+// Shadows are modelled only where a light casts: spot_and_sun's spot and sun get a ShadowPass, a
+// map layer per cascade and one for the spot, and every lighting pass of every path reads them;
+// `--shadows off`, a scene whose lights cast none and a G-buffer view have no shadow pass, map or
+// variant.
+TEST(FramePlanTest, ShadowsAreModelledOnlyWhereALightCasts) {
+  const Scene scene =
+      loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/spot_and_sun.gltf");
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward, RenderPath::Gouraud})
+    for (const Lighting lighting :
+         {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered}) {
+      RenderSettings s;
+      s.path = path, s.lighting = lighting;
+      const Frame frame = buildFrame(scene, s);
+      ASSERT_EQ(names(frame.plan).front(), "ShadowPass");
+      const auto* maps = frame.plan.find(resource::kShadowMaps);
+      ASSERT_NE(maps, nullptr);
+      EXPECT_EQ(maps->desc.extent, Extent::fixed(1024, 1024, 5));
+      EXPECT_EQ(maps->desc.size(1280, 720), 1024u * 1024u * 4u * 5u);  // no output changes it
+      EXPECT_TRUE(frame.variants.has("HAS_SHADOWS"));
+      for (const auto& step : frame.plan.steps())
+        if (std::find(step.io.reads.begin(), step.io.reads.end(), resource::kLights) !=
+                step.io.reads.end() &&
+            std::string(step.pass->name()) != "ShadowPass" &&
+            std::string(step.pass->name()) != "LightBinPass")
+          EXPECT_NE(std::find(step.io.reads.begin(), step.io.reads.end(), resource::kShadowMaps),
+                    step.io.reads.end())
+              << step.pass->name() << " shades without the shadow maps";
+    }
+  RenderSettings off;
+  off.shadows.enabled = false;
+  const Frame unshadowed = buildFrame(scene, off);
+  EXPECT_EQ(unshadowed.plan.find(resource::kShadowMaps), nullptr);
+  EXPECT_FALSE(unshadowed.variants.has("HAS_SHADOWS"));
+  const Frame many = buildFrame(
+      loadScene(std::filesystem::path(ILLUM_SOURCE_DIR) / "samples/many_lights.scene.json"), {});
+  EXPECT_EQ(many.plan.find(resource::kShadowMaps), nullptr);
+  RenderSettings albedo;
+  albedo.view = View::Albedo;
+  const Frame channel = buildFrame(scene, albedo);
+  const auto& dropped = channel.plan.dropped();
+  EXPECT_NE(std::find(dropped.begin(), dropped.end(), "ShadowPass"), dropped.end());
+}
+
+// A casting light past the bounds casts none, and says so; maps past their byte bound are refused.
+TEST(FramePlanTest, CastingLightsAreBounded) {
+  std::vector<Light> lights;
+  for (int i = 0; i < 20; ++i) {
+    SpotLight spot;
+    spot.outerCone = 0.5f;
+    Light l{"spot " + std::to_string(i), spot};
+    l.castShadows = true;
+    lights.push_back(l);
+  }
+  ShadowSettings settings;
+  ShadowLayout layout = ShadowLayout::of(lights, settings);
+  EXPECT_EQ(layout.casters.size(), static_cast<std::size_t>(ShadowLayout::kMaxCasters));
+  ASSERT_EQ(layout.dropped.size(), 4u);
+  EXPECT_NE(layout.dropped[0].find("light 'spot 16' casts no shadow"), std::string::npos);
+  for (auto& l : lights) l.kind = PointLight{};  // a cube each: 6 layers
+  layout = ShadowLayout::of(lights, settings);
+  EXPECT_EQ(layout.layers, 60);
+  EXPECT_EQ(layout.casters.back().firstLayer, 54);
+  EXPECT_EQ(layout.dropped.size(), 10u);
+  settings.enabled = false;
+  EXPECT_TRUE(ShadowLayout::of(lights, settings).casters.empty());
+  settings.enabled = true;
+  settings.resolution = 8192;
+  try {
+    ShadowLayout::of(lights, settings);
+    ADD_FAILURE() << "60 maps of 8192^2 were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit of 1024 MiB"), std::string::npos);
+  }
 }
 
 }  // namespace

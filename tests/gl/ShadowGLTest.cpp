@@ -1,0 +1,294 @@
+// Shadows against exact visibility (docs/lighting.md, "Shadows"): a box on a plane under a sun, a
+// spot and a point light, each casting, rendered by every technique and compared with the double
+// reference, whose V is a ray against the scene's triangles. Away from the shadow's edges each
+// image matches the reference as closely as unshadowed ones do; along them, the share of pixels
+// whose visibility is wrong is bounded.
+#include "scene/Shapes.hpp"
+#include "shading/Visibility.hpp"
+#include "support/Analytic.hpp"
+#include "support/GlEnvironment.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace illum::test {
+namespace {
+
+class ShadowGLTest : public GLTest {};
+
+constexpr int kWidth = 160, kHeight = 120;
+
+Material matte(glm::vec3 kd) {
+  Material m;
+  m.kd = kd;
+  m.ks = glm::vec3(0.0f);
+  return m;
+}
+
+// A floor (y = -2, 16 wide) and a box on it, seen from the origin looking down 35 degrees; a
+// blended one has alpha 0.5.
+Scene boxOnPlane(Light light, AlphaMode box = AlphaMode::Opaque,
+                 AlphaMode floor = AlphaMode::Opaque) {
+  Scene scene;
+  scene.source = "(box on a plane)";
+  scene.materials = {matte({0.7f, 0.7f, 0.7f}), matte({0.6f, 0.5f, 0.4f})};
+  const AlphaMode modes[] = {floor, box};
+  for (int m = 0; m < 2; ++m) {
+    scene.materials[static_cast<std::size_t>(m)].alphaMode = modes[m];
+    scene.materials[static_cast<std::size_t>(m)].baseColor.a =
+        modes[m] == AlphaMode::Blend ? 0.5f : 1.0f;
+  }
+  scene.meshes.push_back({"floor", {makePlane(48, 0)}});
+  scene.meshes.push_back({"box", {makeBox(1)}});
+  scene.instances.push_back(
+      {0, glm::scale(glm::translate(glm::mat4(1.0f), {0, -2, -8}), glm::vec3(8, 1, 8))});
+  scene.instances.push_back(
+      {1, glm::scale(glm::translate(glm::mat4(1.0f), {0, -1.3f, -7.5f}), glm::vec3(0.7f))});
+  Camera camera;
+  camera.world = glm::rotate(glm::mat4(1.0f), -0.6f, glm::vec3(1, 0, 0));
+  camera.yfov = 0.9f;
+  camera.znear = 0.1f;
+  camera.zfar = 60.0f;
+  scene.camera = camera;
+  light.castShadows = true;
+  scene.lights = {light};
+  scene.defaultLight = false;
+  return scene;
+}
+
+Light sun() {
+  DirectionalLight d;
+  d.direction = glm::normalize(glm::vec3(0.8f, -0.6f, 0.5f));
+  d.intensity = 2.0f;
+  return {"sun", d};
+}
+Light spot() {
+  SpotLight s;
+  s.position = {2.5f, 1.0f, -5.0f};
+  s.direction = glm::normalize(glm::vec3(-0.5f, -2.0f, -8.0f) - s.position);
+  s.innerCone = 0.7f;
+  s.outerCone = 1.0f;
+  s.intensity = 40.0f;
+  return {"spot", s};
+}
+Light point() {
+  PointLight p;
+  p.position = {1.3f, 0.2f, -6.5f};
+  p.intensity = 12.0f;
+  return {"point", p};
+}
+
+// The reference at every pixel centre: radiance with exact visibility, the same without
+// shadows, and V. `geometryEdge` marks pixels whose neighbours see another face (a silhouette,
+// where rasterisation and a ray may disagree by a pixel).
+struct Reference {
+  HdrImage shadowed, unshadowed;
+  std::vector<double> visibility;
+  std::vector<bool> geometryEdge;
+  std::vector<int> material;      // what the pixel sees, -1: nothing
+  std::vector<glm::dvec3> point;  // where, in the world
+};
+
+Reference reference(const Scene& scene, const RenderSettings& settings) {
+  const reference::SceneRays rays(scene);
+  Reference r{{kWidth, kHeight, std::vector<float>(kWidth * kHeight * 3)},
+              {kWidth, kHeight, std::vector<float>(kWidth * kHeight * 3)},
+              std::vector<double>(kWidth * kHeight, 1.0),
+              std::vector<bool>(kWidth * kHeight, false),
+              std::vector<int>(kWidth * kHeight, -1),
+              std::vector<glm::dvec3>(kWidth * kHeight)};
+  std::vector<int> face(kWidth * kHeight, -1);
+  const glm::dmat3 toWorld(scene.camera->world);
+  const double t = std::tan(static_cast<double>(scene.camera->yfov) / 2.0);
+  const double aspect = static_cast<double>(kWidth) / kHeight;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const glm::dvec3 ray =
+          glm::normalize(toWorld * glm::dvec3(((x + 0.5) / kWidth * 2.0 - 1.0) * t * aspect,
+                                              (1.0 - (y + 0.5) / kHeight * 2.0) * t, -1.0));
+      const auto hit = rays.nearest(glm::dvec3(0.0), ray);
+      if (!hit) continue;
+      const glm::dvec3 n = glm::dot(hit->n, ray) < 0.0 ? hit->n : -hit->n;
+      face[static_cast<std::size_t>(y * kWidth + x)] =
+          hit->material * 8 + static_cast<int>(glm::dot(n, glm::dvec3(1, 2, 4)) + 4.5);
+      const reference::Surface s =
+          referenceSurface(scene.material(hit->material), settings, hit->p, n);
+      const auto& light = scene.lights[0];
+      reference::Incident in = referenceIncident(light, hit->p, settings.cutoff);
+      const reference::Terms open = reference::lightTerms(s, in);
+      in.visibility = rays.visibility(light, hit->p);
+      const reference::Terms lit = reference::lightTerms(s, in);
+      r.visibility[static_cast<std::size_t>(y * kWidth + x)] = in.visibility;
+      r.material[static_cast<std::size_t>(y * kWidth + x)] = hit->material;
+      r.point[static_cast<std::size_t>(y * kWidth + x)] = hit->p;
+      const double alpha = scene.material(hit->material).alphaMode == AlphaMode::Blend
+                               ? scene.material(hit->material).baseColor.a
+                               : 1.0;
+      for (int c = 0; c < 3; ++c) {
+        r.shadowed.at(x, y)[c] = static_cast<float>(alpha * (lit.diffuse + lit.specular)[c]);
+        r.unshadowed.at(x, y)[c] = static_cast<float>(alpha * (open.diffuse + open.specular)[c]);
+      }
+    }
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int u = std::clamp(x + dx, 0, kWidth - 1), v = std::clamp(y + dy, 0, kHeight - 1);
+          if (face[static_cast<std::size_t>(v * kWidth + u)] !=
+              face[static_cast<std::size_t>(y * kWidth + x)])
+            r.geometryEdge[static_cast<std::size_t>(y * kWidth + x)] = true;
+        }
+  return r;
+}
+
+// Whether V changes within `radius` pixels of (x, y): a shadow edge, where a map's texels and its
+// filter blur it.
+bool nearShadowEdge(const Reference& r, int x, int y, int radius) {
+  const double v = r.visibility[static_cast<std::size_t>(y * kWidth + x)];
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int u = std::clamp(x + dx, 0, kWidth - 1), w = std::clamp(y + dy, 0, kHeight - 1);
+      if (r.visibility[static_cast<std::size_t>(w * kWidth + u)] != v) return true;
+    }
+  return false;
+}
+
+struct Comparison {
+  double worstAway = 0.0;  // relative error away from edges
+  int awayPixels = 0, shadowedAway = 0;
+  int edgePixels = 0, wrongAtEdges = 0;  // |V_gl - V_exact| > 0.5
+};
+
+// The GL image against the reference: relative error (floor 1e-3 of the brightest unshadowed
+// pixel) away from edges; at edges, V_gl = L_gl / L_unshadowed where the light reaches.
+Comparison compare(const HdrImage& gl, const Reference& r, int edgeRadius, int onlyMaterial = -1) {
+  double brightest = 0.0;
+  for (float v : r.unshadowed.rgb) brightest = std::max(brightest, static_cast<double>(v));
+  const double floor = 1e-3 * brightest;
+  Comparison c;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const auto i = static_cast<std::size_t>(y * kWidth + x);
+      if (r.geometryEdge[i] || (onlyMaterial >= 0 && r.material[i] != onlyMaterial)) continue;
+      double open = 0.0, lit = 0.0;
+      for (int k = 0; k < 3; ++k) open += r.unshadowed.at(x, y)[k], lit += gl.at(x, y)[k];
+      if (nearShadowEdge(r, x, y, edgeRadius)) {
+        if (open < 0.02 * brightest) continue;  // the light barely reaches: V is not seen
+        ++c.edgePixels;
+        c.wrongAtEdges += std::abs(lit / open - r.visibility[i]) > 0.5;
+        continue;
+      }
+      ++c.awayPixels;
+      c.shadowedAway += r.visibility[i] == 0.0 && open > 0.02 * brightest;
+      for (int k = 0; k < 3; ++k) {
+        const double g = gl.at(x, y)[k], ref = r.shadowed.at(x, y)[k];
+        c.worstAway = std::max(c.worstAway, std::abs(g - ref) / (std::abs(ref) + floor));
+      }
+    }
+  return c;
+}
+
+struct Technique {
+  const char* name;
+  RenderPath path;
+  Lighting lighting;
+};
+const Technique kTechniques[] = {{"volumes", RenderPath::Deferred, Lighting::Volumes},
+                                 {"fullscreen", RenderPath::Deferred, Lighting::Fullscreen},
+                                 {"tiled", RenderPath::Deferred, Lighting::Tiled},
+                                 {"clustered", RenderPath::Deferred, Lighting::Clustered},
+                                 {"forward", RenderPath::Forward, Lighting::Auto}};
+
+RenderSettings settingsFor(const Technique& t) {
+  RenderSettings s = exactSettings(kWidth, kHeight);
+  s.path = t.path;
+  s.lighting = t.lighting;
+  s.ambient = glm::vec3(0.0f);
+  return s;
+}
+
+void expectShadowsMatch(const Scene& scene) {
+  const Reference r = reference(scene, settingsFor(kTechniques[0]));
+  for (const Technique& t : kTechniques) {
+    const RenderSettings s = settingsFor(t);
+    const Comparison c = compare(renderHdr(scene, s), r, 4);
+    SCOPED_TRACE(std::string(t.name) + ", " + scene.lights[0].name);
+    // The scene has a shadow to get right, away from its edges and along them.
+    ASSERT_GT(c.shadowedAway, 40);
+    ASSERT_GT(c.edgePixels, 50);
+    EXPECT_LT(c.worstAway, referenceTolerance(t.path) * 2.0);
+    EXPECT_LT(c.wrongAtEdges, c.edgePixels / 20) << c.wrongAtEdges << " of " << c.edgePixels;
+  }
+}
+
+TEST_F(ShadowGLTest, EveryTechniqueMatchesExactVisibilityUnderASun) {
+  expectShadowsMatch(boxOnPlane(sun()));
+}
+TEST_F(ShadowGLTest, EveryTechniqueMatchesExactVisibilityUnderASpot) {
+  expectShadowsMatch(boxOnPlane(spot()));
+}
+TEST_F(ShadowGLTest, EveryTechniqueMatchesExactVisibilityUnderAPointLight) {
+  expectShadowsMatch(boxOnPlane(point()));
+}
+
+// Blended surfaces receive shadows (TransparentPass): a blended floor under the opaque box.
+TEST_F(ShadowGLTest, ABlendedSurfaceReceivesShadows) {
+  expectShadowsMatch(boxOnPlane(sun(), AlphaMode::Opaque, AlphaMode::Blend));
+}
+
+// ... and cast none: the floor under a blended box is lit everywhere, as exact visibility says.
+TEST_F(ShadowGLTest, ABlendedSurfaceCastsNoShadow) {
+  const Scene scene = boxOnPlane(sun(), AlphaMode::Blend);
+  const Reference r = reference(scene, settingsFor(kTechniques[0]));
+  const Comparison c = compare(renderHdr(scene, settingsFor(kTechniques[0])), r, 4, 0);
+  EXPECT_EQ(c.edgePixels, 0);
+  EXPECT_GT(c.awayPixels, 10000);
+  EXPECT_LT(c.worstAway, referenceTolerance(RenderPath::Deferred));
+}
+
+// Gouraud evaluates V per vertex, like the rest of its model: a floor pixel whose surrounding
+// vertices (the 4 x 4 around its cell of the 48 x 48 grid) all have V = 0 is dark, one whose
+// vertices all have V = 1 is as without shadows.
+TEST_F(ShadowGLTest, GouraudShadowsPerVertex) {
+  for (const Light& light : {sun(), spot(), point()}) {
+    SCOPED_TRACE(light.name);
+    const Scene scene = boxOnPlane(light);
+    const reference::SceneRays rays(scene);
+    RenderSettings s = settingsFor(kTechniques[0]);
+    s.path = RenderPath::Gouraud;
+    const HdrImage shadowed = renderHdr(scene, s);
+    s.shadows.enabled = false;
+    const HdrImage open = renderHdr(scene, s);
+    const Reference r = reference(scene, s);
+    constexpr double kCell = 16.0 / 48.0;  // the floor: [-8, 8] x [-16, 0] at y = -2
+    const auto vertexV = [&](int i, int j) {
+      return rays.visibility(scene.lights[0], {-8.0 + i * kCell, -2.0, -16.0 + j * kCell});
+    };
+    int dark = 0, lit = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const auto i = static_cast<std::size_t>(y * kWidth + x);
+        if (r.geometryEdge[i] || r.material[i] != 0) continue;
+        const int ci = static_cast<int>(std::floor((r.point[i].x + 8.0) / kCell));
+        const int cj = static_cast<int>(std::floor((r.point[i].z + 16.0) / kCell));
+        double lo = 1.0, hi = 0.0;
+        for (int dj = -1; dj <= 2; ++dj)
+          for (int di = -1; di <= 2; ++di) {
+            const double v = vertexV(ci + di, cj + dj);
+            lo = std::min(lo, v), hi = std::max(hi, v);
+          }
+        if (lo != hi || open.at(x, y)[0] < 0.05f) continue;
+        (hi == 0.0 ? dark : lit) += 1;
+        for (int k = 0; k < 3; ++k) {
+          const float expected = hi == 0.0 ? 0.0f : open.at(x, y)[k];
+          EXPECT_NEAR(shadowed.at(x, y)[k], expected, 1e-4f * open.at(x, y)[k] + 1e-7f)
+              << x << "," << y;
+        }
+      }
+    EXPECT_GT(dark, 30);
+    EXPECT_GT(lit, 1000);
+  }
+}
+
+}  // namespace
+}  // namespace illum::test
