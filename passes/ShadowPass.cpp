@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 namespace illum {
 
@@ -39,9 +40,12 @@ double farthest(const std::array<dvec3, 8>& scene, const dvec3& eye) {
   return d;
 }
 
-gpu::GpuShadowMap lookup(const dmat4& viewToMap, double texel, const ShadowSettings& s) {
-  return {glm::mat4(viewToMap), glm::vec4(static_cast<float>(texel), static_cast<float>(s.pcf / 2),
-                                          s.normalOffset, 0.0f)};
+// `reach`: a cascade's farthest view depth; unbounded for the last and for other maps.
+gpu::GpuShadowMap lookup(const dmat4& viewToMap, double texel, const ShadowSettings& s,
+                         double reach = std::numeric_limits<float>::max()) {
+  return {glm::mat4(viewToMap),
+          glm::vec4(static_cast<float>(texel), static_cast<float>(s.pcf / 2), s.normalOffset, 0.0f),
+          glm::vec4(static_cast<float>(reach), 0.0f, 0.0f, 0.0f)};
 }
 
 // The cascades of a directional light shining along `direction` (world).
@@ -93,7 +97,9 @@ void cascades(std::vector<ShadowView>& out, const dvec3& direction, const Shadow
     c.x = std::floor(c.x / texel) * texel;
     c.y = std::floor(c.y / texel) * texel;
     const dmat4 ortho = glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -zMax - pad, -zMin + pad);
-    out.push_back({{light, glm::mat4(ortho)}, lookup(ortho * light * toWorld, texel, s), true});
+    const double reach = i + 1 < s.cascades ? splitAt(i + 1) : std::numeric_limits<float>::max();
+    out.push_back(
+        {{light, glm::mat4(ortho)}, lookup(ortho * light * toWorld, texel, s, reach), true});
   }
 }
 

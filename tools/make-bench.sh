@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/bench/ with the current build: the techniques against the light count on the
-# many-lights sample at 1280x720, then each knob alone on deferred-volumes at 512 lights (about 15 minutes
+# many-lights sample at 1280x720, then each knob alone on deferred-volumes at 512 lights, then the shadow
+# knobs on the sun sample (about 15 minutes
 # on 2 cores: forward at 4096 lights takes a minute a frame).
 # The techniques table of docs/benchmarks.md is replaced by the new one; its prose and the knob summary
 # quote numbers by hand: update them after a run.
@@ -21,6 +22,11 @@ for knob in "--cutoffs 1/16,1/256,1/4096,1/65536" "--hdrs r11g11b10f,rgba16f,rgb
   { echo "### $knob"; echo; tail -n +3 $out/knob_$name.md; echo; } >> $out/knobs.md
   rm $out/knob_$name.md
 done
+# Shadows: each knob alone around the defaults on the sun sample, against exact visibility.
+$illum bench samples/sun.scene.json --json $out/shadows.json --md $out/shadows.md --techniques default \
+  --sizes 1280x720 --frames 5 --warmup 1 --shadow-resolutions 512,1024,2048,4096 --shadow-pcfs 1,3,5 \
+  --shadow-cascades 1,2,3,4 --shadow-biases 0:0:0,1.5:1:0,0:0:1.5,4:4:3
+tools/plot_shadows.py $out/shadows.json $out/shadows.png
 python3 - $out/many_lights.md docs/benchmarks.md <<'EOF'
 import re, sys
 table = "".join(line for line in open(sys.argv[1]) if line.startswith("|"))

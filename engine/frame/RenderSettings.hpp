@@ -21,6 +21,7 @@ enum class View {
   Ambient,
   Diffuse,
   Specular,
+  Shadows,  // the first casting light's visibility, coloured by the map (cascade) each pixel uses
   LightCount
 };
 enum class ToneMap { Clamp, Reinhard, Aces };
@@ -34,7 +35,7 @@ enum class Lighting { Auto, Volumes, Fullscreen, Tiled, Clustered };
 struct ShadowSettings {
   bool enabled = true;        // --shadows off: no light casts, whatever the scene says
   int resolution = 1024;      // texels a side of every map
-  int pcf = 3;                // filter kernel side, 1, 3 or 5: k x k bilinear depth compares
+  int pcf = 1;                // filter kernel side, 1, 3 or 5: k x k bilinear depth compares
   int cascades = 4;           // per directional light, 1 to 4
   float split = 0.75f;        // where cascades split: 0 evenly in depth, 1 logarithmically
   float slopeBias = 1.5f;     // depth bias while the maps render: glPolygonOffset factor ...

@@ -34,6 +34,7 @@ struct GpuShadowMap {
   // along the light's axis for perspective ones); y: the PCF kernel's radius in texels; z: the
   // normal offset in texels; w: on a light's first layer, its number of layers
   vec4 info;
+  vec4 reach;  // x: a cascade's farthest view depth (the last one's, and other maps': unbounded)
 };
 
 // Per-frame constants (uniform buffer, std140).
@@ -47,7 +48,7 @@ struct FrameData {
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuLight) == 64);
-static_assert(sizeof(GpuShadowMap) == 80);
+static_assert(sizeof(GpuShadowMap) == 96);
 static_assert(sizeof(FrameData) == 2 * 64 + 3 * 16);
 }  // namespace illum::gpu
 #endif

@@ -1,5 +1,7 @@
 #include "Bench.hpp"
 
+#include "ShadowError.hpp"
+
 #include "image/ImageMetrics.hpp"
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
@@ -72,6 +74,36 @@ nlohmann::json errorJson(const ErrorStats& e) {
           {"mean", e.meanAbs}};
 }
 
+// What a shadow setting costs and how wrong it is: the ShadowPass's time, the lighting passes'
+// (those that read the lights), the maps' bytes, and the error against exact visibility.
+void addShadows(nlohmann::json& entry, const Renderer& r, const ShadowSettings& s,
+                const ShadowTruth* truth, const HdrImage& hdr) {
+  entry["shadows"] =
+      s.enabled
+          ? nlohmann::json{{"resolution", s.resolution},     {"pcf", s.pcf},
+                           {"cascades", s.cascades},         {"split", s.split},
+                           {"slope_bias", s.slopeBias},      {"constant_bias", s.constantBias},
+                           {"normal_offset", s.normalOffset}}
+          : nlohmann::json("off");
+  double shadowMs = 0.0, lightingMs = 0.0;
+  for (std::size_t i = 0; i < r.passTimes().size(); ++i) {
+    const std::string pass = r.passTimes()[i].pass;
+    if (pass == "ShadowPass")
+      shadowMs += r.passTimes()[i].ms;
+    else if (r.plan().steps()[i].io.uses(resource::kLights))
+      lightingMs += r.passTimes()[i].ms;
+  }
+  entry["shadow_pass_ms"] = shadowMs;
+  entry["lighting_ms"] = lightingMs;
+  const auto* maps = r.plan().find(resource::kShadowMaps);
+  entry["shadow_bytes"] = maps ? maps->desc.size(r.settings().width, r.settings().height) : 0;
+  if (!truth) return;
+  const ShadowError e = shadowError(*truth, hdr);
+  entry["shadow_error"] = {
+      {"v_wrong_fraction", e.wrongFraction},
+      {"psnr_db", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")}};
+}
+
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
@@ -132,87 +164,94 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       const HdrImage refHdr = refRenderer.readHdr();
       const LdrImage refLdr = refRenderer.readLdr();
       const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
+      const std::vector<ShadowSettings> shadowSettings =
+          o.shadows.empty() ? std::vector<ShadowSettings>{ShadowSettings{}} : o.shadows;
+      std::optional<ShadowTruth> truth;
+      if (!o.shadows.empty()) truth = shadowTruth(scene, reference);
       for (const auto& name : o.techniques)
-        for (const float cutoff : o.cutoffs)
-          for (const GLenum hdrFormat : o.hdrFormats)
-            for (const NormalEncoding normals : o.normals)
-              for (const PositionEncoding positions : o.positions)
-                for (const bool fullLayout : o.fullLayouts) {
-                  const Technique& t = technique(name);
-                  RenderSettings s;
-                  s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-                  s.cutoff = t.reference ? kUnbounded : cutoff;
-                  s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-                  s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-                  // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-                  const bool gbufferKnobs = normals != o.normals.front() ||
-                                            positions != o.positions.front() ||
-                                            fullLayout != o.fullLayouts.front();
-                  if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-                  Renderer r(scene, s);
-                  std::vector<double> ms;
-                  for (int f = 0; f < o.warmup + o.frames; ++f) {
-                    const auto start = std::chrono::steady_clock::now();
+        for (const ShadowSettings& shadows : shadowSettings)
+          for (const float cutoff : o.cutoffs)
+            for (const GLenum hdrFormat : o.hdrFormats)
+              for (const NormalEncoding normals : o.normals)
+                for (const PositionEncoding positions : o.positions)
+                  for (const bool fullLayout : o.fullLayouts) {
+                    const Technique& t = technique(name);
+                    RenderSettings s;
+                    s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+                    s.cutoff = t.reference ? kUnbounded : cutoff;
+                    s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+                    s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+                    s.shadows = shadows;
+                    // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+                    const bool gbufferKnobs = normals != o.normals.front() ||
+                                              positions != o.positions.front() ||
+                                              fullLayout != o.fullLayouts.front();
+                    if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
+                    Renderer r(scene, s);
+                    std::vector<double> ms;
+                    for (int f = 0; f < o.warmup + o.frames; ++f) {
+                      const auto start = std::chrono::steady_clock::now();
+                      r.render();
+                      glFinish();
+                      if (f >= o.warmup)
+                        ms.push_back(std::chrono::duration<double, std::milli>(
+                                         std::chrono::steady_clock::now() - start)
+                                         .count());
+                    }
+                    r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery
+                                                 : Renderer::PassClock::Finish);
                     r.render();
-                    glFinish();
-                    if (f >= o.warmup)
-                      ms.push_back(std::chrono::duration<double, std::milli>(
-                                       std::chrono::steady_clock::now() - start)
-                                       .count());
+                    nlohmann::json passes = nlohmann::json::object();
+                    for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
+                    const HdrImage hdr = r.readHdr();
+                    const LdrImage ldr = r.readLdr();
+                    nlohmann::json pairs = nullptr, lit = nullptr;
+                    if (const auto counted = countPairs(scene, s, r.lighting()))
+                      pairs = counted->shaded, lit = counted->reached;
+                    const double median = percentile(ms, 0.5);
+                    nlohmann::json entry = {
+                        {"technique", name},
+                        {"width", width},
+                        {"height", height},
+                        {"lights", static_cast<int>(scene.lights.size())},
+                        {"cutoff", s.cutoff},
+                        {"hdr", hdrFormatName(s.hdrFormat)},
+                        {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
+                        {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
+                        {"layout",
+                         t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
+                        {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
+                        {"frame_ms",
+                         {{"median", median},
+                          {"p95", percentile(ms, 0.95)},
+                          {"max", percentile(ms, 1.0)}}},
+                        {"passes_ms", passes},
+                        {"gbuffer_bytes_per_pixel",
+                         t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
+                        {"target_bytes", r.resources().bytes()},
+                        {"pixel_light_pairs", pairs},
+                        {"pixel_light_pairs_lit", lit},
+                        {"error",
+                         {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
+                          {"ldr", errorJson(compareImages(ldr, refLdr))},
+                          {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
+                    if (!pairs.is_null() && pairs.get<double>() > 0) {
+                      entry["empty_pair_fraction"] = 1.0 - lit.get<double>() / pairs.get<double>();
+                      entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
+                      // The passes that shade the pairs (those that read the lights) alone, without
+                      // the fixed cost of the G-buffer and tone map; passTimes() follows the plan's
+                      // steps.
+                      double shading = 0.0;
+                      for (std::size_t i = 0; i < r.passTimes().size(); ++i)
+                        if (r.plan().steps()[i].io.uses(resource::kLights))
+                          shading += r.passTimes()[i].ms;
+                      entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
+                    }
+                    addShadows(entry, r, s.shadows, truth ? &*truth : nullptr, hdr);
+                    log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height,
+                              scene.lights.size(), cutoff, median);
+                    results.push_back(entry);
                   }
-                  r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery
-                                               : Renderer::PassClock::Finish);
-                  r.render();
-                  nlohmann::json passes = nlohmann::json::object();
-                  for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
-                  const HdrImage hdr = r.readHdr();
-                  const LdrImage ldr = r.readLdr();
-                  nlohmann::json pairs = nullptr, lit = nullptr;
-                  if (const auto counted = countPairs(scene, s, r.lighting()))
-                    pairs = counted->shaded, lit = counted->reached;
-                  const double median = percentile(ms, 0.5);
-                  nlohmann::json entry = {
-                      {"technique", name},
-                      {"width", width},
-                      {"height", height},
-                      {"lights", static_cast<int>(scene.lights.size())},
-                      {"cutoff", s.cutoff},
-                      {"hdr", hdrFormatName(s.hdrFormat)},
-                      {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
-                      {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
-                      {"layout",
-                       t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
-                      {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
-                      {"frame_ms",
-                       {{"median", median},
-                        {"p95", percentile(ms, 0.95)},
-                        {"max", percentile(ms, 1.0)}}},
-                      {"passes_ms", passes},
-                      {"gbuffer_bytes_per_pixel",
-                       t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
-                      {"target_bytes", r.resources().bytes()},
-                      {"pixel_light_pairs", pairs},
-                      {"pixel_light_pairs_lit", lit},
-                      {"error",
-                       {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
-                        {"ldr", errorJson(compareImages(ldr, refLdr))},
-                        {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
-                  if (!pairs.is_null() && pairs.get<double>() > 0) {
-                    entry["empty_pair_fraction"] = 1.0 - lit.get<double>() / pairs.get<double>();
-                    entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
-                    // The passes that shade the pairs (those that read the lights) alone, without
-                    // the fixed cost of the G-buffer and tone map; passTimes() follows the plan's
-                    // steps.
-                    double shading = 0.0;
-                    for (std::size_t i = 0; i < r.passTimes().size(); ++i)
-                      if (r.plan().steps()[i].io.uses(resource::kLights))
-                        shading += r.passTimes()[i].ms;
-                    entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
-                  }
-                  log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height,
-                            scene.lights.size(), cutoff, median);
-                  results.push_back(entry);
-                }
     }
   return {
       {"schema", "illum-bench/1"},
@@ -260,6 +299,30 @@ std::string markdown(const nlohmann::json& run) {
             ? "inf"
             : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
         100.0 * e["ldr_fraction_over_1"].get<double>());
+  }
+  if (std::none_of(run["results"].begin(), run["results"].end(),
+                   [](const auto& r) { return r.contains("shadow_error"); }))
+    return md;
+  md +=
+      "\n| technique | size | shadows: resolution, PCF, cascades, slope/constant bias, normal offset | median ms | ShadowPass ms | lighting ms | map MiB | V wrong (\\|V - V_exact\\| > 0.5) | PSNR vs exact V |\n"
+      "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : run["results"]) {
+    const auto& s = r["shadows"];
+    const std::string knobs =
+        s.is_string()
+            ? std::string("off")
+            : fmt::format("{}, {}x{}, {}, {:g}/{:g}, {:g}", s["resolution"].get<int>(),
+                          s["pcf"].get<int>(), s["pcf"].get<int>(), s["cascades"].get<int>(),
+                          s["slope_bias"].get<double>(), s["constant_bias"].get<double>(),
+                          s["normal_offset"].get<double>());
+    const auto& e = r["shadow_error"];
+    md += fmt::format(
+        "| {} | {}x{} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.2f}% | {} |\n",
+        r["technique"].get<std::string>(), r["width"].get<int>(), r["height"].get<int>(), knobs,
+        r["frame_ms"]["median"].get<double>(), r["shadow_pass_ms"].get<double>(),
+        r["lighting_ms"].get<double>(), r["shadow_bytes"].get<double>() / (1 << 20),
+        100.0 * e["v_wrong_fraction"].get<double>(),
+        e["psnr_db"].is_string() ? "inf" : fmt::format("{:.1f} dB", e["psnr_db"].get<double>()));
   }
   return md;
 }

@@ -22,6 +22,9 @@ struct Options {
   std::vector<NormalEncoding> normals;
   std::vector<PositionEncoding> positions;
   std::vector<bool> fullLayouts;  // false: the layout derived from the scene; true: every channel
+  // The shadow settings to measure, each against exact visibility (ShadowError); empty: the
+  // defaults alone, unmeasured.
+  std::vector<ShadowSettings> shadows;
   int frames = 10, warmup = 2;
   std::string clock =
       "auto";  // auto: timer queries on a GPU, glFinish + steady clock on a software renderer

@@ -1,5 +1,6 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
+#include "FrameOptions.hpp"
 #include "RenderOptions.hpp"
 #include "bench/Bench.hpp"
 #include "context/Context.hpp"
@@ -55,13 +56,56 @@ void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
     throw Error("plotting failed: " + script + " could not draw " + excerpt(png.string()));
 }
 
+// The shadow knobs, each swept alone around the defaults, after the frame without shadows and the
+// defaults; none given: no sweep. A bias is SLOPE:CONSTANT:NORMAL-OFFSET.
+std::vector<ShadowSettings> shadowSweep(const Arguments& a) {
+  std::vector<ShadowSettings> sweep;
+  const auto add = [&](const ShadowSettings& s) {
+    if (std::find(sweep.begin(), sweep.end(), s) == sweep.end()) sweep.push_back(s);
+  };
+  const auto knob = [&](const char* option, const char* frameOption, auto set) {
+    for (const auto& v :
+         parsed<std::string>(a.value(option), {}, option, [](const std::string& s) { return s; })) {
+      RenderSettings s;
+      try {
+        apply({frameOption, v}, s);  // the frame option's own checks
+      } catch (const UsageError& e) {
+        throw UsageError(std::string(option) + ": " + e.what());
+      }
+      add(set(s.shadows));
+    }
+  };
+  ShadowSettings off;
+  off.enabled = false;
+  const auto same = [](const ShadowSettings& s) { return s; };
+  for (const char* option :
+       {"--shadow-resolutions", "--shadow-pcfs", "--shadow-cascades", "--shadow-biases"})
+    if (a.value(option) && sweep.empty()) add(off), add(ShadowSettings{});
+  knob("--shadow-resolutions", "--shadow-resolution", same);
+  knob("--shadow-pcfs", "--shadow-pcf", same);
+  knob("--shadow-cascades", "--shadow-cascades", same);
+  for (const auto& b : parsed<std::string>(a.value("--shadow-biases"), {}, "--shadow-biases",
+                                           [](const std::string& s) { return s; })) {
+    const auto first = b.find(':'), second = b.find(':', first + 1);
+    if (first == std::string::npos || second == std::string::npos)
+      throw UsageError("--shadow-biases: " + excerpt(b) + " is not SLOPE:CONSTANT:NORMAL-OFFSET");
+    RenderSettings s;
+    apply({"--shadow-slope-bias", b.substr(0, first)}, s);
+    apply({"--shadow-constant-bias", b.substr(first + 1, second - first - 1)}, s);
+    apply({"--shadow-normal-offset", b.substr(second + 1)}, s);
+    add(s.shadows);
+  }
+  return sweep;
+}
+
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
   const Arguments a(
       args,
       {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs",
-       "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context"},
+       "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context",
+       "--shadow-resolutions", "--shadow-pcfs", "--shadow-cascades", "--shadow-biases"},
       {"--unconfined", "--no-default-light"});
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
@@ -104,6 +148,7 @@ int benchCommand(const std::vector<std::string>& args) {
           throw UsageError("--layouts must be derived or full, not " + excerpt(s));
         return s == "full";
       });
+  o.shadows = shadowSweep(a);
   o.clock = a.value("--clock").value_or("auto");
   if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer")
     throw UsageError("--clock must be auto|finish|timer");
