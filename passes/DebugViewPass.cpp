@@ -14,6 +14,7 @@ int shaderView(View v) {
     case View::Depth: return DEBUG_VIEW_DEPTH;
     case View::Position: return DEBUG_VIEW_POSITION;
     case View::Material: return DEBUG_VIEW_MATERIAL;
+    case View::Shadows: return DEBUG_VIEW_SHADOWS;
     default: return DEBUG_VIEW_LIGHT_COUNT;
   }
 }
@@ -26,6 +27,7 @@ void DebugViewPass::declare(const FrameSetup& setup, PassBuilder& io) const {
     io.read(resource::kHdr);
     io.read(resource::kLights);  // their number tops the heat ramp
   }
+  if (setup.settings.view == View::Shadows) io.readLights();  // and their maps
   io.createTexture(resource::kLdr, GL_RGBA8);
 }
 
@@ -40,6 +42,10 @@ void drawChannelView(const FrameContext& frame, View view, glm::vec2 origin, flo
               lightCount ? static_cast<float>(std::max(frame.lights().size(), 1)) : 1.0f);
   program.set("uTileOrigin", origin);
   program.set("uTileScale", scale);
+  if (view == View::Shadows) {
+    frame.bindLights();
+    program.set("uLights", frame.lights().size());
+  }
   frame.drawFullscreen();
 }
 

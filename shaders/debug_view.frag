@@ -1,6 +1,9 @@
 // G-buffer channels and the light-count heat map, as displayable 8-bit colours.
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#ifdef HAS_SHADOWS
+#include "common/shadows.glsl"
+#endif
 
 layout(binding = UNIT_HDR) uniform sampler2D uLightCount;
 
@@ -8,6 +11,7 @@ uniform int uView;
 uniform vec2 uDepthRange;   // nearest and farthest view distance of the scene, for the depth ramp
 uniform float uExtent;      // scene radius, for the position view
 uniform float uMaxCount;    // light count that maps to the top of the heat ramp
+uniform int uLights;        // the shadows view: the lights searched for the first that casts
 uniform vec2 uTileOrigin;   // a thumbnail's corner in the target (0 for the full view)
 uniform float uTileScale;   // G-buffer pixels per target pixel (1 for the full view)
 
@@ -19,6 +23,23 @@ vec3 heat(float t) {
   float x = clamp(t, 0.0, 1.0) * 6.0;
   int i = min(int(x), 5);
   return mix(ramp[i], ramp[i + 1], x - float(i));
+}
+
+// The first casting light's V over grey, tinted by the map that gives it: cascades (or cube faces)
+// red, green, blue, yellow, magenta, cyan; grey where no light casts or no map holds the point.
+vec3 shadowView(Surface s) {
+#ifdef HAS_SHADOWS
+  const vec3 tint[6] = vec3[](vec3(1, 0.3, 0.3), vec3(0.3, 1, 0.3), vec3(0.3, 0.3, 1), vec3(1, 1, 0.3), vec3(1, 0.3, 1), vec3(0.3, 1, 1));
+  for (int i = 0; i < uLights; ++i) {
+    int first = int(lights[i].radiance.w);
+    if (first < 0) continue;
+    vec4 q;
+    int layer = shadowLayer(s, first, q);
+    if (layer < 0) break;
+    return tint[(layer - first) % 6] * (0.2 + 0.8 * visibility(s, first));
+  }
+#endif
+  return vec3(0.5);
 }
 
 void main() {
@@ -34,6 +55,7 @@ void main() {
     else if (uView == DEBUG_VIEW_NORMAL) c = s.n * 0.5 + 0.5;
     else if (uView == DEBUG_VIEW_DEPTH) c = vec3(1.0 - clamp((-s.p.z - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0));
     else if (uView == DEBUG_VIEW_POSITION) c = clamp(s.p / uExtent * 0.5 + 0.5, 0.0, 1.0);
+    else if (uView == DEBUG_VIEW_SHADOWS) c = shadowView(s);
     else c = vec3(log(s.shininess) / log(10000.0), float(s.model) / 2.0, s.toonBands / 8.0);
   }
   outColor = vec4(c, 1.0);

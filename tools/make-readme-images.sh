@@ -19,7 +19,10 @@ done
 $illum render samples/many_lights.scene.json -o "$out/sample_many_lights_count.png" --size 480x300 --view light-count
 for t in 1 5 9 12; do
   $illum render samples/sun.scene.json -o "$out/sun_t$t.png" --size 240x150 --time "$t"
+  $illum render samples/sun.scene.json -o "$out/sun_t${t}_noshadows.png" --size 240x150 --time "$t" --shadows off
 done
+$illum render samples/spot_and_sun.gltf -o "$out/spot_and_sun_small.png" --size 288x192
+$illum render samples/spot_and_sun.gltf -o "$out/spot_and_sun_noshadows.png" --size 288x192 --shadows off
 # Real glTF content (the "after" half of the README's pairs; the "before" half came from 6fdde16).
 $illum render tests/data/gltf/NormalTangentTest/glTF/NormalTangentTest.gltf \
   -o "$out/gltf_NormalTangentTest_after.png" --size 320x320

@@ -11,7 +11,7 @@ constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{
      {"forward", RenderPath::Forward},
      {"gouraud", RenderPath::Gouraud},
      {"gouraud-flat", RenderPath::GouraudFlat}}};
-constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::Final},
+constexpr std::array<std::pair<const char*, View>, 11> kViews{{{"final", View::Final},
                                                                {"albedo", View::Albedo},
                                                                {"normal", View::Normal},
                                                                {"depth", View::Depth},
@@ -20,6 +20,7 @@ constexpr std::array<std::pair<const char*, View>, 10> kViews{{{"final", View::F
                                                                {"ambient", View::Ambient},
                                                                {"diffuse", View::Diffuse},
                                                                {"specular", View::Specular},
+                                                               {"shadows", View::Shadows},
                                                                {"light-count", View::LightCount}}};
 constexpr std::array<std::pair<const char*, Lighting>, 5> kLightings{
     {{"auto", Lighting::Auto},
@@ -34,7 +35,8 @@ constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{
 
 bool RenderSettings::gbufferView() const {
   return view == View::Albedo || view == View::Normal || view == View::Depth ||
-         view == View::Position || view == View::Material || view == View::LightCount;
+         view == View::Position || view == View::Material || view == View::Shadows ||
+         view == View::LightCount;
 }
 
 RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }

@@ -9,6 +9,8 @@
 #include "support/GlEnvironment.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <array>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace illum::test {
@@ -288,6 +290,37 @@ TEST_F(ShadowGLTest, GouraudShadowsPerVertex) {
     EXPECT_GT(dark, 30);
     EXPECT_GT(lit, 1000);
   }
+}
+
+// The shadows view shows the first casting light's V, tinted by the map each pixel uses: dark in
+// the exact shadow, bright where lit, and the sun's floor in more than one cascade.
+TEST_F(ShadowGLTest, TheShadowsViewShowsVisibilityByCascade) {
+  const Scene scene = boxOnPlane(sun());
+  RenderSettings s = settingsFor(kTechniques[0]);
+  s.view = View::Shadows;
+  const LdrImage view = renderLdr(scene, s);
+  const Reference r = reference(scene, s);
+  std::vector<std::array<int, 3>> tints;
+  int dark = 0, lit = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const auto i = static_cast<std::size_t>(y * kWidth + x);
+      if (r.geometryEdge[i] || r.material[i] != 0 || nearShadowEdge(r, x, y, 4)) continue;
+      const std::uint8_t* c = view.at(x, y);
+      const int brightest = std::max({c[0], c[1], c[2]});
+      if (r.visibility[i] == 0.0) {
+        ++dark;
+        EXPECT_LT(brightest, 80) << x << "," << y;
+      } else {
+        ++lit;
+        EXPECT_GT(brightest, 200) << x << "," << y;
+        const std::array<int, 3> tint{c[0] > 128, c[1] > 128, c[2] > 128};
+        if (std::find(tints.begin(), tints.end(), tint) == tints.end()) tints.push_back(tint);
+      }
+    }
+  EXPECT_GT(dark, 40);
+  EXPECT_GT(lit, 1000);
+  EXPECT_GE(tints.size(), 2u) << "one cascade over the whole floor";
 }
 
 }  // namespace
