@@ -63,7 +63,7 @@ TEST(FrameOptionsTest, WhatTheWidgetDisablesTheCommandLineRefuses) {
     } else {
       EXPECT_NO_THROW(fromCommandLine({{"--path", "forward"}, {"--view", v}})) << v;
     }
-  EXPECT_EQ(refused, 6);  // albedo, normal, depth, position, material, light-count
+  EXPECT_EQ(refused, 7);  // albedo, normal, depth, position, material, shadows, light-count
 }
 
 TEST(FrameOptionsTest, TheTableIsTheCommandLinesOptions) {
