@@ -109,6 +109,8 @@ void Renderer::setSettings(const RenderSettings& settings) {
 void Renderer::rebuildFrame(const RenderSettings& settings) {
   Frame frame = buildFrame(scene_, settings, crossovers_);
   resources_.allocate(frame.plan, settings.width, settings.height);
+  // Lights past the shadow bounds, said once per frame built (a viewer rebuilds rarely).
+  for (const auto& dropped : frame.shadows.dropped) log::warn("{}: {}", scene_.source, dropped);
   settings_ = settings;
   frame_ = std::move(frame);
   // New variants: the programs built so far are for another layout.

@@ -3,6 +3,7 @@
 // reference, whose V is a ray against the scene's triangles. Away from the shadow's edges each
 // image matches the reference as closely as unshadowed ones do; along them, the share of pixels
 // whose visibility is wrong is bounded.
+#include "passes/ShadowPass.hpp"
 #include "scene/Shapes.hpp"
 #include "shading/Visibility.hpp"
 #include "support/Analytic.hpp"
@@ -321,6 +322,47 @@ TEST_F(ShadowGLTest, TheShadowsViewShowsVisibilityByCascade) {
   EXPECT_GT(dark, 40);
   EXPECT_GT(lit, 1000);
   EXPECT_GE(tints.size(), 2u) << "one cascade over the whole floor";
+}
+
+// Stable cascades: as the camera moves, each cascade keeps its size (its span changes only in steps
+// of 2^(1/8)) and its texel grid stays where it was in the world (a world point's texel coordinates
+// change by whole texels only), so shadow edges do not crawl.
+TEST_F(ShadowGLTest, CascadesKeepTheirTexelGridAsTheCameraMoves) {
+  const Scene scene = boxOnPlane(sun());
+  ShadowSettings settings;
+  ShadowLayout layout = ShadowLayout::of(scene.lights, settings);
+  ASSERT_EQ(layout.layers, settings.cascades);
+  const glm::mat4 projection = scene.camera->projection(4.0f / 3.0f);
+  const glm::dvec4 probe(0.3, -2.0, -7.0, 1.0);  // on the floor
+  const auto texel = [&](const ShadowView& v) {
+    const glm::dvec4 q = glm::dmat4(v.draw.projection) * glm::dmat4(v.draw.view) * probe;
+    return glm::dvec2(q) * (settings.resolution / 2.0);
+  };
+  LightList lights;
+  std::vector<ShadowView> before;
+  std::vector<int> resized(static_cast<std::size_t>(settings.cascades), 0);
+  int kept = 0;
+  for (int step = 0; step <= 40; ++step) {  // 40 steps of 1 mm to the right and 0.5 mm back
+    const double dx = 0.001 * step;
+    const glm::dmat4 view = glm::translate(glm::dmat4(1.0), glm::dvec3(-dx, 0.0, -0.5 * dx)) *
+                            glm::inverse(glm::dmat4(scene.camera->world));
+    lights.update(scene.lights, view, 1.0f / 256.0f, layout);
+    const auto views = shadowViews(layout, settings, lights, projection, scene.bounds());
+    ASSERT_EQ(views.size(), static_cast<std::size_t>(settings.cascades));
+    for (std::size_t c = 0; step > 0 && c < views.size(); ++c) {
+      if (views[c].draw.projection[0][0] != before[c].draw.projection[0][0]) {
+        ++resized[c];
+        continue;
+      }
+      ++kept;
+      const glm::dvec2 moved = texel(views[c]) - texel(before[c]);
+      EXPECT_NEAR(moved.x, std::round(moved.x), 1e-3) << "cascade " << c << " at " << dx;
+      EXPECT_NEAR(moved.y, std::round(moved.y), 1e-3) << "cascade " << c << " at " << dx;
+    }
+    before = views;
+  }
+  for (const int r : resized) EXPECT_LE(r, 1);
+  EXPECT_GT(kept, 150);
 }
 
 }  // namespace
