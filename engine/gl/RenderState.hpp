@@ -25,7 +25,7 @@ struct RenderState {
   float depthBiasSlope = 0.0f, depthBiasConstant = 0.0f;  // glPolygonOffset; both 0: no bias
   Cull cull = Cull::None;
   bool frontFaceClockwise = false;
-  Blend blend;
+  Blend blend{};  // an initializer, so designated initialisers may leave it out
   bool colorWrite[4] = {true, true, true, true};
 
   void apply() const;

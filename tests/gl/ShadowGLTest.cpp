@@ -219,7 +219,7 @@ void expectShadowsMatch(const Scene& scene) {
     // The scene has a shadow to get right, away from its edges and along them.
     ASSERT_GT(c.shadowedAway, 40);
     ASSERT_GT(c.edgePixels, 50);
-    EXPECT_LT(c.worstAway, referenceTolerance(t.path) * 2.0);
+    EXPECT_LT(c.worstAway, referenceTolerance(t.path));
     EXPECT_LT(c.wrongAtEdges, c.edgePixels / 20) << c.wrongAtEdges << " of " << c.edgePixels;
   }
 }
