@@ -15,6 +15,7 @@ int shaderView(View v) {
     case View::Position: return DEBUG_VIEW_POSITION;
     case View::Material: return DEBUG_VIEW_MATERIAL;
     case View::Shadows: return DEBUG_VIEW_SHADOWS;
+    case View::ShadowMaps: return DEBUG_VIEW_SHADOW_MAPS;
     default: return DEBUG_VIEW_LIGHT_COUNT;
   }
 }
@@ -27,7 +28,8 @@ void DebugViewPass::declare(const FrameSetup& setup, PassBuilder& io) const {
     io.read(resource::kHdr);
     io.read(resource::kLights);  // their number tops the heat ramp
   }
-  if (setup.settings.view == View::Shadows) io.readLights();  // and their maps
+  if (setup.settings.view == View::Shadows || setup.settings.view == View::ShadowMaps)
+    io.readLights();  // and their maps
   io.createTexture(resource::kLdr, GL_RGBA8);
 }
 
@@ -42,7 +44,7 @@ void drawChannelView(const FrameContext& frame, View view, glm::vec2 origin, flo
               lightCount ? static_cast<float>(std::max(frame.lights().size(), 1)) : 1.0f);
   program.set("uTileOrigin", origin);
   program.set("uTileScale", scale);
-  if (view == View::Shadows) {
+  if (view == View::Shadows || view == View::ShadowMaps) {
     frame.bindLights();
     program.set("uLights", frame.lights().size());
   }
@@ -54,6 +56,15 @@ void DebugViewPass::execute(const FrameContext& frame) {
   gl::RenderState{}.apply();
   frame.bindGBuffer();
   if (frame.settings.view == View::LightCount) frame.texture(resource::kHdr).bind(UNIT_HDR);
+  if (frame.settings.view == View::ShadowMaps && frame.has(resource::kShadowMaps)) {
+    if (!texels_)  // the depths themselves, without the lookups' compare
+      texels_.emplace(gl::SamplerDesc{.minFilter = GL_NEAREST,
+                                      .magFilter = GL_NEAREST,
+                                      .wrapS = GL_CLAMP_TO_EDGE,
+                                      .wrapT = GL_CLAMP_TO_EDGE});
+    frame.texture(resource::kShadowMaps).bind(UNIT_SHADOW_TEXELS);
+    texels_->bind(UNIT_SHADOW_TEXELS);
+  }
   drawChannelView(frame, frame.settings.view, glm::vec2(0.0f), 1.0f);
 }
 

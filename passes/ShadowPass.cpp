@@ -41,11 +41,12 @@ double farthest(const std::array<dvec3, 8>& scene, const dvec3& eye) {
 }
 
 // `reach`: a cascade's farthest view depth; unbounded for the last and for other maps.
+// `nearOverFar`: a perspective map's, 0 for an orthographic one.
 gpu::GpuShadowMap lookup(const dmat4& viewToMap, double texel, const ShadowSettings& s,
-                         double reach = std::numeric_limits<float>::max()) {
+                         double reach, double nearOverFar) {
   return {glm::mat4(viewToMap),
           glm::vec4(static_cast<float>(texel), static_cast<float>(s.pcf / 2), s.normalOffset, 0.0f),
-          glm::vec4(static_cast<float>(reach), 0.0f, 0.0f, 0.0f)};
+          glm::vec4(static_cast<float>(reach), static_cast<float>(nearOverFar), 0.0f, 0.0f)};
 }
 
 // The cascades of a directional light shining along `direction` (world).
@@ -99,7 +100,7 @@ void cascades(std::vector<ShadowView>& out, const dvec3& direction, const Shadow
     const dmat4 ortho = glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -zMax - pad, -zMin + pad);
     const double reach = i + 1 < s.cascades ? splitAt(i + 1) : std::numeric_limits<float>::max();
     out.push_back(
-        {{light, glm::mat4(ortho)}, lookup(ortho * light * toWorld, texel, s, reach), true});
+        {{light, glm::mat4(ortho)}, lookup(ortho * light * toWorld, texel, s, reach, 0.0), true});
   }
 }
 
@@ -109,11 +110,12 @@ void perspective(std::vector<ShadowView>& out, const dvec3& eye, const dvec3& di
                  const std::array<dvec3, 8>& scene) {
   const double far = std::max(std::min(range, farthest(scene, eye)) * 1.01, 1e-6);
   const dmat4 view = lookFrom(eye, direction);
-  const dmat4 projection = glm::perspective(2.0 * std::atan(tangent), 1.0, far * 2e-3, far);
-  out.push_back(
-      {{view, glm::mat4(projection)},
-       lookup(projection * view * glm::inverse(cameraView), 2.0 * tangent / s.resolution, s),
-       false});
+  constexpr double kNearOverFar = 2e-3;
+  const dmat4 projection = glm::perspective(2.0 * std::atan(tangent), 1.0, far * kNearOverFar, far);
+  out.push_back({{view, glm::mat4(projection)},
+                 lookup(projection * view * glm::inverse(cameraView), 2.0 * tangent / s.resolution,
+                        s, std::numeric_limits<float>::max(), kNearOverFar),
+                 false});
 }
 
 }  // namespace
@@ -155,8 +157,8 @@ void ShadowPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   io.read(resource::kLights);
   io.createTexture(resource::kShadowMaps, GL_DEPTH_COMPONENT32F,
                    Extent::fixed(size, size, setup.shadows.layers));
-  io.createBuffer(resource::kShadowViews,
-                  static_cast<std::size_t>(setup.shadows.layers) * sizeof(gpu::GpuShadowMap));
+  // The whole uniform block (6 KiB), which the shaders declare at its largest.
+  io.createBuffer(resource::kShadowViews, ShadowLayout::kMaxLayers * sizeof(gpu::GpuShadowMap));
 }
 
 void ShadowPass::execute(const FrameContext& frame) {
@@ -169,11 +171,12 @@ void ShadowPass::execute(const FrameContext& frame) {
   glNamedBufferSubData(buffer.id(), 0, static_cast<GLsizeiptr>(maps.size() * sizeof maps[0]),
                        maps.data());
   // The lighting passes sample the maps with a depth compare, bilinear (2x2 PCF per tap).
-  const GLuint id = frame.texture(resource::kShadowMaps).id();
-  glTextureParameteri(id, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-  glTextureParameteri(id, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  if (!compare_)
+    compare_.emplace(gl::SamplerDesc{.minFilter = GL_LINEAR,
+                                     .wrapS = GL_CLAMP_TO_EDGE,
+                                     .wrapT = GL_CLAMP_TO_EDGE,
+                                     .compare = GL_LEQUAL});
+  compare_->bind(UNIT_SHADOW_MAPS);  // nothing else uses the unit (bindings.h)
 
   // Both sides of every triangle cast; a caster nearer than a map's near plane is clamped to it.
   gl::RenderState{.depthTest = true,

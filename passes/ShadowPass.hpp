@@ -1,7 +1,9 @@
 #pragma once
 #include "frame/FrameContext.hpp"
+#include "gl/Texture.hpp"
 #include "shared/light_data.h"
 
+#include <optional>
 #include <vector>
 
 namespace illum {
@@ -37,6 +39,11 @@ public:
   const char* name() const override { return "ShadowPass"; }
   void declare(const FrameSetup& setup, PassBuilder& io) const override;
   void execute(const FrameContext& frame) override;
+
+private:
+  // The lookups' depth-compare sampler, made once and bound to UNIT_SHADOW_MAPS, which only the
+  // maps use.
+  std::optional<gl::Sampler> compare_;
 };
 
 }  // namespace illum

@@ -3,6 +3,7 @@
 #include "common/gbuffer.glsl"
 #ifdef HAS_SHADOWS
 #include "common/shadows.glsl"
+layout(binding = UNIT_SHADOW_TEXELS) uniform sampler2DArray uShadowTexels;
 #endif
 
 layout(binding = UNIT_HDR) uniform sampler2D uLightCount;
@@ -33,20 +34,45 @@ vec3 shadowView(Surface s) {
   for (int i = 0; i < uLights; ++i) {
     int first = int(lights[i].radiance.w);
     if (first < 0) continue;
-    vec4 q;
-    int layer = shadowLayer(s, first, q);
+    int layer;
+    float v = visibility(s, first, layer);
     if (layer < 0) break;
-    return tint[(layer - first) % 6] * (0.2 + 0.8 * visibility(s, first));
+    return tint[(layer - first) % 6] * (0.2 + 0.8 * v);
   }
 #endif
   return vec3(0.5);
+}
+
+// Every shadow-map layer as a square, in rows from the top left (a light's layers in turn: cascades
+// near to far, cube faces +x -x +y -y +z -z), its depth in grey, linear from white at the near plane
+// to black at the far plane (and where nothing was drawn); dark blue where the frame has no maps.
+vec3 shadowMapView(ivec2 pixel) {
+#ifdef HAS_SHADOWS
+  int layers = textureSize(uShadowTexels, 0).z;
+  int columns = int(ceil(sqrt(float(layers))));
+  int rows = (layers + columns - 1) / columns;
+  ivec2 size = textureSize(gDepth, 0);
+  int side = min(size.x / columns, size.y / rows);
+  ivec2 cell = ivec2(pixel.x, size.y - 1 - pixel.y) / side;  // from the top left
+  int layer = cell.y * columns + cell.x;
+  if (cell.x >= columns || layer >= layers) return vec3(0.0);
+  vec2 uv = (vec2(pixel.x, size.y - 1 - pixel.y) - vec2(cell * side) + 0.5) / float(side);
+  float d = texture(uShadowTexels, vec3(uv.x, 1.0 - uv.y, float(layer))).r;
+  float k = shadowMaps[layer].reach.y;  // a perspective map's near / far
+  if (k > 0.0) d = (2.0 * k / (1.0 + k - (2.0 * d - 1.0) * (1.0 - k)) - k) / (1.0 - k);
+  return vec3(1.0 - d);
+#else
+  return vec3(0.0, 0.0, 0.3);
+#endif
 }
 
 void main() {
   ivec2 pixel = ivec2((gl_FragCoord.xy - uTileOrigin) * uTileScale);
   bool geometry = hasGeometry(pixel);
   vec3 c = vec3(0.0);
-  if (uView == DEBUG_VIEW_LIGHT_COUNT) {
+  if (uView == DEBUG_VIEW_SHADOW_MAPS) {
+    c = shadowMapView(pixel);
+  } else if (uView == DEBUG_VIEW_LIGHT_COUNT) {
     float n = texelFetch(uLightCount, pixel, 0).r;
     c = n > 0.0 ? heat(log2(1.0 + n) / log2(1.0 + uMaxCount)) : vec3(0.0);
   } else if (geometry) {

@@ -5,7 +5,15 @@ import json
 import statistics
 import sys
 
-KEY = ("technique", "width", "height", "lights", "cutoff", "hdr", "normals", "positions", "layout")
+KEY = ("technique", "width", "height", "lights", "cutoff", "hdr", "normals", "positions", "layout", "shadows")
+
+
+def shadows(s):
+    """A bench entry's shadow settings in a few words: a sweep's rows differ in them alone."""
+    if not isinstance(s, dict):
+        return s or "-"
+    return (f"{s['resolution']}, {s['pcf']}x{s['pcf']}, {s['cascades']} cascades, "
+            f"{s['slope_bias']:g}/{s['constant_bias']:g}, {s['normal_offset']:g}")
 
 
 def main(base_name, md_path, json_path, *runs):
@@ -14,7 +22,7 @@ def main(base_name, md_path, json_path, *runs):
         side, path = run.split("=", 1)
         with open(path) as f:
             for r in json.load(f)["results"]:
-                key = tuple(r[k] for k in KEY)
+                key = tuple(shadows(r.get(k)) if k == "shadows" else r[k] for k in KEY)
                 times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
     rows = []
     for key, sides in times.items():
@@ -26,9 +34,9 @@ def main(base_name, md_path, json_path, *runs):
     with open(json_path, "w") as f:
         json.dump({"schema": "illum-bench-compare/1", "base": base_name, "results": rows}, f, indent=2)
     lines = [f"base {base_name} against the current tree, alternating runs, median of each build's medians\n",
-             "| technique | size | lights | base ms | current ms | speed-up |", "|---|---|---:|---:|---:|---:|"]
+             "| technique | size | lights | shadows | base ms | current ms | speed-up |", "|---|---|---:|---|---:|---:|---:|"]
     for r in rows:
-        lines.append(f"| {r['technique']} | {r['width']}x{r['height']} | {r['lights']} | {r['base_ms']:.1f} | "
+        lines.append(f"| {r['technique']} | {r['width']}x{r['height']} | {r['lights']} | {r['shadows']} | {r['base_ms']:.1f} | "
                      f"{r['current_ms']:.1f} | {r['speedup']:.2f}x |")
     with open(md_path, "w") as f:
         f.write("\n".join(lines) + "\n")

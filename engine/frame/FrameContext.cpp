@@ -66,7 +66,7 @@ void FrameContext::bindLights() const {
   lights().buffer().bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_LIGHTS);
   if (!has(resource::kShadowMaps)) return;
   texture(resource::kShadowMaps).bind(UNIT_SHADOW_MAPS);
-  buffer(resource::kShadowViews).bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SHADOW_MAPS);
+  buffer(resource::kShadowViews).bindBase(GL_UNIFORM_BUFFER, BINDING_SHADOW_MAPS);
 }
 
 void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access) const {

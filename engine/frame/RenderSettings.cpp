@@ -11,7 +11,7 @@ constexpr std::array<std::pair<const char*, RenderPath>, 4> kPaths{
      {"forward", RenderPath::Forward},
      {"gouraud", RenderPath::Gouraud},
      {"gouraud-flat", RenderPath::GouraudFlat}}};
-constexpr std::array<std::pair<const char*, View>, 11> kViews{{{"final", View::Final},
+constexpr std::array<std::pair<const char*, View>, 12> kViews{{{"final", View::Final},
                                                                {"albedo", View::Albedo},
                                                                {"normal", View::Normal},
                                                                {"depth", View::Depth},
@@ -21,6 +21,7 @@ constexpr std::array<std::pair<const char*, View>, 11> kViews{{{"final", View::F
                                                                {"diffuse", View::Diffuse},
                                                                {"specular", View::Specular},
                                                                {"shadows", View::Shadows},
+                                                               {"shadow-maps", View::ShadowMaps},
                                                                {"light-count", View::LightCount}}};
 constexpr std::array<std::pair<const char*, Lighting>, 5> kLightings{
     {{"auto", Lighting::Auto},
@@ -36,7 +37,7 @@ constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{
 bool RenderSettings::gbufferView() const {
   return view == View::Albedo || view == View::Normal || view == View::Depth ||
          view == View::Position || view == View::Material || view == View::Shadows ||
-         view == View::LightCount;
+         view == View::ShadowMaps || view == View::LightCount;
 }
 
 RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }

@@ -22,6 +22,7 @@ enum class View {
   Diffuse,
   Specular,
   Shadows,  // the first casting light's visibility, coloured by the map (cascade) each pixel uses
+  ShadowMaps,  // the shadow maps' depths, every layer side by side
   LightCount
 };
 enum class ToneMap { Clamp, Reinhard, Aces };

@@ -1,6 +1,7 @@
 #pragma once
 #include "frame/RenderSettings.hpp"
 #include "scene/Light.hpp"
+#include "shared/bindings.h"
 
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct ShadowLayout {
 
   // Past these a casting light is dropped with a warning; the maps' bytes are an error past theirs.
   static constexpr int kMaxCasters = 16;
-  static constexpr int kMaxLayers = 64;
+  static constexpr int kMaxLayers = SHADOW_LAYERS_MAX;
   static constexpr double kMaxBytes = 1024.0 * (1 << 20);
   // A spot wider than this gets a cube: a single perspective map's field of view would pass 140
   // degrees, where its texels stretch.

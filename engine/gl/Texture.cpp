@@ -58,6 +58,9 @@ Sampler::Sampler(const SamplerDesc& s) {
   glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.magFilter));
   glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrapS));
   glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrapT));
+  if (s.compare == GL_NONE) return;
+  glSamplerParameteri(id, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glSamplerParameteri(id, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(s.compare));
 }
 
 }  // namespace illum::gl

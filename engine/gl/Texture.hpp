@@ -10,6 +10,7 @@ struct SamplerDesc {
   GLenum magFilter = GL_LINEAR;
   GLenum wrapS = GL_REPEAT;
   GLenum wrapT = GL_REPEAT;
+  GLenum compare = GL_NONE;  // a depth texture's compare function (GL_LEQUAL for shadow lookups)
   auto operator<=>(const SamplerDesc&) const = default;
 };
 

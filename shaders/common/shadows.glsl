@@ -5,39 +5,42 @@
 #include "shared/bindings.h"
 #include "shared/light_data.h"
 
-layout(std430, binding = BINDING_SHADOW_MAPS) readonly buffer ShadowMaps { GpuShadowMap shadowMaps[]; };
+layout(std140, binding = BINDING_SHADOW_MAPS) uniform ShadowMaps {
+  GpuShadowMap shadowMaps[SHADOW_LAYERS_MAX];
+};
 layout(binding = UNIT_SHADOW_MAPS) uniform sampler2DArrayShadow uShadowMaps;
 
-// The layer of the light's maps that holds s (room left for the kernel), and s in its clip space
-// (q); -1 where none does.
-int shadowLayer(Surface s, int first, out vec4 q) {
+// V at s of the light whose maps start at `first`, and the layer that gave it (-1: none holds s,
+// where nothing casts). All of the work is inside the loop over the layers: llvmpipe runs both
+// sides of a branch on every lane, but skips a loop that no lane enters (a light that does not
+// reach the pixel).
+float visibility(Surface s, int first, out int layer) {
   int last = first + int(shadowMaps[first].info.w) - 1;
-  int layer = first;
+  layer = first;
   while (layer < last && -s.p.z > shadowMaps[layer].reach.x) ++layer;
   float size = float(textureSize(uShadowMaps, 0).x);
   for (; layer <= last; ++layer) {
-    q = shadowMaps[layer].viewToMap * vec4(s.p, 1.0);
-    float inside = q.w * (1.0 - 2.0 * (shadowMaps[layer].info.y + 1.0) / size);
-    if (q.w > 0.0 && abs(q.x) <= inside && abs(q.y) <= inside) return layer;
+    vec4 q = shadowMaps[layer].viewToMap * vec4(s.p, 1.0);
+    vec4 info = shadowMaps[layer].info;
+    float inside = q.w * (1.0 - 2.0 * (info.y + 1.0) / size);
+    if (q.w <= 0.0 || abs(q.x) > inside || abs(q.y) > inside) continue;
+    // Normal offset: the lookup moves off the surface by a number of this map's texels there.
+    vec4 o = q + shadowMaps[layer].viewToMap * vec4(s.n * (info.z * info.x * q.w), 0.0);
+    vec3 c = o.xyz / o.w * 0.5 + 0.5;
+    if (c.z >= 1.0) return 1.0;  // past the map's far plane: past what the map holds
+    int radius = int(info.y);
+    float lit = 0.0;
+    for (int y = -radius; y <= radius; ++y)
+      for (int x = -radius; x <= radius; ++x)
+        lit += textureGrad(uShadowMaps, vec4(c.xy + vec2(x, y) / size, float(layer), c.z), vec2(0.0), vec2(0.0));
+    float taps = float(2 * radius + 1);
+    return lit / (taps * taps);
   }
-  return -1;
+  layer = -1;
+  return 1.0;
 }
 
 float visibility(Surface s, int first) {
-  vec4 q;
-  int layer = shadowLayer(s, first, q);
-  if (layer < 0) return 1.0;  // in no map: nothing casts there
-  GpuShadowMap map = shadowMaps[layer];
-  int radius = int(map.info.y);
-  float size = float(textureSize(uShadowMaps, 0).x);
-  // Normal offset: the lookup moves off the surface by a number of this map's texels there.
-  vec4 o = q + map.viewToMap * vec4(s.n * (map.info.z * map.info.x * q.w), 0.0);
-  vec3 c = o.xyz / o.w * 0.5 + 0.5;
-  if (c.z >= 1.0) return 1.0;  // past the map's far plane: past what the map holds
-  float lit = 0.0;
-  for (int y = -radius; y <= radius; ++y)
-    for (int x = -radius; x <= radius; ++x)
-      lit += textureGrad(uShadowMaps, vec4(c.xy + vec2(x, y) / size, float(layer), c.z), vec2(0.0), vec2(0.0));
-  float taps = float(2 * radius + 1);
-  return lit / (taps * taps);
+  int layer;
+  return visibility(s, first, layer);
 }

@@ -6,12 +6,13 @@
 #endif
 
 // Buffer binding points.
-#define BINDING_FRAME 0        // uniform block: FrameData, once per frame
-#define BINDING_VIEW 1         // uniform block: ViewData, the projection of the pass that draws
-#define BINDING_MATERIAL 2     // uniform block: the drawn GpuMaterial (GpuScene)
-#define BINDING_LIGHTS 0       // storage buffer: GpuLight[], the frame's light list
-#define BINDING_LIGHT_BINS 1   // storage buffer: the light lists of screen tiles (LightBinPass)
-#define BINDING_SHADOW_MAPS 2  // storage buffer: GpuShadowMap[], one per map layer (ShadowPass)
+#define BINDING_FRAME 0     // uniform block: FrameData, once per frame
+#define BINDING_VIEW 1      // uniform block: ViewData, the projection of the pass that draws
+#define BINDING_MATERIAL 2  // uniform block: the drawn GpuMaterial (GpuScene)
+#define BINDING_SHADOW_MAPS \
+  3  // uniform block: GpuShadowMap[SHADOW_LAYERS_MAX], one per layer (ShadowPass)
+#define BINDING_LIGHTS 0      // storage buffer: GpuLight[], the frame's light list
+#define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
 
 // Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
 // a texture the pass is drawing into.
@@ -23,7 +24,8 @@
 #define UNIT_EMISSIVE 10
 #define UNIT_NORMAL_MAP 11
 #define UNIT_OCCLUSION 12
-#define UNIT_SHADOW_MAPS 13  // the shadow-map depth array, with depth compare (ShadowPass)
+#define UNIT_SHADOW_MAPS 13    // the shadow-map depth array, with depth compare (ShadowPass)
+#define UNIT_SHADOW_TEXELS 14  // the same array read as depths, for the shadow-maps view
 
 // A material's texture slots (GpuMaterial::uvTransforms[SLOT_*]), and the bit of each in uDraw.x
 // (what a draw samples, GpuScene::setMaterial) and uDraw.z (which read TEXCOORD_1).
@@ -50,6 +52,10 @@
 // it).
 #define IMAGE_HDR 0
 
+// The most shadow-map layers a frame holds (ShadowLayout): the size of the uniform block of their
+// matrices, which llvmpipe reads faster than a storage buffer at a per-pixel index.
+#define SHADOW_LAYERS_MAX 64
+
 // Tiled lighting: the compute work group is one TILE_SIZE x TILE_SIZE screen tile.
 #define TILE_SIZE 16
 
@@ -66,3 +72,4 @@
 #define DEBUG_VIEW_MATERIAL 4
 #define DEBUG_VIEW_LIGHT_COUNT 5
 #define DEBUG_VIEW_SHADOWS 6
+#define DEBUG_VIEW_SHADOW_MAPS 7

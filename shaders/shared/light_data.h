@@ -26,7 +26,7 @@ struct GpuLight {
   vec4 spot;  // x: cone scale, y: cone offset, z: exponent, w: tan(outer) for the cone volume
 };
 
-// One layer of the shadow-map array (storage buffer at BINDING_SHADOW_MAPS, ShadowPass): a
+// One layer of the shadow-map array (uniform block at BINDING_SHADOW_MAPS, ShadowPass): a
 // cascade of a directional light, a spot's map or a cube face.
 struct GpuShadowMap {
   mat4 viewToMap;  // camera view space to the map's clip space (orthographic or perspective)
@@ -34,7 +34,10 @@ struct GpuShadowMap {
   // along the light's axis for perspective ones); y: the PCF kernel's radius in texels; z: the
   // normal offset in texels; w: on a light's first layer, its number of layers
   vec4 info;
-  vec4 reach;  // x: a cascade's farthest view depth (the last one's, and other maps': unbounded)
+  // x: a cascade's farthest view depth (the last one's, and other maps': unbounded); y: a
+  // perspective map's near / far (0: orthographic), to make its depths linear (the shadow-maps
+  // view)
+  vec4 reach;
 };
 
 // Per-frame constants (uniform buffer, std140).

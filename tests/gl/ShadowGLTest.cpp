@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace illum::test {
@@ -322,6 +323,64 @@ TEST_F(ShadowGLTest, TheShadowsViewShowsVisibilityByCascade) {
   EXPECT_GT(dark, 40);
   EXPECT_GT(lit, 1000);
   EXPECT_GE(tints.size(), 2u) << "one cascade over the whole floor";
+}
+
+// The shadow-maps view shows every layer's depths: the sun's four cascades in a 2x2 grid of squares
+// from the top left, the spot's one map, the point light's six cube faces in a 3x2 grid; each
+// texel's grey is 1 - its depth, linear from the map's near plane to its far plane, where depth is
+// what a ray through the texel from the near plane meets (exact, against the scene's triangles);
+// black beside the grid.
+TEST_F(ShadowGLTest, TheShadowMapsViewShowsEachLayersDepths) {
+  for (const Light& light : {sun(), spot(), point()}) {
+    SCOPED_TRACE(light.name);
+    const Scene scene = boxOnPlane(light);
+    RenderSettings s = settingsFor(kTechniques[0]);
+    s.view = View::ShadowMaps;
+    const LdrImage view = renderLdr(scene, s);
+    const ShadowLayout layout = ShadowLayout::of(scene.lights, s.shadows);
+    LightList lights;
+    lights.update(scene.lights, glm::inverse(glm::dmat4(scene.camera->world)), s.cutoff, layout);
+    const auto views =
+        shadowViews(layout, s.shadows, lights, scene.camera->projection(float(kWidth) / kHeight),
+                    scene.bounds());
+    const int layers = static_cast<int>(views.size());
+    ASSERT_EQ(layers, layout.layers);
+    const int columns = static_cast<int>(std::ceil(std::sqrt(layers)));
+    const int rows = (layers + columns - 1) / columns;
+    const int side = std::min(kWidth / columns, kHeight / rows);
+    const reference::SceneRays rays(scene);
+    int compared = 0, wrong = 0, box = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const std::uint8_t* c = view.at(x, y);
+        const int layer = (y / side) * columns + x / side;
+        if (x >= columns * side || layer >= layers) {
+          EXPECT_EQ(c[0] + c[1] + c[2], 0) << x << "," << y;
+          continue;
+        }
+        const ShadowView& v = views[static_cast<std::size_t>(layer)];
+        const glm::dvec2 ndc((x % side + 0.5) / side * 2.0 - 1.0,
+                             1.0 - (y % side + 0.5) / side * 2.0);
+        const glm::dmat4 toWorld =
+            glm::inverse(glm::dmat4(v.draw.projection) * glm::dmat4(v.draw.view));
+        const auto world = [&](double z) {
+          const glm::dvec4 w = toWorld * glm::dvec4(ndc, z, 1.0);
+          return glm::dvec3(w) / w.w;
+        };
+        // Along the ray from the near to the far plane, depth along the map's axis is linear.
+        const glm::dvec3 from = world(-1.0), to = world(1.0);
+        const double length = glm::length(to - from);
+        const auto hit = rays.nearest(from, (to - from) / length);
+        const double depth = hit ? std::clamp(hit->t / length, 0.0, 1.0) : 1.0;
+        if (hit && hit->material == 1) ++box;
+        ++compared;
+        if (std::abs(c[0] - 255.0 * (1.0 - depth)) > 3.0) ++wrong;
+        EXPECT_EQ(c[0], c[1]);
+        EXPECT_EQ(c[0], c[2]);
+      }
+    EXPECT_LT(wrong, compared / 50) << "of " << compared;  // a texel's step at the box's edges
+    EXPECT_GT(box, 40);
+  }
 }
 
 // Stable cascades: as the camera moves, each cascade keeps its size (its span changes only in steps

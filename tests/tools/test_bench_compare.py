@@ -10,29 +10,44 @@ import tempfile
 script, = sys.argv[1:]
 
 
-def bench(path, medians):  # one `illum bench` JSON: configuration (technique, lights) -> median ms
-    results = [{"technique": t, "width": 64, "height": 32, "lights": n, "cutoff": 0.004, "hdr": "rgba16f",
-                "normals": "rgba16f", "positions": "rgba32f", "layout": "derived", "frame_ms": {"median": ms}}
-               for (t, n), ms in medians.items()]
+SHADOWS = {"resolution": 512, "pcf": 3, "cascades": 2, "slope_bias": 1.5, "constant_bias": 1.0,
+           "normal_offset": 0.5, "split": 0.75}
+
+
+def entry(technique, lights, ms, shadows=None):
+    e = {"technique": technique, "width": 64, "height": 32, "lights": lights, "cutoff": 0.004, "hdr": "rgba16f",
+         "normals": "rgba16f", "positions": "rgba32f", "layout": "derived", "frame_ms": {"median": ms}}
+    if shadows:  # a shadow sweep's entries: "off", or the settings
+        e["shadows"] = SHADOWS if shadows == "on" else shadows
+    return e
+
+
+def bench(path, medians):  # one `illum bench` JSON: configuration (technique, lights[, shadows]) -> ms
+    results = [entry(*configuration[:2], ms, *configuration[2:]) for configuration, ms in medians.items()]
     with open(path, "w") as f:
         json.dump({"results": results}, f)
 
 
 with tempfile.TemporaryDirectory() as d:
     runs = []
-    # Three rounds; "forward" only in the base build (a technique the current tree dropped).
+    # Three rounds; "forward" only in the base build (a technique the current tree dropped); a shadow
+    # sweep's rows differ in their shadow settings alone.
     for i, (base, current) in enumerate([(10.0, 5.0), (30.0, 6.0), (12.0, 4.0)]):
-        bench(f"{d}/b{i}.json", {("default", 8): base, ("forward", 8): 99.0})
-        bench(f"{d}/c{i}.json", {("default", 8): current})
+        bench(f"{d}/b{i}.json", {("default", 8): base, ("forward", 8): 99.0,
+                                 ("tiled", 8, "off"): 20.0, ("tiled", 8, "on"): 40.0})
+        bench(f"{d}/c{i}.json", {("default", 8): current, ("tiled", 8, "off"): 20.0, ("tiled", 8, "on"): 32.0})
         runs += [f"base={d}/b{i}.json", f"current={d}/c{i}.json"]
     subprocess.run([sys.executable, script, "abc123", f"{d}/c.md", f"{d}/c.json", *runs], check=True)
     with open(f"{d}/c.json") as f:
         rows = json.load(f)["results"]
-    assert len(rows) == 1, rows  # a configuration only one build ran is not compared
+    assert len(rows) == 3, rows  # a configuration only one build ran is not compared
     row = rows[0]
+    assert [r["speedup"] for r in rows[1:]] == [1.0, 1.25], rows
     assert row["technique"] == "default" and row["rounds"] == 3, row
     assert row["base_ms"] == 12.0 and row["current_ms"] == 5.0, row  # medians, not means (30 is an outlier)
     assert abs(row["speedup"] - 2.4) < 1e-12, row
     with open(f"{d}/c.md") as f:
-        assert "| default | 64x32 | 8 | 12.0 | 5.0 | 2.40x |" in f.read()
+        table = f.read()
+    assert "| default | 64x32 | 8 | - | 12.0 | 5.0 | 2.40x |" in table, table
+    assert "| tiled | 64x32 | 8 | 512, 3x3, 2 cascades, 1.5/1, 0.5 | 40.0 | 32.0 | 1.25x |" in table, table
 print("ok")

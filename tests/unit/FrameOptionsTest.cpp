@@ -63,7 +63,8 @@ TEST(FrameOptionsTest, WhatTheWidgetDisablesTheCommandLineRefuses) {
     } else {
       EXPECT_NO_THROW(fromCommandLine({{"--path", "forward"}, {"--view", v}})) << v;
     }
-  EXPECT_EQ(refused, 7);  // albedo, normal, depth, position, material, shadows, light-count
+  EXPECT_EQ(refused,
+            8);  // albedo, normal, depth, position, material, shadows, shadow-maps, light-count
 }
 
 TEST(FrameOptionsTest, TheTableIsTheCommandLinesOptions) {

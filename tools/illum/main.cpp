@@ -15,7 +15,7 @@ namespace {
 constexpr const char* kUsage = R"(usage:
   illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward|gouraud|gouraud-flat]
                [--model material|phong|blinn-phong|toon]
-               [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|shadows|light-count]
+               [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|shadows|shadow-maps|light-count]
                [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
                [--lighting auto|volumes|fullscreen|tiled|clustered] [--hdr rgba16f|rgba32f|r11g11b10f]
                [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]

@@ -295,7 +295,7 @@ const char* keyHelp() {
   return R"(illum view: keys
   1 Gouraud   2 Gouraud flat   3 Phong   4 Blinn-Phong   5 toon   Shift+5 toon specular on/off
   G / Shift+G   next / previous view (final, albedo, normal, depth, position, material,
-                ambient, diffuse, specular, light count)
+                ambient, diffuse, specular, shadows, shadow maps, light count)
   T             next tone map (clamp, reinhard, aces)
   Tab           select the next light
   arrows, PageUp/PageDown   move it (a directional light turns)
