@@ -14,8 +14,9 @@ glm::mat4 Camera::projection(float aspect) const {
               : glm::infinitePerspective(yfov, aspect, znear);
 }
 
-Camera Camera::framing(const Bounds& bounds, float aspect) {
+Camera Camera::framing(const Bounds& bounds, float aspect, float yfov) {
   Camera camera;
+  camera.yfov = yfov;
   const glm::vec3 center = bounds.valid() ? bounds.center() : glm::vec3(0.0f);
   const float radius = bounds.valid() ? std::max(bounds.radius(), 1e-3f) : 1.0f;
   // The narrower of the two fields of view decides the distance at which the bounding sphere fits.

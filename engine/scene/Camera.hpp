@@ -9,8 +9,9 @@ namespace illum {
 // A perspective or orthographic camera: the world transform of its node and the glTF projection
 // parameters.
 struct Camera {
-  glm::mat4 world{1.0f};      // camera-to-world; looks down its local -Z
-  float yfov = 0.785398163f;  // radians (perspective)
+  glm::mat4 world{1.0f};  // camera-to-world; looks down its local -Z
+  static constexpr float kDefaultYfov = 0.785398163f;
+  float yfov = kDefaultYfov;  // radians (perspective)
   std::optional<float> ymag;  // orthographic: the view's half-height (the half-width is ymag x
                               // the output's aspect ratio; glTF's xmag is ignored)
   float znear = 0.1f;
@@ -20,9 +21,9 @@ struct Camera {
   glm::dmat4 view() const;
   glm::mat4 projection(float aspect) const;
 
-  // Frames `bounds` from the front (+Z), a little above, so the whole box fits the vertical field
-  // of view.
-  static Camera framing(const Bounds& bounds, float aspect);
+  // Frames `bounds` from the front (+Z), a little above, so the whole box fits the narrower field
+  // of view (`yfov` vertically).
+  static Camera framing(const Bounds& bounds, float aspect, float yfov = kDefaultYfov);
 };
 
 }  // namespace illum

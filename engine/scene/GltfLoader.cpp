@@ -13,6 +13,7 @@
 #include "util/Paths.hpp"
 
 #include <tiny_gltf.h>
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -325,6 +326,25 @@ struct Traversal {
   }
 };
 
+// What the file holds that illum does not draw yet, said rather than dropped in silence.
+void noteIgnored(const tinygltf::Model& model, Scene& scene) {
+  std::size_t morphed = 0;
+  for (const auto& mesh : model.meshes)
+    morphed += std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
+                           [](const auto& p) { return !p.targets.empty(); });
+  const auto note = [&](std::size_t n, const char* what, const char* how) {
+    if (n == 0) return;
+    scene.ignored.push_back(fmt::format("{} {}: {}", n, what, how));
+    log::warn("{}: {}", scene.source, scene.ignored.back());
+  };
+  note(model.animations.size(), model.animations.size() == 1 ? "animation" : "animations",
+       "not played, the scene is drawn at rest");
+  note(model.skins.size(), model.skins.size() == 1 ? "skin" : "skins",
+       "not applied, skinned meshes are drawn as stored");
+  note(morphed, morphed == 1 ? "mesh with morph targets" : "meshes with morph targets",
+       "drawn without them");
+}
+
 }  // namespace
 
 Scene loadGltf(const std::filesystem::path& file, const LoadOptions& options) {
@@ -351,6 +371,7 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
     scene.ambient = sceneAmbient(gltfScene);
     Traversal traversal{model, scene, load.budget};
     for (int root : gltfScene.nodes) traversal.walk(root);
+    noteIgnored(model, scene);
     return scene;
   } catch (const Error& e) {
     throw Error(file.string() + ": " + e.what());

@@ -72,6 +72,11 @@ struct Scene {
   std::optional<glm::vec3> ambient;  // extras.illum.ambient of the glTF scene
   glm::vec3 background{0.0f};        // linear radiance where no geometry is (the sky)
   Animation animation;
+  // What its files hold that illum does not draw (animations, skins, morph targets): logged when
+  // loaded, listed by `illum info`.
+  std::vector<std::string> ignored;
+  float time =
+      0.0f;  // what it was posed at when loaded (a scene file's "time"): where a clock starts
   std::vector<LightGenerator> generators;  // a scene file's; their lights follow the fixed ones
   std::size_t fixedLights = 0;             // lights before the generated ones
   bool defaultLight = true;  // lit by the default light if it has none (scene file "defaultLight")

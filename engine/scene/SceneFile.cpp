@@ -72,6 +72,7 @@ GltfPart append(Scene& into, Scene part) {
   std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
   std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
   std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
+  for (auto& note : part.ignored) into.ignored.push_back(part.source + ": " + note);
   return {std::move(part.instances), std::move(part.lights)};
 }
 
@@ -254,9 +255,7 @@ LightGenerator generatorOf(const JsonObject& o) {
 }  // namespace
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
-  const std::string name = file.filename().string();
-  return name.size() > 5 && name.substr(name.size() - 5) == ".json" ? loadSceneFile(file, options)
-                                                                    : loadGltf(file, options);
+  return extensionOf(file) == ".json" ? loadSceneFile(file, options) : loadGltf(file, options);
 }
 
 Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& options) {
@@ -318,24 +317,33 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
   scene.defaultModel = root.string("model", {"phong", "blinn-phong", "toon"});
   if (auto c = root.object("camera")) {
-    Camera camera;
-    const glm::vec3 eye = c->vec3("position", -kBig, kBig).value_or(glm::vec3(0.0f, 0.0f, 5.0f));
-    const glm::vec3 target = c->vec3("target", -kBig, kBig).value_or(glm::vec3(0.0f));
+    const float yfov = static_cast<float>(c->number("yfov", 1e-4, 3.14).value_or(0.8));  // glTF's
+    // A camera given in part frames the scene for the rest (as a scene without one is framed):
+    // the target is the scene's centre, and the position backs off from the target until the
+    // field of view holds the whole scene, with the near and far planes around it.
+    const Bounds bounds = scene.bounds();
+    const Camera framed = Camera::framing(bounds, 1.0f, yfov);
+    const auto position = c->vec3("position", -kBig, kBig);
+    const glm::vec3 center = bounds.valid() ? bounds.center() : glm::vec3(0.0f);
+    const glm::vec3 target = c->vec3("target", -kBig, kBig).value_or(center);
+    const glm::vec3 eye = position.value_or(target + glm::vec3(framed.world[3]) - center);
     if (glm::length(target - eye) < 1e-6f) c->fail("target", "must differ from the position");
     const glm::vec3 forward = glm::normalize(target - eye);
     const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    Camera camera;
     camera.world = glm::inverse(glm::lookAt(eye, target, up));
-    camera.yfov = static_cast<float>(c->number("yfov", 1e-4, 3.14).value_or(0.8));  // as glTF's
-    camera.znear = static_cast<float>(c->number("znear", 1e-6, 1e6).value_or(0.1));
+    camera.yfov = yfov;
+    camera.znear =
+        static_cast<float>(c->number("znear", 1e-6, 1e6).value_or(position ? 0.1 : framed.znear));
     if (auto far = c->number("zfar", camera.znear * 1.0001, 1e12))
       camera.zfar = static_cast<float>(*far);
+    else if (!position)
+      camera.zfar = std::max(*framed.zfar, camera.znear * 2.0f);
     c->finish();
     scene.camera = camera;
   }
-  if (auto t = root.number("time", -1e9, 1e9))
-    animate(scene, static_cast<float>(*t));
-  else
-    animate(scene, 0.0f);
+  scene.time = static_cast<float>(root.number("time", -1e9, 1e9).value_or(0.0));
+  animate(scene, scene.time);
   root.finish();
   checkSceneCost(scene);
   return scene;

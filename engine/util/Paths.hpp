@@ -1,5 +1,8 @@
 #pragma once
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <string>
 
 namespace illum {
 
@@ -10,6 +13,13 @@ inline std::filesystem::path canonicalPath(const std::filesystem::path& file) {
   const std::filesystem::path c =
       std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
   return ec ? file.lexically_normal() : c;
+}
+
+// A file name's extension in lower case, as the user means ".PNG" or ".Gltf": ".png", ".gltf".
+inline std::string extensionOf(const std::filesystem::path& file) {
+  std::string e = file.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
 }
 
 // Whether canonical `file` lies in canonical `folder` or below it.

@@ -44,6 +44,11 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --lighting forward+",
        "--lighting must be auto|volumes|fullscreen|tiled|clustered"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},
+      // options that would do nothing are refused, not ignored
+      {"render BOX -o x.png --path forward --lighting tiled", "--lighting is for the G-buffer"},
+      {"render BOX -o x.png --path gouraud --normals oct16", "--normals is for the G-buffer"},
+      {"render BOX -o x.png --path gouraud-flat --full-gbuffer", "needs --path deferred"},
+      {"render BOX -o x.png --fps 30", "--fps goes with --frames"},
       {"render BOX -o x.exr --view albedo", "write it to a .png"},
       {"render BOX -o x.png --size 32768x32768", "largest texture"},
       {"render BOX -o x.png --size 100000x100000",
@@ -118,6 +123,13 @@ TEST(CliTest, RendersPngOfTheRequestedSize) {
   for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
     // no temporary file left
     EXPECT_EQ(entry.path().string().find(".illum-"), std::string::npos) << entry.path();
+  // Extensions in any case: OUT.PNG is a PNG, OUT.Exr an EXR.
+  const auto upper = out("upper.PNG"), mixed = out("mixed.Exr");
+  for (const auto& file : {upper, mixed})
+    ASSERT_EQ(illum("render " + kSample + " -o " + file.string() + " --size 24x16").status, 0)
+        << file;
+  EXPECT_EQ(readPng(upper).width, 24);
+  EXPECT_GT(std::filesystem::file_size(mixed), 0u);
 }
 
 TEST(CliTest, ExrHoldsLinearRadianceBeforeExposureAndToneMapping) {
@@ -184,12 +196,13 @@ TEST(CliTest, ReportWritesEveryImageItLists) {
 }
 
 // The window path under Xvfb: what `illum view` shows is what `illum render` writes, for a static
-// scene and for one with orbiting lights at a fixed time. Both are llvmpipe (GLX and OSMesa
-// builds), which round a channel at most one 8-bit level apart (measured: max 1, on both scenes).
+// scene, for one with orbiting lights at a fixed time, and for a sun at its scene file's "time".
+// Both are llvmpipe (GLX and OSMesa builds), which round a channel at most one 8-bit level apart
+// (measured: max 1, on both scenes).
 TEST(CliTest, ViewerShowsWhatRenderWrites) {
-  for (const std::string& args :
-       {quote(sample("tp3.scene.json").string()),
-        quote(sample("many_lights.scene.json").string()) + " --time 2.5"}) {
+  for (const std::string& args : {quote(sample("tp3.scene.json").string()),
+                                  quote(sample("many_lights.scene.json").string()) + " --time 2.5",
+                                  quote(sample("sun.scene.json").string())}) {
     const auto shot = out("view.png"), rendered = out("render.png");
     // an X authority file of its own: see ViewerPanelTest's ViewCommand
     const auto authority = out("xauthority-viewer");
@@ -224,6 +237,17 @@ TEST(CliTest, RenderWritesATimedSequence) {
   };
   EXPECT_GT(mean(readPng(first)), 2.0 * mean(readPng(last)));
   EXPECT_EQ(illum("render " + kBox + " -o x.png --frames 0").status, 2);
+  // Without --time a sequence starts where the scene file's "time" (5 s, noon) poses one frame.
+  const auto noon = out("noon.png"), from = out("from.png"), fromFirst = out("from_0000.png");
+  ASSERT_EQ(illum("render " + quote(sample("sun.scene.json").string()) + " -o " + noon.string() +
+                  " --size 48x32")
+                .status,
+            0);
+  ASSERT_EQ(illum("render " + quote(sample("sun.scene.json").string()) + " -o " + from.string() +
+                  " --size 48x32 --frames 2 --fps 1000")
+                .status,
+            0);
+  EXPECT_EQ(compare(readPng(noon), readPng(fromFirst), 0).maxAbs, 0.0);
 }
 
 // A tiny sweep writes the documented schema; the reference configuration measured against itself
@@ -307,6 +331,14 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
+  // what the engine does not draw is said, in the text, the JSON and the log
+  const std::string skin =
+      quote(testData("gltf/SimpleSkin/glTF-Embedded/SimpleSkin.gltf").string());
+  r = illum("info " + skin);
+  EXPECT_NE(r.output.find("ignored: 1 skin: not applied"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: "), std::string::npos) << r.output;
+  r = illum("info " + skin + " --json 2>/dev/null");
+  EXPECT_EQ(nlohmann::json::parse(r.output)["ignored"].size(), 2u) << r.output;
 }
 
 // A glTF file without lights (most of them) is lit by the default light, named in the log and in

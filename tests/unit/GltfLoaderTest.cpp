@@ -4,6 +4,7 @@
 #include "util/Errors.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -20,6 +21,25 @@ TEST(GltfLoaderTest, BoxHasTwelveTrianglesUnderARotatedRoot) {
   const glm::vec4 up = s.instances[0].world * glm::vec4(0, 1, 0, 0);
   EXPECT_NEAR(std::abs(up.z), 1.0f, 1e-5f);
   EXPECT_FALSE(s.camera);
+}
+
+// What illum does not draw yet is said, not dropped in silence: a skin, its animation and morph
+// targets are listed in Scene::ignored (logged, and printed by `illum info`); a static model has
+// none.
+TEST(GltfLoaderTest, SkinsAnimationsAndMorphTargetsAreReportedAsIgnored) {
+  const auto has = [](const Scene& s, const std::string& what) {
+    return std::any_of(s.ignored.begin(), s.ignored.end(),
+                       [&](const std::string& note) { return note.rfind(what, 0) == 0; });
+  };
+  const Scene skin = loadGltf(testData("gltf/SimpleSkin/glTF-Embedded/SimpleSkin.gltf"));
+  EXPECT_TRUE(has(skin, "1 skin: not applied")) << ::testing::PrintToString(skin.ignored);
+  EXPECT_TRUE(has(skin, "1 animation: not played"));
+  EXPECT_GT(skin.triangleCount(), 0u);
+  const Scene morph = loadGltf(testData("gltf/SimpleMorph/glTF-Embedded/SimpleMorph.gltf"));
+  EXPECT_TRUE(has(morph, "1 mesh with morph targets: drawn without them"))
+      << ::testing::PrintToString(morph.ignored);
+  EXPECT_TRUE(has(morph, "1 animation"));
+  EXPECT_TRUE(loadGltf(testData("gltf/Box/glTF/Box.gltf")).ignored.empty());
 }
 
 TEST(GltfLoaderTest, AllFormsOfAModelLoadTheSame) {

@@ -134,6 +134,33 @@ TEST(SceneFileTest, EverySampleLoads) {
             20000u);  // a field of objects
 }
 
+// A camera given in part frames the scene for the rest: with only "yfov", or only a "target", the
+// whole scene (a box far from the origin, where the default eye would sit inside nothing) lies in
+// front of the camera and inside its field of view and depth range; a given position is kept.
+TEST(SceneFileTest, APartialCameraFramesTheScene) {
+  const std::string objects =
+      R"("objects": [{"shape": "box", "material": "m", "position": [40, 3, -20], "scale": 4}],
+         "materials": {"m": {"kd": [0.5, 0.5, 0.5]}})";
+  for (const std::string camera :
+       {R"({"yfov": 0.5})", R"({"target": [40, 3, -20]})", R"({"yfov": 1.2, "znear": 0.5})"}) {
+    SCOPED_TRACE(camera);
+    const Scene s = loadScene(write("partial", "{" + objects + R"(, "camera": )" + camera + "}"));
+    ASSERT_TRUE(s.camera);
+    const glm::dmat4 toClip = glm::dmat4(s.camera->projection(1.0f)) * s.camera->view();
+    const Bounds b = s.bounds();
+    for (int i = 0; i < 8; ++i) {
+      const glm::dvec4 corner(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y,
+                              i & 4 ? b.max.z : b.min.z, 1.0);
+      const glm::dvec4 q = toClip * corner;
+      ASSERT_GT(q.w, 0.0) << "corner " << i << " behind the camera";
+      for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(q[k] / q.w), 1.0) << "corner " << i;
+    }
+  }
+  const Scene given = loadScene(
+      write("partial", "{" + objects + R"(, "camera": {"position": [0, 0, 5], "yfov": 0.5}})"));
+  EXPECT_LT(glm::length(glm::vec3(given.camera->world[3]) - glm::vec3(0, 0, 5)), 1e-5f);
+}
+
 TEST(SceneFileTest, ObjectsLightsAndGeneratorsAreBuiltAsWritten) {
   const auto file = write("good", R"({
     "materials": {"red": {"kd": [0.8, 0.1, 0.1], "shininess": 40, "model": "toon"}},

@@ -9,6 +9,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
+#include "util/Paths.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -156,7 +157,7 @@ int benchCommand(const std::vector<std::string>& args) {
   o.warmup = a.whole("--warmup", 0, 1000).value_or(2);
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
   const auto md = a.value("--md"), png = a.value("--plot");
-  if (png && std::filesystem::path(*png).extension() != ".png")
+  if (png && extensionOf(*png) != ".png")
     throw UsageError("--plot must name a .png file, not '" + *png + "'");
   std::vector<std::filesystem::path> files = {*json};
   if (md) files.push_back(*md);

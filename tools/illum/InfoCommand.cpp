@@ -86,6 +86,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
           {"triangles", scene.triangleCount()},
           {"materials", materials},
           {"textures", scene.textures.size()},
+          {"ignored", scene.ignored},
           {"lights", lights},
           {"camera", camera},
           {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}},
@@ -173,6 +174,7 @@ void printText(const nlohmann::json& j) {
         m["doubleSided"].get<bool>() ? ", double-sided" : "",
         m["ignoredExtensions"].empty() ? ""
                                        : (", ignores " + joined(m["ignoredExtensions"])).c_str());
+  for (const auto& note : j["ignored"]) say("  ignored: %s\n", note.get<std::string>().c_str());
   say("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
       j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
       j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");

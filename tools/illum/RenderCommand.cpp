@@ -5,6 +5,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
+#include "util/Paths.hpp"
 
 #include <fmt/format.h>
 #include <chrono>
@@ -32,16 +33,18 @@ int renderCommand(const std::vector<std::string>& args) {
   const auto out = a.value("-o");
   if (!out) throw UsageError("render needs -o OUT.png or -o OUT.exr");
   const std::filesystem::path output(*out);
-  const bool exr = output.extension() == ".exr";
-  if (!exr && output.extension() != ".png")
+  const bool exr = extensionOf(output) == ".exr";
+  if (!exr && extensionOf(output) != ".png")
     throw UsageError("-o must name a .png or .exr file, not '" + *out + "'");
   RenderSettings settings = frameSettings(a);
   if (exr && settings.gbufferView())
     throw UsageError("--view " + std::string(toString(settings.view)) +
                      " is not radiance: write it to a .png");
-  const float time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
+  const auto time = a.number("--time", -kLargestTime, kLargestTime);
   const int count = a.whole("--frames", 1, 100000).value_or(1);
   const float fps = a.number("--fps", 1e-3, 1e4).value_or(24.0f);
+  if (a.value("--fps") && !a.value("--frames"))
+    throw UsageError("--fps goes with --frames N (one frame has no rate)");
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
   std::vector<std::filesystem::path> files;
   for (int f = 0; f < count; ++f) files.push_back(frameFile(output, f, count));
@@ -57,8 +60,9 @@ int renderCommand(const std::vector<std::string>& args) {
   outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
   Renderer renderer(scene, settings);
+  const float start = time.value_or(scene.time);  // a sequence starts at the scene file's time
   for (int f = 0; f < count; ++f) {
-    if (a.value("--time") || count > 1) animate(scene, time + static_cast<float>(f) / fps);
+    if (time || count > 1) animate(scene, start + static_cast<float>(f) / fps);
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();

@@ -69,6 +69,18 @@ void applySceneDefaults(RenderSettings& settings, const Scene& scene, const Argu
   if (!a.value("--model") && scene.defaultModel)
     settings.model = parseShadingModel(*scene.defaultModel);
   Renderer::validate(settings, 1 << 30);
+  // What shapes the G-buffer or how it is lit does nothing on a forward path: refused, as the
+  // G-buffer's views are, rather than ignored.
+  if (settings.path == RenderPath::Deferred) return;
+  const auto given = [&](const std::string& option) {
+    if (option == "--full-gbuffer") return a.flag(option);
+    const auto v = a.value(option);
+    return v && !(option == "--lighting" && *v == "auto");
+  };
+  for (const std::string option : {"--lighting", "--normals", "--positions", "--full-gbuffer"})
+    if (given(option))
+      throw UsageError(option + " is for the G-buffer and needs --path deferred (the " +
+                       toString(settings.path) + " path has none)");
 }
 
 }  // namespace illum::cli

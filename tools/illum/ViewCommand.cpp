@@ -14,10 +14,11 @@ namespace {
 std::filesystem::path screenshotFile(const std::string& option, const std::string& value,
                                      bool radiance, const RenderSettings& settings) {
   const std::filesystem::path file(value);
-  if (file.extension() != ".png" && !(radiance && file.extension() == ".exr"))
+  const std::string extension = extensionOf(file);
+  if (extension != ".png" && !(radiance && extension == ".exr"))
     throw UsageError(option + " must name a " + (radiance ? ".png or .exr" : ".png") +
                      " file, not " + excerpt(value));
-  if (file.extension() == ".exr" && settings.gbufferView())
+  if (extension == ".exr" && settings.gbufferView())
     throw UsageError("--view " + std::string(toString(settings.view)) +
                      " is not radiance: write it to a .png");
   return file;
@@ -37,7 +38,7 @@ int viewCommand(const std::vector<std::string>& args) {
     throw UsageError("view always uses a window (GLFW); --context is for render");
   RenderSettings settings = frameSettings(a);
   viewer::ViewOptions options;
-  options.time = a.number("--time", -kLargestTime, kLargestTime).value_or(0.0f);
+  options.time = a.number("--time", -kLargestTime, kLargestTime);
   options.frames = a.whole("--frames", 1, 1000000).value_or(0);
   options.ui = !a.flag("--no-ui");
   if (auto shot = a.value("--screenshot"))

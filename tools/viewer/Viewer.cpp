@@ -12,6 +12,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 #include "util/OutputFiles.hpp"
+#include "util/Paths.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -46,7 +47,7 @@ void screenshot(const Renderer& renderer, const Scene& scene, const fs::path& fi
                 OutputFiles& out) {
   const RenderSettings& s = renderer.settings();
   out.protect(scene.inputs);
-  out.write(file, file.extension() == ".exr"
+  out.write(file, extensionOf(file) == ".exr"
                       ? encodeExr(renderer.readHdr())
                       : encodePng(gl::readPixels<std::uint8_t>(0, GL_BACK, s.width, s.height)));
 }
@@ -74,8 +75,8 @@ float stepOf(const Scene& scene) {
 }
 
 bool isScene(const fs::path& file) {
-  const std::string name = file.filename().string();
-  return file.extension() == ".gltf" || file.extension() == ".glb" || name.ends_with(".scene.json");
+  const std::string e = extensionOf(file);
+  return e == ".gltf" || e == ".glb" || (e == ".json" && extensionOf(file.stem()) == ".scene");
 }
 
 // One `illum view`: the window, the scene and its renderer, the panel and what the loop keeps
@@ -95,7 +96,7 @@ public:
         shaderWatch_(options.shaderFolder ? FileWatch::shaderFiles(*options.shaderFolder)
                                           : std::vector<fs::path>{}) {
     state_.panel = options.ui;
-    state_.time = options.time;
+    state_.time = options.time.value_or(scene_->time);
     state_.step = stepOf(*scene_);
     state_.settings.thumbnails = state_.panel;
     renderer_ = std::make_unique<Renderer>(*scene_, state_.settings);

@@ -11,8 +11,8 @@
 namespace illum::viewer {
 
 struct ViewOptions {
-  float time = 0.0f;  // the scene's clock at the start
-  int frames = 0;     // > 0: render this many frames at `time`, then close
+  std::optional<float> time;  // the scene's clock at the start (--time); else the scene's own
+  int frames = 0;             // > 0: render this many frames at `time`, then close
   // with `frames`: the last frame as rendered (.png) or as radiance (.exr), without the panel
   std::optional<std::filesystem::path> screenshot;
   std::optional<std::filesystem::path> screenshotUi;  // with `frames`: the window, panel and all
