@@ -1,5 +1,7 @@
 #include "gl/Program.hpp"
 
+#include "util/Printable.hpp"
+
 #include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <regex>
@@ -62,7 +64,7 @@ Program::Program(const std::vector<ShaderStage>& stages) {
       const std::string log = nameFiles(infoLog(shader, false), stage.files);
       glDeleteShader(shader);
       for (GLuint s : shaders) glDeleteShader(s);
-      throw std::runtime_error("shader compilation failed:\n" + log);
+      throw std::runtime_error("shader compilation failed: " + oneLine(log));
     }
     glAttachShader(handle_.id(), shader);
     shaders.push_back(shader);

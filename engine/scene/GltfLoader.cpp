@@ -38,14 +38,6 @@ bool isBinary(const std::string& bytes) {
   return true;
 }
 
-// tinygltf's messages, one a line, as one line.
-std::string oneLine(std::string text) {
-  text.erase(text.find_last_not_of('\n') + 1);
-  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
-    text.replace(at, 1, "; ");
-  return text;
-}
-
 tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   const std::string bytes = readInputFile(file, limits::kFileBytes);
   if (bytes.empty()) throw Error("the file is empty");
@@ -374,7 +366,7 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
     noteIgnored(model, scene);
     return scene;
   } catch (const Error& e) {
-    throw Error(file.string() + ": " + e.what());
+    throw errorOf(file, e.what());
   }
 }
 

@@ -39,7 +39,7 @@ std::optional<double> JsonObject::number(const std::string& key, double min, dou
   if (!v) return std::nullopt;
   if (!v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() < min ||
       v->get<double>() > max)
-    fail(key, fmt::format("expected a number in [{}, {}], got {}", min, max, shown(*v)));
+    fail(key, fmt::format("expected a number in {}, got {}", rangeOf(min, max), shown(*v)));
   return v->get<double>();
 }
 
@@ -84,8 +84,8 @@ std::optional<glm::vec3> JsonObject::vec3(const std::string& key, float min, flo
     if (ok) out[static_cast<int>(i)] = (*v)[i].get<float>();
   }
   if (!ok)
-    fail(key,
-         fmt::format("expected [x, y, z] with numbers in [{}, {}], got {}", min, max, shown(*v)));
+    fail(key, fmt::format("expected [x, y, z] with numbers in {}, got {}", rangeOf(min, max),
+                          shown(*v)));
   return out;
 }
 

@@ -263,8 +263,7 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   try {
     json = parseStrictJson(readInputFile(file, limits::kSceneFileBytes));
   } catch (const Error& e) {
-    const std::string what = e.what();
-    throw Error(what.rfind("cannot read", 0) == 0 ? what : file.string() + ": " + what);
+    throw errorOf(file, e.what());
   }
   const JsonObject root(json, "", file.string());
   // Paths are relative to the scene file's own folder (a linked file's: its target's).

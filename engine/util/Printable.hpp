@@ -1,4 +1,6 @@
 #pragma once
+#include <fmt/format.h>
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -18,6 +20,25 @@ inline std::string printable(std::string_view text) {
       out += c;
   }
   return out;
+}
+
+// Messages of several lines (tinygltf's, a shader compile log) as one line, joined by "; ": the
+// log escapes a newline, as it does in a name from a file.
+inline std::string oneLine(std::string text) {
+  text.erase(text.find_last_not_of('\n') + 1);
+  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
+    text.replace(at, 1, "; ");
+  return text;
+}
+
+// A range's bounds as a message shows them: a float's bound without its double digits (0.4, not
+// 0.4000000059604645).
+inline std::string rangeOf(double min, double max) {
+  const auto bound = [](double v) {
+    return v == std::floor(v) && std::abs(v) < 1e15 ? fmt::format("{:.0f}", v)
+                                                    : fmt::format("{:.7g}", v);
+  };
+  return "[" + bound(min) + ", " + bound(max) + "]";
 }
 
 // `text` quoted for a message, cut after `keep` bytes with its full size: a 20 MB key from a file

@@ -57,6 +57,8 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
        "--size width expects a whole number in [1, 65536], got '0'"},
       {"info", "one SCENE"},
       {"info BOX --bogus", "unknown option"},
+      {"render BOX -o x.png --sise 3x3", "unknown option '--sise' (did you mean --size?)"},
+      {"render BOX -o x.png --shadow-pfc 3", "(did you mean --shadow-pcf?)"},
   };
   for (const auto& [args, message] : cases) {
     std::string a = args;
@@ -64,10 +66,18 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
     const Outcome r = illum(a + " ");
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    // the error and where the usage is, not the whole synopsis
+    EXPECT_EQ(r.output.find("usage:"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("illum --help prints the usage"), std::string::npos) << args;
   }
 }
 
 TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
+  // a missing scene is named once
+  const Outcome missing = illum("render " + out("tp3.scene.jsn").string() + " -o x.png");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_EQ(missing.output.find("tp3.scene.jsn"), missing.output.rfind("tp3.scene.jsn"))
+      << missing.output;
   const auto png = out("never.png");
   Outcome r = illum("render /nonexistent/scene.gltf -o " + png.string());
   EXPECT_EQ(r.status, 1);

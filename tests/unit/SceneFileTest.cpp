@@ -57,6 +57,9 @@ const BadCase kBad[] = {
     {"castshadows", R"({"lights": [{"type": "spot", "castShadows": "yes"}]})",
      "lights[0].castShadows: expected true or false"},
     {"suncasts", R"({"sun": {"castShadows": 1}})", "sun.castShadows: expected true or false"},
+    // a float's bound printed as written, not as its double (0.4000000059604645)
+    {"zfar", R"({"camera": {"position": [0, 0, 5], "znear": 0.4, "zfar": 0.3}})",
+     "camera.zfar: expected a number in [0.40004, 1000000000000], got 0.3"},
     {"camera", R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})",
      "camera.target: must differ"},
     {"path", R"({"path": "raytraced"})", "path: expected deferred|forward|gouraud|gouraud-flat"},

@@ -15,6 +15,37 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
+// Levenshtein distance: how many letters to insert, delete or change to turn a into b.
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The known option nearest a misspelt one, within two letters ("--sise": "--size").
+std::string suggestion(const std::string& option, const std::vector<std::string>& valued,
+                       const std::vector<std::string>& flags) {
+  if (option.size() > 64) return "";
+  std::string best;
+  std::size_t bestDistance = 3;
+  for (const auto* known : {&valued, &flags})
+    for (const auto& k : *known)
+      if (const std::size_t d = distance(option, k); d < bestDistance) {
+        best = k;
+        bestDistance = d;
+      }
+  return best.empty() ? "" : " (did you mean " + best + "?)";
+}
+
 }  // namespace
 
 float parseNumber(const std::string& text, const std::string& option, double min, double max) {
@@ -23,7 +54,7 @@ float parseNumber(const std::string& text, const std::string& option, double min
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || ptr != end || !std::isfinite(v) || v < min || v > max)
     throw UsageError(
-        fmt::format("{} expects a number in [{}, {}], got {}", option, min, max, excerpt(text)));
+        fmt::format("{} expects a number in {}, got {}", option, rangeOf(min, max), excerpt(text)));
   return static_cast<float>(v);
 }
 
@@ -58,7 +89,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<std
     } else if (contains(flags, a)) {
       flags_[a] = true;
     } else {
-      throw UsageError("unknown option " + excerpt(a));
+      throw UsageError("unknown option " + excerpt(a) + suggestion(a, valued, flags));
     }
   }
 }

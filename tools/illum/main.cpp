@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     throw illum::UsageError("unknown command " + illum::excerpt(command));
   } catch (const illum::UsageError& e) {
     illum::log::error("{}", e.what());
-    std::fputs(kUsage, stderr);
+    std::fputs("illum --help prints the usage\n", stderr);
     return 2;
   } catch (const std::bad_alloc&) {
     illum::log::error(
