@@ -15,6 +15,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <sstream>
 
 namespace illum::test {
 namespace {
@@ -70,6 +71,29 @@ TEST(CliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
     EXPECT_EQ(r.output.find("usage:"), std::string::npos) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("illum --help prints the usage"), std::string::npos) << args;
   }
+}
+
+// docs/usage.md's synopsis is --help's, line for line, so that neither lists an option the other
+// lacks.
+TEST(CliTest, TheDocsSynopsisIsTheHelp) {
+  const Outcome help = illum("--help");
+  ASSERT_EQ(help.status, 0);
+  std::istringstream printed(help.output);
+  std::string line, fromHelp, fromDocs;
+  while (std::getline(printed, line))
+    if (line.rfind("  ", 0) == 0) fromHelp += line.substr(2) + "\n";
+  std::ifstream docs(std::filesystem::path(ILLUM_SOURCE_DIR) / "docs/usage.md");
+  bool inside = false;
+  while (std::getline(docs, line)) {
+    if (line == "```") {
+      if (inside) break;
+      inside = true;
+    } else if (inside) {
+      fromDocs += line + "\n";
+    }
+  }
+  EXPECT_GT(fromHelp.size(), 1000u);
+  EXPECT_EQ(fromDocs, fromHelp);
 }
 
 TEST(CliTest, BadInputExitsOneNamingTheFileAndLeavesNoOutput) {
@@ -269,6 +293,13 @@ TEST(CliTest, BenchWritesItsSchema) {
       plot.string() +
       " --lights 4,32 --sizes 96x64 --frames 2 --warmup 1 --cutoffs 1/256,1/4096 --hdrs rgba16f");
   ASSERT_EQ(r.status, 0) << r.output;
+  // each progress line names the value of the knob the sweep varies
+  const Outcome hdrs = illum("bench " + kSample + " --json " + out("hdrs.json").string() +
+                             " --techniques deferred-volumes --sizes 16x16 --frames 1 --warmup 0"
+                             " --hdrs rgba16f,r11g11b10f");
+  ASSERT_EQ(hdrs.status, 0) << hdrs.output;
+  EXPECT_NE(hdrs.output.find(" hdr rgba16f: "), std::string::npos) << hdrs.output;
+  EXPECT_NE(hdrs.output.find(" hdr r11g11b10f: "), std::string::npos) << hdrs.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["schema"], "illum-bench/1");

@@ -76,6 +76,16 @@ nlohmann::json errorJson(const ErrorStats& e) {
 
 // What a shadow setting costs and how wrong it is: the ShadowPass's time, the lighting passes'
 // (those that read the lights), the maps' bytes, and the error against exact visibility.
+// A bench entry's shadow settings as its tables and progress lines show them: "off", or
+// "resolution, PCF, cascades, slope/constant bias, normal offset".
+std::string shadowKnobs(const nlohmann::json& s) {
+  if (s.is_string()) return "off";
+  return fmt::format("{}, {}x{}, {}, {:g}/{:g}, {:g}", s["resolution"].get<int>(),
+                     s["pcf"].get<int>(), s["pcf"].get<int>(), s["cascades"].get<int>(),
+                     s["slope_bias"].get<double>(), s["constant_bias"].get<double>(),
+                     s["normal_offset"].get<double>());
+}
+
 void addShadows(nlohmann::json& entry, const Renderer& r, const ShadowSettings& s,
                 const ShadowTruth* truth, const HdrImage& hdr) {
   entry["shadows"] =
@@ -248,8 +258,19 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                       entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
                     }
                     addShadows(entry, r, s.shadows, truth ? &*truth : nullptr, hdr);
-                    log::info("{} {}x{} {} lights cutoff {}: {:.1f} ms", name, width, height,
-                              scene.lights.size(), cutoff, median);
+                    // The knobs this sweep varies, so that each line says which run it is.
+                    std::string varied;
+                    if (o.hdrFormats.size() > 1)
+                      varied += fmt::format(" hdr {}", entry["hdr"].get<std::string>());
+                    if (o.normals.size() > 1)
+                      varied += fmt::format(" normals {}", entry["normals"].get<std::string>());
+                    if (o.positions.size() > 1)
+                      varied += fmt::format(" positions {}", entry["positions"].get<std::string>());
+                    if (o.fullLayouts.size() > 1)
+                      varied += fmt::format(" layout {}", entry["layout"].get<std::string>());
+                    if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(entry["shadows"]);
+                    log::info("{} {}x{} {} lights cutoff {}{}: {:.1f} ms", name, width, height,
+                              scene.lights.size(), cutoff, varied, median);
                     results.push_back(entry);
                   }
     }
@@ -307,14 +328,7 @@ std::string markdown(const nlohmann::json& run) {
       "\n| technique | size | shadows: resolution, PCF, cascades, slope/constant bias, normal offset | median ms | ShadowPass ms | lighting ms | map MiB | V wrong (\\|V - V_exact\\| > 0.5) | PSNR vs exact V |\n"
       "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
-    const auto& s = r["shadows"];
-    const std::string knobs =
-        s.is_string()
-            ? std::string("off")
-            : fmt::format("{}, {}x{}, {}, {:g}/{:g}, {:g}", s["resolution"].get<int>(),
-                          s["pcf"].get<int>(), s["pcf"].get<int>(), s["cascades"].get<int>(),
-                          s["slope_bias"].get<double>(), s["constant_bias"].get<double>(),
-                          s["normal_offset"].get<double>());
+    const std::string knobs = shadowKnobs(r["shadows"]);
     const auto& e = r["shadow_error"];
     md += fmt::format(
         "| {} | {}x{} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.2f}% | {} |\n",

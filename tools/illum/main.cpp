@@ -28,8 +28,9 @@ constexpr const char* kUsage = R"(usage:
   illum info SCENE [the frame options of render] [--json]: the scene, and the frame graph with its bytes
   illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
               [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
-              [--layouts derived,full] [--clock auto|finish|timer] [--frames N] [--warmup N] [--unconfined]
-              [--no-default-light]
+              [--layouts derived,full] [--shadow-resolutions N,...] [--shadow-pcfs K,...]
+              [--shadow-cascades N,...] [--shadow-biases S:C:N,...] [--clock auto|finish|timer] [--frames N]
+              [--warmup N] [--context osmesa|egl] [--unconfined] [--no-default-light]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
 SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); it reads files only from its own folder
 unless --unconfined. Exit status: 0 success, 1 error, 2 usage error.
