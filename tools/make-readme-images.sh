@@ -16,7 +16,7 @@ $illum render samples/spot_and_sun.gltf -o "$out/model_blinn-phong.png" --size 2
 for s in tp3 many_lights sun spots; do
   $illum render "samples/$s.scene.json" -o "$out/sample_$s.png" --size 480x300
 done
-$illum render samples/many_lights.scene.json -o "$out/sample_many_lights_count.png" --size 480x300 --view light-count
+$illum render samples/many_lights.scene.json -o "$out/sample_many_lights_count.png" --size 480x300 --view light-count --lighting volumes
 for t in 1 5 9 12; do
   $illum render samples/sun.scene.json -o "$out/sun_t$t.png" --size 240x150 --time "$t"
   $illum render samples/sun.scene.json -o "$out/sun_t${t}_noshadows.png" --size 240x150 --time "$t" --shadows off

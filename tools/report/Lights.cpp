@@ -103,15 +103,19 @@ void manyLightsAndSun(Gallery& g, const std::filesystem::path& sunScene) {
   g.text
       << "## 6. Many lights, and a sun\n\n"
       << fmt::format(
-             "{} coloured point lights (range 1.4) over a floor and 25 spheres, by the deferred path: each "
-             "light is an instanced sphere volume that shades only the pixels it covers, as the "
-             "light-count view shows.\n\n",
+             "{} coloured point lights (range 1.4) over a floor and 25 spheres, by the deferred path "
+             "with light volumes (`--lighting volumes`; `auto` picks tiles for this many): each light is "
+             "an instanced sphere volume that shades only the pixels it covers, as the light-count view "
+             "shows.\n\n",
              kLights);
-  g.images(
-      {{"final", g.shot("many_lights", scene, frame(RenderPath::Deferred)).link},
-       {"light-count",
-        g.shot("many_lights_count", scene, frame(RenderPath::Deferred, View::LightCount)).link}});
-  RenderSettings timing = frame(RenderPath::Deferred);
+  const auto volumes = [](View view) {
+    RenderSettings s = frame(RenderPath::Deferred, view);
+    s.lighting = Lighting::Volumes;
+    return s;
+  };
+  g.images({{"final", g.shot("many_lights", scene, volumes(View::Final)).link},
+            {"light-count", g.shot("many_lights_count", scene, volumes(View::LightCount)).link}});
+  RenderSettings timing = volumes(View::Final);
   timing.width = timing.height = 512;
   const double deferred = Gallery::medianMs(scene, timing, 3);
   timing.path = RenderPath::Forward;

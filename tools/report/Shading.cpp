@@ -5,6 +5,7 @@
 #include "scene/GltfLoader.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace illum::report {
 
@@ -54,6 +55,7 @@ void gouraudTermByTerm(Gallery& g) {
 }
 
 void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model) {
+  constexpr int kFrames = 15;
   g.text
       << "## 2. Phong shading against Gouraud\n\n"
       << "Per-pixel Phong shading (`--path forward`) against Gouraud (`--path gouraud`) on a low-poly (8 rings) "
@@ -61,6 +63,7 @@ void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model) {
   std::string table =
       "| object | triangles | PSNR (8-bit) | max error (8-bit levels) | mean error | Gouraud ms | Phong ms |\n"
       "|---|---:|---:|---:|---:|---:|---:|\n";
+  std::vector<double> ratios;  // Gouraud's time over Phong's, per object
   auto compareOn = [&](const std::string& name, const Scene& s) {
     const auto gouraud = g.shot(name + "_gouraud", s, frame(RenderPath::Gouraud));
     const auto phong = g.shot(name + "_phong", s, frame(RenderPath::Forward));
@@ -72,18 +75,27 @@ void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model) {
     const ErrorStats e = compareImages(gouraud.ldr, phong.ldr);
     RenderSettings timing = frame(RenderPath::Gouraud);
     timing.width = timing.height = 512;
-    const double msGouraud = Gallery::medianMs(s, timing, 5);
+    const double msGouraud = Gallery::medianMs(s, timing, kFrames);
     timing.path = RenderPath::Forward;
-    const double msPhong = Gallery::medianMs(s, timing, 5);
+    const double msPhong = Gallery::medianMs(s, timing, kFrames);
+    ratios.push_back(msGouraud / msPhong);
     table += fmt::format("| {} | {} | {:.1f} dB | {:.0f} | {:.2f} | {:.1f} | {:.1f} |\n", name,
                          s.triangleCount(), e.psnr, e.maxAbs, e.meanAbs, msGouraud, msPhong);
   };
   compareOn("low-poly sphere", sphere(8, plastic(32.0f)));
   compareOn("high-poly sphere", sphere(64, plastic(32.0f)));
   compareOn("duck", litModel(model));
+  const auto faster = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r < 1.0; });
+  std::string each;
+  for (const double r : ratios) each += fmt::format("{}{:.2f}x", each.empty() ? "" : ", ", r);
   g.text
       << table
-      << "\n(Times: the median of 5 frames at 512x512 on this run's renderer; one light.)\n\n"
+      << fmt::format(
+             "\n(Times: the median of {} frames at 512x512 on this run's renderer; one light.) In this "
+             "run Gouraud was faster than Phong on {} of the {} objects (its time over Phong's: {}). "
+             "Frames of a few milliseconds differ by little and from run to run, so this is what this "
+             "run measured, not a ranking.\n\n",
+             kFrames, faster, ratios.size(), each)
       << "**What changes.** Gouraud computes the highlight only at the vertices. On the low-poly sphere the "
          "highlight falls between vertices: it is smeared into the triangle's shape or lost, and the silhouette "
          "of the lighting follows the mesh edges (Mach bands). Phong shading interpolates the normal and "
