@@ -164,6 +164,39 @@ TEST(SceneFileTest, APartialCameraFramesTheScene) {
   EXPECT_LT(glm::length(glm::vec3(given.camera->world[3]) - glm::vec3(0, 0, 5)), 1e-5f);
 }
 
+// many_lights' boxes stand between its spheres, not inside them (a grid laid on the spheres' showed
+// them as pedestals only): no two objects on the floor overlap.
+TEST(SceneFileTest, ManyLightsObjectsDoNotOverlap) {
+  const Scene s = loadScene(sample("many_lights.scene.json"));
+  std::vector<std::pair<glm::vec3, glm::vec3>> local;  // each mesh's bounds
+  for (const auto& mesh : s.meshes) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const auto& p : mesh.primitives)
+      for (const auto& v : p.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    local.emplace_back(lo, hi);
+  }
+  std::vector<std::pair<glm::vec3, glm::vec3>>
+      placed;  // each object's world bounds but the floor's
+  for (const auto& i : s.instances) {
+    const auto& [lo, hi] = local[static_cast<std::size_t>(i.mesh)];
+    if (hi.y - lo.y < 1e-6f) continue;  // the floor
+    glm::vec3 a(1e30f), b(-1e30f);
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+      const glm::vec3 w(i.world * glm::vec4(c, 1.0f));
+      a = glm::min(a, w), b = glm::max(b, w);
+    }
+    placed.emplace_back(a, b);
+  }
+  ASSERT_EQ(placed.size(), 181u);  // 100 spheres and 81 boxes
+  for (std::size_t m = 0; m < placed.size(); ++m)
+    for (std::size_t n = m + 1; n < placed.size(); ++n) {
+      const bool apart = glm::any(glm::lessThan(placed[m].second, placed[n].first)) ||
+                         glm::any(glm::lessThan(placed[n].second, placed[m].first));
+      EXPECT_TRUE(apart) << "objects " << m << " and " << n << " overlap";
+    }
+}
+
 TEST(SceneFileTest, ObjectsLightsAndGeneratorsAreBuiltAsWritten) {
   const auto file = write("good", R"({
     "materials": {"red": {"kd": [0.8, 0.1, 0.1], "shininess": 40, "model": "toon"}},
