@@ -109,12 +109,9 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
 
 }  // namespace
 
-GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool confine,
-                     SceneBudget& budget, std::vector<fs::path>& inputs)
-    : folder_(canonicalPath(gltf).parent_path()),
-      confine_(confine),
-      budget_(budget),
-      inputs_(inputs) {
+GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, SceneBudget& budget,
+                     std::vector<fs::path>& inputs)
+    : folder_(canonicalPath(gltf).parent_path()), budget_(budget), inputs_(inputs) {
   if (!root.is_object()) return;
   if (root.contains("images") && root["images"].is_array())
     for (const auto& image : root["images"]) {
@@ -150,9 +147,8 @@ GltfFiles::GltfFiles(const fs::path& gltf, const nlohmann::json& root, bool conf
                       ")");
         if (uri.rfind("data:", 0) != 0 &&
             (uri.starts_with('/') || (colon != std::string::npos && colon < slash)))
-          throw Error(
-              std::string(array) + " uri " + excerpt(uri) +
-              " is not a path relative to the glTF file (illum reads only files in its folder)");
+          throw Error(std::string(array) + " uri " + excerpt(uri) +
+                      " is not a path relative to the glTF file (illum reads only those)");
       }
   if (!root.contains("buffers") || !root["buffers"].is_array()) return;
   for (const auto& buffer : root["buffers"]) {
@@ -171,9 +167,6 @@ std::string GltfFiles::problem(const std::string& path, std::uint64_t& size) con
     return "a URI decodes to a path holding a NUL byte ('" + path.substr(0, path.find('\0')) +
            "...')";
   const fs::path file = canonicalPath(path);
-  if (confine_ && !isInside(file, folder_))
-    return "'" + path + "' is outside the glTF file's folder '" + folder_.string() +
-           "' (illum reads a glTF's buffers and images only from its folder; --unconfined lifts this)";
   std::string why = inputFileProblem(file, limits::kFileBytes, size);
   if (why.empty()) {
     const auto it = bufferBytes_.find(file);

@@ -19,12 +19,13 @@ namespace illum {
 // through this. tinygltf's own callbacks expand paths with wordexp(), read a directory as a file of
 // size 2^63 and read a file whole before comparing its size with the buffer's byteLength; these
 // read only regular files, whose size is checked first (against byteLength for a buffer, the file
-// limit for an image), confined to the glTF's folder unless `confine` is off, and decode an image
-// only once its header's size fits the texel budget.
+// limit for an image), by URIs relative to the glTF (in its folder or beside it:
+// "../textures/x.png"), never a file of /proc, /sys or /dev, and decode an image only once its
+// header's size fits the texel budget.
 class GltfFiles {
 public:
-  GltfFiles(const std::filesystem::path& gltf, const nlohmann::json& root, bool confine,
-            SceneBudget& budget, std::vector<std::filesystem::path>& inputs);
+  GltfFiles(const std::filesystem::path& gltf, const nlohmann::json& root, SceneBudget& budget,
+            std::vector<std::filesystem::path>& inputs);
   void install(tinygltf::TinyGLTF& loader);
 
   // Why `path` may not be read (empty if it may); sets `size`.
@@ -53,7 +54,6 @@ private:
   std::vector<std::string> imageUris_, mimeTypes_;
   std::set<std::string> chargedUris_;
   std::filesystem::path folder_;
-  bool confine_;
   // canonical path -> its buffer's byteLength
   std::map<std::filesystem::path, std::uint64_t> bufferBytes_;
   SceneBudget& budget_;

@@ -49,7 +49,7 @@ tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
       text.empty() ? nlohmann::json() : parseStrictJson(text);  // a broken GLB: tinygltf says how
   if (!text.empty()) checkGltfSchema(root);
   tinygltf::TinyGLTF loader;
-  GltfFiles files(file, root, load.options.confine, load.budget, load.inputs);
+  GltfFiles files(file, root, load.budget, load.inputs);
   files.install(loader);
   tinygltf::Model model;
   std::string err, warn;

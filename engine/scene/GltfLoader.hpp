@@ -7,8 +7,7 @@
 namespace illum {
 
 struct LoadOptions {
-  bool confine = true;  // buffer and image URIs (and a scene file's glTF files) stay inside their
-                        // file's folder
+  bool confine = true;  // a scene file names its glTF files by relative paths, not absolute ones
   bool pixels = true;   // decode the images materials read (`illum info` needs only their headers)
 };
 // One scene load: what it may read, what it has cost so far, and the files it has read.

@@ -1,6 +1,7 @@
 #include "scene/InputFile.hpp"
 
 #include "util/Errors.hpp"
+#include "util/Paths.hpp"
 
 #include <fstream>
 
@@ -10,6 +11,10 @@ std::string inputFileProblem(const std::filesystem::path& file, std::uint64_t ma
                              std::uint64_t& size) {
   // the system would cut it there
   if (file.native().find('\0') != std::string::npos) return "the path holds a NUL byte";
+  // Files of the system's own trees read as regular files (/proc's have size 0) but are no scene's.
+  const std::filesystem::path real = canonicalPath(file);
+  for (const char* system : {"/proc", "/sys", "/dev"})
+    if (isInside(real, system)) return std::string("a file of ") + system + ", not a scene's";
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (!std::filesystem::exists(status)) return "no such file";

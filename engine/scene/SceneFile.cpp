@@ -100,12 +100,11 @@ struct SceneFileLoad {
 
 const GltfPart& gltfPart(Scene& scene, const JsonObject& o, const std::string& file,
                          SceneFileLoad& state) {
+  if (state.load.options.confine && std::filesystem::path(file).is_absolute())
+    o.fail("gltf", "'" + file +
+                       "' is an absolute path: a scene file names its files relative to itself, so "
+                       "that it moves with them (--unconfined lifts this)");
   const std::filesystem::path path = canonicalPath(state.dir / file);
-  if (state.load.options.confine && !isInside(path, state.dir))
-    o.fail(
-        "gltf",
-        "'" + file +
-            "' is outside the scene file's folder (illum reads only files inside it; --unconfined lifts this)");
   if (auto it = state.gltfs.find(path); it != state.gltfs.end()) return it->second;
   try {
     return state.gltfs[path] = append(scene, loadGltf(state.dir / file, state.load));

@@ -257,17 +257,24 @@ TEST(HostileCliTest, ScenesThatAreNotRegularFilesFailFast) {
   EXPECT_TRUE(says(r, "folder.scene.json': is a directory")) << r.output;
 }
 
-// A glTF whose buffer lies outside its folder: refused by default, read with --unconfined.
-TEST(HostileCliTest, UnconfinedLetsAModelReadOutsideItsFolder) {
+// A glTF whose buffer lies beside its folder renders by default; a scene file that names its model
+// by an absolute path needs --unconfined.
+TEST(HostileCliTest, RelativePathsLoadAndAbsoluteOnesNeedUnconfined) {
   hostileBase();
   const auto model = mutatedBox("cli-outside", [](nlohmann::json& j) {
     j["buffers"][0]["uri"] = "../original/BoxTextured0.bin";
   });
   const auto png = out("unconfined.png");
   Outcome r = illum("render " + quote(model.string()) + " --size 8x8 -o " + quote(png.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(png));
+  const auto scene = model.parent_path() / "absolute.scene.json";
+  std::ofstream(scene) << nlohmann::json{{"objects", {{{"gltf", fs::absolute(model).string()}}}}};
+  fs::remove(png);
+  r = illum("render " + quote(scene.string()) + " --size 8x8 -o " + quote(png.string()));
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(says(r, "is outside the glTF file's folder")) << r.output;
-  r = illum("render " + quote(model.string()) + " --size 8x8 --unconfined -o " +
+  EXPECT_TRUE(says(r, "is an absolute path")) << r.output;
+  r = illum("render " + quote(scene.string()) + " --size 8x8 --unconfined -o " +
             quote(png.string()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(png));

@@ -226,8 +226,11 @@ const std::vector<HostileCase>& hostileGltfCases() {
              [](json& j) { j["buffers"][0]["uri"] = "/etc/passwd"; }),
         make("file-scheme-uri", "images uri 'file:///etc/passwd' is not a path relative",
              [](json& j) { j["images"][0]["uri"] = "file:///etc/passwd"; }),
-        make("climbing-uri", "outside the glTF file's folder",
-             [](json& j) { j["images"][0]["uri"] = "../original/CesiumLogoFlat.png"; }),
+        make("climbing-uri", "/proc, not a scene's",
+             [](json& j) {
+               j["images"][0]["uri"] =
+                   "../../../../../../../../../../../../../../proc/self/environ";
+             }),
         make("buffer-size-mismatch", "but its buffer's byteLength is 60",
              [](json& j) {
                j["buffers"][0]["byteLength"] = 60;

@@ -131,20 +131,25 @@ TEST(HostileInputTest, LargeFilesAreRefusedBeforeTheyAreRead) {
   std::filesystem::remove(buffer.parent_path() / "BoxTextured0.bin");
 }
 
-// Confinement is the default; --unconfined (LoadOptions::confine = false) reads a buffer elsewhere.
-TEST(HostileInputTest, FilesOutsideTheModelsFolderNeedUnconfined) {
+// A relative URI may leave the model's folder ("../textures/x.png", as exporters and asset
+// libraries write them) but never reach a file of /proc, /sys or /dev, which read as regular files.
+TEST(HostileInputTest, RelativeUrisBesideTheFolderLoadButNotSystemFiles) {
   const auto original = hostileBase();
   const auto file = mutatedBox("outside-buffer", [](nlohmann::json& j) {
     j["buffers"][0]["uri"] = "../original/BoxTextured0.bin";
   });
-  EXPECT_NE(errorOf(file).find("outside the glTF file's folder"), std::string::npos)
-      << errorOf(file);
-  EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(),
-            loadScene(original).triangleCount());
+  EXPECT_EQ(loadScene(file).triangleCount(), loadScene(original).triangleCount());
+  std::string climb;
+  for (int i = 0; i < 40; ++i) climb += "../";
+  for (const char* system : {"proc/self/status", "sys/kernel/hostname", "dev/null"}) {
+    const auto reaching = mutatedBox(
+        "system-uri", [&](nlohmann::json& j) { j["images"][0]["uri"] = climb + system; });
+    EXPECT_NE(errorOf(reaching).find(", not a scene's"), std::string::npos) << errorOf(reaching);
+  }
 }
 
-// A FIFO named by a URI blocked forever: inside the folder it is refused as not a file, outside it
-// as outside; neither is ever opened.
+// A FIFO named by a URI blocked forever: in the folder or beside it, it is refused as not a file,
+// and never opened.
 TEST(HostileInputTest, UrisNamingFifosAreRefusedWithoutOpeningThem) {
   const auto inside =
       mutatedBox("fifo-buffer", [](nlohmann::json& j) { j["buffers"][0]["uri"] = "fifo.bin"; });
@@ -154,7 +159,7 @@ TEST(HostileInputTest, UrisNamingFifosAreRefusedWithoutOpeningThem) {
       << errorOf(inside);
   const auto outside = mutatedBox(
       "fifo-image", [](nlohmann::json& j) { j["images"][0]["uri"] = "../fifo-buffer/fifo.bin"; });
-  EXPECT_NE(errorOf(outside).find("is outside the glTF file's folder"), std::string::npos)
+  EXPECT_NE(errorOf(outside).find("fifo.bin': not a regular file"), std::string::npos)
       << errorOf(outside);
 }
 

@@ -77,8 +77,10 @@ const BadCase kBad[] = {
     {"sunrise", R"({"sun": {"sunrise": [0, 0, 0]}})", "sun.sunrise: must not be zero"},
     {"sunparallel", R"({"sun": {"axis": [0, 0, 1], "sunrise": [0, 0, -1]}})",
      "sun.sunrise: must not be parallel to the axis"},
-    {"outside", R"({"objects": [{"gltf": "../elsewhere/x.gltf"}]})",
-     "objects[0].gltf: '../elsewhere/x.gltf' is outside the scene file's folder"},
+    {"absolute", R"({"objects": [{"gltf": "/elsewhere/x.gltf"}]})",
+     "objects[0].gltf: '/elsewhere/x.gltf' is an absolute path"},
+    {"system", R"({"objects": [{"gltf": "../../../../../../../../../../../proc/self/environ"}]})",
+     "/proc, not a scene's"},
     {"nulkey", "{\"a\\u0000b\": 1}",
      "a\\x00b: unknown key"},  // the NUL no longer cuts the message short
     {"nulpath", R"({"objects": [{"gltf": "x.gltf\u0000y"}]})", "the path holds a NUL byte"},
@@ -135,6 +137,24 @@ TEST(SceneFileTest, EverySampleLoads) {
   }
   EXPECT_GT(loadScene(sample("many_lights.scene.json")).triangleCount(),
             20000u);  // a field of objects
+}
+
+// A scene file in a folder of scenes places a model from a sibling folder ("../models/..."), as
+// real layouts have it; only an absolute path needs --unconfined.
+TEST(SceneFileTest, ASiblingFoldersModelLoads) {
+  const auto root = std::filesystem::temp_directory_path() / "illum_layout";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "scenes");
+  std::filesystem::create_directories(root / "models");
+  for (const char* f : {"Box.gltf", "Box0.bin"})
+    std::filesystem::copy_file(testData("gltf/Box/glTF") / f, root / "models" / f);
+  const auto file = root / "scenes" / "box.scene.json";
+  std::ofstream(file) << R"({"objects": [{"gltf": "../models/Box.gltf"}]})";
+  EXPECT_EQ(loadScene(file).triangleCount(), 12u);
+  std::ofstream(file) << R"({"objects": [{"gltf": ")" << (root / "models/Box.gltf").string()
+                      << R"("}]})";
+  EXPECT_NE(failure(file).find("is an absolute path"), std::string::npos) << failure(file);
+  EXPECT_EQ(loadScene(file, {.confine = false}).triangleCount(), 12u);
 }
 
 // A camera given in part frames the scene for the rest: with only "yfov", or only a "target", the

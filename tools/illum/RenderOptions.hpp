@@ -14,7 +14,7 @@ extern const std::vector<std::string> kFrameOptions;  // take a value
 extern const std::vector<std::string> kFrameFlags;
 
 RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
-// --unconfined: a scene may read files outside its own folder.
+// --unconfined: a scene file may name its glTF files by absolute paths.
 Scene loadScene(const Arguments& a, bool pixels = true);
 // another file, loaded as `a` says (the viewer's dropped and reloaded files)
 Scene loadScene(const Arguments& a, const std::filesystem::path& file, bool pixels = true);

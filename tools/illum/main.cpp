@@ -32,8 +32,9 @@ constexpr const char* kUsage = R"(usage:
               [--shadow-cascades N,...] [--shadow-biases S:C:N,...] [--clock auto|finish|timer] [--frames N]
               [--warmup N] [--context osmesa|egl] [--unconfined] [--no-default-light]
   illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
-SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); it reads files only from its own folder
-unless --unconfined. Exit status: 0 success, 1 error, 2 usage error.
+SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); the files it names are relative paths
+(absolute ones in a scene file need --unconfined), never of /proc, /sys or /dev. Exit status: 0 success,
+1 error, 2 usage error.
 )";
 
 }  // namespace
