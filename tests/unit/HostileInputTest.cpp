@@ -36,24 +36,28 @@ TEST(HostileInputTest, EveryGeneratedBadFileIsRefusedByName) {
 // nlohmann's parser callback (which refused a key given twice) scanned the parent at every closing
 // brace: 400,000 `{}` in a glTF's extras took 26-45 s, 800,000 over 120 s. Parsing is linear now,
 // and a key given twice is still refused.
+// The clock covers the loads and parses alone, not the writing of the inputs: 2.9 s of the 13 s the
+// whole test takes under the sanitizers, which had come within 0.1 s of the bound.
 TEST(HostileInputTest, LongFlatArraysParseInLinearTime) {
-  const auto start = std::chrono::steady_clock::now();
   const auto file = mutatedBox("flat-extras", [](nlohmann::json& j) {
     j["asset"]["extras"] = nlohmann::json::array();
     for (int i = 0; i < 400000; ++i) j["asset"]["extras"].push_back(nlohmann::json::object());
   });
-  EXPECT_FALSE(loadScene(file).meshes.empty());
   // A 1 MB key over 2,000 objects: the extensions walk built every path (11 s and 2.1 GB).
   const auto longKey = mutatedBox("long-key", [](nlohmann::json& j) {
     j[std::string(1 << 20, 'k')] = nlohmann::json::array();
     for (int i = 0; i < 2000; ++i) j[std::string(1 << 20, 'k')].push_back({{"a", {{"b", 1}}}});
   });
-  EXPECT_FALSE(loadScene(longKey).meshes.empty());
   std::string many = "[";
   for (int i = 0; i < 800000; ++i) many += i ? ",{}" : "{}";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(loadScene(file).meshes.empty());
+  EXPECT_FALSE(loadScene(longKey).meshes.empty());
   EXPECT_EQ(parseStrictJson(many + "]").size(), 800000u);
   EXPECT_THROW(parseStrictJson(many + R"(,{"a": 1, "a": 2}])"), Error);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 15.0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 15.0);
 }
 
 // An image that no texture samples is neither judged nor kept: an EXT_texture_webp source beside
