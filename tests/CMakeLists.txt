@@ -45,7 +45,7 @@ add_executable(illum_gl_tests
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(illum_cli_tests cli/CliTest.cpp cli/HostileCliTest.cpp cli/ViewerPanelTest.cpp)
+add_executable(illum_cli_tests cli/CliTest.cpp cli/UsageCliTest.cpp cli/HostileCliTest.cpp cli/ViewerPanelTest.cpp)
 target_link_libraries(illum_cli_tests PRIVATE illum_test_support GTest::gtest_main)
 add_dependencies(illum_cli_tests illum)
 gtest_discover_tests(illum_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
