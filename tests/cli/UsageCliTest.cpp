@@ -1,12 +1,13 @@
 // The program's usage as a user meets it: every usage error exits 2 with a message that says what
 // is wrong (and the nearest option for a misspelt one) and where the usage is, never the whole
-// synopsis; and the synopsis docs/usage.md shows is --help's.
+// synopsis; and the synopsis and tables docs/usage.md shows are the program's own.
 #include "support/Cli.hpp"
 #include "support/Models.hpp"
 
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace illum::test {
@@ -64,27 +65,59 @@ TEST(UsageCliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
   }
 }
 
-// docs/usage.md's synopsis is --help's, line for line, so that neither lists an option the other
-// lacks.
-TEST(UsageCliTest, TheDocsSynopsisIsTheHelp) {
-  const Outcome help = illum("--help");
-  ASSERT_EQ(help.status, 0);
-  std::istringstream printed(help.output);
-  std::string line, fromHelp, fromDocs;
-  while (std::getline(printed, line))
-    if (line.rfind("  ", 0) == 0) fromHelp += line.substr(2) + "\n";
+// docs/usage.md's synopsis and option tables are what the program prints (tools/make-usage.sh
+// writes them): the block after each `<!-- illum ARGS -->` is `illum ARGS`'s output, so that
+// neither lists an option, a choice or a default the other lacks. Every command has its table
+// there.
+TEST(UsageCliTest, TheDocsSynopsisAndTablesAreTheProgramsOwn) {
   std::ifstream docs(std::filesystem::path(ILLUM_SOURCE_DIR) / "docs/usage.md");
-  bool inside = false;
-  while (std::getline(docs, line)) {
-    if (line == "```") {
-      if (inside) break;
-      inside = true;
-    } else if (inside) {
-      fromDocs += line + "\n";
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(docs, line);) lines.push_back(line);
+  const std::string marker = "<!-- illum ";
+  std::set<std::string> tables;
+  int synopses = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].rfind(marker, 0) != 0) continue;
+    const std::string args = lines[i].substr(marker.size(), lines[i].size() - marker.size() - 4);
+    const Outcome printed = illum(args);
+    ASSERT_EQ(printed.status, 0) << args;
+    std::string fromDocs, fromProgram;
+    std::istringstream out(printed.output);
+    if (lines[i + 1] == "```") {  // the synopsis, without "usage:" and the indent
+      ++synopses;
+      for (std::size_t j = i + 2; j < lines.size() && lines[j] != "```"; ++j)
+        fromDocs += lines[j] + "\n";
+      for (std::string line; std::getline(out, line);)
+        if (line.rfind("  ", 0) == 0) fromProgram += line.substr(2) + "\n";
+      EXPECT_GT(fromProgram.size(), 1000u);
+    } else {
+      tables.insert(args);
+      for (std::size_t j = i + 1; j < lines.size() && lines[j].rfind("|", 0) == 0; ++j)
+        fromDocs += lines[j] + "\n";
+      fromProgram = printed.output;
     }
+    EXPECT_EQ(fromDocs, fromProgram)
+        << "docs/usage.md differs from illum " << args << ": run tools/make-usage.sh";
   }
-  EXPECT_GT(fromHelp.size(), 1000u);
-  EXPECT_EQ(fromDocs, fromHelp);
+  EXPECT_EQ(synopses, 1);
+  for (const char* command : {"render", "view", "info", "bench", "report"})
+    EXPECT_TRUE(tables.count(std::string("help ") + command + " --markdown")) << command;
+}
+
+// `illum help COMMAND` and `illum COMMAND --help` print every option the command accepts, each of
+// which parses (a row the parser did not know would be an unknown option).
+TEST(UsageCliTest, HelpListsEachCommandsOptions) {
+  const Outcome render = illum("render --help");
+  ASSERT_EQ(render.status, 0) << render.output;
+  EXPECT_EQ(render.output, illum("help render").output);
+  for (const char* option :
+       {"--size WxH", "--shadow-pcf 1|3|5", "--fps F", "-o OUT.png|OUT.exr", "(default: 1280x720)"})
+    EXPECT_NE(render.output.find(option), std::string::npos) << option;
+  const Outcome view = illum("help view");
+  EXPECT_NE(view.output.find("--screenshot-ui OUT.png"), std::string::npos);
+  EXPECT_NE(view.output.find("frame options of render"), std::string::npos);
+  EXPECT_EQ(illum("help frobnicate").status, 2);
+  EXPECT_EQ(illum("help render extra").status, 2);
 }
 
 }  // namespace

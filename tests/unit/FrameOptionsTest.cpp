@@ -4,6 +4,7 @@
 #include "Arguments.hpp"
 #include "FrameOptions.hpp"
 #include "RenderOptions.hpp"
+#include "Usage.hpp"
 #include "util/Errors.hpp"
 #include "viewer/Controls.hpp"
 
@@ -27,7 +28,7 @@ RenderSettings fromCommandLine(const std::vector<Change>& options) {
       args.insert(args.end(), {option, value});
     }
   }
-  return frameSettings(Arguments(args, kFrameOptions, kFrameFlags));
+  return frameSettings(parseArguments(args, commandHelp("render")));
 }
 
 // What each row's widget offers: every choice, a flag's two states, a slider's ends and middle.
@@ -68,9 +69,23 @@ TEST(FrameOptionsTest, WhatTheWidgetDisablesTheCommandLineRefuses) {
 }
 
 TEST(FrameOptionsTest, TheTableIsTheCommandLinesOptions) {
+  // Each row is an option of the commands that take the frame options, with a value as its
+  // kind says, and the usage lists its choices (Usage.cpp).
   for (const FrameOption& row : frameOptions()) {
-    const auto& list = row.kind == Kind::Flag ? kFrameFlags : kFrameOptions;
-    EXPECT_NE(std::find(list.begin(), list.end(), row.option), list.end()) << row.option;
+    const auto& help = frameOptionHelp();
+    const auto it = std::find_if(help.begin(), help.end(),
+                                 [&](const OptionHelp& h) { return h.name == row.option; });
+    ASSERT_NE(it, help.end()) << row.option;
+    EXPECT_EQ(it->value.empty(), row.kind == Kind::Flag) << row.option;
+    if (row.kind == Kind::Choice)
+      EXPECT_EQ(it->value.find(row.choices.back()), it->value.size() - row.choices.back().size())
+          << row.option;
+    for (const char* command : {"render", "view", "info"}) {
+      const std::vector<std::string> args = row.kind == Kind::Flag
+                                                ? std::vector<std::string>{row.option}
+                                                : std::vector<std::string>{row.option, "x"};
+      EXPECT_NO_THROW(parseArguments(args, commandHelp(command))) << command << " " << row.option;
+    }
   }
   // Values the command line refuses are refused by the row the panel and keys use.
   EXPECT_THROW(apply({"--exposure", "-1"}, *std::make_unique<RenderSettings>()), UsageError);

@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 #include "FrameOptions.hpp"
 #include "RenderOptions.hpp"
+#include "Usage.hpp"
 #include "bench/Bench.hpp"
 #include "context/Context.hpp"
 #include "frame/RenderSettings.hpp"
@@ -102,12 +103,7 @@ std::vector<ShadowSettings> shadowSweep(const Arguments& a) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-  const Arguments a(
-      args,
-      {"--json", "--md", "--plot", "--techniques", "--lights", "--sizes", "--cutoffs", "--hdrs",
-       "--normals", "--positions", "--layouts", "--clock", "--frames", "--warmup", "--context",
-       "--shadow-resolutions", "--shadow-pcfs", "--shadow-cascades", "--shadow-biases"},
-      {"--unconfined", "--no-default-light"});
+  const Arguments a = parseArguments(args, commandHelp("bench"));
   if (a.positional().size() != 1) throw UsageError("bench takes one SCENE");
   const auto json = a.value("--json");
   if (!json) throw UsageError("bench needs --json OUT.json");

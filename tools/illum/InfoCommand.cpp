@@ -1,5 +1,6 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
+#include "Usage.hpp"
 #include "frame/GBufferLayout.hpp"
 #include "gpu/LightList.hpp"
 #include "render/FramePaths.hpp"
@@ -197,9 +198,7 @@ void printText(const nlohmann::json& j) {
 }  // namespace
 
 int infoCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> flags = kFrameFlags;
-  flags.push_back("--json");
-  const Arguments a(args, kFrameOptions, flags);
+  const Arguments a = parseArguments(args, commandHelp("info"));
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
   RenderSettings settings = frameSettings(a);
   const Scene scene = loadScene(a, false);  // nothing here needs a texel

@@ -1,5 +1,6 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
+#include "Usage.hpp"
 #include "context/Context.hpp"
 #include "render/Renderer.hpp"
 #include "util/Errors.hpp"
@@ -25,9 +26,7 @@ std::filesystem::path frameFile(const std::filesystem::path& output, int frame, 
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> valued = kFrameOptions;
-  valued.insert(valued.end(), {"-o", "--frames", "--fps"});
-  const Arguments a(args, valued, kFrameFlags);
+  const Arguments a = parseArguments(args, commandHelp("render"));
   if (a.flag("--verbose")) log::setLevel(log::Level::Debug);
   if (a.positional().size() != 1) throw UsageError("render takes one SCENE");
   const auto out = a.value("-o");

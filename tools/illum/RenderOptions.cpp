@@ -11,24 +11,6 @@
 
 namespace illum::cli {
 
-namespace {
-std::vector<std::string> valuedFrameOptions() {
-  std::vector<std::string> options{"--size", "--ambient", "--context", "--time"};
-  for (const auto& row : frameOptions())
-    if (row.kind != FrameOption::Kind::Flag) options.push_back(row.option);
-  return options;
-}
-std::vector<std::string> frameFlags() {
-  std::vector<std::string> flags{"--verbose", "--unconfined", "--no-default-light"};
-  for (const auto& row : frameOptions())
-    if (row.kind == FrameOption::Kind::Flag) flags.push_back(row.option);
-  return flags;
-}
-}  // namespace
-
-const std::vector<std::string> kFrameOptions = valuedFrameOptions();
-const std::vector<std::string> kFrameFlags = frameFlags();
-
 Scene loadScene(const Arguments& a, bool pixels) {
   return loadScene(a, a.positional().at(0), pixels);
 }

@@ -9,10 +9,6 @@
 
 namespace illum::cli {
 
-// The options `render` and `view` share: what a frame looks like.
-extern const std::vector<std::string> kFrameOptions;  // take a value
-extern const std::vector<std::string> kFrameFlags;
-
 RenderSettings frameSettings(const Arguments& a);  // validated, before any scene is loaded
 // --unconfined: a scene file may name its glTF files by absolute paths.
 Scene loadScene(const Arguments& a, bool pixels = true);

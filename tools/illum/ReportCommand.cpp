@@ -1,5 +1,5 @@
-#include "Arguments.hpp"
 #include "Commands.hpp"
+#include "Usage.hpp"
 #include "context/Context.hpp"
 #include "report/Gallery.hpp"
 #include "report/Sections.hpp"
@@ -11,7 +11,7 @@
 namespace illum::cli {
 
 int reportCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--samples", "--context"}, {});
+  const Arguments a = parseArguments(args, commandHelp("report"));
   if (a.positional().size() != 1 || a.positional()[0].empty())
     throw UsageError("report takes one OUT_DIR");
   const std::filesystem::path samples = a.value("--samples").value_or("samples");

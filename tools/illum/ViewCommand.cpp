@@ -1,5 +1,6 @@
 #include "Commands.hpp"
 #include "RenderOptions.hpp"
+#include "Usage.hpp"
 #include "gpu/ShaderSources.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -27,11 +28,7 @@ std::filesystem::path screenshotFile(const std::string& option, const std::strin
 }  // namespace
 
 int viewCommand(const std::vector<std::string>& args) {
-  std::vector<std::string> valued = kFrameOptions, flags = kFrameFlags;
-  valued.insert(valued.end(),
-                {"--frames", "--screenshot", "--screenshot-ui", "--input", "--shaders"});
-  flags.push_back("--no-ui");
-  const Arguments a(args, valued, flags);
+  const Arguments a = parseArguments(args, commandHelp("view"));
   if (a.flag("--verbose")) log::setLevel(log::Level::Debug);
   if (a.positional().size() != 1) throw UsageError("view takes one SCENE");
   if (a.value("--context"))

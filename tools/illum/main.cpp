@@ -1,9 +1,11 @@
 // illum: a deferred-shading mini engine. `illum render`, `illum info`; `illum --help` for the
-// reference.
+// synopsis, `illum help COMMAND` for a command's options.
 #include "Commands.hpp"
+#include "Usage.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -12,42 +14,37 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage:
-  illum render SCENE -o OUT.png|OUT.exr [--size WxH] [--path deferred|forward|gouraud|gouraud-flat]
-               [--model material|phong|blinn-phong|toon]
-               [--view final|albedo|normal|depth|position|material|ambient|diffuse|specular|shadows|shadow-maps|light-count]
-               [--exposure E] [--tonemap clamp|reinhard|aces] [--ambient R,G,B] [--cutoff T]
-               [--lighting auto|volumes|fullscreen|tiled|clustered] [--hdr rgba16f|rgba32f|r11g11b10f]
-               [--normals rgba8|oct16|rgba16f|rgba32f] [--positions rgba16f|rgba32f|depth24|depth32] [--full-gbuffer]
-               [--no-toon-specular] [--shadows on|off] [--shadow-resolution N] [--shadow-pcf 1|3|5]
-               [--shadow-cascades 1-4] [--shadow-split S] [--shadow-slope-bias B] [--shadow-constant-bias C]
-               [--shadow-normal-offset T] [--context osmesa|egl] [--time T] [--frames N --fps F] [--verbose]
-               [--unconfined] [--no-default-light]
-  illum view SCENE [the frame options of render] [--time T] [--no-ui] [--input EVENTS] [--shaders DIR]
-             [--frames N [--screenshot OUT.png|OUT.exr] [--screenshot-ui OUT.png]]
-  illum info SCENE [the frame options of render] [--json]: the scene, and the frame graph with its bytes
-  illum bench SCENE --json OUT.json [--md OUT.md] [--plot OUT.png] [--techniques T,T,...] [--lights N,N,...]
-              [--sizes WxH,...] [--cutoffs C,C,...] [--hdrs F,F,...] [--normals E,E,...] [--positions E,E,...]
-              [--layouts derived,full] [--shadow-resolutions N,...] [--shadow-pcfs K,...]
-              [--shadow-cascades N,...] [--shadow-biases S:C:N,...] [--clock auto|finish|timer] [--frames N]
-              [--warmup N] [--context osmesa|egl] [--unconfined] [--no-default-light]
-  illum report OUT_DIR [--samples DIR] [--context osmesa|egl]
-SCENE is a glTF 2.0 file (.gltf, .glb) or a scene file (.scene.json); the files it names are relative paths
-(absolute ones in a scene file need --unconfined), never of /proc, /sys or /dev. Exit status: 0 success,
-1 error, 2 usage error.
-)";
+bool asksForHelp(const std::string& arg) { return arg == "--help" || arg == "-h"; }
+
+// `illum help [COMMAND] [--markdown]`: the synopsis, or a command's options as text or as the table
+// docs/usage.md shows.
+int helpCommand(const std::vector<std::string>& args) {
+  const bool md = args.size() == 2 && args[1] == "--markdown";
+  if (args.size() > (md ? 2u : 1u)) throw illum::UsageError("help takes one COMMAND [--markdown]");
+  if (args.empty()) {
+    std::fputs(illum::cli::synopsis().c_str(), stdout);
+    return 0;
+  }
+  const auto& command = illum::cli::commandHelp(args[0]);
+  std::fputs((md ? illum::cli::markdown(command) : illum::cli::help(command)).c_str(), stdout);
+  return 0;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
+  if (args.empty()) {
+    std::fputs(illum::cli::synopsis().c_str(), stderr);
+    return 2;
   }
-  const std::string command = args[0];
+  const std::string command = asksForHelp(args[0]) ? "help" : args[0];
   args.erase(args.begin());
   try {
+    // `illum render --help` is `illum help render`
+    if (command != "help" && std::any_of(args.begin(), args.end(), asksForHelp))
+      return helpCommand({command});
+    if (command == "help") return helpCommand(args);
     if (command == "render") return illum::cli::renderCommand(args);
     if (command == "info") return illum::cli::infoCommand(args);
     if (command == "report") return illum::cli::reportCommand(args);
