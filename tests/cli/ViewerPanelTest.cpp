@@ -93,9 +93,9 @@ TEST(ViewerPanelTest, DrawsInItsRectangleOnlyAndHidesWithF1AndNoUi) {
   const Outcome v = view(kScene + kSize + " --frames 3 --screenshot-ui " + ui.string() +
                          " --screenshot " + plain.string());
   ASSERT_EQ(v.status, 0) << v.output;
+  // 640 wide: the panel's narrowest, 240 px, not a fixed 360 over more than half the window
   const int right = panelRight(v.output);
-  ASSERT_GT(right, 100) << v.output;
-  ASSERT_LT(right, kWidth - 100);
+  ASSERT_EQ(right, 240) << v.output;
   const LdrImage withPanel = readPng(ui), render = rendered(kScene + kSize, "panel-render.png");
   EXPECT_LE(maxDifference(withPanel, render, right, kWidth), 1) << "the panel drew outside itself";
   EXPECT_GT(meanDifference(withPanel, render, 0, right), 10.0) << "no panel drawn";
@@ -112,6 +112,23 @@ TEST(ViewerPanelTest, DrawsInItsRectangleOnlyAndHidesWithF1AndNoUi) {
                 .status,
             0);
   EXPECT_LE(maxDifference(readPng(toggled), render, 0, kWidth), 1) << "F1";
+}
+
+// The panel takes a share of the window, 360 px of 1280, and its right edge drags it wider; it
+// draws nowhere else.
+TEST(ViewerPanelTest, ThePanelTakesAShareOfTheWindowAndItsEdgeDrags) {
+  const std::string size = " --size 1280x240";
+  const auto ui = out("panel-wide.png");
+  const Outcome v = view(kScene + size + " --frames 12 --input " +
+                         script("edge.input", "2 drag panel-edge 100\n").string() +
+                         " --screenshot-ui " + ui.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("panel: x in [0, 360)"), std::string::npos) << v.output;
+  const int right = panelRight(v.output.substr(v.output.rfind("panel: x in")));
+  EXPECT_EQ(right, 460) << v.output;
+  const LdrImage withPanel = readPng(ui), render = rendered(kScene + size, "panel-wide-render.png");
+  EXPECT_LE(maxDifference(withPanel, render, right, 1280), 1) << "the panel drew outside itself";
+  EXPECT_GT(meanDifference(withPanel, render, 360, right), 10.0) << "not drawn where it grew";
 }
 
 // Each input changes the image as the option does, panel left out of the comparison.
@@ -137,10 +154,11 @@ TEST(ViewerPanelTest, ThumbnailsCombosAndSlidersChangeTheFrameAsTheirOptions) {
     if (!c.options.empty())
       EXPECT_GT(meanDifference(a, rendered(kScene + kSize, "input-plain.png"), 0, kWidth), 1.0);
   }
-  // A slider dragged: the value it reached is logged as the option that gives the same frame.
+  // A slider dragged: the value it reached is logged as the option that gives the same frame. The
+  // exposure drags in stops, 50 px one stop (a linear slider went from 1 to 11.6 in 10 px).
   const auto shot = out("drag.png");
   const Outcome v = view(kScene + kSize + " --frames 10 --input " +
-                         script("drag.input", "2 drag --exposure 25\n").string() +
+                         script("drag.input", "2 drag --exposure 50\n").string() +
                          " --screenshot " + shot.string());
   ASSERT_EQ(v.status, 0) << v.output;
   std::string exposure;
@@ -149,7 +167,8 @@ TEST(ViewerPanelTest, ThumbnailsCombosAndSlidersChangeTheFrameAsTheirOptions) {
        it != std::sregex_iterator(); ++it)
     exposure = (*it)[1];
   ASSERT_FALSE(exposure.empty()) << v.output;
-  EXPECT_GT(std::stod(exposure), 1.5) << "a drag to the right raises the exposure";
+  EXPECT_GT(std::stod(exposure), 1.7) << "a drag to the right raises the exposure";
+  EXPECT_LT(std::stod(exposure), 2.01) << "more than a stop in 50 px";
   EXPECT_LE(maxDifference(readPng(shot),
                           rendered(kScene + kSize + " --exposure " + exposure, "drag-render.png"),
                           0, kWidth),
@@ -247,6 +266,39 @@ TEST(ViewerPanelTest, AnEditedSceneFileReloadsAndABrokenEditKeepsTheLastGoodScen
   write(scene, sceneWith("2"));
   EXPECT_GT(meanDifference(last, rendered(quote(scene.string()) + size, "reload-old.png"), 0, 64),
             1.0);
+}
+
+// A reload's error wraps at the panel's edge, where it was cut after the panel's width: the error's
+// colour covers several lines of text at the top of the panel.
+TEST(ViewerPanelTest, AReloadErrorWrapsInThePanel) {
+  const fs::path dir = freshFolder("cli/reload-wrap"), scene = dir / "wrapped.scene.json";
+  write(scene, R"({"objects": [{"shape": "box"}], "lights": [{"type": "point"}]})");
+  const auto shot = out("reload-wrap.png"), edited = out("reload-wrap.flag");
+  Running viewer(quote(scene.string()) + kSize + " --frames 4 --input " +
+                     script("reload-wrap.input", "1 wait " + edited.string()).string() +
+                     " --screenshot-ui " + shot.string(),
+                 "reload-wrap.log");
+  ASSERT_TRUE(viewer.waitFor("watching")) << contents(viewer.log);
+  write(scene,
+        R"({"objects": [{"shape": "box"}], "lights": [{"type": "point", "intensity": "x"}]})");
+  ASSERT_TRUE(viewer.waitFor("the last good scene keeps running")) << contents(viewer.log);
+  std::ofstream(edited) << "done";
+  const Outcome end = viewer.done.get();
+  ASSERT_EQ(end.status, 0) << contents(viewer.log);
+  const LdrImage ui = readPng(shot);
+  const int right = panelRight(contents(viewer.log));
+  int rows =
+      0;  // rows of the panel's top 200 in the error's colour (1, 0.4, 0.3) over the dark panel
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < right; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * ui.width + x) * 3;
+      const int r = ui.rgb[i], g = ui.rgb[i + 1], b = ui.rgb[i + 2];
+      if (r > 150 && g > r * 3 / 10 && g < r / 2 && b > r / 5 && b < r * 2 / 5) {
+        ++rows;
+        break;
+      }
+    }
+  EXPECT_GT(rows, 30) << "the error is not wrapped onto several lines";
 }
 
 // Shaders read from --shaders DIR reload when one changes: a broken edit names the file and keeps

@@ -66,7 +66,7 @@ TEST(SceneSaveTest, ASceneFileWithAGltfGeneratorsAndTheSunLoadsBackAsShown) {
   const Camera camera = movedCamera(shown);
   animate(shown, 2.5f);  // where the sun is in the saved file's "time"
 
-  const fs::path file = saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f);
+  const fs::path file = saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f, dir);
   EXPECT_EQ(file, dir / "mix.view-000.scene.json");
   Scene saved = loadScene(file);
   expectSameLights(saved, shown);
@@ -74,7 +74,7 @@ TEST(SceneSaveTest, ASceneFileWithAGltfGeneratorsAndTheSunLoadsBackAsShown) {
   expectSameCamera(*saved.camera, camera);
   EXPECT_EQ(saved.instances.size(), shown.instances.size());
   EXPECT_TRUE(saved.animation.sun);
-  EXPECT_EQ(saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f),
+  EXPECT_EQ(saveScene(shown, sourceJson(shown), camera, 2.5f, 2.0f, dir),
             dir / "mix.view-001.scene.json")
       << "a second save must not replace the first";
 }
@@ -86,10 +86,33 @@ TEST(SceneSaveTest, AGltfSourceBecomesItsOneObjectWithItsLightsListed) {
   ASSERT_FALSE(shown.lights.empty());
   std::visit([](auto& l) { l.color = glm::vec3(0.2f, 0.4f, 1.0f); }, shown.lights.back().kind);
   const Camera camera = movedCamera(shown);
-  Scene saved = loadScene(saveScene(shown, sourceJson(shown), camera, 0.0f, 1.0f));
+  Scene saved = loadScene(saveScene(shown, sourceJson(shown), camera, 0.0f, 1.0f, dir));
   expectSameLights(saved, shown);
   expectSameCamera(*saved.camera, camera);
   EXPECT_EQ(saved.triangleCount(), shown.triangleCount());
+}
+
+// A glTF source's save goes into the working folder, not the model's (an asset library's), and
+// names the model by a relative path that may climb; a scene file's goes beside it wherever the
+// working folder is.
+TEST(SceneSaveTest, AGltfSourceSavesIntoTheWorkingFolderAndASceneFileBesideItself) {
+  const fs::path dir = test::freshFolder("scene-save/folders");
+  fs::create_directories(dir / "models");
+  fs::create_directories(dir / "work");
+  fs::copy_file(test::sample("spot_and_sun.gltf"), dir / "models/spot_and_sun.gltf");
+  Scene shown = loadScene(dir / "models/spot_and_sun.gltf");
+  const fs::path file =
+      saveScene(shown, sourceJson(shown), movedCamera(shown), 0.0f, 1.0f, dir / "work");
+  EXPECT_EQ(file, dir / "work/spot_and_sun.view-000.scene.json");
+  EXPECT_EQ(nlohmann::json::parse(test::contents(file))["objects"][0]["gltf"],
+            "../models/spot_and_sun.gltf");
+  EXPECT_EQ(loadScene(file).triangleCount(), shown.triangleCount());
+  EXPECT_FALSE(fs::exists(dir / "models/spot_and_sun.view-000.scene.json"));
+
+  { std::ofstream(dir / "models/a.scene.json") << R"({"objects": [{"shape": "box"}]})"; }
+  Scene scene = loadScene(dir / "models/a.scene.json");
+  EXPECT_EQ(saveScene(scene, sourceJson(scene), movedCamera(scene), 0.0f, 1.0f, dir / "work"),
+            dir / "models/a.view-000.scene.json");
 }
 
 TEST(SceneSaveTest, TheDefaultLightIsNotWritten) {
@@ -100,7 +123,7 @@ TEST(SceneSaveTest, TheDefaultLightIsNotWritten) {
   std::get<DirectionalLight>(shown.lights.back().kind).fixedToCamera = true;
   shown.fixedLights = 1;
   EXPECT_TRUE(
-      savedScene(shown, sourceJson(shown), movedCamera(shown), 0.0f, 1.0f)["lights"].empty());
+      savedScene(shown, sourceJson(shown), movedCamera(shown), 0.0f, 1.0f, dir)["lights"].empty());
 }
 
 // What Ctrl+S writes is what was loaded, not what the file says after an edit the viewer refused.
@@ -113,12 +136,12 @@ TEST(SceneSaveTest, TheObjectsAreThoseOfTheSceneShownAndAMissingFolderIsAnError)
   Scene shown = loadScene(dir / "a.scene.json");
   const auto loaded = sourceJson(shown);
   { std::ofstream(dir / "a.scene.json") << R"({"objects": [{"shape": "box"}], "lights": 3})"; }
-  const Scene saved = loadScene(saveScene(shown, loaded, movedCamera(shown), 0.0f, 1.0f));
+  const Scene saved = loadScene(saveScene(shown, loaded, movedCamera(shown), 0.0f, 1.0f, dir));
   EXPECT_EQ(saved.instances.size(), 2u);
   // The write itself refused: its folder is gone (a glTF source is not read again).
-  shown.source = (dir / "gone" / "x.gltf").string();
+  shown.source = (dir / "x.gltf").string();
   try {
-    saveScene(shown, std::nullopt, movedCamera(shown), 0.0f, 1.0f);
+    saveScene(shown, std::nullopt, movedCamera(shown), 0.0f, 1.0f, dir / "gone");
     ADD_FAILURE() << "saved into a folder that does not exist";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("gone"), std::string::npos) << e.what();
@@ -140,7 +163,7 @@ TEST(SceneSaveTest, ASaveLoadsBackOrIsRefusedWithTheReason) {
   std::ofstream(dir / "red.gltf") << gltf.dump();
   Scene shown = loadScene(dir / "red.gltf");
   ASSERT_TRUE(shown.ambient && shown.camera);
-  const Scene saved = loadScene(saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f));
+  const Scene saved = loadScene(saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f, dir));
   ASSERT_TRUE(saved.ambient);
   EXPECT_EQ(*saved.ambient, *shown.ambient);
   expectSameCamera(*saved.camera, *shown.camera);
@@ -148,7 +171,7 @@ TEST(SceneSaveTest, ASaveLoadsBackOrIsRefusedWithTheReason) {
   shown.lights.push_back({"far", PointLight{}});
   std::get<PointLight>(shown.lights.back().kind).position = {2e7f, 0.0f, 0.0f};
   try {
-    saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f);
+    saveScene(shown, std::nullopt, *shown.camera, 0.0f, 1.0f, dir);
     ADD_FAILURE() << "saved a light the loader refuses";
   } catch (const Error& e) {
     const std::string what = e.what();

@@ -72,7 +72,8 @@ std::vector<FrameOption> makeOptions() {
        [](const RenderSettings& s) { return number(s.exposure); },
        [](RenderSettings& s, const std::string& v) {
          s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
-       }},
+       },
+       true},
       {"--cutoff",
        "cutoff",
        Kind::Number,

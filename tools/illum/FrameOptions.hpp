@@ -23,7 +23,11 @@ struct FrameOption {
   std::function<std::string(const RenderSettings&)> get;
   // Throws UsageError for a value the command line refuses.
   std::function<void(RenderSettings&, const std::string&)> set;
+  // Number: the panel drags it in stops (powers of two), kStopsPerPixel a pixel, between the
+  // slider's ends, where a slider over its range would be too steep to aim.
+  bool stops = false;
 };
+inline constexpr float kStopsPerPixel = 1.0f / 50.0f;
 
 const std::vector<FrameOption>& frameOptions();
 const FrameOption& frameOption(std::string_view option);  // throws std::out_of_range

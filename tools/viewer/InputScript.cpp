@@ -181,8 +181,10 @@ std::optional<InputScript::Pointer> InputScript::pointerAt(int frame,
     const glm::vec2 centre = (it->second.min + it->second.max) * 0.5f;
     if (e.kind == Event::Kind::Click) return Pointer{centre, step == 1};
     if (e.kind == Event::Kind::Scroll) return Pointer{centre, false, step == 1 ? e.dx : 0.0f};
+    // from where the widget was as the drag began: the panel's edge moves with it
+    if (step == 0) dragFrom_ = centre;
     const float moved = step <= 1 ? 0.0f : step == 2 ? 0.5f : 1.0f;
-    return Pointer{centre + glm::vec2(e.dx * moved, 0.0f), step >= 1 && step <= 3};
+    return Pointer{dragFrom_ + glm::vec2(e.dx * moved, 0.0f), step >= 1 && step <= 3};
   }
   return std::nullopt;
 }

@@ -57,6 +57,7 @@ private:
   };
   std::string name_;
   std::vector<Event> events_;
+  mutable glm::vec2 dragFrom_{0.0f};  // the dragged widget's centre as the drag began
 };
 
 }  // namespace illum::viewer

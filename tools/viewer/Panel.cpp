@@ -5,6 +5,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <fmt/format.h>
@@ -33,6 +34,13 @@ std::string lightingReason(const Scene& scene, const RenderSettings& s, Lighting
                      kLlvmpipeCrossovers.tiledFrom);
 }
 
+// Coloured text wrapped at the panel's edge: a reload error names a file, a key and the problem.
+void wrapped(const ImVec4& colour, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 void showKeys(const std::string& k) {
   if (k.empty()) return;
   ImGui::SameLine();
@@ -54,6 +62,11 @@ Panel::Panel(GLFWwindow* window, Renderer::PassClock passClock) : passClock_(pas
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
+  float y = 1.0f;
+  glfwGetWindowContentScale(window, &scale_, &y);
+  scale_ = std::clamp(scale_, 0.5f, 4.0f);
+  ImGui::GetStyle().ScaleAllSizes(scale_);
+  io.FontGlobalScale = scale_;
   ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains to the window's own callbacks
   ImGui_ImplOpenGL3_Init("#version 450 core");
 }
@@ -111,16 +124,27 @@ void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Re
   }
   ImGui::NewFrame();
   widgets_.clear();
-  const float height = static_cast<float>(renderer.settings().height);
+  const float height = static_cast<float>(renderer.settings().height),
+              window = static_cast<float>(renderer.settings().width);
+  // 360 px at 1280 and content scale 1; never narrower than its widgets need nor wider than 60%
+  // of the window (which wins in a window too narrow for both).
+  if (share_ == 0.0f) share_ = 360.0f * scale_ / 1280.0f;
+  const float narrowest = std::min(240.0f * scale_, 0.6f * window);
+  const float width = std::clamp(share_ * window, narrowest, 0.6f * window);
   ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(kWidth, height));
-  ImGui::Begin("illum", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  widgets_["panel"] = {{0.0f, 0.0f}, {kWidth, height}};
+  ImGui::SetNextWindowSize(ImVec2(width, height));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(narrowest, height), ImVec2(0.6f * window, height));
+  ImGui::Begin(
+      "illum", nullptr,
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  width_ = ImGui::GetWindowWidth();  // the right edge dragged this frame moves it
+  if (width_ != width) share_ = width_ / window;
+  widgets_["panel"] = {{0.0f, 0.0f}, {width_, height}};
+  widgets_["panel-edge"] = {{width_ - 2.0f, height * 0.5f - 8.0f},
+                            {width_ + 2.0f, height * 0.5f + 8.0f}};
   ImGui::TextDisabled("F1 hides this panel, H prints the keys");
-  if (files.error) ImGui::TextColored(kErrorColour, "%s", files.message.c_str());
-  ImGui::PushItemWidth(150.0f);
+  if (files.error) wrapped(kErrorColour, files.message);
+  ImGui::PushItemWidth(std::min(150.0f * scale_, 0.45f * width_));
   if (ImGui::CollapsingHeader("G-buffer", ImGuiTreeNodeFlags_DefaultOpen))
     gbufferSection(state, renderer);
   if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen))
@@ -155,10 +179,19 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
         break;
       case FrameOption::Kind::Number: {
         float v = std::strtof(current.c_str(), nullptr);  // as set(): a denormal is a number
-        if (ImGui::SliderFloat(id.c_str(), &v, static_cast<float>(row.sliderMin),
-                               static_cast<float>(row.sliderMax), "%.4g",
-                               ImGuiSliderFlags_Logarithmic))
+        if (row.stops) {
+          const float lo = std::log2(static_cast<float>(row.sliderMin)),
+                      hi = std::log2(static_cast<float>(row.sliderMax));
+          float stops = v > 0.0f ? std::clamp(std::log2(v), lo, hi) : lo;
+          const std::string shown = fmt::format("%+.2f stops (x{:.4g})", v);
+          if (ImGui::DragFloat(id.c_str(), &stops, cli::kStopsPerPixel, lo, hi, shown.c_str(),
+                               ImGuiSliderFlags_AlwaysClamp))
+            chosen = fmt::format("{}", std::exp2(stops));
+        } else if (ImGui::SliderFloat(id.c_str(), &v, static_cast<float>(row.sliderMin),
+                                      static_cast<float>(row.sliderMax), "%.4g",
+                                      ImGuiSliderFlags_Logarithmic)) {
           chosen = fmt::format("{}", v);  // typed (Ctrl+click) past the slider: the row decides
+        }
         break;
       }
       case FrameOption::Kind::Flag: {
@@ -188,9 +221,9 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
 }
 
 void Panel::costSection(const Scene& scene, const Renderer& renderer) {
-  graph_.draw(kWidth - 24.0f, passClock_ == Renderer::PassClock::Finish
-                                  ? "glFinish around each pass"
-                                  : "GL timer queries");
+  graph_.draw(ImGui::GetContentRegionAvail().x, passClock_ == Renderer::PassClock::Finish
+                                                    ? "glFinish around each pass"
+                                                    : "GL timer queries");
   const RenderSettings& s = renderer.settings();
   ImGui::Text("G-buffer %d B/px   targets %.1f MiB",
               s.path == RenderPath::Deferred ? renderer.layout().bytesPerPixel() : 0,
@@ -202,7 +235,7 @@ void Panel::costSection(const Scene& scene, const Renderer& renderer) {
     ImGui::TextWrapped("%.0f pairs shaded, %.0f lit (%s)", pairs_->shaded, pairs_->reached,
                        pairsOf_.c_str());
   else if (!pairsOf_.empty())
-    ImGui::TextColored(kErrorColour, "%s", pairsOf_.c_str());
+    wrapped(kErrorColour, pairsOf_);
 }
 
 void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
@@ -213,7 +246,11 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
   }
   const auto& texture = renderer.resources().texture(resource::kThumbnails);
   const float W = static_cast<float>(s.width), H = static_cast<float>(s.height);
-  const float thumbWidth = (kWidth - 56.0f) / 3.0f, thumbHeight = thumbWidth * H / W;
+  // three columns of image buttons, each with its frame padding, and the spacing between them
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float thumbWidth =
+      (ImGui::GetContentRegionAvail().x - 2.0f * style.ItemSpacing.x - 12.0f * scale_) / 3.0f;
+  const float thumbHeight = thumbWidth * H / W;
   for (std::size_t i = 0; i < ThumbnailPass::kViews.size(); ++i) {
     const auto t = ThumbnailPass::tile(i, s.width, s.height);
     const View view = ThumbnailPass::kViews[i];
@@ -224,7 +261,7 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
     // GL's rows go up, ImGui's down
     if (ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())),
                            ImVec2(thumbWidth, thumbHeight), ImVec2(t.x / W, (t.y + t.height) / H),
-                           ImVec2((t.x + t.width) / W, t.y / H), 2))
+                           ImVec2((t.x + t.width) / W, t.y / H), static_cast<int>(2 * scale_)))
       cli::apply({"--view", view == s.view ? "final" : toString(view)}, s);
     ImGui::PopStyleColor();
     ImGui::PopID();
@@ -258,8 +295,8 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
     key(Action::MoreLights, "double");
     showKeys(keys(Action::MoreLights));
   }
-  if (ImGui::BeginListBox("##lights",
-                          ImVec2(kWidth - 24.0f, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
+  if (ImGui::BeginListBox("##lights", ImVec2(ImGui::GetContentRegionAvail().x,
+                                             5 * ImGui::GetTextLineHeightWithSpacing()))) {
     ImGuiListClipper clipper;
     clipper.Begin(static_cast<int>(scene.lights.size()));
     while (clipper.Step())
@@ -349,8 +386,7 @@ void Panel::filesSection(ViewerState& state, const FilesStatus& files) {
   ImGui::TextDisabled("watching %zu files; drop a .gltf, .glb or .scene.json here to open it",
                       files.watched);
   if (!files.message.empty())
-    ImGui::TextColored(files.error ? kErrorColour : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
-                       files.message.c_str());
+    wrapped(files.error ? kErrorColour : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), files.message);
   if (ImGui::Button("save scene")) state.save = true;
   remember("save");
   showKeys(keys(Action::SaveScene));

@@ -28,9 +28,8 @@ struct FilesStatus {
 // "thumbnail:normal", "light:3", "intensity", and so on (widgets()).
 class Panel {
 public:
-  static constexpr float kWidth = 360.0f;
-
-  // The ImGui context and its GLFW and OpenGL 3 backends; `passClock` times the passes it graphs.
+  // The ImGui context and its GLFW and OpenGL 3 backends, its fonts and sizes scaled by the
+  // monitor's content scale; `passClock` times the passes it graphs.
   Panel(GLFWwindow* window, Renderer::PassClock passClock);
   ~Panel();
   Panel(const Panel&) = delete;
@@ -46,6 +45,9 @@ public:
   const InputScript::Widgets& widgets() const { return widgets_; }
   bool wantsMouse() const;  // the pointer is over the panel, or drags one of its widgets
   bool typing() const;      // a text field has the keyboard
+  // Its width in the last frame drawn: a share of the window's (its right edge drags it), within
+  // what leaves its widgets room and the frame most of the window.
+  float width() const { return width_; }
 
 private:
   void frameSection(ViewerState& state, const Scene& scene, const Renderer& renderer);
@@ -59,6 +61,9 @@ private:
   const std::string& keys(Action action);
 
   Renderer::PassClock passClock_;
+  float scale_ = 1.0f;  // the content scale
+  float share_ = 0.0f;  // of the window's width; 0 until the first frame sets the default
+  float width_ = 0.0f;
   CostGraph graph_;
   std::map<std::string, std::string> keys_;
   std::map<Action, std::string> actionKeys_;

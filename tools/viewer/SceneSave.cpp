@@ -69,7 +69,7 @@ std::optional<json> sourceJson(const Scene& scene) {
 }
 
 json savedScene(const Scene& scene, const std::optional<json>& source, const Camera& camera,
-                float time, float lightScale) {
+                float time, float lightScale, const fs::path& folder) {
   json out = json::object();
   if (source) {
     out = *source;
@@ -80,8 +80,9 @@ json savedScene(const Scene& scene, const std::optional<json>& source, const Cam
       out["objects"] = objects;
     }
   } else {
-    const fs::path file = fs::weakly_canonical(scene.source).filename();
-    out["objects"] = json::array({{{"gltf", file.string()}, {"lights", false}}});
+    const fs::path file =
+        fs::weakly_canonical(scene.source).lexically_relative(fs::weakly_canonical(folder));
+    out["objects"] = json::array({{{"gltf", file.generic_string()}, {"lights", false}}});
     if (scene.ambient) out["ambient"] = vec(*scene.ambient);  // the glTF's extras.illum.ambient
   }
   json lights = json::array();
@@ -105,8 +106,10 @@ json savedScene(const Scene& scene, const std::optional<json>& source, const Cam
 }
 
 fs::path saveScene(const Scene& scene, const std::optional<json>& source, const Camera& camera,
-                   float time, float lightScale, const LoadBack& load) {
+                   float time, float lightScale, const fs::path& workingFolder,
+                   const LoadBack& load) {
   const fs::path target = fs::weakly_canonical(scene.source);  // where its relative paths start
+  const fs::path folder = source ? target.parent_path() : fs::absolute(workingFolder);
   std::string stem = target.filename().string();
   for (const char* ext : {".scene.json", ".json", ".gltf", ".glb"})
     if (stem.size() > std::strlen(ext) && stem.ends_with(ext)) {
@@ -116,7 +119,7 @@ fs::path saveScene(const Scene& scene, const std::optional<json>& source, const 
   fs::path file;
   std::error_code ec;
   for (int n = 0;; ++n) {
-    file = target.parent_path() / fmt::format("{}.view-{:03d}.scene.json", stem, n);
+    file = folder / fmt::format("{}.view-{:03d}.scene.json", stem, n);
     if (!fs::exists(fs::symlink_status(file, ec))) break;
     if (n >= 999) throw Error(file.string() + ": a thousand saved scenes already; remove some");
   }
@@ -124,7 +127,7 @@ fs::path saveScene(const Scene& scene, const std::optional<json>& source, const 
   if (camera.ymag)
     log::warn("{}: the orthographic camera is saved as a perspective one", file.string());
   const fs::path temp =
-      out.write(file, savedScene(scene, source, camera, time, lightScale).dump(2) + "\n");
+      out.write(file, savedScene(scene, source, camera, time, lightScale, folder).dump(2) + "\n");
   try {
     load(temp);
   } catch (const Error& e) {

@@ -117,7 +117,6 @@ public:
                             if (!panelHasMouse()) camera_.zoom(static_cast<float>(dy));
                           },
                           [this](const std::string& path) { dropped_ = path; }});
-    if (state_.panel) log::debug("panel: x in [0, {:.0f}) of the window", Panel::kWidth);
   }
 
   void run() {
@@ -218,7 +217,7 @@ private:
     state_.save = false;
     try {
       report("saved " + saveScene(*scene_, sourceFile_, camera_.camera(), state_.time,
-                                  state_.lightScale,
+                                  state_.lightScale, fs::current_path(),
                                   [this](const fs::path& f) { return load_(f, false); })
                             .string(),
              false);
@@ -330,6 +329,8 @@ private:
                              ? options_.input->pointerAt(frame_, panel_.widgets())
                              : std::nullopt;
     panel_.draw(state_, *scene_, camera_, *renderer_, files_, pointer);
+    if (panel_.width() != panelWidth_)
+      log::debug("panel: x in [0, {:.0f}) of the window", panelWidth_ = panel_.width());
     if (passClock_ == Renderer::PassClock::Finish) glFinish();
     times.push_back({"Panel", msSince(start)});
     if (frame_ > 0) {  // past the first, which compiles the shaders
@@ -360,6 +361,7 @@ private:
   std::optional<fs::path> dropped_;
   std::optional<Clock::time_point> heldSince_;
   int frame_ = 0, screenshots_ = 0, panelFrames_ = 0;
+  float panelWidth_ = 0.0f;                                     // logged when it changes
   double averageMs_ = 0.0, panelMs_ = 0.0, thumbnailMs_ = 0.0;  // the panel's over panelFrames_
 };
 
