@@ -15,6 +15,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <regex>
 
 namespace illum::test {
 namespace {
@@ -226,6 +227,20 @@ TEST(CliTest, BenchWritesItsSchema) {
   ASSERT_EQ(hdrs.status, 0) << hdrs.output;
   EXPECT_NE(hdrs.output.find(" hdr rgba16f: "), std::string::npos) << hdrs.output;
   EXPECT_NE(hdrs.output.find(" hdr r11g11b10f: "), std::string::npos) << hdrs.output;
+  // Configurations interleave over rounds: every one runs in round 1 before any in round 2, and
+  // round 2 starts one further on.
+  const Outcome rounds = illum("bench " + kSample + " --json " + out("rounds.json").string() +
+                               " --techniques forward,deferred-volumes,gouraud --sizes 16x16"
+                               " --frames 4 --warmup 0 --rounds 2");
+  ASSERT_EQ(rounds.status, 0) << rounds.output;
+  std::vector<std::string> order;
+  const std::regex line("round ([12])/2: ([a-z-]+) ");
+  for (auto it = std::sregex_iterator(rounds.output.begin(), rounds.output.end(), line);
+       it != std::sregex_iterator(); ++it)
+    order.push_back((*it)[1].str() + " " + (*it)[2].str());
+  EXPECT_EQ(order, (std::vector<std::string>{"1 forward", "1 deferred-volumes", "1 gouraud",
+                                             "2 deferred-volumes", "2 gouraud", "2 forward"}))
+      << rounds.output;
   std::ifstream in(json);
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["schema"], "illum-bench/1");
@@ -239,6 +254,9 @@ TEST(CliTest, BenchWritesItsSchema) {
       ASSERT_TRUE(e.contains(key)) << key;
     EXPECT_GT(e["frame_ms"]["median"].get<double>(), 0.0);
     EXPECT_LE(e["frame_ms"]["median"].get<double>(), e["frame_ms"]["max"].get<double>());
+    EXPECT_LE(e["frame_ms"]["min"].get<double>(), e["frame_ms"]["median"].get<double>());
+    EXPECT_EQ(e["frame_ms"]["rounds"].size(), 2u);  // --frames 2: two rounds of the default three
+    EXPECT_GE(e["frame_ms"]["spread"].get<double>(), 0.0);
     if (e["technique"] == "default") EXPECT_EQ(e["lighting"], "volumes");  // a few lights: volumes
     if (e["technique"] == "reference") {
       EXPECT_EQ(e["error"]["hdr"]["max"], 0.0);

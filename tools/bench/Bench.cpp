@@ -1,5 +1,6 @@
 #include "Bench.hpp"
 
+#include "FrameTimes.hpp"
 #include "ShadowError.hpp"
 
 #include "image/ImageMetrics.hpp"
@@ -74,8 +75,6 @@ nlohmann::json errorJson(const ErrorStats& e) {
           {"mean", e.meanAbs}};
 }
 
-// What a shadow setting costs and how wrong it is: the ShadowPass's time, the lighting passes'
-// (those that read the lights), the maps' bytes, and the error against exact visibility.
 // A bench entry's shadow settings as its tables and progress lines show them: "off", or
 // "resolution, PCF, cascades, slope/constant bias, normal offset".
 std::string shadowKnobs(const nlohmann::json& s) {
@@ -86,15 +85,19 @@ std::string shadowKnobs(const nlohmann::json& s) {
                      s["normal_offset"].get<double>());
 }
 
+nlohmann::json shadowJson(const ShadowSettings& s) {
+  if (!s.enabled) return "off";
+  return {{"resolution", s.resolution},     {"pcf", s.pcf},
+          {"cascades", s.cascades},         {"split", s.split},
+          {"slope_bias", s.slopeBias},      {"constant_bias", s.constantBias},
+          {"normal_offset", s.normalOffset}};
+}
+
+// What a shadow setting costs and how wrong it is: the ShadowPass's time, the lighting passes'
+// (those that read the lights), the maps' bytes, and the error against exact visibility.
 void addShadows(nlohmann::json& entry, const Renderer& r, const ShadowSettings& s,
                 const ShadowTruth* truth, const HdrImage& hdr) {
-  entry["shadows"] =
-      s.enabled
-          ? nlohmann::json{{"resolution", s.resolution},     {"pcf", s.pcf},
-                           {"cascades", s.cascades},         {"split", s.split},
-                           {"slope_bias", s.slopeBias},      {"constant_bias", s.constantBias},
-                           {"normal_offset", s.normalOffset}}
-          : nlohmann::json("off");
+  entry["shadows"] = shadowJson(s);
   double shadowMs = 0.0, lightingMs = 0.0;
   for (std::size_t i = 0; i < r.passTimes().size(); ++i) {
     const std::string pass = r.passTimes()[i].pass;
@@ -114,9 +117,105 @@ void addShadows(nlohmann::json& entry, const Renderer& r, const ShadowSettings& 
       {"psnr_db", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")}};
 }
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+// One configuration a bench times: a technique with the knobs of one point of the sweep.
+struct Configuration {
+  std::string technique;
+  RenderSettings settings;
+  std::string varied;  // the knobs the sweep varies, so that each progress line says which run
+};
+
+std::vector<Configuration> configurations(const Options& o, int width, int height) {
+  std::vector<Configuration> configs;
+  const std::vector<ShadowSettings> shadowSettings =
+      o.shadows.empty() ? std::vector<ShadowSettings>{ShadowSettings{}} : o.shadows;
+  for (const auto& name : o.techniques)
+    for (const ShadowSettings& shadows : shadowSettings)
+      for (const float cutoff : o.cutoffs)
+        for (const GLenum hdrFormat : o.hdrFormats)
+          for (const NormalEncoding normals : o.normals)
+            for (const PositionEncoding positions : o.positions)
+              for (const bool fullLayout : o.fullLayouts) {
+                const Technique& t = technique(name);
+                // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+                const bool gbufferKnobs = normals != o.normals.front() ||
+                                          positions != o.positions.front() ||
+                                          fullLayout != o.fullLayouts.front();
+                if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
+                RenderSettings s;
+                s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+                s.cutoff = t.reference ? kUnbounded : cutoff;
+                s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+                s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+                s.shadows = shadows;
+                std::string varied;
+                const bool deferred = t.path == RenderPath::Deferred;
+                if (o.hdrFormats.size() > 1)
+                  varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
+                if (o.normals.size() > 1 && deferred)
+                  varied += fmt::format(" normals {}", toString(normals));
+                if (o.positions.size() > 1 && deferred)
+                  varied += fmt::format(" positions {}", toString(positions));
+                if (o.fullLayouts.size() > 1 && deferred)
+                  varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
+                if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(shadowJson(shadows));
+                configs.push_back({name, s, varied});
+              }
+  return configs;
+}
+
+// What a bench compares each configuration's frame with.
+struct Truth {
+  HdrImage hdr;
+  LdrImage ldr;
+  std::optional<ShadowTruth> shadows;  // exact visibility, when the bench sweeps shadow settings
+};
+
+// A configuration's entry but for its frame times: its passes' times (of the frame `r` renders
+// now), its sizes, its pixel-light pairs and its errors against the truth.
+nlohmann::json measure(const Scene& scene, const Configuration& c, Renderer& r,
+                       const Truth& truth) {
+  const RenderSettings& s = c.settings;
+  const bool deferred = s.path == RenderPath::Deferred;
+  r.render();
+  nlohmann::json passes = nlohmann::json::object();
+  for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
+  const HdrImage hdr = r.readHdr();
+  const LdrImage ldr = r.readLdr();
+  nlohmann::json pairs = nullptr, lit = nullptr;
+  if (const auto counted = countPairs(scene, s, r.lighting()))
+    pairs = counted->shaded, lit = counted->reached;
+  const double peak =
+      std::max(1e-6f, *std::max_element(truth.hdr.rgb.begin(), truth.hdr.rgb.end()));
+  nlohmann::json entry = {{"technique", c.technique},
+                          {"width", s.width},
+                          {"height", s.height},
+                          {"lights", static_cast<int>(scene.lights.size())},
+                          {"cutoff", s.cutoff},
+                          {"hdr", hdrFormatName(s.hdrFormat)},
+                          {"normals", deferred ? toString(s.normals) : "-"},
+                          {"positions", deferred ? toString(s.positions) : "-"},
+                          {"layout", deferred ? (s.fullGBuffer ? "full" : "derived") : "-"},
+                          {"lighting", deferred ? toString(r.lighting()) : "-"},
+                          {"passes_ms", passes},
+                          {"gbuffer_bytes_per_pixel", deferred ? r.layout().bytesPerPixel() : 0},
+                          {"target_bytes", r.resources().bytes()},
+                          {"pixel_light_pairs", pairs},
+                          {"pixel_light_pairs_lit", lit},
+                          {"error",
+                           {{"hdr", errorJson(compareImages(hdr, truth.hdr, peak))},
+                            {"ldr", errorJson(compareImages(ldr, truth.ldr))},
+                            {"ldr_fraction_over_1", fractionOver(ldr, truth.ldr, 1)}}}};
+  if (!pairs.is_null() && pairs.get<double>() > 0) {
+    entry["empty_pair_fraction"] = 1.0 - lit.get<double>() / pairs.get<double>();
+    // The passes that shade the pairs (those that read the lights) alone, without the fixed cost
+    // of the G-buffer and tone map; passTimes() follows the plan's steps.
+    double shading = 0.0;
+    for (std::size_t i = 0; i < r.passTimes().size(); ++i)
+      if (r.plan().steps()[i].io.uses(resource::kLights)) shading += r.passTimes()[i].ms;
+    entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
+  }
+  addShadows(entry, r, s.shadows, truth.shadows ? &*truth.shadows : nullptr, hdr);
+  return entry;
 }
 
 }  // namespace
@@ -160,6 +259,7 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       o.clock == "timer" ||
       (o.clock == "auto" && passClockFor(renderer) == Renderer::PassClock::TimerQuery);
   const std::vector<int> counts = o.lights.empty() ? std::vector<int>{-1} : o.lights;
+  const int rounds = std::min(o.rounds, o.frames);
   for (const auto& [width, height] : o.sizes)
     for (const int count : counts) {
       const Scene scene = count < 0 ? base : withLights(base, count);
@@ -171,108 +271,55 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       reference.cutoff = kUnbounded;
       Renderer refRenderer(scene, reference);
       refRenderer.render();
-      const HdrImage refHdr = refRenderer.readHdr();
-      const LdrImage refLdr = refRenderer.readLdr();
-      const double peak = std::max(1e-6f, *std::max_element(refHdr.rgb.begin(), refHdr.rgb.end()));
-      const std::vector<ShadowSettings> shadowSettings =
-          o.shadows.empty() ? std::vector<ShadowSettings>{ShadowSettings{}} : o.shadows;
-      std::optional<ShadowTruth> truth;
-      if (!o.shadows.empty()) truth = shadowTruth(scene, reference);
-      for (const auto& name : o.techniques)
-        for (const ShadowSettings& shadows : shadowSettings)
-          for (const float cutoff : o.cutoffs)
-            for (const GLenum hdrFormat : o.hdrFormats)
-              for (const NormalEncoding normals : o.normals)
-                for (const PositionEncoding positions : o.positions)
-                  for (const bool fullLayout : o.fullLayouts) {
-                    const Technique& t = technique(name);
-                    RenderSettings s;
-                    s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-                    s.cutoff = t.reference ? kUnbounded : cutoff;
-                    s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-                    s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-                    s.shadows = shadows;
-                    // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-                    const bool gbufferKnobs = normals != o.normals.front() ||
-                                              positions != o.positions.front() ||
-                                              fullLayout != o.fullLayouts.front();
-                    if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-                    Renderer r(scene, s);
-                    std::vector<double> ms;
-                    for (int f = 0; f < o.warmup + o.frames; ++f) {
-                      const auto start = std::chrono::steady_clock::now();
-                      r.render();
-                      glFinish();
-                      if (f >= o.warmup)
-                        ms.push_back(std::chrono::duration<double, std::milli>(
-                                         std::chrono::steady_clock::now() - start)
-                                         .count());
-                    }
-                    r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery
-                                                 : Renderer::PassClock::Finish);
-                    r.render();
-                    nlohmann::json passes = nlohmann::json::object();
-                    for (const auto& p : r.passTimes()) passes[p.pass] = p.ms;
-                    const HdrImage hdr = r.readHdr();
-                    const LdrImage ldr = r.readLdr();
-                    nlohmann::json pairs = nullptr, lit = nullptr;
-                    if (const auto counted = countPairs(scene, s, r.lighting()))
-                      pairs = counted->shaded, lit = counted->reached;
-                    const double median = percentile(ms, 0.5);
-                    nlohmann::json entry = {
-                        {"technique", name},
-                        {"width", width},
-                        {"height", height},
-                        {"lights", static_cast<int>(scene.lights.size())},
-                        {"cutoff", s.cutoff},
-                        {"hdr", hdrFormatName(s.hdrFormat)},
-                        {"normals", t.path == RenderPath::Deferred ? toString(normals) : "-"},
-                        {"positions", t.path == RenderPath::Deferred ? toString(positions) : "-"},
-                        {"layout",
-                         t.path == RenderPath::Deferred ? (fullLayout ? "full" : "derived") : "-"},
-                        {"lighting", t.path == RenderPath::Deferred ? toString(r.lighting()) : "-"},
-                        {"frame_ms",
-                         {{"median", median},
-                          {"p95", percentile(ms, 0.95)},
-                          {"max", percentile(ms, 1.0)}}},
-                        {"passes_ms", passes},
-                        {"gbuffer_bytes_per_pixel",
-                         t.path == RenderPath::Deferred ? r.layout().bytesPerPixel() : 0},
-                        {"target_bytes", r.resources().bytes()},
-                        {"pixel_light_pairs", pairs},
-                        {"pixel_light_pairs_lit", lit},
-                        {"error",
-                         {{"hdr", errorJson(compareImages(hdr, refHdr, peak))},
-                          {"ldr", errorJson(compareImages(ldr, refLdr))},
-                          {"ldr_fraction_over_1", fractionOver(ldr, refLdr, 1)}}}};
-                    if (!pairs.is_null() && pairs.get<double>() > 0) {
-                      entry["empty_pair_fraction"] = 1.0 - lit.get<double>() / pairs.get<double>();
-                      entry["ns_per_pair"] = median * 1e6 / pairs.get<double>();
-                      // The passes that shade the pairs (those that read the lights) alone, without
-                      // the fixed cost of the G-buffer and tone map; passTimes() follows the plan's
-                      // steps.
-                      double shading = 0.0;
-                      for (std::size_t i = 0; i < r.passTimes().size(); ++i)
-                        if (r.plan().steps()[i].io.uses(resource::kLights))
-                          shading += r.passTimes()[i].ms;
-                      entry["lighting_ns_per_pair"] = shading * 1e6 / pairs.get<double>();
-                    }
-                    addShadows(entry, r, s.shadows, truth ? &*truth : nullptr, hdr);
-                    // The knobs this sweep varies, so that each line says which run it is.
-                    std::string varied;
-                    if (o.hdrFormats.size() > 1)
-                      varied += fmt::format(" hdr {}", entry["hdr"].get<std::string>());
-                    if (o.normals.size() > 1)
-                      varied += fmt::format(" normals {}", entry["normals"].get<std::string>());
-                    if (o.positions.size() > 1)
-                      varied += fmt::format(" positions {}", entry["positions"].get<std::string>());
-                    if (o.fullLayouts.size() > 1)
-                      varied += fmt::format(" layout {}", entry["layout"].get<std::string>());
-                    if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(entry["shadows"]);
-                    log::info("{} {}x{} {} lights cutoff {}{}: {:.1f} ms", name, width, height,
-                              scene.lights.size(), cutoff, varied, median);
-                    results.push_back(entry);
-                  }
+      const Truth truth{
+          refRenderer.readHdr(), refRenderer.readLdr(),
+          o.shadows.empty() ? std::nullopt : std::optional(shadowTruth(scene, reference))};
+      const std::vector<Configuration> configs = configurations(o, width, height);
+      std::vector<FrameTimes> times(configs.size(), FrameTimes(rounds));
+      std::vector<nlohmann::json> entries(configs.size());
+      // Round after round, every configuration in turn, each round starting one further on: a
+      // machine busy for a while slows them all, not the few that ran then.
+      for (int round = 0; round < rounds; ++round)
+        for (std::size_t k = 0; k < configs.size(); ++k) {
+          const std::size_t i = (k + static_cast<std::size_t>(round)) % configs.size();
+          const Configuration& c = configs[i];
+          Renderer r(scene, c.settings);
+          for (int f = 0; f < o.warmup; ++f) r.render(), glFinish();
+          std::vector<double> ms;
+          for (int f = 0; f < framesInRound(o.frames, rounds, round); ++f) {
+            const auto start = std::chrono::steady_clock::now();
+            r.render();
+            glFinish();
+            ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
+            times[i].add(round, ms.back());
+          }
+          std::sort(ms.begin(), ms.end());
+          log::info("round {}/{}: {} {}x{} {} lights cutoff {}{}: {:.1f} ms", round + 1, rounds,
+                    c.technique, width, height, scene.lights.size(), c.settings.cutoff, c.varied,
+                    ms[ms.size() / 2]);
+          if (round == 0) {
+            r.setPassTiming(timerQueries ? Renderer::PassClock::TimerQuery
+                                         : Renderer::PassClock::Finish);
+            entries[i] = measure(scene, c, r, truth);
+          }
+        }
+      for (std::size_t i = 0; i < configs.size(); ++i) {
+        nlohmann::json& entry = entries[i];
+        entry["frame_ms"] = times[i].json();
+        if (entry.contains("pixel_light_pairs") && !entry["pixel_light_pairs"].is_null() &&
+            entry["pixel_light_pairs"].get<double>() > 0)
+          entry["ns_per_pair"] =
+              times[i].percentile(0.5) * 1e6 / entry["pixel_light_pairs"].get<double>();
+        if (times[i].spread() > kLargeSpread)
+          log::warn(
+              "{} {}x{}{}: its {} rounds' medians spread {:.0f}% of the median: the machine was "
+              "busy; differences smaller than that are noise (--rounds, --frames)",
+              configs[i].technique, width, height, configs[i].varied, rounds,
+              100.0 * times[i].spread());
+        results.push_back(std::move(entry));
+      }
     }
   return {
       {"schema", "illum-bench/1"},
@@ -283,18 +330,20 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
                     : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
       {"frames", o.frames},
       {"warmup", o.warmup},
+      {"rounds", rounds},
       {"reference",
        {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
       {"results", results}};
 }
 
 std::string markdown(const nlohmann::json& run) {
-  std::string md = fmt::format("{} on {}, {}, median of {} frames\n\n",
+  std::string md = fmt::format("{} on {}, {}, median of {} frames over {} interleaved rounds\n\n",
                                run["scene"].get<std::string>(), run["renderer"].get<std::string>(),
-                               run["clock"].get<std::string>(), run["frames"].get<int>());
+                               run["clock"].get<std::string>(), run["frames"].get<int>(),
+                               run["rounds"].get<int>());
   md +=
-      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | p95 ms | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | min-max ms | rounds' spread | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
     const auto nsPerPair = [&](const char* key) {
@@ -303,12 +352,13 @@ std::string markdown(const nlohmann::json& run) {
     std::string technique = r["technique"].get<std::string>();
     if (technique == "default") technique += " (" + r["lighting"].get<std::string>() + ")";
     md += fmt::format(
-        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {} | {} | {} | {} | {} | {:.4f}% |\n",
+        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}-{:.1f} | {:.0f}% | {} | {} | {} | {} | {} | {:.4f}% |\n",
         technique, r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(),
         r["cutoff"].get<double>(), r["hdr"].get<std::string>(), r["normals"].get<std::string>(),
         r["positions"].get<std::string>(), r["layout"].get<std::string>(),
         r["gbuffer_bytes_per_pixel"].get<int>(), r["frame_ms"]["median"].get<double>(),
-        r["frame_ms"]["p95"].get<double>(),
+        r["frame_ms"]["min"].get<double>(), r["frame_ms"]["max"].get<double>(),
+        100.0 * r["frame_ms"]["spread"].get<double>(),
         r["pixel_light_pairs"].is_null()
             ? "-"
             : fmt::format("{:.0f}", r["pixel_light_pairs"].get<double>()),

@@ -26,6 +26,9 @@ struct Options {
   // defaults alone, unmeasured.
   std::vector<ShadowSettings> shadows;
   int frames = 10, warmup = 2;
+  // The timed frames are split over this many rounds (at most one a frame), every configuration
+  // in turn in each, each after its warm-up frames.
+  int rounds = 3;
   std::string clock =
       "auto";  // auto: timer queries on a GPU, glFinish + steady clock on a software renderer
 };

@@ -151,6 +151,7 @@ int benchCommand(const std::vector<std::string>& args) {
     throw UsageError("--clock must be auto|finish|timer");
   o.frames = a.whole("--frames", 1, 10000).value_or(10);
   o.warmup = a.whole("--warmup", 0, 1000).value_or(2);
+  o.rounds = a.whole("--rounds", 1, 100).value_or(3);
   const auto backend = Context::parseBackend(a.value("--context").value_or("osmesa"));
   const auto md = a.value("--md"), png = a.value("--plot");
   if (png && extensionOf(*png) != ".png")

@@ -203,7 +203,16 @@ std::vector<CommandHelp> makeCommands() {
          "timer queries on a GPU and the clock on llvmpipe",
          "`auto`"},
         {"--frames", "N", "timed frames, 1 to 10000", "`10`"},
-        {"--warmup", "N", "untimed frames before them, 0 to 1000", "`2`"},
+        {"--rounds", "R",
+         "the timed frames are split over R rounds (at most one a frame), each running every "
+         "configuration in turn, one further on each round, so that a machine busy for a while "
+         "slows them all alike; the rounds' medians, their spread and a warning past 10% are "
+         "in the results; 1 to 100",
+         "`3`"},
+        {"--warmup", "N",
+         "untimed frames before each configuration's frames in each round, 0 to "
+         "1000",
+         "`2`"},
         {"--context", "osmesa|egl", "as for `render`", "`osmesa`"},
         {"--unconfined", "", "as for `render`", "relative paths only"},
         {"--no-default-light", "", "as for `render`", "the default light"}}},
