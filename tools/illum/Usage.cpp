@@ -149,8 +149,8 @@ std::vector<CommandHelp> makeCommands() {
         {"--screenshot-ui", "OUT.png", "with `--frames`: saves the window as shown, panel and all",
          "none"},
         {"--input", "EVENTS",
-         "plays synthetic input from a file, one event a line at a frame (docs/usage.md lists the "
-         "events)",
+         "plays synthetic input from a file, one event a line at a frame (docs/usage.md, "
+         "The viewer, lists the events)",
          "none"},
         {"--shaders", "DIR", "reads the shaders from DIR and watches them",
          "the source tree's `shaders/`, watched, where it exists"},
