@@ -82,7 +82,9 @@ void main() {
     else if (uView == DEBUG_VIEW_DEPTH) c = vec3(1.0 - clamp((-s.p.z - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0));
     else if (uView == DEBUG_VIEW_POSITION) c = clamp(s.p / uExtent * 0.5 + 0.5, 0.0, 1.0);
     else if (uView == DEBUG_VIEW_SHADOWS) c = shadowView(s);
-    else c = vec3(log(s.shininess) / log(10000.0), float(s.model) / 2.0, s.toonBands / 8.0);
+    else  // pbr's shininess is alpha = roughness^2
+      c = vec3(s.model == MODEL_PBR ? sqrt(s.shininess) : log(s.shininess) / log(10000.0),
+               float(s.model) / 3.0, s.toonBands / 8.0);
   }
   outColor = vec4(c, 1.0);
 }

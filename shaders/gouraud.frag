@@ -13,6 +13,9 @@
 
 INTERPOLATION in vec3 vDiffuse[2];
 INTERPOLATION in vec3 vSpecular[2];
+#ifdef HAS_PBR
+INTERPOLATION in vec3 vSpecularF0[2];
+#endif
 in vec2 vTexcoord;
 #ifdef HAS_TEXCOORD_1
 in vec2 vTexcoord1;
@@ -41,6 +44,12 @@ void main() {
   if (!materialSurface(f, s)) discard;
   int side = (doubleSided() && !gl_FrontFacing) ? 1 : 0;
   // the vertices' unit-colour terms times this fragment's colours
-  vec3 radiance = unlitRadiance(s) + weighted(Terms(s.kd * vDiffuse[side], s.ks * vSpecular[side]));
+  Terms t = Terms(s.kd * vDiffuse[side], s.ks * vSpecular[side]);
+#ifdef HAS_PBR
+  if (s.model == MODEL_PBR)  // c_diff (1 - F0) x, F0 y + (1 - F0) z
+    t = Terms(s.kd * (1.0 - s.ks) * vDiffuse[side],
+              s.ks * vSpecularF0[side] + (1.0 - s.ks) * vSpecular[side]);
+#endif
+  vec3 radiance = unlitRadiance(s) + weighted(t);
   outRadiance = vec4(radiance, 1.0);
 }

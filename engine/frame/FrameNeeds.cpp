@@ -7,7 +7,7 @@
 namespace illum {
 
 FrameNeeds FrameNeeds::all() {
-  return {true, true, true, 7,    7,    true,
+  return {true, true, true, 15,   7,    true,
           true, true, true, true, true, {"full layout: every channel and shader variant"}};
 }
 
@@ -32,28 +32,34 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
           m.occlusionTexture.texCoord == 1 ? !p.texcoords1.empty() : p.hasTexcoords;
       occlusion = occlusion || (m.occlusionTexture.used() && occlusionUvs);
     }
+  bool metallicPbr = false;
   for (const int index : used) {
     const Material& m = scene.material(index);
-    n.specular = n.specular || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
-    n.ambient = n.ambient || m.ka.has_value() || occlusion;
+    const int model = modelOverride ? *modelOverride : static_cast<int>(m.shadingModel());
+    // pbr: F0 is at least 0.04; its ambient colour is rho, its diffuse rho (1 - metallic).
+    const bool pbr = model == static_cast<int>(ShadingModel::Pbr);
+    metallicPbr = metallicPbr || (pbr && !m.ka && m.metallic > 0.0f);
+    n.specular = n.specular || pbr || !m.ks || glm::any(glm::greaterThan(*m.ks, glm::vec3(0.0f)));
+    n.ambient = n.ambient || m.ka.has_value() || occlusion || metallicPbr;
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
-    n.models |= 1u << (modelOverride ? *modelOverride : static_cast<int>(m.shadingModel()));
+    n.models |= 1u << model;
   }
   for (const auto& light : scene.lights) n.lightTypes |= 1u << light.type();
-  static const char* modelNames[] = {"phong", "blinn-phong", "toon"};
   static const char* lightNames[] = {"directional", "point", "spot"};
   std::string models, lights;
-  for (int i = 0; i < 3; ++i) {
-    if (n.models & (1u << i)) models += std::string(models.empty() ? "" : ", ") + modelNames[i];
+  for (std::size_t i = 0; i < shadingModelNames().size(); ++i)
+    if (n.models & (1u << i)) models += (models.empty() ? "" : ", ") + shadingModelNames()[i];
+  for (int i = 0; i < 3; ++i)
     if (n.lightTypes & (1u << i)) lights += std::string(lights.empty() ? "" : ", ") + lightNames[i];
-  }
   n.reasons.push_back("shaders compiled for the models " + models + " and the lights " +
                       (lights.empty() ? "(none)" : lights));
   n.reasons.push_back(n.specular ? "specular: some material has a specular colour"
                                  : "no specular channel: every ks is 0");
-  n.reasons.push_back(n.ambient ? (occlusion ? "ambient: some material has an occlusion texture"
-                                             : "ambient: some material sets ka")
-                                : "no ambient channel: rho_a = rho_d everywhere");
+  n.reasons.push_back(!n.ambient    ? "no ambient channel: rho_a = rho_d everywhere"
+                      : occlusion   ? "ambient: some material has an occlusion texture"
+                      : metallicPbr ? "ambient: some pbr material is metallic (rho_a = rho, its "
+                                      "diffuse rho (1 - metallic))"
+                                    : "ambient: some material sets ka");
   n.reasons.push_back(n.normalMaps
                           ? "normal maps: some primitive has one, with tangents"
                           : "no normal maps: no material has one (on a primitive with UVs)");

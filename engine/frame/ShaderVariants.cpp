@@ -12,6 +12,7 @@ const std::vector<ShaderVariants::Variant>& ShaderVariants::registry() {
       {"HAS_BLINN_PHONG",
        [](const FrameNeeds& n) { return (n.models & (1u << MODEL_BLINN_PHONG)) != 0; }},
       {"HAS_TOON", [](const FrameNeeds& n) { return (n.models & (1u << MODEL_TOON)) != 0; }},
+      {"HAS_PBR", [](const FrameNeeds& n) { return (n.models & (1u << MODEL_PBR)) != 0; }},
       {"HAS_DIRECTIONAL",
        [](const FrameNeeds& n) { return (n.lightTypes & (1u << LIGHT_DIRECTIONAL)) != 0; }},
       {"HAS_POINT", [](const FrameNeeds& n) { return (n.lightTypes & (1u << LIGHT_POINT)) != 0; }},

@@ -27,7 +27,8 @@ gpu::GpuMaterial pack(const Material& m) {
   g.ks = glm::vec4(m.ks.value_or(glm::vec3(0.0f)), m.ks ? 1.0f : 0.0f);
   g.shading = glm::vec4(m.specularExponent(), static_cast<float>(m.toonBands), m.normalScale,
                         m.occlusionStrength);
-  g.alpha = glm::vec4(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f, 0.0f, 0.0f, 0.0f);
+  g.alphaRoughness =
+      glm::vec4(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f, m.roughness, 0.0f, 0.0f);
   g.flags = glm::ivec4(static_cast<int>(m.shadingModel()), m.doubleSided ? 1 : 0, 0, 0);
   const TextureSlot* slots[4] = {};
   slots[SLOT_BASE_COLOR] = &m.baseColorTexture;

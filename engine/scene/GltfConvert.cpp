@@ -131,8 +131,8 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
   if (auto name = extras.string("model")) {
     m.model = parseShadingModel(*name);
     if (!m.model)
-      throw Error(where + ": extras.illum.model must be phong, blinn-phong or toon, not '" + *name +
-                  "'");
+      throw Error(where + ": extras.illum.model must be phong, blinn-phong, toon or pbr, not '" +
+                  *name + "'");
   }
   m.ka = extras.color("ka");
   m.kd = extras.color("kd");

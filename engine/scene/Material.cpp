@@ -10,6 +10,7 @@ const char* toString(ShadingModel m) {
     case ShadingModel::Phong: return "phong";
     case ShadingModel::BlinnPhong: return "blinn-phong";
     case ShadingModel::Toon: return "toon";
+    case ShadingModel::Pbr: return "pbr";
   }
   return "?";
 }
@@ -18,7 +19,13 @@ std::optional<ShadingModel> parseShadingModel(const std::string& name) {
   if (name == "phong") return ShadingModel::Phong;
   if (name == "blinn-phong") return ShadingModel::BlinnPhong;
   if (name == "toon") return ShadingModel::Toon;
+  if (name == "pbr") return ShadingModel::Pbr;
   return std::nullopt;
+}
+
+const std::vector<std::string>& shadingModelNames() {
+  static const std::vector<std::string> names{"phong", "blinn-phong", "toon", "pbr"};
+  return names;
 }
 
 float clampShininess(float s) { return std::isnan(s) ? 1.0f : std::clamp(s, 1.0f, 10000.0f); }

@@ -8,16 +8,20 @@
 
 namespace illum {
 
+// The course's models, and glTF's metallic-roughness BRDF (docs/lighting.md, "The glTF model").
 enum class ShadingModel {
   Phong = 0,
   BlinnPhong = 1,
-  Toon = 2
+  Toon = 2,
+  Pbr = 3
 };  // values match MODEL_* in light_data.h
 enum class AlphaMode { Opaque, Mask, Blend };
 
 const char* toString(ShadingModel);
-// "phong" | "blinn-phong" | "toon"
+// "phong" | "blinn-phong" | "toon" | "pbr"
 std::optional<ShadingModel> parseShadingModel(const std::string& name);
+// Every model's name, in MODEL_* order.
+const std::vector<std::string>& shadingModelNames();
 
 // A material's use of a texture (glTF textureInfo): which one, read through which UV set, after
 // KHR_texture_transform (uv' = offset x rotation x scale x uv).
@@ -56,7 +60,8 @@ struct Material {
   // sampled.
   glm::vec3 diffuseFactor() const { return kd ? *kd : glm::vec3(baseColor); }
   float specularExponent() const;  // given or from roughness, clamped to [1, 10000]
-  ShadingModel shadingModel() const { return model.value_or(ShadingModel::Phong); }
+  // A material that names no model is glTF content, drawn with glTF's BRDF as its author saw it.
+  ShadingModel shadingModel() const { return model.value_or(ShadingModel::Pbr); }
 };
 
 // s = clamp(2/alpha^2 - 2, 1, 10000) with alpha = clamp(roughness, 0.03, 1)^2.

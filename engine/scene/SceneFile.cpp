@@ -43,8 +43,7 @@ Material materialOf(const JsonObject& o, const std::string& name) {
   m.roughness = static_cast<float>(o.number("roughness", 0.0, 1.0).value_or(0.5));
   // clamped when used
   if (auto s = o.number("shininess", -1e9, 1e9)) m.shininess = static_cast<float>(*s);
-  if (auto model = o.string("model", {"phong", "blinn-phong", "toon"}))
-    m.model = parseShadingModel(*model);
+  if (auto model = o.string("model", shadingModelNames())) m.model = parseShadingModel(*model);
   m.toonBands = o.integer("toonBands", 1, 256).value_or(4);
   m.doubleSided = o.boolean("doubleSided").value_or(false);
   o.finish();
@@ -313,7 +312,7 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   scene.defaultLight = root.boolean("defaultLight").value_or(true);
   scene.background = root.vec3("background", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
-  scene.defaultModel = root.string("model", {"phong", "blinn-phong", "toon"});
+  scene.defaultModel = root.string("model", shadingModelNames());
   if (auto c = root.object("camera")) {
     const float yfov = static_cast<float>(c->number("yfov", 1e-4, 3.14).value_or(0.8));  // glTF's
     // A camera given in part frames the scene for the rest (as a scene without one is framed):

@@ -10,14 +10,15 @@ namespace illum::reference {
 
 using glm::dvec3;
 
-enum class Model { Phong, BlinnPhong, Toon };
+enum class Model { Phong, BlinnPhong, Toon, Pbr };
 
 struct Surface {
   dvec3 p;           // view-space position
   dvec3 n;           // unit normal, facing the viewer's side
-  dvec3 kd, ks, ka;  // rho_d, rho_s, rho_a
+  dvec3 kd, ks, ka;  // rho_d, rho_s, rho_a; pbr: kd is the base colour rho, ks unused
   dvec3 emissive{0.0};
-  double shininess = 1.0;  // already clamped to [1, 10000]
+  double shininess = 1.0;                  // already clamped to [1, 10000]
+  double metallic = 0.0, roughness = 1.0;  // pbr's, as the material gives them
   Model model = Model::Phong;
   int toonBands = 4;
   bool toonSpecular = true;
@@ -78,12 +79,32 @@ struct Terms {
   dvec3 specular{0.0};
 };
 
+// glTF's metallic-roughness BRDF times n·l, split as (1 - F) c_diff/pi (diffuse) and F D Vis
+// (specular), exactly as docs/lighting.md writes it.
+inline Terms pbr(const Surface& s, const Incident& in, const dvec3& v) {
+  constexpr double pi = 3.14159265358979323846;
+  const auto unit = [](double x) { return std::clamp(x, 0.0, 1.0); };
+  const dvec3 h = safeNormalize(in.l + v);
+  const double nl = unit(glm::dot(s.n, in.l)), nv = unit(glm::dot(s.n, v));
+  const double nh = unit(glm::dot(s.n, h)), vh = unit(glm::dot(v, h));
+  const double r = std::clamp(s.roughness, 0.03, 1.0), alpha = r * r, a2 = alpha * alpha;
+  const dvec3 cdiff = s.kd * (1.0 - s.metallic);
+  const dvec3 f0 = glm::mix(dvec3(0.04), s.kd, s.metallic);
+  const dvec3 f = f0 + (1.0 - f0) * std::pow(1.0 - vh, 5.0);
+  const double q = nh * nh * (a2 - 1.0) + 1.0, d = a2 / (pi * q * q);
+  const double sum =
+      nl * std::sqrt(nv * nv * (1.0 - a2) + a2) + nv * std::sqrt(nl * nl * (1.0 - a2) + a2);
+  const double vis = sum > 0.0 ? 0.5 / sum : 0.0;
+  return {in.radiance * (1.0 - f) * cdiff / pi * nl, in.radiance * f * d * vis * nl};
+}
+
 // One light's diffuse and specular contribution (already multiplied by Lk and the material
 // colours).
 inline Terms shade(const Surface& s, const Incident& in) {
   const dvec3 e = safeNormalize(-s.p);
   const double ndotl = glm::dot(s.n, in.l);
   if (ndotl <= 0.0) return {};  // nothing, and no specular, behind the terminator
+  if (s.model == Model::Pbr) return pbr(s, in, e);
   double k = ndotl;
   double spec = 0.0;
   const dvec3 h = safeNormalize(in.l + e);
@@ -99,6 +120,7 @@ inline Terms shade(const Surface& s, const Incident& in) {
       spec = s.toonSpecular && std::pow(std::max(glm::dot(s.n, h), 0.0), s.shininess) >= 0.5 ? 1.0
                                                                                              : 0.0;
       break;
+    case Model::Pbr: break;  // above
   }
   return {in.radiance * s.kd * k, in.radiance * s.ks * spec};
 }

@@ -4,10 +4,11 @@
 
 // Shader variants: the renderer defines HAS_<MODEL> and HAS_<LIGHT> for what the scene has; without any,
 // everything is compiled in.
-#if !defined(HAS_PHONG) && !defined(HAS_BLINN_PHONG) && !defined(HAS_TOON)
+#if !defined(HAS_PHONG) && !defined(HAS_BLINN_PHONG) && !defined(HAS_TOON) && !defined(HAS_PBR)
 #define HAS_PHONG
 #define HAS_BLINN_PHONG
 #define HAS_TOON
+#define HAS_PBR
 #endif
 #if !defined(HAS_DIRECTIONAL) && !defined(HAS_POINT) && !defined(HAS_SPOT)
 #define HAS_DIRECTIONAL
@@ -32,11 +33,13 @@ float spotFactor(float cd, vec4 spot) {
   return t * t * (spot.z > 0.0 ? safePow(cd, spot.z) : 1.0);
 }
 
+// pbr's surface in the same fields: kd is c_diff = rho (1 - metallic), ks is F0 and shininess is
+// alpha = roughness^2 (material.glsl).
 struct Surface {
   vec3 p;   // view space
   vec3 n;   // unit, on the viewer's side for double-sided materials
   vec3 kd, ks, ka, emissive;
-  float shininess;  // in [1, 10000]
+  float shininess;  // in [1, 10000]; pbr's alpha
   int model;        // MODEL_*
   float toonBands;
 };
@@ -78,10 +81,36 @@ struct Terms {
   vec3 specular;
 };
 
+#ifdef HAS_PBR
+// glTF's BRDF times n·l (docs/lighting.md, "The glTF model") as three factors of the light's
+// colour, linear in the surface's colours: f·(n·l) = c_diff (1 - F0) x + F0 y + (1 - F0) z, with
+// x = (1 - (1 - v·h)^5)(n·l)/π the diffuse lobe, y = D·Vis·(n·l) the specular lobe at F = 1 and
+// z = (1 - v·h)^5 y its Fresnel rise, since F = F0 + (1 - F0)(1 - v·h)^5. Gouraud sums them per
+// vertex; per pixel, shade() forms the terms at once.
+vec3 pbrFactors(vec3 n, vec3 l, vec3 v, float ndotl, float alpha) {
+  const float PI = 3.14159265358979;
+  vec3 h = safeNormalize(l + v);
+  float nl = clamp(ndotl, 0.0, 1.0), nv = clamp(dot(n, v), 0.0, 1.0);
+  float nh = clamp(dot(n, h), 0.0, 1.0), x = 1.0 - clamp(dot(v, h), 0.0, 1.0);
+  float x5 = x * x * x * x * x, a2 = alpha * alpha;
+  float d = nh * nh * (a2 - 1.0) + 1.0;
+  float sum = nl * sqrt(nv * nv * (1.0 - a2) + a2) + nv * sqrt(nl * nl * (1.0 - a2) + a2);
+  float y = sum > 0.0 ? a2 / (PI * d * d) * 0.5 / sum * nl : 0.0;
+  return vec3((1.0 - x5) * nl / PI, y, x5 * y);
+}
+#endif
+
 Terms shade(Surface s, Incident light, bool toonSpecular) {
   vec3 e = safeNormalize(-s.p);
   float ndotl = dot(s.n, light.l);
   if (ndotl <= 0.0) return Terms(vec3(0.0), vec3(0.0));  // no light and no highlight behind the terminator
+#ifdef HAS_PBR
+  if (s.model == MODEL_PBR) {
+    vec3 f = pbrFactors(s.n, light.l, e, ndotl, s.shininess);
+    return Terms(light.radiance * s.kd * (1.0 - s.ks) * f.x,
+                 light.radiance * (s.ks * f.y + (1.0 - s.ks) * f.z));
+  }
+#endif
   float k = ndotl;
   // One pow per light whatever the models in the variant: each model picks its base (SIMD shaders
   // evaluate every model's branch, so separate pows would all be paid).

@@ -39,4 +39,6 @@ vec4 baseColor(MeshFragment f) {
 }
 
 // MASK's alpha test: false where the fragment is discarded (OPAQUE and BLEND keep every one).
-bool kept(vec4 base) { return material.alpha.x < 0.0 || base.a >= material.alpha.x; }
+bool kept(vec4 base) {
+  return material.alphaRoughness.x < 0.0 || base.a >= material.alphaRoughness.x;
+}

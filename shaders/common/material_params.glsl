@@ -13,6 +13,12 @@ layout(binding = UNIT_EMISSIVE) uniform sampler2D uEmissiveTexture;
 layout(binding = UNIT_NORMAL_MAP) uniform sampler2D uNormalTexture;
 layout(binding = UNIT_OCCLUSION) uniform sampler2D uOcclusionTexture;
 
+// pbr's alpha: roughness clamped to [0.03, 1], squared (docs/lighting.md, "The glTF model").
+float pbrAlpha(float roughness) {
+  float r = clamp(roughness, 0.03, 1.0);
+  return r * r;
+}
+
 // The material's shading model, unless the command line overrides it for the whole scene.
 int shadingModel() { return frame.options.x >= 0 ? frame.options.x : material.flags.x; }
 bool doubleSided() { return material.flags.y != 0; }

@@ -24,8 +24,8 @@ struct GpuMaterial {
   vec4 ks;                // rgb: ks; w: 1 where given (else from rho_d and metallic)
   vec4
       shading;  // x: shininess in [1, 10000], y: toon bands, z: normal scale, w: occlusion strength
-  vec4 alpha;   // x: alpha cutoff (< 0: no alpha test)
-  ivec4 flags;  // x: MODEL_*, y: double-sided
+  vec4 alphaRoughness;   // x: alpha cutoff (< 0: no alpha test); y: roughnessFactor
+  ivec4 flags;           // x: MODEL_*, y: double-sided
   mat4 uvTransforms[4];  // per SLOT_*: KHR_texture_transform, in the upper-left 3x3
 };
 

@@ -17,6 +17,7 @@ using glm::vec4;
 #define MODEL_PHONG 0
 #define MODEL_BLINN_PHONG 1
 #define MODEL_TOON 2
+#define MODEL_PBR 3
 
 // One punctual light in view space (storage buffer, std430).
 struct GpuLight {

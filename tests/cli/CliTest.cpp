@@ -348,7 +348,8 @@ TEST(CliTest, AFileWithoutLightsGetsTheDefaultLightUnlessTurnedOff) {
   const LdrImage a = readPng(lit), b = readPng(unlit);
   long sumLit = 0, sumUnlit = 0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) sumLit += a.rgb[i], sumUnlit += b.rgb[i];
-  EXPECT_GT(sumLit, 4 * sumUnlit) << "the default light must light the box";
+  // pbr (the Box names no model): about 1/pi of the light, still far above the ambient alone
+  EXPECT_GT(sumLit, 2 * sumUnlit) << "the default light must light the box";
 }
 
 // The frame graph at the output size: every resource's bytes, who makes and reads it, and what is

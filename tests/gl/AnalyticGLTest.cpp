@@ -62,7 +62,7 @@ TEST_P(AnalyticGLTest, MatchesDoublePrecisionReference) {
 std::string name(const ::testing::TestParamInfo<Param>& info) {
   const auto [type, model, path] = info.param;
   const char* types[] = {"Directional", "Point", "Spot"};
-  const char* models[] = {"Phong", "BlinnPhong", "Toon"};
+  const char* models[] = {"Phong", "BlinnPhong", "Toon", "Pbr"};
   return std::string(types[type]) + models[static_cast<int>(model)] +
          (path == RenderPath::Forward ? "Forward" : "Deferred");
 }
@@ -71,11 +71,32 @@ INSTANTIATE_TEST_SUITE_P(
     AllLightsModelsPaths, AnalyticGLTest,
     ::testing::Combine(::testing::Values(LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT),
                        ::testing::Values(ShadingModel::Phong, ShadingModel::BlinnPhong,
-                                         ShadingModel::Toon),
+                                         ShadingModel::Toon, ShadingModel::Pbr),
                        ::testing::Values(RenderPath::Deferred, RenderPath::Forward)),
     name);
 
 class AnalyticPlaneGLTest : public GLTest {};
+
+// The glTF default material (white, metallic 1, roughness 1: pbr with F = 1, D = 1/pi) lit along
+// the view axis, computed by hand: v = l = n at the centre pixel, so Vis = 0.5/(1 + 1) and
+// f (n·l) = D Vis = 1/(4 pi); ambient 0.03 x rho_a = 0.03. It was a white silhouette under Phong.
+TEST_F(AnalyticPlaneGLTest, TheDefaultMaterialIsPbrAsComputedByHand) {
+  Scene scene = facingPlane(Material{}, kPlaneDistance);
+  scene.lights.push_back({"along the view", directionalLight(glm::vec3(0, 0, -1), 2.0f)});
+  const double expected = 2.0 / (4.0 * 3.14159265358979323846) + 0.03;
+  RenderSettings settings = exactSettings(33, 33);
+  for (const RenderPath path : {RenderPath::Forward, RenderPath::Deferred})
+    for (const Lighting lighting :
+         {Lighting::Volumes, Lighting::Fullscreen, Lighting::Tiled, Lighting::Clustered}) {
+      settings.path = path;
+      settings.lighting = lighting;
+      const HdrImage gl = renderHdr(scene, settings);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(gl.at(16, 16)[c], expected, expected * referenceTolerance(path))
+            << toString(path) << " " << toString(lighting);
+      if (path == RenderPath::Forward) break;  // one forward technique
+    }
+}
 
 // A node that mirrors the plane (scale x by -1) reverses its winding; the engine must flip the
 // front face so the single-sided plane is still drawn, and the normal matrix keeps its normal at

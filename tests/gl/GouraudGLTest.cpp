@@ -30,18 +30,21 @@ glm::dvec3 barycentric(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
   return {u, v, 1.0 - u - v};
 }
 
-class GouraudGLTest : public GLTest, public ::testing::WithParamInterface<RenderPath> {};
+class GouraudGLTest : public GLTest,
+                      public ::testing::WithParamInterface<std::tuple<RenderPath, ShadingModel>> {};
 
 // facingPlane's quad is v0 (-h,-h), v1 (h,-h), v2 (h,h), v3 (-h,h) drawn as (0,1,2) and (0,2,3). On
 // a plane of constant depth perspective-correct interpolation is affine, so each pixel must hold
 // the barycentric mix of the reference radiance at the three corners (smooth), or the last corner's
 // (flat: GL's provoking vertex). Pixels within a pixel of the shared diagonal are skipped.
 TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
-  const bool flat = GetParam() == RenderPath::GouraudFlat;
+  const auto [path, model] = GetParam();
+  const bool flat = path == RenderPath::GouraudFlat;
   Scene scene = facingPlane(shiny(), kPlaneDistance, kHalf);
   scene.lights.push_back(standardLight(LIGHT_POINT));
   RenderSettings settings = exactSettings(96, 64);
-  settings.path = GetParam();
+  settings.path = path;
+  settings.model = model;
   const HdrImage gl = renderHdr(scene, settings);
   const glm::dvec2 corner[4] = {{-kHalf, -kHalf}, {kHalf, -kHalf}, {kHalf, kHalf}, {-kHalf, kHalf}};
   glm::dvec3 atCorner[4];
@@ -72,12 +75,15 @@ TEST_P(GouraudGLTest, InterpolatesTheReferenceAtTheVertices) {
   EXPECT_LE(worst, 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(SmoothAndFlat, GouraudGLTest,
-                         ::testing::Values(RenderPath::Gouraud, RenderPath::GouraudFlat),
-                         [](const auto& info) {
-                           return std::string(info.param == RenderPath::Gouraud ? "Smooth"
-                                                                                : "Flat");
-                         });
+// pbr's per-vertex sums are three factors of the fragment's colours (gouraud.vert)
+INSTANTIATE_TEST_SUITE_P(
+    SmoothAndFlat, GouraudGLTest,
+    ::testing::Combine(::testing::Values(RenderPath::Gouraud, RenderPath::GouraudFlat),
+                       ::testing::Values(ShadingModel::Phong, ShadingModel::Pbr)),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param) == RenderPath::Gouraud ? "Smooth" : "Flat") +
+             (std::get<1>(info.param) == ShadingModel::Pbr ? "Pbr" : "Phong");
+    });
 
 Scene sphere(int rings, const Material& m) {
   Scene scene = shapeScene(makeSphere(rings, 2 * rings, 0), m, 3.0f);

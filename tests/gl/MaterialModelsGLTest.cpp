@@ -109,8 +109,12 @@ double psnrOf(const LdrImage& image, const Box& a, const Box& b) {
 // tiles are whatever is lit) starts with the twin.
 std::vector<double> pairPsnrs(const std::string& model, std::size_t group, bool mapped = true) {
   Scene scene = loadGltf(testData("gltf/" + model + "/glTF/" + model + ".gltf"));
-  if (!mapped)
-    for (Material& m : scene.materials) m.normalTexture = {};
+  // Phong, not the files' pbr: its normalisation (1/pi) leaves flat tiles within 17 dB of their
+  // twins, so that the test could no longer tell a normal map from none.
+  for (Material& m : scene.materials) {
+    m.model = ShadingModel::Phong;
+    if (!mapped) m.normalTexture = {};
+  }
   HdrImage hdr;
   const LdrImage ldr = headOn(scene, &hdr);
   std::vector<bool> mask(static_cast<std::size_t>(hdr.width) * hdr.height);

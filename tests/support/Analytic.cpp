@@ -18,6 +18,8 @@ reference::Surface referenceSurface(const Material& m, const RenderSettings& set
   s.ks = m.ks ? dvec3(*m.ks) : glm::mix(dvec3(0.04), s.kd, static_cast<double>(m.metallic));
   s.emissive = dvec3(m.emissive);
   s.shininess = m.specularExponent();
+  s.metallic = m.metallic;
+  s.roughness = m.roughness;
   s.model =
       static_cast<reference::Model>(static_cast<int>(settings.model.value_or(m.shadingModel())));
   s.toonBands = m.toonBands;

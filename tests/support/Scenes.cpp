@@ -9,11 +9,15 @@
 
 namespace illum::test {
 
+// A course material: it names its model, as the course's scenes do (one that names none is glTF's).
 Material shinyMaterial() {
   Material m;
+  m.model = ShadingModel::Phong;
   m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
   m.ks = glm::vec3(0.5f);
   m.shininess = 24.0f;
+  m.metallic = 0.5f;  // pbr's: half metal, a highlight neither sharp nor flat
+  m.roughness = 0.35f;
   return m;
 }
 

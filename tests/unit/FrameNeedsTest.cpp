@@ -9,16 +9,16 @@ namespace illum {
 namespace {
 
 // The needs follow the materials the primitives draw with: a primitive without a material uses the
-// glTF default one (metallic 1: specular = rho_d), even when every named material has ks = 0.
+// glTF default one (pbr, metallic 1: F0 = rho, and rho_a = rho where its diffuse is 0), even when
+// every named material has ks = 0.
 TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   Material matte;
+  matte.model = ShadingModel::Phong;
   matte.ks = glm::vec3(0.0f);
   Scene scene = shapeScene(makeSphere(4, 8, 0), matte, 3.0f);
   EXPECT_FALSE(FrameNeeds::of(scene).specular);
   EXPECT_FALSE(FrameNeeds::of(scene).ambient);
   EXPECT_FALSE(FrameNeeds::of(scene).emissive);
-  scene.meshes[0].primitives.push_back(makeBox(-1));
-  EXPECT_TRUE(FrameNeeds::of(scene).specular);
   // An unused material asks for nothing.
   Material glowing;
   glowing.emissive = glm::vec3(1.0f);
@@ -26,6 +26,16 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
   scene.materials.push_back(glowing);
   EXPECT_FALSE(FrameNeeds::of(scene).emissive);
   EXPECT_FALSE(FrameNeeds::of(scene).ambient);
+  // pbr always reflects (F0 >= 0.04); a dielectric's rho_a is its diffuse colour, a metal's not.
+  Material dielectric;
+  dielectric.metallic = 0.0f;
+  scene.materials[0] = dielectric;
+  EXPECT_TRUE(FrameNeeds::of(scene).specular);
+  EXPECT_FALSE(FrameNeeds::of(scene).ambient);
+  scene.materials[0] = matte;
+  scene.meshes[0].primitives.push_back(makeBox(-1));
+  EXPECT_TRUE(FrameNeeds::of(scene).specular);
+  EXPECT_TRUE(FrameNeeds::of(scene).ambient);
   // The model override decides the shading-model variants.
   EXPECT_EQ(FrameNeeds::of(scene, MODEL_TOON).models, 1u << MODEL_TOON);
 }

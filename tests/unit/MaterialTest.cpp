@@ -28,7 +28,8 @@ TEST(MaterialTest, OverridesAreClampedAndPreferred) {
   EXPECT_EQ(m.diffuseFactor(), glm::vec3(0.2f, 0.4f, 0.6f));
   m.kd = glm::vec3(0.9f);
   EXPECT_EQ(m.diffuseFactor(), glm::vec3(0.9f));
-  EXPECT_EQ(m.shadingModel(), ShadingModel::Phong);  // the seed's model unless told otherwise
+  // glTF's BRDF, as the file's author saw it, unless a model is named
+  EXPECT_EQ(m.shadingModel(), ShadingModel::Pbr);
 }
 
 TEST(MaterialTest, ModelNames) {

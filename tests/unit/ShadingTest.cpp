@@ -56,6 +56,38 @@ TEST(ShadingTest, PhongPeaksWhereTheReflectionMeetsTheEye) {
   EXPECT_NEAR(tilted.diffuse.x, 0.5 * std::cos(0.2), 1e-12);
 }
 
+// glTF's BRDF with light and eye along the normal (v·h = n·h = 1): F is F0, D = 1/(pi alpha^2) and
+// Vis = 1/4, so a dielectric reflects F0 = 0.04 of the light specularly and (1 - 0.04)/pi
+// diffusely; a metal's F0 is its colour and it has no diffuse at all.
+TEST(ShadingTest, PbrAtNormalIncidence) {
+  constexpr double pi = 3.14159265358979323846;
+  Surface s = facing(Model::Pbr);
+  s.kd = dvec3(1.0);
+  s.metallic = 0.0;
+  s.roughness = 0.5;  // alpha 0.25
+  const Incident along{dvec3(0, 0, 1), dvec3(2.0)};
+  Terms t = shade(s, along);
+  EXPECT_NEAR(t.specular.x, 2.0 * 0.04 / (pi * 0.0625) * 0.25, 1e-12);
+  EXPECT_NEAR(t.diffuse.x, 2.0 * 0.96 / pi, 1e-12);
+  s.kd = dvec3(0.9, 0.6, 0.3);
+  s.metallic = 1.0;
+  t = shade(s, along);
+  EXPECT_NEAR(t.specular.y, 2.0 * 0.6 / (pi * 0.0625) * 0.25, 1e-12);
+  EXPECT_EQ(t.diffuse, dvec3(0.0));
+  // Grazing, F rises toward 1 whatever F0: with l at 80 degrees and the eye along n, v·h =
+  // cos(40 degrees).
+  s.metallic = 0.0;
+  s.kd = dvec3(1.0);
+  const double a = 80.0 * pi / 180.0, vh = std::cos(a / 2.0);
+  const Terms grazing = shade(s, {dvec3(std::sin(a), 0, std::cos(a)), dvec3(1.0)});
+  const double f = 0.04 + 0.96 * std::pow(1.0 - vh, 5.0);
+  EXPECT_NEAR(grazing.diffuse.x, (1.0 - f) / pi * std::cos(a), 1e-12);
+  // roughness below 0.03 is 0.03: a mirror-like highlight stays finite
+  s.roughness = 0.0;
+  EXPECT_TRUE(std::isfinite(shade(s, along).specular.x));
+  EXPECT_NEAR(shade(s, along).specular.x, 2.0 * 0.04 / (pi * std::pow(0.03, 4.0)) * 0.25, 1e-6);
+}
+
 TEST(ShadingTest, BlinnPhongUsesTheHalfVector) {
   const Surface s = facing(Model::BlinnPhong);
   const Terms tilted = shade(s, {dvec3(std::sin(0.2), 0, std::cos(0.2)), dvec3(1.0)});
@@ -64,7 +96,7 @@ TEST(ShadingTest, BlinnPhongUsesTheHalfVector) {
 }
 
 TEST(ShadingTest, NothingBehindTheTerminator) {
-  for (Model m : {Model::Phong, Model::BlinnPhong, Model::Toon}) {
+  for (Model m : {Model::Phong, Model::BlinnPhong, Model::Toon, Model::Pbr}) {
     const Surface s = facing(m);
     for (const dvec3 l : {dvec3(1, 0, 0), dvec3(0, 0.6, -0.8)}) {
       const Terms t = shade(s, {l, dvec3(1.0)});
@@ -118,6 +150,10 @@ TEST(ShadingTest, HalfVectorOfZeroLengthGivesNoNaN) {
     EXPECT_TRUE(finite(u)) << static_cast<int>(m);
     EXPECT_NEAR(u.specular.x, 0.0, 1e-12) << static_cast<int>(m);
   }
+  // pbr there: h = 0 gives v·h = n·h = 0, so F = 1 and D = alpha^2/pi, all finite.
+  Surface s = facing(Model::Pbr);
+  s.n = dvec3(0, 0, -1);
+  EXPECT_TRUE(finite(shade(s, {dvec3(0, 0, -1), dvec3(1.0)})));
   EXPECT_EQ(safeNormalize(dvec3(0.0)), dvec3(0.0));
 }
 

@@ -33,8 +33,7 @@ std::string choiceValue(const std::string& v, const char* option,
 
 std::vector<std::string> modelNames() {
   std::vector<std::string> names{"material"};  // each material's own
-  for (auto m : {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Toon})
-    names.push_back(toString(m));
+  for (const auto& m : shadingModelNames()) names.push_back(m);
   return names;
 }
 
@@ -50,7 +49,8 @@ std::vector<FrameOption> makeOptions() {
        [](RenderSettings& s, const std::string& v) {
          s.model = parseShadingModel(v);
          if (!s.model && v != "material")
-           throw UsageError("--model must be material|phong|blinn-phong|toon, not " + excerpt(v));
+           throw UsageError("--model must be material|phong|blinn-phong|toon|pbr, not " +
+                            excerpt(v));
        }},
       {"--lighting", "lighting", Kind::Choice, lightingNames(), 0, 0, 0, 0,
        [](const RenderSettings& s) { return std::string(toString(s.lighting)); },

@@ -33,6 +33,7 @@ int reportCommand(const std::vector<std::string>& args) {
   report::gouraudTermByTerm(g);
   report::phongAgainstGouraud(g, model);
   report::blinnPhongAgainstPhong(g);
+  report::pbrAgainstPhong(g);
   report::toonShading(g, model);
   report::lightTypes(g);
   report::manyLightsAndSun(g, sun);

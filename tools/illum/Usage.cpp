@@ -27,7 +27,7 @@ std::vector<OptionHelp> frameRows() {
       {"--model", "",
        "shading model for every material, overriding `extras.illum.model`; `material`: each "
        "material's own (over a scene file's `model`)",
-       "a scene file's `model`, else per material, else `phong`"},
+       "a scene file's `model`, else per material, else `pbr` (glTF's BRDF, for a material that names none)"},
       {"--view", "",
        "`final`, a G-buffer channel (`albedo normal depth position material`), one lighting term "
        "alone (`ambient diffuse specular`), `shadows` (the first casting light's visibility, "

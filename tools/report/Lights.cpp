@@ -15,6 +15,7 @@ namespace {
 
 Material matte() {
   Material m;
+  m.model = ShadingModel::Phong;  // a course material names its model
   m.kd = glm::vec3(0.8f);
   m.ks = glm::vec3(0.25f);
   m.shininess = 16.0f;

@@ -7,6 +7,9 @@ namespace illum::report {
 Material plastic(float shininess) {
   Material m;
   m.name = "red plastic";
+  m.model = ShadingModel::Phong;  // a course material names its model
+  m.metallic = 0.0f;              // pbr's view of it: a dielectric, about as glossy
+  m.roughness = 0.3f;
   m.kd = glm::vec3(0.75f, 0.18f, 0.12f);
   m.ks = glm::vec3(0.6f);
   m.shininess = shininess;

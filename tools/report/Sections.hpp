@@ -10,6 +10,7 @@ namespace illum::report {
 void gouraudTermByTerm(Gallery& g);
 void phongAgainstGouraud(Gallery& g, const std::filesystem::path& model);
 void blinnPhongAgainstPhong(Gallery& g);
+void pbrAgainstPhong(Gallery& g);
 void toonShading(Gallery& g, const std::filesystem::path& model);
 void lightTypes(Gallery& g);
 void manyLightsAndSun(Gallery& g, const std::filesystem::path& sunScene);

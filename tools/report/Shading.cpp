@@ -1,7 +1,9 @@
-// Exercises 1 to 4: Gouraud, Phong shading, Blinn-Phong, toon.
+// Exercises 1 to 4: Gouraud, Phong shading, Blinn-Phong, toon; and glTF's BRDF beside them.
 #include "Sections.hpp"
 
+#include "bench/Bench.hpp"
 #include "image/ImageMetrics.hpp"
+#include "render/Renderer.hpp"
 #include "scene/GltfLoader.hpp"
 
 #include <fmt/format.h>
@@ -12,9 +14,11 @@ namespace illum::report {
 namespace {
 
 // A model with a light of its own (the Duck has none): above and right of its camera, lighting the
-// side the camera sees.
+// side the camera sees; in the course's Phong, whose evaluation per vertex and per pixel these
+// sections compare (the file names no model, so it would be pbr).
 Scene litModel(const std::filesystem::path& model) {
   Scene scene = loadGltf(model);
+  for (Material& m : scene.materials) m.model = ShadingModel::Phong;
   const Bounds b = scene.bounds();
   const Camera camera = scene.camera ? *scene.camera : Camera::framing(b, 1.0f);
   const glm::vec3 eye(camera.world[3]);
@@ -22,6 +26,25 @@ Scene litModel(const std::filesystem::path& model) {
   scene.lights.push_back(pointLight(
       glm::vec3(camera.world * glm::vec4(0.4f * d, 0.5f * d, 0.0f, 1.0f)), 1.5f * d * d));
   return scene;
+}
+
+// The lighting passes' time (those that read the lights) per pixel-light pair, median of `frames`:
+// what a shading model costs where it is evaluated, without the G-buffer and the tone map.
+double lightingNsPerPair(const Scene& scene, const RenderSettings& settings, int frames) {
+  Renderer r(scene, settings);
+  r.setPassTiming(Renderer::PassClock::Finish);
+  r.render();  // compiles the shaders
+  std::vector<double> ms;
+  for (int f = 0; f < frames; ++f) {
+    r.render();
+    double lighting = 0.0;
+    for (std::size_t i = 0; i < r.passTimes().size(); ++i)
+      if (r.plan().steps()[i].io.uses(resource::kLights)) lighting += r.passTimes()[i].ms;
+    ms.push_back(lighting);
+  }
+  std::sort(ms.begin(), ms.end());
+  const auto pairs = bench::countPairs(scene, settings, r.lighting());
+  return ms[ms.size() / 2] * 1e6 / pairs->shaded;
 }
 
 }  // namespace
@@ -140,6 +163,53 @@ void blinnPhongAgainstPhong(Gallery& g) {
          "exponent must grow about 4x to match Phong (2x is still too broad). **Its advantages:** h needs no "
          "reflect(); with a directional light and a distant viewer h is constant over the surface; and n·h stays "
          "meaningful where r·e goes negative, so highlights at grazing angles are not cut off.\n\n";
+}
+
+void pbrAgainstPhong(Gallery& g) {
+  constexpr int kFrames = 9, kLights = 32;
+  g.text
+      << "## 3b. Phong, Blinn-Phong and glTF's BRDF\n\n"
+      << "The same red plastic sphere under the course's two models (`ks` 0.6, `s` 32) and under `pbr`, "
+         "glTF's metallic-roughness BRDF (metallic 0, roughness 0.3), which draws every material that names "
+         "no model ([lighting.md](lighting.md#the-local-model)). One light, per pixel.\n\n";
+  const Scene one = sphere(64, plastic(32.0f));
+  const ShadingModel models[] = {ShadingModel::Phong, ShadingModel::BlinnPhong, ShadingModel::Pbr};
+  std::vector<std::pair<std::string, std::string>> shots;
+  for (const ShadingModel model : models) {
+    RenderSettings settings = frame(RenderPath::Forward);
+    settings.model = model;
+    shots.push_back(
+        {toString(model), g.shot(std::string("model_") + toString(model), one, settings).link});
+  }
+  g.images(shots);
+  // Lights over the whole image, every one at every pixel: the fullscreen loop shades pixels x
+  // lights pairs, the same for each model.
+  Scene many = one;
+  many.lights.clear();
+  for (int i = 0; i < kLights; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / kLights;
+    many.lights.push_back(pointLight({3.0f * std::cos(a), 1.5f, -4.2f + 3.0f * std::sin(a)}, 2.0f));
+  }
+  RenderSettings timing = frame(RenderPath::Deferred);
+  timing.width = timing.height = 512;
+  timing.lighting = Lighting::Fullscreen;
+  std::vector<double> ns;
+  for (const ShadingModel model : models) {
+    timing.model = model;
+    ns.push_back(lightingNsPerPair(many, timing, kFrames));
+  }
+  g.text << "| model | lighting pass, ns per pixel-light pair | relative to Blinn-Phong |\n"
+            "|---|---:|---:|\n";
+  for (std::size_t i = 0; i < ns.size(); ++i)
+    g.text << fmt::format("| {} | {:.2f} | {:.2f}x |\n", toString(models[i]), ns[i], ns[i] / ns[1]);
+  g.text << fmt::format(
+      "\n(The deferred fullscreen lighting pass alone, {} point lights at 512x512, each at every "
+      "pixel; the median of {} frames on this run's renderer.) pbr's highlight is a GGX lobe, with "
+      "broader tails than a cosine power and a Fresnel rise toward grazing angles, and its diffuse is "
+      "about 1/pi of Phong's for the same light, as its normalisation asks. Its two square roots "
+      "and a fifth power cost about what Blinn-Phong's pow() does: the table is this run's "
+      "measure of the difference.\n\n",
+      kLights, kFrames);
 }
 
 void toonShading(Gallery& g, const std::filesystem::path& model) {
