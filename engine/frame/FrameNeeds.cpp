@@ -23,10 +23,9 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
       n.normalMaps = n.normalMaps || (m.normalTexture.used() && !p.tangents.empty());
       n.vertexColors = n.vertexColors || !p.colors.empty();
       n.texcoords1 = n.texcoords1 || !p.texcoords1.empty();
-      for (const TextureSlot* t :
-           {&m.baseColorTexture, &m.emissiveTexture, &m.normalTexture, &m.occlusionTexture})
+      for (const auto& s : m.textureSlots())
         n.textureTransforms =
-            n.textureTransforms || (t->used() && t->uvTransform != glm::mat3(1.0f));
+            n.textureTransforms || (s.slot->used() && s.slot->uvTransform != glm::mat3(1.0f));
       n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
       const bool occlusionUvs =
           m.occlusionTexture.texCoord == 1 ? !p.texcoords1.empty() : p.hasTexcoords;

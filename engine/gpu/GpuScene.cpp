@@ -27,15 +27,12 @@ gpu::GpuMaterial pack(const Material& m) {
   g.ks = glm::vec4(m.ks.value_or(glm::vec3(0.0f)), m.ks ? 1.0f : 0.0f);
   g.shading = glm::vec4(m.specularExponent(), static_cast<float>(m.toonBands), m.normalScale,
                         m.occlusionStrength);
-  g.alphaRoughness =
-      glm::vec4(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f, m.roughness, 0.0f, 0.0f);
+  g.alphaRoughness = glm::vec4(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f, m.roughness,
+                               m.shininess ? 1.0f : 0.0f, 0.0f);
   g.flags = glm::ivec4(static_cast<int>(m.shadingModel()), m.doubleSided ? 1 : 0, 0, 0);
-  const TextureSlot* slots[4] = {};
-  slots[SLOT_BASE_COLOR] = &m.baseColorTexture;
-  slots[SLOT_EMISSIVE] = &m.emissiveTexture;
-  slots[SLOT_NORMAL] = &m.normalTexture;
-  slots[SLOT_OCCLUSION] = &m.occlusionTexture;
-  for (int s = 0; s < 4; ++s) g.uvTransforms[s] = glm::mat4(slots[s]->uvTransform);
+  static_assert(SLOTS == std::tuple_size_v<decltype(m.textureSlots())>);
+  const auto slots = m.textureSlots();
+  for (int s = 0; s < SLOTS; ++s) g.uvTransforms[s] = glm::mat4(slots[s].slot->uvTransform);
   return g;
 }
 }  // namespace
@@ -58,12 +55,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   std::vector<bool> asColor(scene.textures.size()), asData(scene.textures.size());
-  for (const Material& m : scene.materials) {
-    for (const TextureSlot& t : {m.baseColorTexture, m.emissiveTexture})
-      if (t.used()) asColor[static_cast<std::size_t>(t.texture)] = true;
-    for (const TextureSlot& t : {m.normalTexture, m.occlusionTexture})
-      if (t.used()) asData[static_cast<std::size_t>(t.texture)] = true;
-  }
+  for (const Material& m : scene.materials)
+    for (const auto& s : m.textureSlots())
+      if (s.slot->used())
+        (s.srgb ? asColor : asData)[static_cast<std::size_t>(s.slot->texture)] = true;
   // One upload per image and colour space, however many textures share it, and one sampler object
   // per distinct filter and wrap.
   std::map<std::pair<const void*, bool>, int> uploads;
@@ -188,6 +183,7 @@ void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primi
   use(m.emissiveTexture, true, UNIT_EMISSIVE, SLOT_EMISSIVE);
   if (primitive.hasTangents) use(m.normalTexture, false, UNIT_NORMAL_MAP, SLOT_NORMAL);
   use(m.occlusionTexture, false, UNIT_OCCLUSION, SLOT_OCCLUSION);
+  use(m.metallicRoughnessTexture, false, UNIT_METALLIC_ROUGHNESS, SLOT_METALLIC_ROUGHNESS);
   const std::size_t index = primitive.material >= 0 ? static_cast<std::size_t>(primitive.material)
                                                     : scene_.materials.size();
   glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_MATERIAL, materials_.id(),

@@ -96,10 +96,8 @@ Material convertMaterial(const tinygltf::Model& model, int index) {
                   m.roughness, m.emissive.r, m.emissive.g, m.emissive.b})
     if (!finiteNonNegative(v))
       throw Error(where + ": colour and factor values must be finite and >= 0");
-  if (pbr.metallicRoughnessTexture.index >= static_cast<int>(model.textures.size()))
-    throw Error(where + ": texture " + std::to_string(pbr.metallicRoughnessTexture.index) +
-                " does not exist");  // not drawn, but a broken file
   m.baseColorTexture = textureSlot(model, pbr.baseColorTexture, where);
+  m.metallicRoughnessTexture = textureSlot(model, pbr.metallicRoughnessTexture, where);
   m.emissiveTexture = textureSlot(model, src.emissiveTexture, where);
   m.normalTexture = textureSlot(model, src.normalTexture, where);
   m.occlusionTexture = textureSlot(model, src.occlusionTexture, where);
@@ -152,9 +150,9 @@ std::vector<TextureImage> convertTextures(const tinygltf::Model& model,
   // The images a material reads, through any of its textures.
   std::vector<bool> read(model.images.size());
   for (const Material& m : materials)
-    for (const int t : {m.baseColorTexture.texture, m.emissiveTexture.texture,
-                        m.normalTexture.texture, m.occlusionTexture.texture})
-      if (t >= 0 && model.textures[t].source >= 0 &&
+    for (const auto& slot : m.textureSlots())
+      if (const int t = slot.slot->texture;
+          t >= 0 && model.textures[t].source >= 0 &&
           model.textures[t].source < static_cast<int>(model.images.size()))
         read[model.textures[t].source] = true;
   std::vector<std::shared_ptr<const std::vector<std::uint8_t>>> decoded(model.images.size());

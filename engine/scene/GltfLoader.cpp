@@ -200,19 +200,14 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (attribute("TEXCOORD_0") >= 0) in.texcoords = sized("TEXCOORD_0", 2);
       if (attribute("COLOR_0") >= 0) in.colors = readColors(model, attribute("COLOR_0"));
       const Material& material = prim.material >= 0 ? materials[prim.material] : Material{};
-      const bool secondSet =
-          material.baseColorTexture.texCoord == 1 || material.emissiveTexture.texCoord == 1 ||
-          material.normalTexture.texCoord == 1 || material.occlusionTexture.texCoord == 1;
+      const auto slots = material.textureSlots();
+      const bool secondSet = std::any_of(slots.begin(), slots.end(),
+                                         [](const auto& s) { return s.slot->texCoord == 1; });
       if (secondSet && attribute("TEXCOORD_1") >= 0) in.texcoords1 = sized("TEXCOORD_1", 2);
       // Tangents only serve a normal map, and only with the UVs that orient it; given ones count
       // only with given normals (glTF 3.7.2.1).
       // A texture whose UV set the primitive lacks is not drawn there (GpuScene), and says so.
-      const std::pair<const char*, const TextureSlot*> slots[] = {
-          {"base colour", &material.baseColorTexture},
-          {"emissive", &material.emissiveTexture},
-          {"normal", &material.normalTexture},
-          {"occlusion", &material.occlusionTexture}};
-      for (const auto& [slot, t] : slots)
+      for (const auto& [slot, t, srgb] : slots)
         if (t->used() && (t->texCoord == 1 ? in.texcoords1 : in.texcoords).empty())
           log::warn("{}: no TEXCOORD_{} for its material's {} texture; the texture is ignored here",
                     where, t->texCoord, slot);

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -45,6 +46,7 @@ struct Material {
   float occlusionStrength = 1.0f;
   float metallic = 1.0f;
   float roughness = 1.0f;
+  TextureSlot metallicRoughnessTexture;  // linear: blue x metallic, green x roughness
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
@@ -56,12 +58,35 @@ struct Material {
   std::optional<float> shininess;
   int toonBands = 4;
 
+  // Every texture slot in SLOT_* order (bindings.h), with its name for messages and whether it
+  // holds colour (sRGB) or data.
+  template <class Texture>
+  struct Slot {
+    const char* name;
+    Texture* slot;
+    bool srgb;
+  };
+  std::array<Slot<TextureSlot>, 5> textureSlots() { return slotsOf<TextureSlot>(*this); }
+  std::array<Slot<const TextureSlot>, 5> textureSlots() const {
+    return slotsOf<const TextureSlot>(*this);
+  }
+
   // Derived as docs/lighting.md says; the shaders apply the same rule per pixel once textures are
   // sampled.
   glm::vec3 diffuseFactor() const { return kd ? *kd : glm::vec3(baseColor); }
   float specularExponent() const;  // given or from roughness, clamped to [1, 10000]
   // A material that names no model is glTF content, drawn with glTF's BRDF as its author saw it.
   ShadingModel shadingModel() const { return model.value_or(ShadingModel::Pbr); }
+
+private:
+  template <class Texture, class Self>
+  static std::array<Slot<Texture>, 5> slotsOf(Self& m) {
+    return {{{"base colour", &m.baseColorTexture, true},
+             {"emissive", &m.emissiveTexture, true},
+             {"normal", &m.normalTexture, false},
+             {"occlusion", &m.occlusionTexture, false},
+             {"metallic-roughness", &m.metallicRoughnessTexture, false}}};
+  }
 };
 
 // s = clamp(2/alpha^2 - 2, 1, 10000) with alpha = clamp(roughness, 0.03, 1)^2.

@@ -62,9 +62,8 @@ GltfPart append(Scene& into, Scene part) {
             materials = static_cast<int>(into.materials.size()),
             textures = static_cast<int>(into.textures.size());
   for (auto& m : part.materials)
-    for (TextureSlot* t :
-         {&m.baseColorTexture, &m.emissiveTexture, &m.normalTexture, &m.occlusionTexture})
-      if (t->used()) t->texture += textures;
+    for (const auto& s : m.textureSlots())
+      if (s.slot->used()) s.slot->texture += textures;
   for (auto& mesh : part.meshes)
     for (auto& p : mesh.primitives) p.material = p.material >= 0 ? p.material + materials : -1;
   for (auto& i : part.instances) i.mesh += meshes;

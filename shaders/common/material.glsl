@@ -39,19 +39,26 @@ bool materialSurface(MeshFragment f, out Surface s) {
   if (sampled(TEXTURE_OCCLUSION))
     s.ka *= 1.0 + material.shading.w *
                       (texture(uOcclusionTexture, slotUv(f, SLOT_OCCLUSION)).r - 1.0);
-  float metallic = material.emissiveMetallic.w;
+  // metallicRoughnessTexture: blue scales metallic, green roughness, for every model
+  float metallic = material.emissiveMetallic.w, roughness = material.alphaRoughness.y;
+  s.shininess = material.shading.x;
+  if (sampled(TEXTURE_METALLIC_ROUGHNESS)) {
+    vec4 mr = texture(uMetallicRoughnessTexture, slotUv(f, SLOT_METALLIC_ROUGHNESS));
+    metallic *= mr.b;
+    roughness *= mr.g;
+    if (material.alphaRoughness.z == 0.0) s.shininess = shininessFromRoughness(roughness);
+  }
   s.ks = material.ks.w != 0.0 ? material.ks.rgb : mix(vec3(0.04), s.kd, metallic);
   s.emissive = material.emissiveMetallic.rgb;
   if (sampled(TEXTURE_EMISSIVE))
     s.emissive *= texture(uEmissiveTexture, slotUv(f, SLOT_EMISSIVE)).rgb;
-  s.shininess = material.shading.x;
   s.model = shadingModel();
   s.toonBands = material.shading.y;
 #ifdef HAS_PBR
   if (s.model == MODEL_PBR) {  // rho_a stays rho; F0 as the Phong family's default rho_s
     s.ks = mix(vec3(0.04), base.rgb, metallic);
     s.kd = base.rgb * (1.0 - metallic);
-    s.shininess = pbrAlpha(material.alphaRoughness.y);
+    s.shininess = pbrAlpha(roughness);
   }
 #endif
   return true;

@@ -26,6 +26,7 @@
 #define UNIT_OCCLUSION 12
 #define UNIT_SHADOW_MAPS 13    // the shadow-map depth array, with depth compare (ShadowPass)
 #define UNIT_SHADOW_TEXELS 14  // the same array read as depths, for the shadow-maps view
+#define UNIT_METALLIC_ROUGHNESS 15
 
 // A material's texture slots (GpuMaterial::uvTransforms[SLOT_*]), and the bit of each in uDraw.x
 // (what a draw samples, GpuScene::setMaterial) and uDraw.z (which read TEXCOORD_1).
@@ -33,10 +34,13 @@
 #define SLOT_EMISSIVE 1
 #define SLOT_NORMAL 2
 #define SLOT_OCCLUSION 3
+#define SLOT_METALLIC_ROUGHNESS 4
+#define SLOTS 5
 #define TEXTURE_BASE_COLOR (1 << SLOT_BASE_COLOR)
 #define TEXTURE_EMISSIVE (1 << SLOT_EMISSIVE)
 #define TEXTURE_NORMAL (1 << SLOT_NORMAL)
 #define TEXTURE_OCCLUSION (1 << SLOT_OCCLUSION)
+#define TEXTURE_METALLIC_ROUGHNESS (1 << SLOT_METALLIC_ROUGHNESS)
 
 // Vertex attribute locations (GpuScene, mesh.vert, gouraud.vert); tangents and colours are
 // separate streams, declared only where the scene has them (HAS_NORMAL_MAPS, HAS_VERTEX_COLORS,

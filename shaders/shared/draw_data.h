@@ -24,13 +24,15 @@ struct GpuMaterial {
   vec4 ks;                // rgb: ks; w: 1 where given (else from rho_d and metallic)
   vec4
       shading;  // x: shininess in [1, 10000], y: toon bands, z: normal scale, w: occlusion strength
-  vec4 alphaRoughness;   // x: alpha cutoff (< 0: no alpha test); y: roughnessFactor
+  // x: alpha cutoff (< 0: no alpha test); y: roughnessFactor; z: 1 where the shininess is given
+  // (else derived from the roughness, per pixel where a texture varies it)
+  vec4 alphaRoughness;
   ivec4 flags;           // x: MODEL_*, y: double-sided
-  mat4 uvTransforms[4];  // per SLOT_*: KHR_texture_transform, in the upper-left 3x3
+  mat4 uvTransforms[5];  // per SLOT_*: KHR_texture_transform, in the upper-left 3x3
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(ViewData) == 64);
-static_assert(sizeof(GpuMaterial) == 7 * 16 + 4 * 64);
+static_assert(sizeof(GpuMaterial) == 7 * 16 + 5 * 64);
 }  // namespace illum::gpu
 #endif

@@ -112,6 +112,29 @@ TEST_F(MaterialFeaturesGLTest, OcclusionScalesOnlyTheAmbientTerm) {
   expectRenderedAs(scene, expected, settings, "occlusion");
 }
 
+// metallicRoughnessTexture scales metallic by its blue and roughness by its green, for every
+// model: pbr's F0, c_diff and alpha, and the Phong family's default rho_s and shininess, per pixel
+// as the reference derives them from the factors (a swapped channel or an sRGB decode would miss).
+TEST_F(MaterialFeaturesGLTest, MetallicRoughnessTextureScalesTheFactors) {
+  const std::uint8_t g = 128, b = 64;
+  for (const ShadingModel model : {ShadingModel::Pbr, ShadingModel::Phong}) {
+    Material m;
+    m.model = model;
+    m.baseColor = {0.7f, 0.5f, 0.3f, 1.0f};
+    m.metallic = 0.8f;
+    m.roughness = 0.9f;
+    m.metallicRoughnessTexture.texture = 0;
+    Scene scene = facingPlane(m, kPlaneDistance);
+    scene.meshes[0].primitives[0].hasTexcoords = true;
+    scene.textures.push_back(constantTexture(255, g, b));
+    scene.lights.push_back(standardLight(LIGHT_POINT));
+    Scene expected = scene;
+    expected.materials[0].metallic = m.metallic * static_cast<float>(b) / 255.0f;
+    expected.materials[0].roughness = m.roughness * static_cast<float>(g) / 255.0f;
+    expectRenderedAs(scene, expected, exactSettings(64, 48), toString(model));
+  }
+}
+
 // A 2x2 texture (nearest) of four values, linear (an occlusion map); texel (1, 0), the top
 // right, holds 120 in red, the others 250, 20 and 200.
 TextureImage quadrants() {

@@ -109,10 +109,12 @@ double psnrOf(const LdrImage& image, const Box& a, const Box& b) {
 // tiles are whatever is lit) starts with the twin.
 std::vector<double> pairPsnrs(const std::string& model, std::size_t group, bool mapped = true) {
   Scene scene = loadGltf(testData("gltf/" + model + "/glTF/" + model + ".gltf"));
-  // Phong, not the files' pbr: its normalisation (1/pi) leaves flat tiles within 17 dB of their
+  // Phong with the factors' roughness, not the files' pbr and roughness texture: pbr's
+  // normalisation (1/pi) and the texture's rough patches leave flat tiles within 17 dB of their
   // twins, so that the test could no longer tell a normal map from none.
   for (Material& m : scene.materials) {
     m.model = ShadingModel::Phong;
+    m.metallicRoughnessTexture = {};
     if (!mapped) m.normalTexture = {};
   }
   HdrImage hdr;

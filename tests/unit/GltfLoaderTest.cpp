@@ -224,6 +224,11 @@ TEST(GltfLoaderTest, ImagesAreDecodedOnlyWhereAMaterialReadsThem) {
   const Scene sized = loadGltf(textured, {.pixels = false});
   EXPECT_EQ(sized.textures[0].width, t.width);
   EXPECT_FALSE(sized.textures[0].rgba);
+  // a metallic-roughness texture is read, as data, with its UV set
+  const Scene metal = loadGltf(boxTexturedWith(
+      "metal", R"({"pbrMetallicRoughness": {"metallicRoughnessTexture": {"index": 0}}})"));
+  EXPECT_EQ(metal.materials[0].metallicRoughnessTexture.texture, 0);
+  EXPECT_TRUE(metal.textures[0].rgba);
   // a texture no material reads is never decoded
   const Scene unread = loadGltf(boxTexturedWith("unread", R"({"name": "plain"})"));
   ASSERT_EQ(unread.textures.size(), 1u);
