@@ -10,7 +10,7 @@ add_library(illum_core STATIC
   scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/Tangents.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp
   gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
   frame/FrameNeeds.cpp frame/ShaderVariants.cpp frame/ShadowLayout.cpp frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
-  shading/Visibility.cpp image/Image.cpp image/ImageMetrics.cpp image/EncodedImage.cpp)
+  shading/Visibility.cpp image/Image.cpp image/ImageMetrics.cpp image/EncodedImage.cpp image/Srgb.cpp gpu/SrgbDecode.cpp)
 
 file(GLOB_RECURSE ILLUM_SHADERS CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.comp

@@ -33,7 +33,7 @@ add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
   unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp unit/DefaultLightTest.cpp unit/TangentsTest.cpp
   unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/FramePlanTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp unit/EncodedImageTest.cpp unit/OutputFilesTest.cpp
-  unit/FrameOptionsTest.cpp unit/FrameTimesTest.cpp unit/SceneSaveTest.cpp unit/InputScriptTest.cpp unit/FileWatchTest.cpp)
+  unit/FrameOptionsTest.cpp unit/FrameTimesTest.cpp unit/SrgbTest.cpp unit/SceneSaveTest.cpp unit/InputScriptTest.cpp unit/FileWatchTest.cpp)
 target_include_directories(illum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/illum)
 target_link_libraries(illum_unit_tests PRIVATE illum_test_support illum_tools GTest::gtest_main)
 gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)

@@ -65,6 +65,10 @@ struct RenderSettings {
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
   bool thumbnails = false;        // the viewer's strip of G-buffer channels (ThumbnailPass)
   ShadowSettings shadows;
+  // sRGB textures (base colour, emissive): the GPU's decode only where it measures exact
+  // (gpuDecodesSrgbExactly), else decoded on the CPU into RGBA16F; `gpuSrgbDecode` takes the GPU's
+  // whatever its error (half the memory; for the bench's comparison). Fixed for a renderer's life.
+  bool gpuSrgbDecode = false;
 
   bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
   bool operator==(const RenderSettings&) const = default;

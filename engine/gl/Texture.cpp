@@ -1,5 +1,7 @@
 #include "gl/Texture.hpp"
 
+#include "image/Srgb.hpp"
+
 #include <algorithm>
 #include <bit>
 
@@ -35,17 +37,24 @@ Texture Texture::renderTarget(GLenum internalFormat, int width, int height, int 
   return t;
 }
 
-Texture Texture::image(const std::uint8_t* rgba8, int width, int height, bool srgb) {
+Texture Texture::image(const std::uint8_t* rgba8, int width, int height, ImageEncoding encoding) {
   Texture t;
   t.handle_ = create(GL_TEXTURE_2D);
-  t.format_ = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  t.format_ = encoding == ImageEncoding::Data               ? GL_RGBA8
+              : encoding == ImageEncoding::SrgbDecodedByGpu ? GL_SRGB8_ALPHA8
+                                                            : GL_RGBA16F;
   t.width_ = width;
   t.height_ = height;
   const GLuint id = t.handle_.id();
   const int levels = 1 + std::bit_width(static_cast<unsigned>(std::max(width, height))) - 1;
   glTextureStorage2D(id, levels, t.format_, width, height);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage2D(id, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
+  if (encoding == ImageEncoding::SrgbDecodedExactly)
+    glTextureSubImage2D(
+        id, 0, 0, 0, width, height, GL_RGBA, GL_HALF_FLOAT,
+        linearHalfsFromSrgb(rgba8, static_cast<std::size_t>(width) * height).data());
+  else
+    glTextureSubImage2D(id, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
   glGenerateTextureMipmap(id);
   return t;
 }

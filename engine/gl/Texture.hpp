@@ -25,8 +25,13 @@ private:
   SamplerHandle handle_;
 };
 
+// How an RGBA8 image's texels are stored: as data (GL_RGBA8, linear), as sRGB colour the GPU
+// decodes when it samples (GL_SRGB8_ALPHA8, 4 bytes a texel), or as sRGB colour decoded exactly
+// here, stored linear (GL_RGBA16F, 8 bytes a texel).
+enum class ImageEncoding { Data, SrgbDecodedByGpu, SrgbDecodedExactly };
+
 // A texture with immutable storage: a render target (one level; 2D, a 2D array or an array of
-// cube maps) or a 2D RGBA8 image with mipmaps, sampled through a Sampler.
+// cube maps) or a 2D image with mipmaps (made from linear values), sampled through a Sampler.
 class Texture {
 public:
   Texture() = default;
@@ -34,7 +39,7 @@ public:
   // maps (6 layers each, face f of cube c at layer 6c + f).
   static Texture renderTarget(GLenum internalFormat, int width, int height, int layers = 0,
                               bool cube = false);
-  static Texture image(const std::uint8_t* rgba8, int width, int height, bool srgb);
+  static Texture image(const std::uint8_t* rgba8, int width, int height, ImageEncoding encoding);
 
   void bind(GLuint unit) const { glBindTextureUnit(unit, handle_.id()); }
   GLuint id() const { return handle_.id(); }

@@ -1,5 +1,7 @@
 #include "gpu/GpuScene.hpp"
 
+#include "gpu/SrgbDecode.hpp"
+
 #include "scene/Bounds.hpp"
 #include "shared/bindings.h"
 #include "shared/draw_data.h"
@@ -37,7 +39,7 @@ gpu::GpuMaterial pack(const Material& m) {
 }
 }  // namespace
 
-GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
+GpuScene::GpuScene(const Scene& scene, bool gpuSrgbDecode) : scene_(scene) {
   // Each material at an offset a uniform-block binding may start at; index -1 (a primitive with
   // none) is the default material, stored last.
   GLint alignment = 16;
@@ -62,6 +64,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   // One upload per image and colour space, however many textures share it, and one sampler object
   // per distinct filter and wrap.
   std::map<std::pair<const void*, bool>, int> uploads;
+  const bool gpuExactSrgb = gpuSrgbDecode || (!scene.textures.empty() && gpuDecodesSrgbExactly());
   std::map<gl::SamplerDesc, int> samplerOf;
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const TextureImage& t = scene.textures[i];
@@ -72,7 +75,12 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     if (!t.rgba || t.width > maxSize || t.height > maxSize) continue;
     auto upload = [&](bool srgb) {
       const auto [it, added] = uploads.try_emplace({t.rgba.get(), srgb}, images_.size());
-      if (added) images_.push_back(gl::Texture::image(t.rgba->data(), t.width, t.height, srgb));
+      if (added)
+        images_.push_back(gl::Texture::image(t.rgba->data(), t.width, t.height,
+                                             !srgb ? gl::ImageEncoding::Data
+                                             : gpuExactSrgb
+                                                 ? gl::ImageEncoding::SrgbDecodedByGpu
+                                                 : gl::ImageEncoding::SrgbDecodedExactly));
       return it->second;
     };
     if (asColor[i]) g.srgb = upload(true);

@@ -42,7 +42,9 @@ struct DrawOptions {
 // binds its own (BINDING_MATERIAL); the pass's projection is a uniform block (BINDING_VIEW).
 class GpuScene {
 public:
-  explicit GpuScene(const Scene& scene);
+  // `gpuSrgbDecode`: sRGB textures decoded by the GPU even where its decode is not exact
+  // (RenderSettings::gpuSrgbDecode).
+  GpuScene(const Scene& scene, bool gpuSrgbDecode);
 
   // One primitive of one instance.
   struct Draw {

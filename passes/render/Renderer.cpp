@@ -75,7 +75,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
       crossovers_(crossoversOn(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))),
       settings_(checked(settings)),
       shaders_("", shaderFiles_),
-      gpuScene_(scene),
+      gpuScene_(scene, settings.gpuSrgbDecode),
       emptyVao_(makeEmptyVao()) {
   if (!crossovers_.measured && settings.lighting == Lighting::Auto)
     log::info("--lighting auto: no crossovers measured on {}; using llvmpipe's",
@@ -101,6 +101,8 @@ Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const RenderSettings& settings) {
   if (settings == settings_) return;  // the viewer sets them every frame
+  if (settings.gpuSrgbDecode != settings_.gpuSrgbDecode)
+    throw std::logic_error("the sRGB decode is chosen when the renderer is made");
   rebuildFrame(checked(settings));
 }
 

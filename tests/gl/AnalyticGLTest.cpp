@@ -1,5 +1,7 @@
 // GL output against the double-precision reference of docs/lighting.md, pixel by pixel, on a plane
 // facing the camera lit by one light of each type, for each shading model, on both per-pixel paths.
+#include "gpu/SrgbDecode.hpp"
+#include "image/Srgb.hpp"
 #include "render/Renderer.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -207,26 +209,42 @@ TEST_F(AnalyticPlaneGLTest, OrthographicCameraMatchesTheReference) {
 }
 
 // Base colour and emissive textures are sRGB: an 8-bit 188 decodes to linear 0.5029 before shading.
+// sRGB texels decode with the exact curve, to 1e-3 relative (docs/lighting.md), dark ones too:
+// llvmpipe's own decode is up to 2.5% off there, so where the probe finds a GPU's inexact the
+// texture is decoded on the CPU. Forward shades in fp32 (the decode's error alone); deferred adds
+// the G-buffer's half-float rounding.
 TEST_F(AnalyticPlaneGLTest, TexturesAreDecodedFromSrgb) {
   Material m;
   m.baseColorTexture.texture = 0;
   m.emissiveTexture.texture = 0;
   m.emissive = glm::vec3(1.0f);
   m.ks = glm::vec3(0.0f);
-  Scene scene = facingPlane(m, kPlaneDistance);
-  scene.meshes[0].primitives[0].hasTexcoords = true;
-  scene.textures.push_back({"grey", 4, 4,
-                            std::make_shared<const std::vector<std::uint8_t>>(4 * 4 * 4, 188), 0, 0,
-                            0, 0});
   RenderSettings settings = exactSettings(32, 24);
   settings.ambient = glm::vec3(1.0f);
-  const double linear = std::pow((188.0 / 255.0 + 0.055) / 1.055, 2.4);
-  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
-    settings.path = path;
-    // emissive (1 x texture) + ambient (rho_a = rho_d = texture, La = 1): twice the linear value.
-    EXPECT_NEAR(renderHdr(scene, settings).at(16, 12)[0], 2.0 * linear, 2.0 * linear * 2e-3)
-        << toString(path);
+  double gpuWorst = 0.0;  // the GPU's own decode, for the probe's verdict
+  for (const int byte : {1, 2, 4, 10, 11, 40, 188, 255}) {
+    Scene scene = facingPlane(m, kPlaneDistance);
+    scene.defaultLight = false;
+    scene.meshes[0].primitives[0].hasTexcoords = true;
+    scene.textures.push_back({"grey", 4, 4,
+                              std::make_shared<const std::vector<std::uint8_t>>(
+                                  4 * 4 * 4, static_cast<std::uint8_t>(byte)),
+                              0, 0, 0, 0});
+    const double linear = srgbToLinear(byte / 255.0);
+    for (const RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+      settings.path = path;
+      settings.gpuSrgbDecode = false;
+      // emissive (1 x texture) + ambient (rho_a = rho = texture, La = 1): twice the linear value
+      const double tolerance = path == RenderPath::Forward ? 1e-3 : 2e-3;
+      EXPECT_NEAR(renderHdr(scene, settings).at(16, 12)[0], 2.0 * linear, 2.0 * linear * tolerance)
+          << toString(path) << " byte " << byte;
+    }
+    settings.path = RenderPath::Forward;
+    settings.gpuSrgbDecode = true;
+    gpuWorst = std::max(gpuWorst,
+                        std::abs(renderHdr(scene, settings).at(16, 12)[0] / (2.0 * linear) - 1.0));
   }
+  EXPECT_EQ(gpuDecodesSrgbExactly(), gpuWorst <= 1e-3) << "the GPU's decode is off by " << gpuWorst;
 }
 
 }  // namespace

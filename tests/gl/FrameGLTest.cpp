@@ -78,7 +78,7 @@ TEST_F(FrameGLTest, DrawQueuesAreSortedByDistance) {
     scene.instances.push_back({0, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});
     scene.instances.push_back({1, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, z))});
   }
-  GpuScene gpu(scene);
+  GpuScene gpu(scene, false);
   gpu.sort(glm::dmat4(1.0));
   const auto order = [&](DrawQueue q) {
     std::vector<double> d;

@@ -134,32 +134,36 @@ std::vector<Configuration> configurations(const Options& o, int width, int heigh
         for (const GLenum hdrFormat : o.hdrFormats)
           for (const NormalEncoding normals : o.normals)
             for (const PositionEncoding positions : o.positions)
-              for (const bool fullLayout : o.fullLayouts) {
-                const Technique& t = technique(name);
-                // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-                const bool gbufferKnobs = normals != o.normals.front() ||
-                                          positions != o.positions.front() ||
-                                          fullLayout != o.fullLayouts.front();
-                if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-                RenderSettings s;
-                s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-                s.cutoff = t.reference ? kUnbounded : cutoff;
-                s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-                s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-                s.shadows = shadows;
-                std::string varied;
-                const bool deferred = t.path == RenderPath::Deferred;
-                if (o.hdrFormats.size() > 1)
-                  varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
-                if (o.normals.size() > 1 && deferred)
-                  varied += fmt::format(" normals {}", toString(normals));
-                if (o.positions.size() > 1 && deferred)
-                  varied += fmt::format(" positions {}", toString(positions));
-                if (o.fullLayouts.size() > 1 && deferred)
-                  varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
-                if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(shadowJson(shadows));
-                configs.push_back({name, s, varied});
-              }
+              for (const bool fullLayout : o.fullLayouts)
+                for (const bool gpuSrgb : o.gpuSrgbDecodes) {
+                  const Technique& t = technique(name);
+                  // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+                  const bool gbufferKnobs = normals != o.normals.front() ||
+                                            positions != o.positions.front() ||
+                                            fullLayout != o.fullLayouts.front();
+                  if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
+                  RenderSettings s;
+                  s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+                  s.cutoff = t.reference ? kUnbounded : cutoff;
+                  s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+                  s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+                  s.shadows = shadows;
+                  s.gpuSrgbDecode = gpuSrgb;
+                  std::string varied;
+                  const bool deferred = t.path == RenderPath::Deferred;
+                  if (o.hdrFormats.size() > 1)
+                    varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
+                  if (o.normals.size() > 1 && deferred)
+                    varied += fmt::format(" normals {}", toString(normals));
+                  if (o.positions.size() > 1 && deferred)
+                    varied += fmt::format(" positions {}", toString(positions));
+                  if (o.fullLayouts.size() > 1 && deferred)
+                    varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
+                  if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(shadowJson(shadows));
+                  if (o.gpuSrgbDecodes.size() > 1)
+                    varied += fmt::format(" srgb-decode {}", gpuSrgb ? "gpu" : "exact");
+                  configs.push_back({name, s, varied});
+                }
   return configs;
 }
 
@@ -195,6 +199,7 @@ nlohmann::json measure(const Scene& scene, const Configuration& c, Renderer& r,
                           {"normals", deferred ? toString(s.normals) : "-"},
                           {"positions", deferred ? toString(s.positions) : "-"},
                           {"layout", deferred ? (s.fullGBuffer ? "full" : "derived") : "-"},
+                          {"srgb_decode", s.gpuSrgbDecode ? "gpu" : "exact"},
                           {"lighting", deferred ? toString(r.lighting()) : "-"},
                           {"passes_ms", passes},
                           {"gbuffer_bytes_per_pixel", deferred ? r.layout().bytesPerPixel() : 0},

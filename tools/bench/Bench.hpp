@@ -22,6 +22,9 @@ struct Options {
   std::vector<NormalEncoding> normals;
   std::vector<PositionEncoding> positions;
   std::vector<bool> fullLayouts;  // false: the layout derived from the scene; true: every channel
+  // false: sRGB textures decoded exactly (the GPU's decode only where it measures exact); true: the
+  // GPU's whatever its error (RenderSettings::gpuSrgbDecode)
+  std::vector<bool> gpuSrgbDecodes{false};
   // The shadow settings to measure, each against exact visibility (ShadowError); empty: the
   // defaults alone, unmeasured.
   std::vector<ShadowSettings> shadows;

@@ -145,6 +145,12 @@ int benchCommand(const std::vector<std::string>& args) {
           throw UsageError("--layouts must be derived or full, not " + excerpt(s));
         return s == "full";
       });
+  o.gpuSrgbDecodes =
+      parsed<bool>(a.value("--srgb-decodes"), {false}, "--srgb-decodes", [](const std::string& s) {
+        if (s != "exact" && s != "gpu")
+          throw UsageError("--srgb-decodes must be exact or gpu, not " + excerpt(s));
+        return s == "gpu";
+      });
   o.shadows = shadowSweep(a);
   o.clock = a.value("--clock").value_or("auto");
   if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer")

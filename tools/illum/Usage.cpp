@@ -186,6 +186,11 @@ std::vector<CommandHelp> makeCommands() {
         {"--positions", "E,...", "position encodings, as `--positions` spells them", "`rgba32f`"},
         {"--layouts", "derived,full",
          "the derived G-buffer layout, the full one (`--full-gbuffer`), or both", "`derived`"},
+        {"--srgb-decodes", "exact,gpu",
+         "how sRGB textures decode: `exact` (the GPU's decode only where it measures within 1e-3 "
+         "of the curve, else on the CPU into RGBA16F), `gpu` (the GPU's, whatever its error: half "
+         "the texture memory), or both",
+         "`exact`"},
         {"--shadow-resolutions", "N,...",
          "a sweep of shadow map sizes, after a frame without shadows (see "
          "[benchmarks.md](benchmarks.md#shadows))",
