@@ -281,8 +281,10 @@ struct Traversal {
     }
     if (node.camera >= static_cast<int>(model.cameras.size()))
       throw Error(where + " refers to a missing camera");
-    if (node.camera >= 0 && !scene.camera)
-      scene.camera = convertCamera(model.cameras[node.camera], world, node.camera);
+    if (node.camera >= 0) {
+      scene.cameras.push_back(convertCamera(model.cameras[node.camera], world, node.camera));
+      if (!scene.camera) scene.camera = scene.cameras.back();
+    }
     if (auto light = nodeLight(model, node, index, world))
       scene.lights.push_back(std::move(*light));
   }

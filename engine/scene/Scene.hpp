@@ -68,7 +68,9 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<TextureImage> textures;
   std::vector<Light> lights;
-  std::optional<Camera> camera;
+  std::optional<Camera>
+      camera;  // the one drawn: a glTF file's first (or --camera N's), a scene file's
+  std::vector<Camera> cameras;       // every camera of a glTF file, depth first over its scene
   std::optional<glm::vec3> ambient;  // extras.illum.ambient of the glTF scene
   glm::vec3 background{0.0f};        // linear radiance where no geometry is (the sky)
   Animation animation;

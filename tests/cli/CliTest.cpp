@@ -291,6 +291,28 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_TRUE(timed["results"][0]["passes_ms"].contains("TiledLightingPass"));
 }
 
+// --camera N draws from the file's camera N (Cameras.gltf: a perspective and an orthographic one),
+// 0 is the default, info lists them, and one past the last is a usage error naming the range.
+TEST(CliTest, CameraPicksOneOfTheFilesCameras) {
+  const std::string file = quote(testData("gltf/Cameras/glTF-Embedded/Cameras.gltf").string());
+  const auto first = out("camera-default.png"), zero = out("camera-0.png"),
+             one = out("camera-1.png");
+  for (const auto& [args, png] :
+       {std::pair{std::string(""), first}, {" --camera 0", zero}, {" --camera 1", one}})
+    ASSERT_EQ(illum("render " + file + " -o " + png.string() + " --size 64x48" + args).status, 0)
+        << args;
+  EXPECT_EQ(readPng(first).rgb, readPng(zero).rgb);
+  EXPECT_NE(readPng(zero).rgb, readPng(one).rgb) << "the orthographic camera draws the same";
+  const Outcome info = illum("info " + file);
+  EXPECT_NE(info.output.find("--camera 1: orthographic, ymag 1"), std::string::npos) << info.output;
+  const Outcome past =
+      illum("render " + file + " -o " + out("camera-2.png").string() + " --camera 2");
+  EXPECT_EQ(past.status, 2);
+  EXPECT_NE(past.output.find("--camera 2: "), std::string::npos) << past.output;
+  EXPECT_NE(past.output.find("cameras 0 to 1"), std::string::npos) << past.output;
+  EXPECT_FALSE(std::filesystem::exists(out("camera-2.png")));
+}
+
 TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   Outcome r = illum("info " + kBox + " --json");
   ASSERT_EQ(r.status, 0) << r.output;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace illum::test {
 namespace {
@@ -21,6 +22,32 @@ TEST(GltfLoaderTest, BoxHasTwelveTrianglesUnderARotatedRoot) {
   const glm::vec4 up = s.instances[0].world * glm::vec4(0, 1, 0, 0);
   EXPECT_NEAR(std::abs(up.z), 1.0f, 1e-5f);
   EXPECT_FALSE(s.camera);
+}
+
+// A sparse accessor (glTF 3.6.2.3) is its bufferView with the sparse values substituted at their
+// indices: SimpleSparseAccessor's vertices 8, 10 and 12 rise from y = 1 to 2, 3 and 4.
+TEST(GltfLoaderTest, SparseAccessorsSubstituteTheirValues) {
+  const Scene s =
+      loadGltf(testData("gltf/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"));
+  ASSERT_EQ(s.meshes.size(), 1u);
+  std::set<std::pair<float, float>> xy;
+  for (const auto& v : s.meshes[0].primitives[0].vertices) xy.insert({v.position.x, v.position.y});
+  for (const auto& p : {std::pair{1.0f, 2.0f}, {3.0f, 3.0f}, {5.0f, 4.0f}, {2.0f, 1.0f}})
+    EXPECT_TRUE(xy.count(p)) << p.first << "," << p.second;
+  for (const auto& p : {std::pair{1.0f, 1.0f}, {3.0f, 1.0f}, {5.0f, 1.0f}})
+    EXPECT_FALSE(xy.count(p)) << "the base value stayed at " << p.first << "," << p.second;
+}
+
+// Every camera of a file, depth first; the first is the one drawn unless --camera says.
+TEST(GltfLoaderTest, EveryCameraIsListed) {
+  const Scene s = loadGltf(testData("gltf/Cameras/glTF-Embedded/Cameras.gltf"));
+  ASSERT_EQ(s.cameras.size(), 2u);
+  EXPECT_FALSE(s.cameras[0].ymag);
+  EXPECT_NEAR(s.cameras[0].yfov, 0.7f, 1e-6f);
+  ASSERT_TRUE(s.cameras[1].ymag);
+  EXPECT_EQ(*s.cameras[1].ymag, 1.0f);
+  ASSERT_TRUE(s.camera);
+  EXPECT_FALSE(s.camera->ymag);
 }
 
 // What illum does not draw yet is said, not dropped in silence: a skin, its animation and morph

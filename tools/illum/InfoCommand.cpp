@@ -69,15 +69,19 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
     channels.push_back(
         {{"name", c.name}, {"bytesPerPixel", bytesPerTexel(c.format)}, {"holds", c.contents}});
   const Bounds b = scene.bounds();
-  json camera =
-      scene.camera
-          ? json{{"source", "file"},
-                 {"type", scene.camera->ymag ? "orthographic" : "perspective"},
-                 {scene.camera->ymag ? "ymag" : "yfov",
-                  scene.camera->ymag ? *scene.camera->ymag : scene.camera->yfov},
-                 {"znear", scene.camera->znear},
-                 {"zfar", scene.camera->zfar ? json(*scene.camera->zfar) : json("infinite")}}
-          : json{{"source", "framed from the scene bounds"}};
+  const auto cameraJson = [](const Camera& c) {
+    return json{{"type", c.ymag ? "orthographic" : "perspective"},
+                {c.ymag ? "ymag" : "yfov", c.ymag ? *c.ymag : c.yfov},
+                {"znear", c.znear},
+                {"zfar", c.zfar ? json(*c.zfar) : json("infinite")}};
+  };
+  json camera = json{{"source", "framed from the scene bounds"}};
+  if (scene.camera) {
+    camera = cameraJson(*scene.camera);
+    camera["source"] = "file";
+  }
+  json cameras = json::array();
+  for (const Camera& c : scene.cameras) cameras.push_back(cameraJson(c));
   std::size_t primitives = 0;
   for (const auto& m : scene.meshes) primitives += m.primitives.size();
   return {{"file", scene.source},
@@ -90,6 +94,7 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
           {"ignored", scene.ignored},
           {"lights", lights},
           {"camera", camera},
+          {"cameras", cameras},
           {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}},
                                       {"max", {b.max.x, b.max.y, b.max.z}}}
                                : json()},
@@ -180,6 +185,13 @@ void printText(const nlohmann::json& j) {
       j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
       j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
   say("  camera: %s\n", j["camera"]["source"].get<std::string>().c_str());
+  for (std::size_t i = 0; i < j["cameras"].size(); ++i) {
+    const auto& c = j["cameras"][i];
+    const bool ortho = c["type"] == "orthographic";
+    say("    --camera %zu: %s, %s %g, znear %g, zfar %s\n", i, c["type"].get<std::string>().c_str(),
+        ortho ? "ymag" : "yfov", c[ortho ? "ymag" : "yfov"].get<double>(), c["znear"].get<double>(),
+        c["zfar"].dump().c_str());
+  }
   const auto& f = j["frame"];
   printGraph(f);
   say("    shading models: %s\n", f["shadingModels"].dump().c_str());

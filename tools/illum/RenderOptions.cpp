@@ -7,6 +7,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <fmt/format.h>
 #include <chrono>
 
 namespace illum::cli {
@@ -23,6 +24,15 @@ Scene loadScene(const Arguments& a, const std::filesystem::path& file, bool pixe
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
       pixels ? "" : " (image headers only)");
   if (a.flag("--no-default-light")) scene.defaultLight = false;
+  if (const auto n = a.whole("--camera", 0, 1 << 20)) {
+    if (static_cast<std::size_t>(*n) >= scene.cameras.size())
+      throw UsageError(fmt::format(
+          "--camera {}: {} has {}", *n, scene.source,
+          scene.cameras.empty()
+              ? std::string("no glTF cameras")
+              : fmt::format("cameras 0 to {} (illum info lists them)", scene.cameras.size() - 1)));
+    scene.camera = scene.cameras[static_cast<std::size_t>(*n)];
+  }
   // info --json reports it in its JSON, the one thing it prints
   if (addDefaultLight(scene) && !a.flag("--json"))
     log::info(

@@ -94,6 +94,10 @@ std::vector<OptionHelp> frameRows() {
        "`osmesa` (CPU, Mesa llvmpipe) or `egl` (a GPU through the EGL device platform when there "
        "is one, else Mesa surfaceless); not for `view`, whose window is always a GLFW one",
        "`osmesa`"},
+      {"--camera", "N",
+       "draws from camera N of a glTF file (0 is the first, depth first over its scene, as "
+       "`illum info` lists them); a number past the last is an error",
+       "the file's first camera, else the scene framed"},
       {"--time", "T",
        "the scene's clock in seconds, in [-1e9, 1e9] like a scene file's `time`: where the sun "
        "and orbiting lights are",
