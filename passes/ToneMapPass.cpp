@@ -4,16 +4,17 @@
 
 namespace illum {
 
-void ToneMapPass::declare(const FrameSetup&, PassBuilder& io) const {
-  io.read(resource::kHdr);
-  io.write(resource::kHdr);
-  io.createTexture(resource::kLdr, GL_RGBA8);
+void ToneMapPass::declare(const FrameSetup& setup, PassBuilder& io) const {
+  const std::string& hdr = resource::hdrOutput(setup.settings.supersample);
+  io.read(hdr);
+  io.write(hdr);
+  io.createTexture(resource::kLdr, GL_RGBA8, Extent::fraction(1.0 / setup.settings.supersample));
 }
 
 void ToneMapPass::execute(const FrameContext& frame) {
   frame.target({resource::kLdr}).bind();
   gl::RenderState{}.apply();
-  frame.bindImage(IMAGE_HDR, resource::kHdr, GL_READ_WRITE);
+  frame.bindImage(IMAGE_HDR, resource::hdrOutput(frame.settings.supersample), GL_READ_WRITE);
   const auto hdr = frame.hdrImageFormat();
   const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", {hdr.define});
   program.use();

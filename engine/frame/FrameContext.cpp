@@ -75,7 +75,7 @@ void FrameContext::bindImage(GLuint unit, const std::string& name, GLenum access
 }
 
 FrameContext::HdrImageFormat FrameContext::hdrImageFormat() const {
-  switch (texture(resource::kHdr).format()) {
+  switch (settings.hdrFormat) {  // the format every HDR target is made with
     case GL_RGBA32F: return {"HDR_IMAGE_FORMAT rgba32f", 3.4e38f};
     case GL_R11F_G11F_B10F:
       return {"HDR_IMAGE_FORMAT r11f_g11f_b10f", 64512.0f};  // blue's largest (red, green: 65024)

@@ -65,6 +65,9 @@ struct RenderSettings {
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only
   bool thumbnails = false;        // the viewer's strip of G-buffer channels (ThumbnailPass)
   ShadowSettings shadows;
+  // K: each pixel the mean of the radiance at the centres of K x K sub-pixels (the frame runs at
+  // K times the size; SupersamplePass resolves it); 1: one sample a pixel
+  int supersample = 1;
   // sRGB textures (base colour, emissive): the GPU's decode only where it measures exact
   // (gpuDecodesSrgbExactly), else decoded on the CPU into RGBA16F; `gpuSrgbDecode` takes the GPU's
   // whatever its error (half the memory; for the bench's comparison). Fixed for a renderer's life.

@@ -18,7 +18,13 @@ inline const std::string kLightBinShape = "lightBins.shape";
 inline const std::string kShadowMaps = "shadowMaps";
 inline const std::string kShadowViews = "shadowMaps.views";
 inline const std::string kDepth = "depth";
-inline const std::string kHdr = "hdr";                // linear radiance
+inline const std::string kHdr = "hdr";  // linear radiance
+// the radiance at the output's size, where --supersample K renders K x K sub-pixels to a pixel
+inline const std::string kHdrResolved = "hdr.resolved";
+// the radiance the tone map reads, and an EXR holds
+inline const std::string& hdrOutput(int supersample) {
+  return supersample > 1 ? kHdrResolved : kHdr;
+}
 inline const std::string kLdr = "ldr";                // 8-bit sRGB, what a PNG holds
 inline const std::string kThumbnails = "thumbnails";  // the viewer's G-buffer strip (ThumbnailPass)
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }

@@ -10,6 +10,7 @@
 #include "passes/LightBinPass.hpp"
 #include "passes/LightingPass.hpp"
 #include "passes/ShadowPass.hpp"
+#include "passes/SupersamplePass.hpp"
 #include "passes/ThumbnailPass.hpp"
 #include "passes/TiledLightingPass.hpp"
 #include "passes/ToneMapPass.hpp"
@@ -56,6 +57,8 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, const FrameNeeds& ne
   if (needs.transparent && !s.gbufferView()) append<TransparentPass>(frame);
   if (s.gbufferView())
     append<DebugViewPass>(frame);
+  else if (s.supersample > 1)
+    append<SupersamplePass, ToneMapPass>(frame);
   else
     append<ToneMapPass>(frame);
   if (s.thumbnails && s.path == RenderPath::Deferred) append<ThumbnailPass>(frame);
@@ -130,7 +133,7 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Cross
   // them.
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
   std::vector<std::string> outputs{resource::kLdr};
-  if (!channelView) outputs.push_back(resource::kHdr);
+  if (!channelView) outputs.push_back(resource::hdrOutput(settings.supersample));
   if (settings.thumbnails && settings.path == RenderPath::Deferred)
     outputs.push_back(resource::kThumbnails);
   const std::vector<std::pair<std::string, ResourceDesc>> imports{

@@ -8,6 +8,7 @@
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,6 +40,13 @@ RenderSettings checked(const RenderSettings& settings) {
   return settings;
 }
 
+// The settings the frame runs at: K times the output's size for --supersample K.
+RenderSettings sampled(RenderSettings s) {
+  s.width *= s.supersample;
+  s.height *= s.supersample;
+  return s;
+}
+
 }  // namespace
 
 Lighting Renderer::lighting() const { return frame_.lighting; }
@@ -68,6 +76,17 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
   if (s.path != RenderPath::Deferred && s.gbufferView())
     throw UsageError(std::string("--view ") + toString(s.view) +
                      " shows the G-buffer and needs --path deferred");
+  if (s.supersample < 1 || s.supersample > 16)
+    throw UsageError("--supersample must be in [1, 16], not " + std::to_string(s.supersample));
+  if (s.supersample > 1 && (s.gbufferView() || s.view == View::LightCount))
+    throw UsageError(std::string("--supersample averages radiance; --view ") + toString(s.view) +
+                     " is not radiance");
+  if (s.supersample > 1 && (static_cast<long long>(s.width) * s.supersample > maxTextureSize ||
+                            static_cast<long long>(s.height) * s.supersample > maxTextureSize))
+    throw UsageError(fmt::format(
+        "--size {} with --supersample {} renders {}x{}, larger than the context's largest texture, {}",
+        size, s.supersample, static_cast<long long>(s.width) * s.supersample,
+        static_cast<long long>(s.height) * s.supersample, maxTextureSize));
 }
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
@@ -109,8 +128,9 @@ void Renderer::setSettings(const RenderSettings& settings) {
 // All or nothing: where the new resources cannot be made, the renderer keeps its frame and
 // settings.
 void Renderer::rebuildFrame(const RenderSettings& settings) {
-  Frame frame = buildFrame(scene_, settings, crossovers_);
-  resources_.allocate(frame.plan, settings.width, settings.height);
+  const RenderSettings frameSettings = sampled(settings);
+  Frame frame = buildFrame(scene_, frameSettings, crossovers_);
+  resources_.allocate(frame.plan, frameSettings.width, frameSettings.height);
   // Lights past the shadow bounds, said once per frame built (a viewer rebuilds rarely).
   for (const auto& dropped : frame.shadows.dropped) log::warn("{}: {}", scene_.source, dropped);
   settings_ = settings;
@@ -154,7 +174,8 @@ void Renderer::render() {
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f),
                              0.0f);
-  FrameContext frame(settings_, frame_.layout, frame_.shadows, gpuScene_, lights_, resources_,
+  const RenderSettings frameSettings = sampled(settings_);
+  FrameContext frame(frameSettings, frame_.layout, frame_.shadows, gpuScene_, lights_, resources_,
                      shaders_);
   frame.view = view;
   frame.projection = projection;
@@ -205,15 +226,16 @@ void Renderer::render() {
 }
 
 HdrImage Renderer::readHdr() const {
-  if (!resources_.has(resource::kHdr))
+  const std::string& hdr = resource::hdrOutput(settings_.supersample);
+  if (!resources_.has(hdr))
     throw Error(std::string("the ") + toString(settings_.view) +
                 " view shows a G-buffer channel and has no HDR image: save it as .png");
-  return gl::readPixels<float>(resources_.framebuffer({resource::kHdr}).id(), GL_COLOR_ATTACHMENT0,
-                               resources_.width(), resources_.height());
+  return gl::readPixels<float>(resources_.framebuffer({hdr}).id(), GL_COLOR_ATTACHMENT0,
+                               settings_.width, settings_.height);
 }
 LdrImage Renderer::readLdr() const {
-  return gl::readPixels<std::uint8_t>(ldrFramebuffer().id(), GL_COLOR_ATTACHMENT0,
-                                      resources_.width(), resources_.height());
+  return gl::readPixels<std::uint8_t>(ldrFramebuffer().id(), GL_COLOR_ATTACHMENT0, settings_.width,
+                                      settings_.height);
 }
 const gl::Framebuffer& Renderer::ldrFramebuffer() const {
   return resources_.framebuffer({resource::kLdr});

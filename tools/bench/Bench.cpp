@@ -135,35 +135,42 @@ std::vector<Configuration> configurations(const Options& o, int width, int heigh
           for (const NormalEncoding normals : o.normals)
             for (const PositionEncoding positions : o.positions)
               for (const bool fullLayout : o.fullLayouts)
-                for (const bool gpuSrgb : o.gpuSrgbDecodes) {
-                  const Technique& t = technique(name);
-                  // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-                  const bool gbufferKnobs = normals != o.normals.front() ||
-                                            positions != o.positions.front() ||
-                                            fullLayout != o.fullLayouts.front();
-                  if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-                  RenderSettings s;
-                  s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-                  s.cutoff = t.reference ? kUnbounded : cutoff;
-                  s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-                  s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-                  s.shadows = shadows;
-                  s.gpuSrgbDecode = gpuSrgb;
-                  std::string varied;
-                  const bool deferred = t.path == RenderPath::Deferred;
-                  if (o.hdrFormats.size() > 1)
-                    varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
-                  if (o.normals.size() > 1 && deferred)
-                    varied += fmt::format(" normals {}", toString(normals));
-                  if (o.positions.size() > 1 && deferred)
-                    varied += fmt::format(" positions {}", toString(positions));
-                  if (o.fullLayouts.size() > 1 && deferred)
-                    varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
-                  if (!o.shadows.empty()) varied += " shadows " + shadowKnobs(shadowJson(shadows));
-                  if (o.gpuSrgbDecodes.size() > 1)
-                    varied += fmt::format(" srgb-decode {}", gpuSrgb ? "gpu" : "exact");
-                  configs.push_back({name, s, varied});
-                }
+                for (const bool gpuSrgb : o.gpuSrgbDecodes)
+                  for (const int supersample : o.supersamples) {
+                    const Technique& t = technique(name);
+                    // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
+                    const bool gbufferKnobs = normals != o.normals.front() ||
+                                              positions != o.positions.front() ||
+                                              fullLayout != o.fullLayouts.front();
+                    if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
+                    RenderSettings s;
+                    s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+                    s.cutoff = t.reference ? kUnbounded : cutoff;
+                    s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
+                    s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
+                    s.shadows = shadows;
+                    s.gpuSrgbDecode = gpuSrgb;
+                    s.supersample = t.reference ? 1 : supersample;
+                    // The reference technique is one sample a pixel: measure it once.
+                    if (t.reference && supersample != o.supersamples.front()) continue;
+                    std::string varied;
+                    const bool deferred = t.path == RenderPath::Deferred;
+                    if (o.hdrFormats.size() > 1)
+                      varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
+                    if (o.normals.size() > 1 && deferred)
+                      varied += fmt::format(" normals {}", toString(normals));
+                    if (o.positions.size() > 1 && deferred)
+                      varied += fmt::format(" positions {}", toString(positions));
+                    if (o.fullLayouts.size() > 1 && deferred)
+                      varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
+                    if (!o.shadows.empty())
+                      varied += " shadows " + shadowKnobs(shadowJson(shadows));
+                    if (o.gpuSrgbDecodes.size() > 1)
+                      varied += fmt::format(" srgb-decode {}", gpuSrgb ? "gpu" : "exact");
+                    if (o.supersamples.size() > 1)
+                      varied += fmt::format(" supersample {}", supersample);
+                    configs.push_back({name, s, varied});
+                  }
   return configs;
 }
 
@@ -200,6 +207,7 @@ nlohmann::json measure(const Scene& scene, const Configuration& c, Renderer& r,
                           {"positions", deferred ? toString(s.positions) : "-"},
                           {"layout", deferred ? (s.fullGBuffer ? "full" : "derived") : "-"},
                           {"srgb_decode", s.gpuSrgbDecode ? "gpu" : "exact"},
+                          {"supersample", s.supersample},
                           {"lighting", deferred ? toString(r.lighting()) : "-"},
                           {"passes_ms", passes},
                           {"gbuffer_bytes_per_pixel", deferred ? r.layout().bytesPerPixel() : 0},
@@ -249,6 +257,10 @@ std::optional<PixelLightPairs> countPairs(const Scene& scene, const RenderSettin
   counting.view = View::LightCount;
   counting.hdrFormat = GL_RGBA32F;
   counting.thumbnails = false;
+  // a supersampled frame shades every sub-pixel: its pairs are those of the frame it runs
+  counting.width *= s.supersample;
+  counting.height *= s.supersample;
+  counting.supersample = 1;
   Renderer counter(scene, counting);
   counter.render();
   const HdrImage c = counter.readHdr();
@@ -274,7 +286,13 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       reference.path = RenderPath::Forward;
       reference.hdrFormat = GL_RGBA32F;
       reference.cutoff = kUnbounded;
-      Renderer refRenderer(scene, reference);
+      // Anti-aliased too, as finely as the sweep goes: each configuration's error is then what its
+      // sampling leaves against K = the largest --supersamples (LIGHTING.md's reference is large
+      // K).
+      RenderSettings sampledReference = reference;
+      sampledReference.supersample =
+          *std::max_element(o.supersamples.begin(), o.supersamples.end());
+      Renderer refRenderer(scene, sampledReference);
       refRenderer.render();
       const Truth truth{
           refRenderer.readHdr(), refRenderer.readLdr(),
@@ -326,19 +344,22 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
         results.push_back(std::move(entry));
       }
     }
-  return {
-      {"schema", "illum-bench/1"},
-      {"scene", base.source},
-      {"renderer", renderer},
-      {"clock", timerQueries
-                    ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
-                    : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
-      {"frames", o.frames},
-      {"warmup", o.warmup},
-      {"rounds", rounds},
-      {"reference",
-       {{"path", "forward"}, {"hdr", "RGBA32F"}, {"position", "RGBA32F"}, {"cutoff", kUnbounded}}},
-      {"results", results}};
+  return {{"schema", "illum-bench/1"},
+          {"scene", base.source},
+          {"renderer", renderer},
+          {"clock", timerQueries
+                        ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
+                        : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},
+          {"frames", o.frames},
+          {"warmup", o.warmup},
+          {"rounds", rounds},
+          {"reference",
+           {{"path", "forward"},
+            {"hdr", "RGBA32F"},
+            {"position", "RGBA32F"},
+            {"cutoff", kUnbounded},
+            {"supersample", *std::max_element(o.supersamples.begin(), o.supersamples.end())}}},
+          {"results", results}};
 }
 
 std::string markdown(const nlohmann::json& run) {

@@ -25,6 +25,7 @@ struct Options {
   // false: sRGB textures decoded exactly (the GPU's decode only where it measures exact); true: the
   // GPU's whatever its error (RenderSettings::gpuSrgbDecode)
   std::vector<bool> gpuSrgbDecodes{false};
+  std::vector<int> supersamples{1};  // --supersample K of each configuration
   // The shadow settings to measure, each against exact visibility (ShadowError); empty: the
   // defaults alone, unmeasured.
   std::vector<ShadowSettings> shadows;

@@ -151,6 +151,9 @@ int benchCommand(const std::vector<std::string>& args) {
           throw UsageError("--srgb-decodes must be exact or gpu, not " + excerpt(s));
         return s == "gpu";
       });
+  o.supersamples =
+      parsed<int>(a.value("--supersamples"), {1}, "--supersamples",
+                  [](const std::string& s) { return parseWhole(s, "--supersamples", 1, 16); });
   o.shadows = shadowSweep(a);
   o.clock = a.value("--clock").value_or("auto");
   if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer")

@@ -205,6 +205,18 @@ std::vector<FrameOption> makeOptions() {
        [](RenderSettings& s, const std::string& v) {
          s.shadows.normalOffset = parseNumber(v, "--shadow-normal-offset", 0.0, 16.0);
        }},
+      {"--supersample",
+       "supersampling (K x K)",
+       Kind::Choice,
+       {"1", "2", "3", "4", "6", "8"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return std::to_string(s.supersample); },
+       [](RenderSettings& s, const std::string& v) {
+         s.supersample = std::stoi(choiceValue(v, "--supersample", {"1", "2", "3", "4", "6", "8"}));
+       }},
       {"--no-toon-specular",
        "no toon specular",
        Kind::Flag,

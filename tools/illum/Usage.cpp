@@ -90,6 +90,12 @@ std::vector<OptionHelp> frameRows() {
        "depth bias while the maps are drawn, `glPolygonOffset`'s units; in [0, 1e4]", "`1`"},
       {"--shadow-normal-offset", "T",
        "the map lookup moves T map texels along the surface normal; in [0, 16]", "`1.5`"},
+      {"--supersample", "",
+       "anti-aliasing by K x K supersampling: each pixel is the mean of the linear radiance at the "
+       "centres of its K x K sub-pixels, before exposure and the tone map, the exact reference of "
+       "[lighting.md](lighting.md#output); the frame runs at K times the size (K^2 the time and "
+       "memory), for the radiance views only",
+       "`1`"},
       {"--context", "osmesa|egl",
        "`osmesa` (CPU, Mesa llvmpipe) or `egl` (a GPU through the EGL device platform when there "
        "is one, else Mesa surfaceless); not for `view`, whose window is always a GLFW one",
@@ -195,6 +201,10 @@ std::vector<CommandHelp> makeCommands() {
          "of the curve, else on the CPU into RGBA16F), `gpu` (the GPU's, whatever its error: half "
          "the texture memory), or both",
          "`exact`"},
+        {"--supersamples", "K,...",
+         "--supersample factors, 1 to 16 each (the reference technique stays at 1): the error of "
+         "each against K = 8's is what anti-aliasing leaves",
+         "`1`"},
         {"--shadow-resolutions", "N,...",
          "a sweep of shadow map sizes, after a frame without shadows (see "
          "[benchmarks.md](benchmarks.md#shadows))",

@@ -244,15 +244,16 @@ void Panel::gbufferSection(ViewerState& state, const Renderer& renderer) {
     ImGui::TextDisabled("the G-buffer is the deferred path's (keys 3, 4, 5)");
     return;
   }
+  // the strip is the frame's size: the output's times --supersample
   const auto& texture = renderer.resources().texture(resource::kThumbnails);
-  const float W = static_cast<float>(s.width), H = static_cast<float>(s.height);
+  const float W = static_cast<float>(texture.width()), H = static_cast<float>(texture.height());
   // three columns of image buttons, each with its frame padding, and the spacing between them
   const ImGuiStyle& style = ImGui::GetStyle();
   const float thumbWidth =
       (ImGui::GetContentRegionAvail().x - 2.0f * style.ItemSpacing.x - 12.0f * scale_) / 3.0f;
   const float thumbHeight = thumbWidth * H / W;
   for (std::size_t i = 0; i < ThumbnailPass::kViews.size(); ++i) {
-    const auto t = ThumbnailPass::tile(i, s.width, s.height);
+    const auto t = ThumbnailPass::tile(i, texture.width(), texture.height());
     const View view = ThumbnailPass::kViews[i];
     if (i % 3) ImGui::SameLine();
     ImGui::PushID(static_cast<int>(i));
