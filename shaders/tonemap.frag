@@ -8,11 +8,28 @@ layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform image2D uHdr;
 
 uniform float uHdrMax;
 uniform float uExposure;
-uniform int uOperator;  // 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit)
+uniform int uOperator;  // 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit), 3 Khronos PBR Neutral
 
 layout(location = 0) out vec4 outColor;
 
+// Khronos PBR Neutral (2024): colours below 0.76 pass unchanged but for a small offset of the
+// darkest channel; brighter ones compress toward 1 and desaturate. engine/shading/ToneMap.hpp is
+// the same in double.
+vec3 pbrNeutral(vec3 c) {
+  const float start = 0.8 - 0.04, desaturation = 0.15;
+  float x = min(c.r, min(c.g, c.b));
+  c -= x < 0.08 ? x - 6.25 * x * x : 0.04;
+  float peak = max(c.r, max(c.g, c.b));
+  if (peak < start) return c;
+  const float d = 1.0 - start;
+  float newPeak = 1.0 - d * d / (peak + d - start);
+  c *= newPeak / peak;
+  float g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
+  return mix(c, vec3(newPeak), g);
+}
+
 vec3 toneMap(vec3 x) {
+  if (uOperator == 3) return pbrNeutral(x);
   if (uOperator == 1) return x / (1.0 + x);
   if (uOperator == 2) return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
   return clamp(x, 0.0, 1.0);

@@ -29,8 +29,11 @@ constexpr std::array<std::pair<const char*, Lighting>, 5> kLightings{
      {"fullscreen", Lighting::Fullscreen},
      {"tiled", Lighting::Tiled},
      {"clustered", Lighting::Clustered}}};
-constexpr std::array<std::pair<const char*, ToneMap>, 3> kToneMaps{
-    {{"clamp", ToneMap::Clamp}, {"reinhard", ToneMap::Reinhard}, {"aces", ToneMap::Aces}}};
+constexpr std::array<std::pair<const char*, ToneMap>, 4> kToneMaps{
+    {{"clamp", ToneMap::Clamp},
+     {"reinhard", ToneMap::Reinhard},
+     {"aces", ToneMap::Aces},
+     {"pbr-neutral", ToneMap::PbrNeutral}}};
 
 }  // namespace
 

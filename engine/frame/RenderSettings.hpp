@@ -25,7 +25,7 @@ enum class View {
   ShadowMaps,  // the shadow maps' depths, every layer side by side
   LightCount
 };
-enum class ToneMap { Clamp, Reinhard, Aces };
+enum class ToneMap { Clamp, Reinhard, Aces, PbrNeutral };  // uOperator in tonemap.frag
 // How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
 // tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few
 // lights and tiles for many (lightingFor, render/FramePaths.hpp).
@@ -68,6 +68,9 @@ struct RenderSettings {
   // K: each pixel the mean of the radiance at the centres of K x K sub-pixels (the frame runs at
   // K times the size; SupersamplePass resolves it); 1: one sample a pixel
   int supersample = 1;
+  // material textures filtered with up to this many anisotropic samples: sharp at grazing angles
+  // (1: isotropic, the glTF sampler alone)
+  int anisotropy = 1;
   // sRGB textures (base colour, emissive): the GPU's decode only where it measures exact
   // (gpuDecodesSrgbExactly), else decoded on the CPU into RGBA16F; `gpuSrgbDecode` takes the GPU's
   // whatever its error (half the memory; for the bench's comparison). Fixed for a renderer's life.

@@ -59,6 +59,13 @@ Texture Texture::image(const std::uint8_t* rgba8, int width, int height, ImageEn
   return t;
 }
 
+void Sampler::setMaxAnisotropy(float level) const {
+  if (!GLAD_GL_ARB_texture_filter_anisotropic) return;
+  GLfloat largest = 1.0f;
+  glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &largest);
+  glSamplerParameterf(handle_.id(), GL_TEXTURE_MAX_ANISOTROPY, std::clamp(level, 1.0f, largest));
+}
+
 Sampler::Sampler(const SamplerDesc& s) {
   GLuint id = 0;
   glCreateSamplers(1, &id);

@@ -20,6 +20,9 @@ class Sampler {
 public:
   explicit Sampler(const SamplerDesc&);
   void bind(GLuint unit) const { glBindSampler(unit, handle_.id()); }
+  // Anisotropic filtering up to `level` samples (1: none), within what the context offers; a
+  // context without ARB_texture_filter_anisotropic filters isotropically, as it must.
+  void setMaxAnisotropy(float level) const;
 
 private:
   SamplerHandle handle_;

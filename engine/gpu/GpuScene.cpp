@@ -172,6 +172,10 @@ void GpuScene::sort(const glm::dmat4& view) {
                    [](const Draw& a, const Draw& b) { return a.distance > b.distance; });
 }
 
+void GpuScene::setAnisotropy(int level) const {
+  for (const gl::Sampler& s : samplers_) s.setMaxAnisotropy(static_cast<float>(level));
+}
+
 void GpuScene::setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const {
   const Material& m = scene_.material(primitive.material);
   int textures = 0, uvSets = 0;

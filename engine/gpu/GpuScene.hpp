@@ -54,6 +54,8 @@ public:
   };
   // Orders the queues for this view, by the distance of each draw's bounds centre (once per frame).
   void sort(const glm::dmat4& view);
+  // The material textures' anisotropic filtering (RenderSettings::anisotropy).
+  void setAnisotropy(int level) const;
   const std::vector<Draw>& queue(DrawQueue queue) const { return queues_[static_cast<int>(queue)]; }
   Bounds bounds() const { return scene_.bounds(); }  // world space, of every instance
 

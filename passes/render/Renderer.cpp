@@ -100,6 +100,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     log::info("--lighting auto: no crossovers measured on {}; using llvmpipe's",
               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   rebuildFrame(settings_);
+  gpuScene_.setAnisotropy(settings_.anisotropy);
   if (settings.lighting != Lighting::Auto && frame_.lighting != settings.lighting)
     log::warn("{}: --lighting {} needs a perspective camera; the orthographic one lights by {}",
               scene.source, toString(settings.lighting), toString(frame_.lighting));
@@ -122,6 +123,7 @@ void Renderer::setSettings(const RenderSettings& settings) {
   if (settings == settings_) return;  // the viewer sets them every frame
   if (settings.gpuSrgbDecode != settings_.gpuSrgbDecode)
     throw std::logic_error("the sRGB decode is chosen when the renderer is made");
+  if (settings.anisotropy != settings_.anisotropy) gpuScene_.setAnisotropy(settings.anisotropy);
   rebuildFrame(checked(settings));
 }
 

@@ -217,6 +217,18 @@ std::vector<FrameOption> makeOptions() {
        [](RenderSettings& s, const std::string& v) {
          s.supersample = std::stoi(choiceValue(v, "--supersample", {"1", "2", "3", "4", "6", "8"}));
        }},
+      {"--anisotropy",
+       "anisotropic filtering",
+       Kind::Choice,
+       {"1", "2", "4", "8", "16"},
+       0,
+       0,
+       0,
+       0,
+       [](const RenderSettings& s) { return std::to_string(s.anisotropy); },
+       [](RenderSettings& s, const std::string& v) {
+         s.anisotropy = std::stoi(choiceValue(v, "--anisotropy", {"1", "2", "4", "8", "16"}));
+       }},
       {"--no-toon-specular",
        "no toon specular",
        Kind::Flag,

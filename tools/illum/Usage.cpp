@@ -96,6 +96,11 @@ std::vector<OptionHelp> frameRows() {
        "[lighting.md](lighting.md#output); the frame runs at K times the size (K^2 the time and "
        "memory), for the radiance views only",
        "`1`"},
+      {"--anisotropy", "",
+       "anisotropic filtering of the material textures, up to this many samples along a grazing "
+       "view's long axis (within what the context offers: llvmpipe and GPUs, 16): sharp floors at "
+       "grazing angles; 1 filters with the glTF sampler alone",
+       "`1`"},
       {"--context", "osmesa|egl",
        "`osmesa` (CPU, Mesa llvmpipe) or `egl` (a GPU through the EGL device platform when there "
        "is one, else Mesa surfaceless); not for `view`, whose window is always a GLFW one",
