@@ -38,7 +38,10 @@ std::vector<OptionHelp> frameRows() {
        "`-o x.exr`, holds the pairs shaded in red and those the light reaches in green)",
        "`final`"},
       {"--exposure", "E", "multiplies radiance before the tone map; in [0, 1e6]", "`1`"},
-      {"--tonemap", "", "`clamp`, `reinhard` (x/(1+x)) or `aces` (Narkowicz's fit)", "`clamp`"},
+      {"--tonemap", "",
+       "`clamp`, `reinhard` (x/(1+x)), `aces` (Narkowicz's fit) or `pbr-neutral` (Khronos PBR "
+       "Neutral: colours below 0.76 kept, brighter ones compressed toward white and desaturated)",
+       "`clamp`"},
       {"--ambient", "R,G,B", "scene ambient La, counted once per pixel; each in [0, 1000]",
        "the scene's: a scene file's `ambient` (its sun's when it has one) or a glTF scene's "
        "`extras.illum.ambient`, else 0.03 grey"},
