@@ -16,11 +16,13 @@ void ToneMapPass::execute(const FrameContext& frame) {
   gl::RenderState{}.apply();
   frame.bindImage(IMAGE_HDR, resource::hdrOutput(frame.settings.supersample), GL_READ_WRITE);
   const auto hdr = frame.hdrImageFormat();
-  const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", {hdr.define});
+  // the operator compiled in: llvmpipe would evaluate every operator's code at every pixel
+  const auto& program = frame.shaders.program(
+      "fullscreen.vert", "tonemap.frag",
+      {hdr.define, "TONE_MAP " + std::to_string(static_cast<int>(frame.settings.tonemap))});
   program.use();
   program.set("uHdrMax", hdr.largest);
   program.set("uExposure", frame.settings.exposure);
-  program.set("uOperator", static_cast<int>(frame.settings.tonemap));
   frame.drawFullscreen();
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

@@ -8,7 +8,7 @@ layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform image2D uHdr;
 
 uniform float uHdrMax;
 uniform float uExposure;
-uniform int uOperator;  // 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit), 3 Khronos PBR Neutral
+// TONE_MAP (ToneMapPass): 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit), 3 Khronos PBR Neutral
 
 layout(location = 0) out vec4 outColor;
 
@@ -29,10 +29,15 @@ vec3 pbrNeutral(vec3 c) {
 }
 
 vec3 toneMap(vec3 x) {
-  if (uOperator == 3) return pbrNeutral(x);
-  if (uOperator == 1) return x / (1.0 + x);
-  if (uOperator == 2) return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+#if TONE_MAP == 3
+  return pbrNeutral(x);
+#elif TONE_MAP == 1
+  return x / (1.0 + x);
+#elif TONE_MAP == 2
+  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+#else
   return clamp(x, 0.0, 1.0);
+#endif
 }
 
 vec3 srgbEncode(vec3 c) {

@@ -7,12 +7,23 @@
 namespace illum {
 
 FrameNeeds FrameNeeds::all() {
-  return {true, true, true, 15,   7,    true,
-          true, true, true, true, true, {"full layout: every channel and shader variant"}};
+  return {true,
+          true,
+          true,
+          15,
+          7,
+          true,
+          true,
+          true,
+          true,
+          true,
+          true,
+          true,
+          {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, false, {}};
+  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, false, false, {}};
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
   bool occlusion = false;
@@ -27,6 +38,7 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
         n.textureTransforms =
             n.textureTransforms || (s.slot->used() && s.slot->uvTransform != glm::mat3(1.0f));
       n.transparent = n.transparent || m.alphaMode == AlphaMode::Blend;
+      n.metallicRoughness = n.metallicRoughness || m.metallicRoughnessTexture.used();
       const bool occlusionUvs =
           m.occlusionTexture.texCoord == 1 ? !p.texcoords1.empty() : p.hasTexcoords;
       occlusion = occlusion || (m.occlusionTexture.used() && occlusionUvs);
@@ -68,6 +80,8 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
                                    : "no TEXCOORD_1: no texture reads it");
   n.reasons.push_back(n.textureTransforms ? "texture transforms: some texture has one"
                                           : "no texture transforms");
+  n.reasons.push_back(n.metallicRoughness ? "metallic-roughness textures: some material has one"
+                                          : "no metallic-roughness textures");
   n.reasons.push_back(n.transparent ? "TransparentPass: some material is BLEND"
                                     : "no TransparentPass: no material is BLEND");
   n.reasons.push_back(n.emissive ? "emissive: some material emits"

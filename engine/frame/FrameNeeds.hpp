@@ -19,6 +19,7 @@ struct FrameNeeds {
   bool vertexColors = true;  // some primitive has COLOR_0
   bool texcoords1 = true;    // some primitive has TEXCOORD_1 (kept only where a material reads it)
   bool textureTransforms = true;  // some material's texture has a KHR_texture_transform
+  bool metallicRoughness = true;  // some material has a metallicRoughnessTexture
   bool transparent = true;  // some primitive's material is BLEND: a TransparentPass, not a layout
                             // matter (so the full layout keeps the scene's)
   bool shadows = false;     // some light casts (ShadowLayout, set by the frame): a ShadowPass

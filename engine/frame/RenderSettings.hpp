@@ -25,7 +25,7 @@ enum class View {
   ShadowMaps,  // the shadow maps' depths, every layer side by side
   LightCount
 };
-enum class ToneMap { Clamp, Reinhard, Aces, PbrNeutral };  // uOperator in tonemap.frag
+enum class ToneMap { Clamp, Reinhard, Aces, PbrNeutral };  // TONE_MAP in tonemap.frag
 // How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
 // tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few
 // lights and tiles for many (lightingFor, render/FramePaths.hpp).

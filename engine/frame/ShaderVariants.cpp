@@ -21,6 +21,7 @@ const std::vector<ShaderVariants::Variant>& ShaderVariants::registry() {
       {"HAS_VERTEX_COLORS", [](const FrameNeeds& n) { return n.vertexColors; }},
       {"HAS_TEXCOORD_1", [](const FrameNeeds& n) { return n.texcoords1; }},
       {"HAS_TEXTURE_TRANSFORMS", [](const FrameNeeds& n) { return n.textureTransforms; }},
+      {"HAS_METALLIC_ROUGHNESS", [](const FrameNeeds& n) { return n.metallicRoughness; }},
       {"HAS_SHADOWS", [](const FrameNeeds& n) { return n.shadows; }},
   };
   return variants;

@@ -42,12 +42,14 @@ bool materialSurface(MeshFragment f, out Surface s) {
   // metallicRoughnessTexture: blue scales metallic, green roughness, for every model
   float metallic = material.emissiveMetallic.w, roughness = material.alphaRoughness.y;
   s.shininess = material.shading.x;
+#ifdef HAS_METALLIC_ROUGHNESS
   if (sampled(TEXTURE_METALLIC_ROUGHNESS)) {
     vec4 mr = texture(uMetallicRoughnessTexture, slotUv(f, SLOT_METALLIC_ROUGHNESS));
     metallic *= mr.b;
     roughness *= mr.g;
     if (material.alphaRoughness.z == 0.0) s.shininess = shininessFromRoughness(roughness);
   }
+#endif
   s.ks = material.ks.w != 0.0 ? material.ks.rgb : mix(vec3(0.04), s.kd, metallic);
   s.emissive = material.emissiveMetallic.rgb;
   if (sampled(TEXTURE_EMISSIVE))

@@ -23,8 +23,8 @@ TEST_F(FrameGLTest, SettingAUniformTheProgramDoesNotDeclareThrows) {
       GBufferLayout::make(NormalEncoding::Rgba16f, PositionEncoding::Rgba32f, FrameNeeds::all())
           .defines() +
       ShaderVariants::of(FrameNeeds::all()).source());
-  const gl::Program& program =
-      shaders.program("fullscreen.vert", "tonemap.frag", {"HDR_IMAGE_FORMAT rgba16f"});
+  const gl::Program& program = shaders.program("fullscreen.vert", "tonemap.frag",
+                                               {"HDR_IMAGE_FORMAT rgba16f", "TONE_MAP 0"});
   EXPECT_NO_THROW(program.set("uExposure", 1.0f));
   try {
     program.set("uExposre", 1.0f);
