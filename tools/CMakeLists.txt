@@ -1,5 +1,5 @@
 # What the command line and the viewer decide without a window: tested by illum_unit_tests.
-add_library(illum_tools STATIC illum/Arguments.cpp illum/FrameOptions.cpp illum/RenderOptions.cpp illum/Usage.cpp bench/FrameTimes.cpp viewer/Controls.cpp viewer/OrbitCamera.cpp
+add_library(illum_tools STATIC illum/Arguments.cpp illum/FrameOptions.cpp illum/RenderOptions.cpp illum/Usage.cpp illum/OptionRows.cpp bench/FrameTimes.cpp viewer/Controls.cpp viewer/OrbitCamera.cpp
   viewer/SceneSave.cpp viewer/InputScript.cpp viewer/FileWatch.cpp)
 target_include_directories(illum_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_tools PUBLIC illum_engine nlohmann_json::nlohmann_json)

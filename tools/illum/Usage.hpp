@@ -29,6 +29,11 @@ struct CommandHelp {
   std::vector<OptionHelp> options;  // its own, in the synopsis's order
 };
 
+// The rows as written (OptionRows.cpp): the frame options in the synopsis's order, their choices
+// still to fill in from FrameOptions.cpp; and each command's own.
+std::vector<OptionHelp> frameOptionRows();
+std::vector<CommandHelp> commandRows();
+
 const std::vector<CommandHelp>& commandHelp();
 const CommandHelp& commandHelp(std::string_view command);  // throws UsageError for an unknown one
 // The options `render`, `view` and `info` share, with each frame option's values filled in.
