@@ -34,6 +34,8 @@ constexpr std::array<std::pair<const char*, ToneMap>, 4> kToneMaps{
      {"reinhard", ToneMap::Reinhard},
      {"aces", ToneMap::Aces},
      {"pbr-neutral", ToneMap::PbrNeutral}}};
+constexpr std::array<std::pair<const char*, EdgeFilter>, 2> kEdgeFilters{
+    {{"none", EdgeFilter::None}, {"fxaa", EdgeFilter::Fxaa}}};
 
 }  // namespace
 
@@ -46,6 +48,9 @@ bool RenderSettings::gbufferView() const {
 RenderPath parsePath(const std::string& s) { return parseEnum(kPaths, s, "--path"); }
 View parseView(const std::string& s) { return parseEnum(kViews, s, "--view"); }
 ToneMap parseToneMap(const std::string& s) { return parseEnum(kToneMaps, s, "--tonemap"); }
+EdgeFilter parseEdgeFilter(const std::string& s) {
+  return parseEnum(kEdgeFilters, s, "--edge-filter");
+}
 Lighting parseLighting(const std::string& s) { return parseEnum(kLightings, s, "--lighting"); }
 const char* toString(Lighting l) { return nameOf(kLightings, l); }
 
@@ -59,9 +64,11 @@ const char* hdrFormatName(GLenum format) { return nameOf(kHdrFormats, format); }
 const char* toString(RenderPath p) { return nameOf(kPaths, p); }
 const char* toString(View v) { return nameOf(kViews, v); }
 const char* toString(ToneMap t) { return nameOf(kToneMaps, t); }
+const char* toString(EdgeFilter f) { return nameOf(kEdgeFilters, f); }
 std::vector<std::string> pathNames() { return namesOf(kPaths); }
 std::vector<std::string> viewNames() { return namesOf(kViews); }
 std::vector<std::string> toneMapNames() { return namesOf(kToneMaps); }
+std::vector<std::string> edgeFilterNames() { return namesOf(kEdgeFilters); }
 std::vector<std::string> lightingNames() { return namesOf(kLightings); }
 std::vector<std::string> hdrFormatNames() { return namesOf(kHdrFormats); }
 

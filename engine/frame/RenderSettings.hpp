@@ -26,6 +26,8 @@ enum class View {
   LightCount
 };
 enum class ToneMap { Clamp, Reinhard, Aces, PbrNeutral };  // TONE_MAP in tonemap.frag
+// A post-process anti-aliasing filter over the tone-mapped image (EdgeFilterPass).
+enum class EdgeFilter { None, Fxaa };
 // How the deferred path applies its lights: light volumes, one fullscreen pass over every light, or
 // tiles with per-tile light lists (a compute pass). Auto, the default, picks volumes for a few
 // lights and tiles for many (lightingFor, render/FramePaths.hpp).
@@ -68,6 +70,8 @@ struct RenderSettings {
   // K: each pixel the mean of the radiance at the centres of K x K sub-pixels (the frame runs at
   // K times the size; SupersamplePass resolves it); 1: one sample a pixel
   int supersample = 1;
+  // an edge filter after the tone map: blends across the edges it finds, at a pass's cost
+  EdgeFilter edgeFilter = EdgeFilter::None;
   // material textures filtered with up to this many anisotropic samples: sharp at grazing angles
   // (1: isotropic, the glTF sampler alone)
   int anisotropy = 1;
@@ -77,23 +81,28 @@ struct RenderSettings {
   bool gpuSrgbDecode = false;
 
   bool gbufferView() const;  // a view that shows a G-buffer channel, so needs the deferred path
+  // whether the frame runs the edge filter: on the radiance views only, as supersampling
+  bool edgeFiltered() const { return edgeFilter != EdgeFilter::None && !gbufferView(); }
   bool operator==(const RenderSettings&) const = default;
 };
 
 RenderPath parsePath(const std::string&);
 View parseView(const std::string&);
 ToneMap parseToneMap(const std::string&);
+EdgeFilter parseEdgeFilter(const std::string&);
 Lighting parseLighting(const std::string&);
 GLenum parseHdrFormat(const std::string&);  // rgba16f | rgba32f | r11g11b10f
 const char* hdrFormatName(GLenum);
 const char* toString(RenderPath);
 const char* toString(View);
 const char* toString(ToneMap);
+const char* toString(EdgeFilter);
 const char* toString(Lighting);
 // What each option accepts, in order (the viewer's choices).
 std::vector<std::string> pathNames();
 std::vector<std::string> viewNames();
 std::vector<std::string> toneMapNames();
+std::vector<std::string> edgeFilterNames();
 std::vector<std::string> lightingNames();
 std::vector<std::string> hdrFormatNames();
 

@@ -25,7 +25,12 @@ inline const std::string kHdrResolved = "hdr.resolved";
 inline const std::string& hdrOutput(int supersample) {
   return supersample > 1 ? kHdrResolved : kHdr;
 }
-inline const std::string kLdr = "ldr";                // 8-bit sRGB, what a PNG holds
+inline const std::string kLdr = "ldr";  // 8-bit sRGB, what a PNG holds
+// the 8-bit image after an edge filter (--edge-filter)
+inline const std::string kLdrFiltered = "ldr.filtered";
+inline const std::string& ldrOutput(bool edgeFiltered) {
+  return edgeFiltered ? kLdrFiltered : kLdr;
+}
 inline const std::string kThumbnails = "thumbnails";  // the viewer's G-buffer strip (ThumbnailPass)
 inline std::string gbuffer(const std::string& channel) { return "gbuffer." + channel; }
 }  // namespace resource

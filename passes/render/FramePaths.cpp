@@ -3,6 +3,7 @@
 #include "gpu/LightList.hpp"
 #include "passes/ClusteredLightingPass.hpp"
 #include "passes/DebugViewPass.hpp"
+#include "passes/EdgeFilterPass.hpp"
 #include "passes/ForwardGouraudPass.hpp"
 #include "passes/ForwardPhongPass.hpp"
 #include "passes/FullscreenLightingPass.hpp"
@@ -61,6 +62,7 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, const FrameNeeds& ne
     append<SupersamplePass, ToneMapPass>(frame);
   else
     append<ToneMapPass>(frame);
+  if (s.edgeFiltered()) append<EdgeFilterPass>(frame);
   if (s.thumbnails && s.path == RenderPath::Deferred) append<ThumbnailPass>(frame);
   return frame;
 }
@@ -132,7 +134,7 @@ Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Cross
   // The frame delivers the 8-bit image, and the radiance (or light counts) where the view shows
   // them.
   const bool channelView = settings.gbufferView() && settings.view != View::LightCount;
-  std::vector<std::string> outputs{resource::kLdr};
+  std::vector<std::string> outputs{resource::ldrOutput(settings.edgeFiltered())};
   if (!channelView) outputs.push_back(resource::hdrOutput(settings.supersample));
   if (settings.thumbnails && settings.path == RenderPath::Deferred)
     outputs.push_back(resource::kThumbnails);

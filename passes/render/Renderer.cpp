@@ -240,7 +240,7 @@ LdrImage Renderer::readLdr() const {
                                       settings_.height);
 }
 const gl::Framebuffer& Renderer::ldrFramebuffer() const {
-  return resources_.framebuffer({resource::kLdr});
+  return resources_.framebuffer({resource::ldrOutput(settings_.edgeFiltered())});
 }
 
 }  // namespace illum

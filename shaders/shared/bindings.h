@@ -27,6 +27,7 @@
 #define UNIT_SHADOW_MAPS 13    // the shadow-map depth array, with depth compare (ShadowPass)
 #define UNIT_SHADOW_TEXELS 14  // the same array read as depths, for the shadow-maps view
 #define UNIT_METALLIC_ROUGHNESS 15
+#define UNIT_LDR 16  // the tone-mapped image, filtered bilinearly (EdgeFilterPass)
 
 // A material's texture slots (GpuMaterial::uvTransforms[SLOT_*]), and the bit of each in uDraw.x
 // (what a draw samples, GpuScene::setMaterial) and uDraw.z (which read TEXCOORD_1).

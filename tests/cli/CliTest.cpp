@@ -291,6 +291,35 @@ TEST(CliTest, BenchWritesItsSchema) {
   EXPECT_TRUE(timed["results"][0]["passes_ms"].contains("TiledLightingPass"));
 }
 
+// An anti-aliasing sweep: every technique but the reference at each point of the cross product,
+// each measured against K = 8 (the reference frame's), so the error falls with K; FXAA's entries
+// time its pass.
+TEST(CliTest, BenchMeasuresAntiAliasingAgainstKEight) {
+  const auto json = out("aa.json");
+  const Outcome r = illum("bench " + kSample + " --json " + json.string() +
+                          " --techniques forward,reference --sizes 48x32 --frames 1 --warmup 0"
+                          " --supersamples 1,2 --edge-filters none,fxaa");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(" supersample 2 edge-filter fxaa: "), std::string::npos) << r.output;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["reference"]["supersample"], 8);
+  ASSERT_EQ(j["results"].size(), 4u + 1u);  // the reference once: one exact sample a pixel
+  std::map<std::pair<int, std::string>, double> psnr;
+  for (const auto& e : j["results"]) {
+    if (e["technique"] == "reference") {
+      EXPECT_EQ(e["supersample"], 1);
+      continue;
+    }
+    psnr[{e["supersample"].get<int>(), e["edge_filter"].get<std::string>()}] =
+        e["error"]["ldr"]["psnr_db"].get<double>();
+    EXPECT_EQ(e["passes_ms"].contains("EdgeFilterPass"), e["edge_filter"] == "fxaa");
+  }
+  const auto at = [&](int k, const char* filter) { return psnr[{k, filter}]; };
+  EXPECT_GT(at(2, "none"), at(1, "none") + 3.0);
+  EXPECT_GT(at(1, "fxaa"), at(1, "none"));
+}
+
 // --camera N draws from the file's camera N (Cameras.gltf: a perspective and an orthographic one),
 // 0 is the default, info lists them, and one past the last is a usage error naming the range.
 TEST(CliTest, CameraPicksOneOfTheFilesCameras) {

@@ -1,6 +1,7 @@
 // --supersample K (docs/lighting.md, "Output"): each pixel the mean of the radiance at its K x K
 // sub-pixels' centres. K = 1 is the frame without the resolve; the error against K = 8 falls as K
-// grows, on every path; and the mean is a mean (a flat region keeps its value).
+// grows, on every path; and the mean is a mean (a flat region keeps its value). --edge-filter fxaa
+// lowers the edge error against K = 8 and leaves pixels away from edges as they were.
 #include "render/Renderer.hpp"
 #include "scene/SceneFile.hpp"
 #include "support/Analytic.hpp"
@@ -8,6 +9,7 @@
 #include "support/Models.hpp"
 #include "support/Scenes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace illum::test {
@@ -15,7 +17,8 @@ namespace {
 
 class AntiAliasingGLTest : public GLTest {};
 
-double meanAbsolute(const HdrImage& a, const HdrImage& b) {
+template <class Image>
+double meanAbsolute(const Image& a, const Image& b) {
   double sum = 0.0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::abs(a.rgb[i] - b.rgb[i]);
   return sum / static_cast<double>(a.rgb.size());
@@ -67,6 +70,52 @@ TEST_F(AntiAliasingGLTest, AFlatRegionKeepsItsRadiance) {
   const HdrImage three = renderHdr(scene, s);
   for (std::size_t i = 0; i < one.rgb.size(); ++i) ASSERT_NEAR(three.rgb[i], one.rgb[i], 1e-6) << i;
   EXPECT_GT(one.rgb[0], 0.1f);
+}
+
+// FXAA against K = 8 on the sun and spot's silhouettes, the 8-bit images (where the filter runs):
+// it must lower the error, where its blur could raise it; it must change the edges only.
+TEST_F(AntiAliasingGLTest, TheEdgeFilterLowersTheEdgeErrorAndLeavesFlatPixels) {
+  const Scene scene = loadScene(sample("spot_and_sun.gltf"));
+  for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+    RenderSettings s = exactSettings(96, 64);
+    s.path = path;
+    s.supersample = 8;
+    const LdrImage reference = renderLdr(scene, s);
+    s.supersample = 1;
+    const LdrImage aliased = renderLdr(scene, s);
+    s.edgeFilter = EdgeFilter::Fxaa;
+    const LdrImage filtered = renderLdr(scene, s);
+    const double before = meanAbsolute(aliased, reference),
+                 after = meanAbsolute(filtered, reference);
+    // measured: 1.04 -> 0.93 of 255 (a filter blending the wrong side of each edge gives 1.28)
+    EXPECT_LT(after, 0.95 * before) << toString(path);
+    // A pixel whose 3x3 neighbourhood is one colour has no edge to blend.
+    std::size_t flat = 0, changed = 0;
+    const auto at = [&](int x, int y, int c) { return aliased.at(x, y)[c]; };
+    for (int y = 1; y < 63; ++y)
+      for (int x = 1; x < 95; ++x) {
+        bool uniform = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int c = 0; c < 3; ++c) uniform = uniform && at(x + dx, y + dy, c) == at(x, y, c);
+        const bool differs = !std::equal(aliased.at(x, y), aliased.at(x, y) + 3, filtered.at(x, y));
+        if (uniform) {
+          ++flat;
+          EXPECT_FALSE(differs) << x << "," << y;
+        }
+        changed += differs;
+      }
+    EXPECT_GT(flat, 1000u);
+    EXPECT_GT(changed, 20u) << "the filter found no edge";
+  }
+  // Only a frame that asks for it runs the pass; a G-buffer view is never filtered.
+  RenderSettings s = exactSettings(96, 64);
+  s.edgeFilter = EdgeFilter::Fxaa;
+  EXPECT_TRUE(hasPass(Renderer(scene, s), "EdgeFilterPass"));
+  s.view = View::Normal;
+  EXPECT_FALSE(hasPass(Renderer(scene, s), "EdgeFilterPass"));
+  s = exactSettings(96, 64);
+  EXPECT_FALSE(hasPass(Renderer(scene, s), "EdgeFilterPass"));
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ const Documented kDocumented[] = {
     {"G", "next", {Action::NextView}},
     {"Shift+G", "previous view", {Action::PreviousView}},
     {"T", "next tone map", {Action::NextToneMap}},
+    {"F", "next edge filter", {Action::NextEdgeFilter}},
+    {"Shift+F", "next supersampling", {Action::NextSupersample}},
     {"V", "shadows on/off", {Action::ToggleShadows}},
     {"Tab", "select the next light", {Action::NextLight}},
     {"arrows",

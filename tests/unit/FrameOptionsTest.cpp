@@ -150,6 +150,8 @@ TEST(FrameOptionsTest, EveryKeySetsWhatItsOptionsSet) {
       {Action::Toon, {{"--path", "deferred"}, {"--model", "toon"}}},
       {Action::ToggleToonSpecular, {{"--no-toon-specular", "on"}}},
       {Action::NextToneMap, {{"--tonemap", "reinhard"}}},
+      {Action::NextEdgeFilter, {{"--edge-filter", "fxaa"}}},
+      {Action::NextSupersample, {{"--supersample", "2"}}},
       {Action::NextView, {{"--view", "albedo"}}},
       {Action::PreviousView, {{"--view", "light-count"}}},
       {Action::ToggleShadows, {{"--shadows", "off"}}},

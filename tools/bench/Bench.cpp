@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
+#include <functional>
 
 namespace illum::bench {
 
@@ -124,54 +125,117 @@ struct Configuration {
   std::string varied;  // the knobs the sweep varies, so that each progress line says which run
 };
 
-std::vector<Configuration> configurations(const Options& o, int width, int height) {
-  std::vector<Configuration> configs;
-  const std::vector<ShadowSettings> shadowSettings =
+// One knob a sweep turns: each value sets the settings, and has the words a progress line gives it.
+struct Knob {
+  enum class Scope {
+    Every,     // every technique runs every value
+    GBuffer,   // the forward paths run only the first: the knob means nothing to them
+    Sampling,  // the reference runs only the first: it is one exact sample a pixel
+  };
+  Scope scope;
+  std::vector<std::function<void(RenderSettings&)>> values;
+  std::vector<std::string> labels;  // " hdr rgba32f"; empty where the sweep does not vary it
+};
+
+template <class T, class Set, class Label>
+Knob knob(Knob::Scope scope, const std::vector<T>& values, Set set, Label label,
+          bool named = false) {
+  Knob k{scope, {}, {}};
+  for (const T& v : values) {
+    k.values.push_back([set, v](RenderSettings& s) { set(s, v); });
+    const std::string words = label(v);
+    k.labels.push_back((named || values.size() > 1) && !words.empty() ? " " + words : "");
+  }
+  return k;
+}
+
+// What a sweep turns, in the order its configurations nest (the last turns fastest).
+std::vector<Knob> knobsOf(const Options& o) {
+  using S = Knob::Scope;
+  using R = RenderSettings;
+  const std::vector<ShadowSettings> shadows =
       o.shadows.empty() ? std::vector<ShadowSettings>{ShadowSettings{}} : o.shadows;
-  for (const auto& name : o.techniques)
-    for (const ShadowSettings& shadows : shadowSettings)
-      for (const float cutoff : o.cutoffs)
-        for (const GLenum hdrFormat : o.hdrFormats)
-          for (const NormalEncoding normals : o.normals)
-            for (const PositionEncoding positions : o.positions)
-              for (const bool fullLayout : o.fullLayouts)
-                for (const bool gpuSrgb : o.gpuSrgbDecodes)
-                  for (const int supersample : o.supersamples) {
-                    const Technique& t = technique(name);
-                    // Knobs of the G-buffer mean nothing to the forward paths: measure those once.
-                    const bool gbufferKnobs = normals != o.normals.front() ||
-                                              positions != o.positions.front() ||
-                                              fullLayout != o.fullLayouts.front();
-                    if (t.path != RenderPath::Deferred && gbufferKnobs) continue;
-                    RenderSettings s;
-                    s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
-                    s.cutoff = t.reference ? kUnbounded : cutoff;
-                    s.hdrFormat = t.reference ? GL_RGBA32F : hdrFormat;
-                    s.normals = normals, s.positions = positions, s.fullGBuffer = fullLayout;
-                    s.shadows = shadows;
-                    s.gpuSrgbDecode = gpuSrgb;
-                    s.supersample = t.reference ? 1 : supersample;
-                    // The reference technique is one sample a pixel: measure it once.
-                    if (t.reference && supersample != o.supersamples.front()) continue;
-                    std::string varied;
-                    const bool deferred = t.path == RenderPath::Deferred;
-                    if (o.hdrFormats.size() > 1)
-                      varied += fmt::format(" hdr {}", hdrFormatName(s.hdrFormat));
-                    if (o.normals.size() > 1 && deferred)
-                      varied += fmt::format(" normals {}", toString(normals));
-                    if (o.positions.size() > 1 && deferred)
-                      varied += fmt::format(" positions {}", toString(positions));
-                    if (o.fullLayouts.size() > 1 && deferred)
-                      varied += fmt::format(" layout {}", fullLayout ? "full" : "derived");
-                    if (!o.shadows.empty())
-                      varied += " shadows " + shadowKnobs(shadowJson(shadows));
-                    if (o.gpuSrgbDecodes.size() > 1)
-                      varied += fmt::format(" srgb-decode {}", gpuSrgb ? "gpu" : "exact");
-                    if (o.supersamples.size() > 1)
-                      varied += fmt::format(" supersample {}", supersample);
-                    configs.push_back({name, s, varied});
-                  }
+  return {
+      knob(
+          S::Every, shadows, [](R& s, const ShadowSettings& v) { s.shadows = v; },
+          [](const ShadowSettings& v) { return "shadows " + shadowKnobs(shadowJson(v)); },
+          !o.shadows.empty()),
+      knob(
+          S::Every, o.cutoffs, [](R& s, float v) { s.cutoff = v; },
+          [](float) { return std::string(); }),  // each progress line names its cutoff
+      knob(
+          S::Every, o.hdrFormats, [](R& s, GLenum v) { s.hdrFormat = v; },
+          [](GLenum v) { return fmt::format("hdr {}", hdrFormatName(v)); }),
+      knob(
+          S::GBuffer, o.normals, [](R& s, NormalEncoding v) { s.normals = v; },
+          [](NormalEncoding v) { return fmt::format("normals {}", toString(v)); }),
+      knob(
+          S::GBuffer, o.positions, [](R& s, PositionEncoding v) { s.positions = v; },
+          [](PositionEncoding v) { return fmt::format("positions {}", toString(v)); }),
+      knob(
+          S::GBuffer, o.fullLayouts, [](R& s, bool v) { s.fullGBuffer = v; },
+          [](bool v) { return fmt::format("layout {}", v ? "full" : "derived"); }),
+      knob(
+          S::Every, o.gpuSrgbDecodes, [](R& s, bool v) { s.gpuSrgbDecode = v; },
+          [](bool v) { return fmt::format("srgb-decode {}", v ? "gpu" : "exact"); }),
+      knob(
+          S::Sampling, o.supersamples, [](R& s, int v) { s.supersample = v; },
+          [](int v) { return fmt::format("supersample {}", v); }),
+      knob(
+          S::Sampling, o.edgeFilters, [](R& s, EdgeFilter v) { s.edgeFilter = v; },
+          [](EdgeFilter v) { return fmt::format("edge-filter {}", toString(v)); }),
+      knob(
+          S::Sampling, o.anisotropies, [](R& s, int v) { s.anisotropy = v; },
+          [](int v) { return fmt::format("anisotropy {}", v); }),
+  };
+}
+
+// Every technique at every point of the knobs' cross product that it measures.
+std::vector<Configuration> configurations(const Options& o, int width, int height) {
+  const std::vector<Knob> knobs = knobsOf(o);
+  std::vector<Configuration> configs;
+  for (const auto& name : o.techniques) {
+    const Technique& t = technique(name);
+    std::vector<std::size_t> at(knobs.size(), 0);  // the point: each knob's value
+    for (bool more = true; more;) {
+      RenderSettings s;
+      s.width = width, s.height = height, s.path = t.path, s.lighting = t.lighting;
+      std::string varied;
+      bool measured = true;
+      for (std::size_t k = 0; k < knobs.size(); ++k) {
+        const bool applies =
+            knobs[k].scope == Knob::Scope::Every ||
+            (knobs[k].scope == Knob::Scope::GBuffer ? t.path == RenderPath::Deferred
+                                                    : !t.reference);
+        measured = measured && (applies || at[k] == 0);
+        knobs[k].values[at[k]](s);
+        if (applies) varied += knobs[k].labels[at[k]];
+      }
+      if (t.reference) {
+        s.cutoff = kUnbounded, s.hdrFormat = GL_RGBA32F;
+        s.supersample = 1, s.edgeFilter = EdgeFilter::None;
+      }
+      if (measured) configs.push_back({name, s, varied});
+      // the next point, the last knob turning fastest
+      more = false;
+      for (std::size_t k = knobs.size(); k-- > 0 && !more;)
+        if (++at[k] < knobs[k].values.size())
+          more = true;
+        else
+          at[k] = 0;
+    }
+  }
   return configs;
+}
+
+// LIGHTING.md's reference for anti-aliasing is large K: where a sweep anti-aliases, each
+// configuration's error is measured against K = 8 (or the sweep's largest, if larger).
+int referenceSupersample(const Options& o) {
+  const int largest = *std::max_element(o.supersamples.begin(), o.supersamples.end());
+  const bool antiAliases =
+      largest > 1 || std::any_of(o.edgeFilters.begin(), o.edgeFilters.end(),
+                                 [](EdgeFilter f) { return f != EdgeFilter::None; });
+  return antiAliases ? std::max(8, largest) : 1;
 }
 
 // What a bench compares each configuration's frame with.
@@ -208,6 +272,8 @@ nlohmann::json measure(const Scene& scene, const Configuration& c, Renderer& r,
                           {"layout", deferred ? (s.fullGBuffer ? "full" : "derived") : "-"},
                           {"srgb_decode", s.gpuSrgbDecode ? "gpu" : "exact"},
                           {"supersample", s.supersample},
+                          {"edge_filter", toString(s.edgeFilter)},
+                          {"anisotropy", s.anisotropy},
                           {"lighting", deferred ? toString(r.lighting()) : "-"},
                           {"passes_ms", passes},
                           {"gbuffer_bytes_per_pixel", deferred ? r.layout().bytesPerPixel() : 0},
@@ -286,12 +352,10 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       reference.path = RenderPath::Forward;
       reference.hdrFormat = GL_RGBA32F;
       reference.cutoff = kUnbounded;
-      // Anti-aliased too, as finely as the sweep goes: each configuration's error is then what its
-      // sampling leaves against K = the largest --supersamples (LIGHTING.md's reference is large
-      // K).
+      // Anti-aliased too where the sweep anti-aliases, and filtered as sharply as it filters.
       RenderSettings sampledReference = reference;
-      sampledReference.supersample =
-          *std::max_element(o.supersamples.begin(), o.supersamples.end());
+      sampledReference.supersample = referenceSupersample(o);
+      sampledReference.anisotropy = *std::max_element(o.anisotropies.begin(), o.anisotropies.end());
       Renderer refRenderer(scene, sampledReference);
       refRenderer.render();
       const Truth truth{
@@ -358,9 +422,23 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
             {"hdr", "RGBA32F"},
             {"position", "RGBA32F"},
             {"cutoff", kUnbounded},
-            {"supersample", *std::max_element(o.supersamples.begin(), o.supersamples.end())}}},
+            {"supersample", referenceSupersample(o)},
+            {"anisotropy", *std::max_element(o.anisotropies.begin(), o.anisotropies.end())}}},
           {"results", results}};
 }
+
+namespace {
+
+// How an entry samples its pixels and textures: "1x1", "4x4 + fxaa", "1x1, anisotropy 16".
+std::string sampling(const nlohmann::json& r) {
+  const int k = r["supersample"].get<int>(), anisotropy = r["anisotropy"].get<int>();
+  std::string out = fmt::format("{}x{}", k, k);
+  if (r["edge_filter"] != "none") out += " + " + r["edge_filter"].get<std::string>();
+  if (anisotropy > 1) out += fmt::format(", anisotropy {}", anisotropy);
+  return out;
+}
+
+}  // namespace
 
 std::string markdown(const nlohmann::json& run) {
   std::string md = fmt::format("{} on {}, {}, median of {} frames over {} interleaved rounds\n\n",
@@ -368,8 +446,8 @@ std::string markdown(const nlohmann::json& run) {
                                run["clock"].get<std::string>(), run["frames"].get<int>(),
                                run["rounds"].get<int>());
   md +=
-      "| technique | size | lights | cutoff | HDR | normals | positions | layout | G-buffer B/px | median ms | min-max ms | rounds' spread | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
-      "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| technique | size | lights | cutoff | HDR | normals | positions | layout | sampling | G-buffer B/px | median ms | min-max ms | rounds' spread | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
+      "|---|---|---:|---:|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : run["results"]) {
     const auto& e = r["error"];
     const auto nsPerPair = [&](const char* key) {
@@ -378,10 +456,10 @@ std::string markdown(const nlohmann::json& run) {
     std::string technique = r["technique"].get<std::string>();
     if (technique == "default") technique += " (" + r["lighting"].get<std::string>() + ")";
     md += fmt::format(
-        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}-{:.1f} | {:.0f}% | {} | {} | {} | {} | {} | {:.4f}% |\n",
+        "| {} | {}x{} | {} | {:.6g} | {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}-{:.1f} | {:.0f}% | {} | {} | {} | {} | {} | {:.4f}% |\n",
         technique, r["width"].get<int>(), r["height"].get<int>(), r["lights"].get<int>(),
         r["cutoff"].get<double>(), r["hdr"].get<std::string>(), r["normals"].get<std::string>(),
-        r["positions"].get<std::string>(), r["layout"].get<std::string>(),
+        r["positions"].get<std::string>(), r["layout"].get<std::string>(), sampling(r),
         r["gbuffer_bytes_per_pixel"].get<int>(), r["frame_ms"]["median"].get<double>(),
         r["frame_ms"]["min"].get<double>(), r["frame_ms"]["max"].get<double>(),
         100.0 * r["frame_ms"]["spread"].get<double>(),

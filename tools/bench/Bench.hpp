@@ -26,6 +26,8 @@ struct Options {
   // GPU's whatever its error (RenderSettings::gpuSrgbDecode)
   std::vector<bool> gpuSrgbDecodes{false};
   std::vector<int> supersamples{1};  // --supersample K of each configuration
+  std::vector<EdgeFilter> edgeFilters{EdgeFilter::None};
+  std::vector<int> anisotropies{1};  // --anisotropy of each configuration
   // The shadow settings to measure, each against exact visibility (ShadowError); empty: the
   // defaults alone, unmeasured.
   std::vector<ShadowSettings> shadows;

@@ -154,6 +154,15 @@ int benchCommand(const std::vector<std::string>& args) {
   o.supersamples =
       parsed<int>(a.value("--supersamples"), {1}, "--supersamples",
                   [](const std::string& s) { return parseWhole(s, "--supersamples", 1, 16); });
+  o.edgeFilters =
+      parsed<EdgeFilter>(a.value("--edge-filters"), {EdgeFilter::None}, "--edge-filters",
+                         [](const std::string& s) { return parseEdgeFilter(s); });
+  o.anisotropies =
+      parsed<int>(a.value("--anisotropies"), {1}, "--anisotropies", [](const std::string& s) {
+        RenderSettings probe;
+        frameOption("--anisotropy").set(probe, s);
+        return probe.anisotropy;
+      });
   o.shadows = shadowSweep(a);
   o.clock = a.value("--clock").value_or("auto");
   if (o.clock != "auto" && o.clock != "finish" && o.clock != "timer")

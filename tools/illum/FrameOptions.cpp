@@ -217,6 +217,9 @@ std::vector<FrameOption> makeOptions() {
        [](RenderSettings& s, const std::string& v) {
          s.supersample = std::stoi(choiceValue(v, "--supersample", {"1", "2", "3", "4", "6", "8"}));
        }},
+      {"--edge-filter", "edge filter", Kind::Choice, edgeFilterNames(), 0, 0, 0, 0,
+       [](const RenderSettings& s) { return std::string(toString(s.edgeFilter)); },
+       [](RenderSettings& s, const std::string& v) { s.edgeFilter = parseEdgeFilter(v); }},
       {"--anisotropy",
        "anisotropic filtering",
        Kind::Choice,

@@ -92,6 +92,13 @@ std::vector<OptionHelp> frameOptionRows() {
        "[lighting.md](lighting.md#output); the frame runs at K times the size (K^2 the time and "
        "memory), for the radiance views only",
        "`1`"},
+      {"--edge-filter", "",
+       "`none` or `fxaa`: a post-process anti-aliasing filter over the tone-mapped image, which "
+       "blends each pixel on an edge it finds with its neighbour across the edge (FXAA, after "
+       "Lottes): one pass over the output, where supersampling shades K^2 times; for the radiance "
+       "views only (a G-buffer view is never filtered), and after --supersample where both are "
+       "given",
+       "`none`"},
       {"--anisotropy", "",
        "anisotropic filtering of the material textures, up to this many samples along a grazing "
        "view's long axis (within what the context offers: llvmpipe and GPUs, 16): sharp floors at "
@@ -206,8 +213,17 @@ std::vector<CommandHelp> commandRows() {
          "the texture memory), or both",
          "`exact`"},
         {"--supersamples", "K,...",
-         "--supersample factors, 1 to 16 each (the reference technique stays at 1): the error of "
-         "each against K = 8's is what anti-aliasing leaves",
+         "--supersample factors, 1 to 16 each (the reference technique stays at 1); where a sweep "
+         "anti-aliases, the reference frame is supersampled at K = 8 (or the largest K given), so "
+         "each configuration's error is what its anti-aliasing leaves",
+         "`1`"},
+        {"--edge-filters", "F,...",
+         "edge filters, as `--edge-filter` spells them (`none,fxaa`: both), measured against "
+         "K = 8 like --supersamples",
+         "`none`"},
+        {"--anisotropies", "N,...",
+         "anisotropic filtering levels, as `--anisotropy` spells them; the reference frame "
+         "filters at the largest",
          "`1`"},
         {"--shadow-resolutions", "N,...",
          "a sweep of shadow map sizes, after a frame without shadows (see "

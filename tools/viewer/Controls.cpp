@@ -24,6 +24,7 @@ std::optional<Action> actionFor(int key, int mods) {
     case GLFW_KEY_5: return shift ? Action::ToggleToonSpecular : Action::Toon;
     case GLFW_KEY_G: return shift ? Action::PreviousView : Action::NextView;
     case GLFW_KEY_T: return Action::NextToneMap;
+    case GLFW_KEY_F: return shift ? Action::NextSupersample : Action::NextEdgeFilter;
     case GLFW_KEY_V: return Action::ToggleShadows;
     case GLFW_KEY_TAB: return Action::NextLight;
     case GLFW_KEY_LEFT: return Action::LightLeft;
@@ -134,6 +135,8 @@ std::vector<cli::Change> changesOf(Action action) {
     case Action::NextView: return {{"--view", "next"}};
     case Action::PreviousView: return {{"--view", "previous"}};
     case Action::NextToneMap: return {{"--tonemap", "next"}};
+    case Action::NextEdgeFilter: return {{"--edge-filter", "next"}};
+    case Action::NextSupersample: return {{"--supersample", "next"}};
     case Action::ToggleShadows: return {{"--shadows", "next"}};
     default: return {};
   }
@@ -296,7 +299,8 @@ const char* keyHelp() {
   1 Gouraud   2 Gouraud flat   3 Phong   4 Blinn-Phong   5 toon   Shift+5 toon specular on/off
   G / Shift+G   next / previous view (final, albedo, normal, depth, position, material,
                 ambient, diffuse, specular, shadows, shadow maps, light count)
-  T             next tone map (clamp, reinhard, aces)
+  T             next tone map (clamp, reinhard, aces, pbr-neutral)
+  F / Shift+F   next edge filter (none, fxaa) / next supersampling (1, 2, 3, 4, 6, 8 a side)
   Tab           select the next light
   arrows, PageUp/PageDown   move it (a directional light turns)
   + / -         its intensity x1.25 / /1.25

@@ -22,6 +22,8 @@ enum class Action {
   NextView,
   PreviousView,
   NextToneMap,
+  NextEdgeFilter,
+  NextSupersample,
   ToggleShadows,
   NextLight,
   LightLeft,
