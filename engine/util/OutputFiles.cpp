@@ -5,7 +5,11 @@
 
 #include <sys/stat.h>
 #include <unistd.h>
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <climits>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 
@@ -26,14 +30,56 @@ bool writable(const fs::path& path, const struct stat& s) {
   return (s.st_mode & 0222) != 0 && ::access(path.c_str(), W_OK) == 0;
 }
 
+// The temporary files of every OutputFiles, for a signal handler to remove: a fixed table of
+// fixed-size names, since a handler may neither allocate nor lock. A slot is Free, being Written
+// (by claim, which the handler skips), or Ready.
+enum SlotState : int { Free, Written, Ready };
+struct Slot {
+  std::atomic<int> state{Free};
+  char name[PATH_MAX];
+};
+std::array<Slot, 64> slots;
+
+int claim(const std::string& name) {
+  if (name.size() >= PATH_MAX) return -1;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    int expected = Free;
+    if (slots[i].state.compare_exchange_strong(expected, Written)) {
+      std::memcpy(slots[i].name, name.c_str(), name.size() + 1);
+      slots[i].state.store(Ready);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;  // more temporaries at once than the table holds: those past it are not removed
+}
+
+void release(int slot) {
+  if (slot >= 0) slots[static_cast<std::size_t>(slot)].state.store(Free);
+}
+
+void removeTemporaries(int signal) {
+  for (auto& slot : slots)
+    if (slot.state.load() == Ready) ::unlink(slot.name);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
 }  // namespace
+
+void removeTemporariesOnSignals() {
+  std::signal(SIGPIPE, SIG_IGN);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, removeTemporaries);
+}
 
 OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
 
 OutputFiles::~OutputFiles() { discard(); }
 
 void OutputFiles::discard() {
-  for (const auto& [temp, target] : pending_) ::unlink(temp.c_str());
+  for (const auto& p : pending_) {
+    ::unlink(p.temporary.c_str());
+    release(p.slot);
+  }
   pending_.clear();
 }
 
@@ -83,7 +129,7 @@ std::pair<int, fs::path> OutputFiles::create(const fs::path& target) {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  pending_.emplace_back(name, target);
+  pending_.push_back({name, target, claim(name)});
   return {fd, name};
 }
 
@@ -113,12 +159,14 @@ fs::path OutputFiles::reserve(const fs::path& target) {
 void OutputFiles::commit() {
   // Every target again before any is replaced (one may have changed while the work ran), so a
   // refused one leaves the others as they were.
-  for (const auto& [temp, target] : pending_) check(target);
+  for (const auto& p : pending_) check(p.target);
   std::size_t done = 0;
   try {
     for (; done < pending_.size(); ++done) {
-      const auto& [temp, target] = pending_[done];
-      if (::rename(temp.c_str(), target.c_str()) != 0) refuse(target, std::strerror(errno));
+      const Pending& p = pending_[done];
+      if (::rename(p.temporary.c_str(), p.target.c_str()) != 0)
+        refuse(p.target, std::strerror(errno));
+      release(p.slot);
     }
   } catch (const Error&) {
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));

@@ -7,6 +7,12 @@
 
 namespace illum {
 
+// Makes the guarantee below hold when the process is stopped: SIGINT, SIGTERM and SIGHUP remove
+// every temporary file not yet committed before the signal ends the process, and SIGPIPE is
+// ignored (a log read through a pipe that closed does not stop the work half-written). Called once,
+// by main. A SIGKILL cannot be caught: its temporaries stay, named .STEM.illum-XXXXXX.EXT.
+void removeTemporariesOnSignals();
+
 // The files one command writes, as one transaction. Each target is checked before the work starts,
 // written to a temporary file created exclusively in the target's folder (O_EXCL: never through a
 // symbolic link, never a name another user prepared), and renamed into place by commit(). Whatever
@@ -41,11 +47,14 @@ public:
   void discard();
 
 private:
+  struct Pending {
+    std::filesystem::path temporary, target;
+    int slot;  // in the signal handler's table
+  };
   std::pair<int, std::filesystem::path> create(const std::filesystem::path& target);
   std::vector<std::filesystem::path> inputs_;
   std::set<std::filesystem::path> planned_, written_;  // canonical
-  // temporary, target
-  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;
+  std::vector<Pending> pending_;
 };
 
 }  // namespace illum

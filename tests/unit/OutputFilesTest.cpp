@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <csignal>
 #include <fstream>
 
 namespace illum {
@@ -42,6 +43,30 @@ TEST(OutputFilesTest, NothingAppearsUntilCommitAndNothingStaysWithoutIt) {
   ::umask(mask);
   EXPECT_EQ(fs::status(dir / "a.png").permissions() & fs::perms::all,
             static_cast<fs::perms>(0666 & ~mask));
+}
+
+// A process stopped by a signal while its outputs are half done leaves none of them: the handler
+// removes the temporaries, then the signal ends the process as it would have. A committed file
+// stays, and SIGPIPE (a log pipe that closed) does not end it at all.
+TEST(OutputFilesTest, ASignalLeavesNoTemporaryBehind) {
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    const auto dir = folder("signal-" + std::to_string(signal));
+    EXPECT_EXIT(
+        {
+          removeTemporariesOnSignals();
+          OutputFiles done;
+          done.write(dir / "done.png", "D");
+          done.commit();
+          OutputFiles out;
+          out.write(dir / "a.png", "A");
+          out.reserve(dir / "b.png");
+          std::raise(SIGPIPE);
+          std::raise(signal);
+        },
+        testing::KilledBySignal(signal), "");
+    EXPECT_EQ(entries(dir), 1u) << "signal " << signal;
+    EXPECT_EQ(contents(dir / "done.png"), "D");
+  }
 }
 
 TEST(OutputFilesTest, TemporaryNamesAreFreshAndLinksAreNeverFollowed) {

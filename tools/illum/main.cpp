@@ -4,6 +4,7 @@
 #include "Usage.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/OutputFiles.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -33,6 +34,7 @@ int helpCommand(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  illum::removeTemporariesOnSignals();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::fputs(illum::cli::synopsis().c_str(), stderr);
