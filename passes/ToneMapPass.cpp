@@ -8,6 +8,7 @@ void ToneMapPass::declare(const FrameSetup& setup, PassBuilder& io) const {
   const std::string& hdr = resource::hdrOutput(setup.settings.supersample);
   io.read(hdr);
   io.write(hdr);
+  if (setup.settings.autoExposure) io.read(resource::kExposure);
   io.createTexture(resource::kLdr, GL_RGBA8, Extent::fraction(1.0 / setup.settings.supersample));
 }
 
@@ -17,12 +18,16 @@ void ToneMapPass::execute(const FrameContext& frame) {
   frame.bindImage(IMAGE_HDR, resource::hdrOutput(frame.settings.supersample), GL_READ_WRITE);
   const auto hdr = frame.hdrImageFormat();
   // the operator compiled in: llvmpipe would evaluate every operator's code at every pixel
-  const auto& program = frame.shaders.program(
-      "fullscreen.vert", "tonemap.frag",
-      {hdr.define, "TONE_MAP " + std::to_string(static_cast<int>(frame.settings.tonemap))});
+  std::vector<std::string> defines{
+      hdr.define, "TONE_MAP " + std::to_string(static_cast<int>(frame.settings.tonemap))};
+  if (frame.settings.autoExposure) {
+    defines.push_back("AUTO_EXPOSURE");
+    frame.buffer(resource::kExposure).bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_EXPOSURE);
+  }
+  const auto& program = frame.shaders.program("fullscreen.vert", "tonemap.frag", defines);
   program.use();
   program.set("uHdrMax", hdr.largest);
-  program.set("uExposure", frame.settings.exposure);
+  if (!frame.settings.autoExposure) program.set("uExposure", frame.settings.exposure);
   frame.drawFullscreen();
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

@@ -7,7 +7,11 @@
 layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform image2D uHdr;
 
 uniform float uHdrMax;
+#ifdef AUTO_EXPOSURE
+layout(std430, binding = BINDING_EXPOSURE) readonly buffer Exposure { float uExposure; };
+#else
 uniform float uExposure;
+#endif
 // TONE_MAP (ToneMapPass): 0 clamp, 1 reinhard, 2 aces (Narkowicz's fit), 3 Khronos PBR Neutral
 
 layout(location = 0) out vec4 outColor;

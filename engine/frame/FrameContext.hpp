@@ -43,6 +43,9 @@ public:
       0.0f};            // nearest and farthest view distance of the scene bounds (debug views)
   float extent = 1.0f;  // scene radius (debug views)
   GLuint emptyVao = 0;  // core profile needs a VAO bound even for attribute-less draws
+  // --exposure auto: the share of the way from the last frame's exposure to this frame's measured
+  // one that this frame goes (1: all of it, a frame exposed for itself)
+  float adaptation = 1.0f;
   const PassBuilder* io = nullptr;
 
   // Each throws if the executing pass did not declare what it reaches.

@@ -31,6 +31,8 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
       if (r.desc.kind == ResourceDesc::Kind::Buffer && !unchanged(buffers_, r)) {
         gl::Buffer buffer;
         buffer.upload(nullptr, r.desc.bytes);
+        // zeroed: a pass that reads the last frame's contents (ExposurePass) sees none at first
+        glClearNamedBufferData(buffer.id(), GL_R8, GL_RED, GL_UNSIGNED_BYTE, nullptr);
         buffers.emplace(r.name, Buffer{r.desc, std::move(buffer)});
       }
     }

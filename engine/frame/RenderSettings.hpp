@@ -55,6 +55,10 @@ struct RenderSettings {
   std::optional<ShadingModel> model;  // overrides every material's model
   View view = View::Final;
   float exposure = 1.0f;
+  // --exposure auto: the exposure that brings the frame's log-average luminance to `exposureKey`
+  // (ExposurePass) replaces `exposure`; the viewer's adapts to it over time
+  bool autoExposure = false;
+  float exposureKey = 0.18f;
   ToneMap tonemap = ToneMap::Clamp;
   std::optional<glm::vec3> ambient;  // overrides the scene's ambient
   float cutoff = 1.0f / 256.0f;      // tau: light volumes end where I·max(c)/d^2 falls to it

@@ -25,6 +25,9 @@ inline const std::string kHdrResolved = "hdr.resolved";
 inline const std::string& hdrOutput(int supersample) {
   return supersample > 1 ? kHdrResolved : kHdr;
 }
+// --exposure auto: the exposure the tone map applies, kept from frame to frame (ExposurePass reads
+// the last frame's to adapt)
+inline const std::string kExposure = "exposure";
 inline const std::string kLdr = "ldr";  // 8-bit sRGB, what a PNG holds
 // the 8-bit image after an edge filter (--edge-filter)
 inline const std::string kLdrFiltered = "ldr.filtered";

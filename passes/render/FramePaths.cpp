@@ -4,6 +4,7 @@
 #include "passes/ClusteredLightingPass.hpp"
 #include "passes/DebugViewPass.hpp"
 #include "passes/EdgeFilterPass.hpp"
+#include "passes/ExposurePass.hpp"
 #include "passes/ForwardGouraudPass.hpp"
 #include "passes/ForwardPhongPass.hpp"
 #include "passes/FullscreenLightingPass.hpp"
@@ -56,12 +57,13 @@ Passes passesOf(const RenderSettings& s, Lighting lighting, const FrameNeeds& ne
   }
   // Blended surfaces are radiance over the lit image: not in the G-buffer, so in no channel view.
   if (needs.transparent && !s.gbufferView()) append<TransparentPass>(frame);
-  if (s.gbufferView())
+  if (s.gbufferView()) {
     append<DebugViewPass>(frame);
-  else if (s.supersample > 1)
-    append<SupersamplePass, ToneMapPass>(frame);
-  else
+  } else {
+    if (s.supersample > 1) append<SupersamplePass>(frame);
+    if (s.autoExposure) append<ExposurePass>(frame);
     append<ToneMapPass>(frame);
+  }
   if (s.edgeFiltered()) append<EdgeFilterPass>(frame);
   if (s.thumbnails && s.path == RenderPath::Deferred) append<ThumbnailPass>(frame);
   return frame;

@@ -4,6 +4,7 @@
 #include "gl/Debug.hpp"
 #include "gl/ReadPixels.hpp"
 #include "gl/RenderState.hpp"
+#include "passes/ExposurePass.hpp"
 #include "shared/bindings.h"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
@@ -69,6 +70,8 @@ void Renderer::validate(const RenderSettings& s, int maxTextureSize) {
                      std::to_string(maxTextureSize) + "x" + std::to_string(maxTextureSize));
   if (!(std::isfinite(s.exposure) && s.exposure >= 0.0f))
     throw UsageError("--exposure must be a finite number >= 0");
+  if (!(s.exposureKey >= 1e-3f && s.exposureKey <= 10.0f))
+    throw UsageError("--exposure-key must be in [0.001, 10]");
   if (!(s.cutoff > 0.0f && s.cutoff <= 1.0f)) throw UsageError("--cutoff must be in (0, 1]");
   if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
                      std::isfinite(s.ambient->r + s.ambient->g + s.ambient->b)))
@@ -185,6 +188,8 @@ void Renderer::render() {
   frame.depthRange = depthRange_;
   frame.extent = extent_;
   frame.emptyVao = emptyVao_.id();
+  frame.adaptation = adaptation_;
+  adaptation_ = 1.0f;
 
   passTimes_.clear();
   for (const auto& step : frame_.plan.steps()) {
@@ -225,6 +230,18 @@ void Renderer::render() {
       passTimes_[i].ms = static_cast<double>(ns) * 1e-6;
     }
   glBindVertexArray(0);
+}
+
+void Renderer::adaptExposure(double seconds) {
+  adaptation_ = static_cast<float>(1.0 - std::exp(-std::max(0.0, seconds) / kAdaptationSeconds));
+}
+
+float Renderer::exposure() const {
+  if (!settings_.autoExposure || !resources_.has(resource::kExposure)) return settings_.exposure;
+  ExposurePass::Measured measured{};
+  glGetNamedBufferSubData(resources_.buffer(resource::kExposure).id(), 0, sizeof measured,
+                          &measured);
+  return measured.exposure;
 }
 
 HdrImage Renderer::readHdr() const {

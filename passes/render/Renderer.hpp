@@ -31,6 +31,13 @@ public:
   void setPassTiming(PassClock clock) { passClock_ = clock; }
   const std::vector<PassTime>& passTimes() const { return passTimes_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
+  // --exposure auto: the next frame's exposure moves toward the one it measures as an eye adapts,
+  // `seconds` after the last frame (kAdaptationSeconds the time constant); without it, a frame is
+  // exposed for itself
+  void adaptExposure(double seconds);
+  static constexpr double kAdaptationSeconds = 0.5;
+  // the exposure the last frame applied: --exposure, or the one it measured
+  float exposure() const;
   // new resources only where the plan's size or formats change
   void setSettings(const RenderSettings& settings);
   const RenderSettings& settings() const { return settings_; }
@@ -73,6 +80,7 @@ private:
   gl::VertexArrayHandle emptyVao_;
   PassClock passClock_ = PassClock::Off;
   std::vector<PassTime> passTimes_;
+  float adaptation_ = 1.0f;       // the next frame's FrameContext::adaptation
   const char* warned_ = nullptr;  // the accuracy warning last logged, so a viewer logs it once
   std::vector<gl::QueryHandle> queries_;  // one per pass timed with PassClock::TimerQuery
 };

@@ -13,6 +13,8 @@
   3  // uniform block: GpuShadowMap[SHADOW_LAYERS_MAX], one per layer (ShadowPass)
 #define BINDING_LIGHTS 0      // storage buffer: GpuLight[], the frame's light list
 #define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
+#define BINDING_EXPOSURE 2    // storage buffer: the measured exposure (ExposurePass)
+#define BINDING_EXPOSURE_PARTIALS 3  // storage buffer: each work group's log-luminance sum
 
 // Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
 // a texture the pass is drawing into.
@@ -52,6 +54,12 @@
 #define ATTRIB_TANGENT 3
 #define ATTRIB_COLOR 4
 #define ATTRIB_TEXCOORD_1 5
+
+// ExposurePass: the work group that sums a square of pixels' log luminance, and the darkest
+// luminance that counts (darker pixels, the unlit background among them, would pull the average to
+// black).
+#define EXPOSURE_GROUP 16
+#define EXPOSURE_DARKEST (1.0 / 16384.0)
 
 // Image units: the HDR target, loaded and stored (tiled lighting writes it, the tone map saturates
 // it).

@@ -141,6 +141,7 @@ TEST(ViewerPanelTest, ThumbnailsCombosAndSlidersChangeTheFrameAsTheirOptions) {
       {"thumbnail", "2 click thumbnail:normal\n", " --view normal"},
       {"combo", "2 click --tonemap\n6 click --tonemap=aces\n", " --tonemap aces"},
       {"toggle back", "2 click thumbnail:depth\n6 click thumbnail:depth\n", ""},
+      {"auto exposure", "2 click --exposure=auto\n", " --exposure auto"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -69,11 +69,27 @@ std::vector<FrameOption> makeOptions() {
        1e6,
        1.0 / 64,
        64.0,
-       [](const RenderSettings& s) { return number(s.exposure); },
-       [](RenderSettings& s, const std::string& v) {
-         s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
+       [](const RenderSettings& s) {
+         return s.autoExposure ? std::string("auto") : number(s.exposure);
        },
-       true},
+       [](RenderSettings& s, const std::string& v) {
+         s.autoExposure = v == "auto";
+         if (!s.autoExposure) s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
+       },
+       true,
+       "auto"},
+      {"--exposure-key",
+       "auto exposure key",
+       Kind::Number,
+       {},
+       1e-3,
+       10.0,
+       0.01,
+       1.0,
+       [](const RenderSettings& s) { return number(s.exposureKey); },
+       [](RenderSettings& s, const std::string& v) {
+         s.exposureKey = parseNumber(v, "--exposure-key", 1e-3, 10.0);
+       }},
       {"--cutoff",
        "cutoff",
        Kind::Number,

@@ -26,6 +26,8 @@ struct FrameOption {
   // Number: the panel drags it in stops (powers of two), kStopsPerPixel a pixel, between the
   // slider's ends, where a slider over its range would be too steep to aim.
   bool stops = false;
+  // Number: a word the row accepts besides numbers ("auto"), which the panel offers as a checkbox
+  const char* word = nullptr;
 };
 inline constexpr float kStopsPerPixel = 1.0f / 50.0f;
 

@@ -30,7 +30,15 @@ std::vector<OptionHelp> frameOptionRows() {
        "casts) or `light-count`, a heat map of the lights shaded per pixel (its HDR image, "
        "`-o x.exr`, holds the pairs shaded in red and those the light reaches in green)",
        "`final`"},
-      {"--exposure", "E", "multiplies radiance before the tone map; in [0, 1e6]", "`1`"},
+      {"--exposure", "E|auto",
+       "multiplies radiance before the tone map; in [0, 1e6]. `auto` measures it from the frame: "
+       "the exposure that brings the log-average luminance of the lit pixels to --exposure-key "
+       "(docs/lighting.md, \"Output\"); the viewer's adapts to a change over about a second",
+       "`1`"},
+      {"--exposure-key", "K",
+       "with `--exposure auto`, the value the frame's log-average luminance is brought to (0.18 "
+       "is middle grey); in [0.001, 10]",
+       "`0.18`"},
       {"--tonemap", "",
        "`clamp`, `reinhard` (x/(1+x)), `aces` (Narkowicz's fit) or `pbr-neutral` (Khronos PBR "
        "Neutral: colours below 0.76 kept, brighter ones compressed toward white and desaturated)",

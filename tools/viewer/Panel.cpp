@@ -179,6 +179,18 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
         break;
       case FrameOption::Kind::Number: {
         float v = std::strtof(current.c_str(), nullptr);  // as set(): a denormal is a number
+        const bool worded = row.word && current == row.word;
+        if (row.word) {
+          // the row's word as a checkbox; the one worded row is --exposure, whose slider then
+          // shows what `auto` measured, and which a click off keeps
+          bool on = worded;
+          if (ImGui::Checkbox((std::string(row.word) + "##" + row.option).c_str(), &on))
+            chosen = on ? std::string(row.word) : fmt::format("{}", renderer.exposure());
+          remember(std::string(row.option) + "=" + row.word);
+          ImGui::SameLine();
+          if (worded) v = renderer.exposure();
+        }
+        ImGui::BeginDisabled(worded);
         if (row.stops) {
           const float lo = std::log2(static_cast<float>(row.sliderMin)),
                       hi = std::log2(static_cast<float>(row.sliderMax));
@@ -192,6 +204,7 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
                                       ImGuiSliderFlags_Logarithmic)) {
           chosen = fmt::format("{}", v);  // typed (Ctrl+click) past the slider: the row decides
         }
+        ImGui::EndDisabled();
         break;
       }
       case FrameOption::Kind::Flag: {

@@ -141,6 +141,9 @@ public:
         state_.time = std::clamp(state_.time + static_cast<float>(ms / 1000.0) * state_.sunSpeed,
                                  -1e9f, 1e9f);
       animate(*scene_, state_.time);
+      // --exposure auto adapts as an eye does; a scripted run (--frames) exposes each frame for
+      // itself, as `render` does, so that its screenshots do not depend on the machine's speed
+      if (options_.frames == 0) renderer_->adaptExposure(ms / 1000.0);
       render();
       const bool end = !held && options_.frames > 0 && frame_ + 1 >= options_.frames;
       if (state_.screenshot || (end && options_.screenshot)) takeScreenshot(end);
