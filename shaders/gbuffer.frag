@@ -23,13 +23,13 @@ layout(location = GBUFFER_POSITION) out vec4 outPosition;
 void main() {
   Surface s;
   if (!materialSurface(meshFragment(), s)) discard;
-  outAlbedo = vec4(s.kd, encodeModel(s.model, s.toonBands));
+  outAlbedo = vec4(encodeColor(s.kd), encodeModel(s.model, s.toonBands));
   outNormal = encodeNormal(s.n);
 #ifdef GBUFFER_SPECULAR
-  outSpecular = vec4(s.ks, s.shininess);
+  outSpecular = vec4(encodeColor(s.ks), encodeExponent(s.shininess, s.model));
 #endif
 #ifdef GBUFFER_AMBIENT
-  outAmbient = vec4(s.ka, 1.0);
+  outAmbient = vec4(encodeColor(s.ka), 1.0);
 #endif
 #ifdef GBUFFER_EMISSIVE
   outEmissive = vec4(s.emissive, 1.0);

@@ -41,7 +41,7 @@ gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(illum_gl_tests
   gl/AnalyticGLTest.cpp gl/LightVolumeGLTest.cpp gl/DeferredForwardGLTest.cpp gl/ModelsGLTest.cpp
   gl/GoldenGLTest.cpp gl/DebugViewGLTest.cpp gl/GouraudGLTest.cpp gl/LightingTechniquesGLTest.cpp gl/GBufferLayoutGLTest.cpp gl/ContextGLTest.cpp
-  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/MaterialFeaturesGLTest.cpp gl/TransparencyGLTest.cpp gl/MaterialModelsGLTest.cpp gl/FrameGLTest.cpp gl/ShadowGLTest.cpp gl/AntiAliasingGLTest.cpp gl/ToneMapGLTest.cpp gl/ExposureGLTest.cpp gl/TextureFilteringGLTest.cpp gl/GlMain.cpp)
+  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/MaterialFeaturesGLTest.cpp gl/TransparencyGLTest.cpp gl/MaterialModelsGLTest.cpp gl/FrameGLTest.cpp gl/ShadowGLTest.cpp gl/AntiAliasingGLTest.cpp gl/ToneMapGLTest.cpp gl/ExposureGLTest.cpp gl/TechniquePrecisionGLTest.cpp gl/TextureFilteringGLTest.cpp gl/GlMain.cpp)
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -7,23 +7,17 @@
 namespace illum {
 
 FrameNeeds FrameNeeds::all() {
-  return {true,
-          true,
-          true,
-          15,
-          7,
-          true,
-          true,
-          true,
-          true,
-          true,
-          true,
-          true,
-          {"full layout: every channel and shader variant"}};
+  return {true, true, true, 15,   7,    true,  true,
+          true, true, true, true, true, false, {"full layout: every channel and shader variant"}};
 }
 
 FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) {
-  FrameNeeds n{false, false, false, 0, 0, false, false, false, false, false, false, false, {}};
+  FrameNeeds n{false, false, false, 0,     0,     false, false,
+               false, false, false, false, false, true,  {}};
+  const auto unit = [](const glm::vec3& c) {
+    return glm::all(glm::greaterThanEqual(c, glm::vec3(0.0f))) &&
+           glm::all(glm::lessThanEqual(c, glm::vec3(1.0f)));
+  };
   // The materials the primitives draw with, the glTF default one (-1) included where it is used.
   std::set<int> used;
   bool occlusion = false;
@@ -54,6 +48,8 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
     n.ambient = n.ambient || m.ka.has_value() || occlusion || metallicPbr;
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
     n.models |= 1u << model;
+    for (const auto& c : {m.ka, m.kd, m.ks}) n.unitMaterials = n.unitMaterials && (!c || unit(*c));
+    n.unitMaterials = n.unitMaterials && unit(glm::vec3(m.baseColor));
   }
   for (const auto& light : scene.lights) n.lightTypes |= 1u << light.type();
   static const char* lightNames[] = {"directional", "point", "spot"};
@@ -86,6 +82,9 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
                                     : "no TransparentPass: no material is BLEND");
   n.reasons.push_back(n.emissive ? "emissive: some material emits"
                                  : "no emissive channel: nothing emits");
+  n.reasons.push_back(n.unitMaterials
+                          ? "material channels: square roots in 16-bit unorm (every rho in [0, 1])"
+                          : "material channels: half floats (some material's colour passes 1)");
   return n;
 }
 

@@ -23,6 +23,9 @@ struct FrameNeeds {
   bool transparent = true;  // some primitive's material is BLEND: a TransparentPass, not a layout
                             // matter (so the full layout keeps the scene's)
   bool shadows = false;     // some light casts (ShadowLayout, set by the frame): a ShadowPass
+  // every rho_d, rho_s and rho_a the materials give lies in [0, 1]: the G-buffer holds their
+  // square roots in 16-bit unorm (2e-5 a step) instead of half floats (11 bits)
+  bool unitMaterials = false;
   std::vector<std::string> reasons;
   // `modelOverride`: --model, which replaces every material's model.
   static FrameNeeds of(const Scene& scene, std::optional<int> modelOverride = std::nullopt);

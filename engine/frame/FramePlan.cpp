@@ -20,6 +20,7 @@ std::string formatName(GLenum format) {
   switch (format) {
     case GL_RGBA8: return "rgba8";
     case GL_RG16: return "rg16";
+    case GL_RGBA16: return "rgba16";
     case GL_RGBA16F: return "rgba16f";
     case GL_RGBA32F: return "rgba32f";
     case GL_R11F_G11F_B10F: return "r11g11b10f";

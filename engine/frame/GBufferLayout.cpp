@@ -39,8 +39,11 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
   GBufferLayout l;
   l.normal = normal;
   l.position = position;
-  l.channels.push_back(
-      {"albedo", "GBUFFER_ALBEDO", GL_RGBA16F, "rho_d.rgb, model + 4 x toon bands"});
+  l.unitMaterials = needs.unitMaterials;
+  const GLenum material = l.unitMaterials ? GL_RGBA16 : GL_RGBA16F;
+  l.channels.push_back({"albedo", "GBUFFER_ALBEDO", material,
+                        l.unitMaterials ? "sqrt(rho_d).rgb, (model + 4 x toon bands) / 65535"
+                                        : "rho_d.rgb, model + 4 x toon bands"});
   switch (normal) {
     case NormalEncoding::Rgba8:
       l.channels.push_back({"normal", "GBUFFER_NORMAL", GL_RGBA8, "n.xyz x 0.5 + 0.5 (8-bit)"});
@@ -56,8 +59,12 @@ GBufferLayout GBufferLayout::make(NormalEncoding normal, PositionEncoding positi
       break;
   }
   if (needs.specular)
-    l.channels.push_back({"specular", "GBUFFER_SPECULAR", GL_RGBA16F, "rho_s.rgb, shininess"});
-  if (needs.ambient) l.channels.push_back({"ambient", "GBUFFER_AMBIENT", GL_RGBA16F, "rho_a.rgb"});
+    l.channels.push_back({"specular", "GBUFFER_SPECULAR", material,
+                          l.unitMaterials ? "sqrt(rho_s).rgb, log2(s) / 14 (pbr: sqrt(alpha))"
+                                          : "rho_s.rgb, shininess (pbr: alpha)"});
+  if (needs.ambient)
+    l.channels.push_back({"ambient", "GBUFFER_AMBIENT", material,
+                          l.unitMaterials ? "sqrt(rho_a).rgb" : "rho_a.rgb"});
   if (needs.emissive)
     l.channels.push_back({"emissive", "GBUFFER_EMISSIVE", GL_RGBA16F, "emissive.rgb"});
   if (position == PositionEncoding::Rgba16f)
@@ -78,6 +85,7 @@ std::string GBufferLayout::defines() const {
     out += "#define " + channels[i].define + " " + std::to_string(i) + "\n";
   out += std::string("#define NORMAL_") + toString(normal) + "\n";
   if (positionFromDepth()) out += "#define POSITION_FROM_DEPTH\n";
+  if (unitMaterials) out += "#define UNIT_MATERIALS\n";
   return out;
 }
 

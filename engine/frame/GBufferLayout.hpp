@@ -31,8 +31,11 @@ struct GBufferChannel {
 struct GBufferLayout {
   std::vector<GBufferChannel> channels;
   GLenum depthFormat = GL_DEPTH_COMPONENT32F;
-  NormalEncoding normal = NormalEncoding::Rgba16f;
+  NormalEncoding normal = NormalEncoding::Octahedral16;
   PositionEncoding position = PositionEncoding::Rgba32f;
+  // the albedo, specular and ambient channels hold square roots of values in [0, 1] as 16-bit unorm
+  // (FrameNeeds::unitMaterials): 8 to 12 times finer than half floats for colours above 0.05
+  bool unitMaterials = false;
 
   static GBufferLayout make(NormalEncoding normal, PositionEncoding position,
                             const FrameNeeds& needs);

@@ -55,8 +55,11 @@ Lighting parseLighting(const std::string& s) { return parseEnum(kLightings, s, "
 const char* toString(Lighting l) { return nameOf(kLightings, l); }
 
 namespace {
-constexpr std::array<std::pair<const char*, GLenum>, 3> kHdrFormats{
-    {{"rgba16f", GL_RGBA16F}, {"rgba32f", GL_RGBA32F}, {"r11g11b10f", GL_R11F_G11F_B10F}}};
+constexpr std::array<std::pair<const char*, GLenum>, 4> kHdrFormats{
+    {{"auto", kHdrAuto},
+     {"rgba16f", GL_RGBA16F},
+     {"rgba32f", GL_RGBA32F},
+     {"r11g11b10f", GL_R11F_G11F_B10F}}};
 }  // namespace
 
 GLenum parseHdrFormat(const std::string& s) { return parseEnum(kHdrFormats, s, "--hdr"); }

@@ -47,6 +47,8 @@ struct ShadowSettings {
   bool operator==(const ShadowSettings&) const = default;
 };
 
+inline constexpr GLenum kHdrAuto = 0;
+
 // Everything `illum render` can change about a frame; the defaults are the engine's defaults.
 struct RenderSettings {
   int width = 1280, height = 720;
@@ -63,9 +65,11 @@ struct RenderSettings {
   std::optional<glm::vec3> ambient;  // overrides the scene's ambient
   float cutoff = 1.0f / 256.0f;      // tau: light volumes end where I·max(c)/d^2 falls to it
   bool toonSpecular = true;
-  // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F or GL_R11F_G11F_B10F
-  GLenum hdrFormat = GL_RGBA16F;
-  NormalEncoding normals = NormalEncoding::Rgba16f;
+  // the HDR accumulation target: GL_RGBA16F, GL_RGBA32F, GL_R11F_G11F_B10F, or kHdrAuto: RGBA16F,
+  // or RGBA32F where light volumes add more than one light into it (frameSettings, FramePaths.hpp)
+  GLenum hdrFormat = kHdrAuto;
+  // octahedral 16-bit: as exact as 32-bit floats (docs/benchmarks.md) in half a half float's bytes
+  NormalEncoding normals = NormalEncoding::Octahedral16;
   PositionEncoding positions = PositionEncoding::Rgba32f;
   bool fullGBuffer = false;       // every channel, even those the scene's materials never read
   bool modelViewNormals = false;  // the wrong normal transform, for the report's picture only

@@ -30,7 +30,8 @@ std::string Extent::describe() const {
 int bytesPerTexel(GLenum format) {
   switch (format) {
     case GL_RGBA32F: return 16;
-    case GL_RGBA16F: return 8;
+    case GL_RGBA16F:
+    case GL_RGBA16: return 8;
     case GL_DEPTH_COMPONENT16: return 2;
     default:
       return 4;  // RGBA8, RG16, R11F_G11F_B10F, DEPTH_COMPONENT24 (padded), DEPTH_COMPONENT32F

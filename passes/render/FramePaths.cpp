@@ -74,9 +74,10 @@ FrameNeeds needsOf(const Scene& scene, const RenderSettings& s, const ShadowLayo
   FrameNeeds needs = FrameNeeds::of(scene, model);
   if (s.fullGBuffer) {
     // Every channel and variant, but a pass only for what the scene draws.
-    const bool transparent = needs.transparent;
+    const bool transparent = needs.transparent, unit = needs.unitMaterials;
     needs = FrameNeeds::all();
     needs.transparent = transparent;
+    needs.unitMaterials = unit;  // a property of the values, not a channel
   }
   needs.shadows = !shadows.casters.empty();
   needs.reasons.push_back(needs.shadows ? fmt::format("ShadowPass: {} lights cast ({} map layers)",
@@ -125,8 +126,25 @@ Lighting sceneLighting(const Scene& scene, const RenderSettings& settings, const
   return orthographic && (l == Lighting::Tiled || l == Lighting::Clustered) ? Lighting::Volumes : l;
 }
 
-Frame buildFrame(const Scene& scene, const RenderSettings& settings, const Crossovers& crossovers) {
+RenderSettings frameSettings(const Scene& scene, const RenderSettings& settings,
+                             const Crossovers& at) {
+  RenderSettings s = settings;
+  s.width *= s.supersample;
+  s.height *= s.supersample;
+  if (s.hdrFormat == kHdrAuto) {
+    const bool volumes = s.path == RenderPath::Deferred && !s.gbufferView() &&
+                         sceneLighting(scene, s, at) == Lighting::Volumes;
+    // each light is one more addition into the target, after the ambient term's write
+    s.hdrFormat = volumes && scene.lights.size() > 1 ? GL_RGBA32F : GL_RGBA16F;
+  }
+  return s;
+}
+
+Frame buildFrame(const Scene& scene, const RenderSettings& commandLine,
+                 const Crossovers& crossovers) {
   Frame f;
+  f.settings = frameSettings(scene, commandLine, crossovers);
+  const RenderSettings& settings = f.settings;
   f.shadows = ShadowLayout::of(scene.lights, settings.shadows);
   f.needs = needsOf(scene, settings, f.shadows);
   f.lighting = sceneLighting(scene, settings, crossovers);

@@ -13,6 +13,8 @@ namespace illum {
 // One frame as data: its G-buffer layout, its passes in order, and the plan they make. Built
 // without a GL context, so `illum info` shows the same frame the renderer runs.
 struct Frame {
+  // what the frame runs at (frameSettings): its passes see these, not the command line's
+  RenderSettings settings;
   FrameNeeds needs;  // what the scene uses, and why (`illum info`)
   GBufferLayout layout;
   ShaderVariants variants;  // what the shaders compile in, from `needs`
@@ -41,8 +43,15 @@ Lighting sceneLighting(const Scene& scene, const RenderSettings& settings,
 Lighting lightingFor(Lighting requested, std::size_t boundedLights,
                      const Crossovers& at = kLlvmpipeCrossovers);
 
-// Auto picks by `crossovers` (the context's renderer's; llvmpipe's where there is no context, as
-// for `illum info`).
+// The settings a frame runs at, from the command line's: K times the output's size for
+// --supersample K, and `--hdr auto` resolved: RGBA32F where light volumes add more than one light
+// into the target, after the ambient term (each addition rounds to 11 bits in a half float: 16
+// lights cost 15 dB against the reference, TechniquePrecisionGLTest), RGBA16F otherwise.
+RenderSettings frameSettings(const Scene& scene, const RenderSettings& settings,
+                             const Crossovers& at = kLlvmpipeCrossovers);
+
+// The frame of the command line's settings. Auto picks by `crossovers` (the context's renderer's;
+// llvmpipe's where there is no context, as for `illum info`).
 Frame buildFrame(const Scene& scene, const RenderSettings& settings,
                  const Crossovers& crossovers = kLlvmpipeCrossovers);
 // point and spot lights, which the volumes and tiles bound

@@ -41,13 +41,6 @@ RenderSettings checked(const RenderSettings& settings) {
   return settings;
 }
 
-// The settings the frame runs at: K times the output's size for --supersample K.
-RenderSettings sampled(RenderSettings s) {
-  s.width *= s.supersample;
-  s.height *= s.supersample;
-  return s;
-}
-
 }  // namespace
 
 Lighting Renderer::lighting() const { return frame_.lighting; }
@@ -55,7 +48,8 @@ Lighting Renderer::lighting() const { return frame_.lighting; }
 const char* Renderer::accuracyWarning(const RenderSettings& s, std::size_t boundedLights) {
   const bool volumes =
       s.path == RenderPath::Deferred && lightingFor(s.lighting, boundedLights) == Lighting::Volumes;
-  if (volumes && s.hdrFormat != GL_RGBA32F && boundedLights >= kHalfFloatVolumesLimit)
+  if (volumes && (s.hdrFormat == GL_RGBA16F || s.hdrFormat == GL_R11F_G11F_B10F) &&
+      boundedLights >= kHalfFloatVolumesLimit)
     return "light volumes blend each light into a half-float HDR target, whose sums round to 11 bits: where "
            "many lights overlap, their small contributions are lost (4096 overlapping lights measured 62% dark); "
            "use --lighting tiled or --hdr rgba32f";
@@ -133,9 +127,8 @@ void Renderer::setSettings(const RenderSettings& settings) {
 // All or nothing: where the new resources cannot be made, the renderer keeps its frame and
 // settings.
 void Renderer::rebuildFrame(const RenderSettings& settings) {
-  const RenderSettings frameSettings = sampled(settings);
-  Frame frame = buildFrame(scene_, frameSettings, crossovers_);
-  resources_.allocate(frame.plan, frameSettings.width, frameSettings.height);
+  Frame frame = buildFrame(scene_, settings, crossovers_);
+  resources_.allocate(frame.plan, frame.settings.width, frame.settings.height);
   // Lights past the shadow bounds, said once per frame built (a viewer rebuilds rarely).
   for (const auto& dropped : frame.shadows.dropped) log::warn("{}: {}", scene_.source, dropped);
   settings_ = settings;
@@ -159,6 +152,7 @@ void Renderer::render() {
   for (const auto& light : scene_.lights) types |= 1u << light.type();
   if ((types & ~frame_.needs.lightTypes) ||
       sceneLighting(scene_, settings_, crossovers_) != frame_.lighting ||
+      frameSettings(scene_, settings_, crossovers_).hdrFormat != frame_.settings.hdrFormat ||
       ShadowLayout::of(scene_.lights, settings_.shadows) != frame_.shadows)
     rebuildFrame(settings_);
   const float aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
@@ -179,8 +173,7 @@ void Renderer::render() {
 
   const glm::vec4 background(settings_.view == View::Final ? scene_.background : glm::vec3(0.0f),
                              0.0f);
-  const RenderSettings frameSettings = sampled(settings_);
-  FrameContext frame(frameSettings, frame_.layout, frame_.shadows, gpuScene_, lights_, resources_,
+  FrameContext frame(frame_.settings, frame_.layout, frame_.shadows, gpuScene_, lights_, resources_,
                      shaders_);
   frame.view = view;
   frame.projection = projection;

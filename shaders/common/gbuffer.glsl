@@ -39,17 +39,19 @@ Surface readGBuffer(ivec2 pixel) {
   Surface s;
   s.p = readPosition(pixel);
   s.n = safeNormalize(decodeNormal(texelFetch(gNormal, pixel, 0)));  // re-normalised after rounding
-  s.kd = albedo.rgb;
+  s.kd = decodeColor(albedo.rgb);
+  s.model = decodeModel(albedo.a);
+  s.toonBands = decodeBands(albedo.a);
 #ifdef GBUFFER_SPECULAR
   vec4 specular = texelFetch(gSpecular, pixel, 0);
-  s.ks = specular.rgb;
-  s.shininess = specular.a;
+  s.ks = decodeColor(specular.rgb);
+  s.shininess = decodeExponent(specular.a, s.model);
 #else
   s.ks = vec3(0.0);
   s.shininess = 1.0;
 #endif
 #ifdef GBUFFER_AMBIENT
-  s.ka = texelFetch(gAmbient, pixel, 0).rgb;
+  s.ka = decodeColor(texelFetch(gAmbient, pixel, 0).rgb);
 #else
   s.ka = s.kd;
 #endif
@@ -58,7 +60,5 @@ Surface readGBuffer(ivec2 pixel) {
 #else
   s.emissive = vec3(0.0);
 #endif
-  s.model = decodeModel(albedo.a);
-  s.toonBands = decodeBands(albedo.a);
   return s;
 }

@@ -349,8 +349,8 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   EXPECT_EQ(j["triangles"], 12);
   // Box: derived specular (no ks given) but no ka and no emission, so 4 channels of the full 6.
   EXPECT_EQ(j["frame"]["gbuffer"].size(), 4u);
-  EXPECT_EQ(j["frame"]["fullGbufferBytesPerPixel"], 60);
-  EXPECT_EQ(j["frame"]["gbufferBytesPerPixel"], 44);
+  EXPECT_EQ(j["frame"]["fullGbufferBytesPerPixel"], 56);  // oct16 normals: 4 bytes
+  EXPECT_EQ(j["frame"]["gbufferBytesPerPixel"], 40);
   r = illum("info " +
             quote(testData("gltf/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf").string()) +
             " --json 2>/dev/null");

@@ -33,7 +33,7 @@ TEST(UsageCliTest, UsageErrorsExitTwoAndSayWhatIsWrong) {
       {"render BOX -o x.png --cutoff 0", "--cutoff"},
       {"render BOX -o x.png --ambient 1,2", "R,G,B"},
       {"render BOX -o x.png --context vulkan", "--context"},
-      {"render BOX -o x.png --hdr rgb8", "--hdr must be rgba16f|rgba32f|r11g11b10f"},
+      {"render BOX -o x.png --hdr rgb8", "--hdr must be auto|rgba16f|rgba32f|r11g11b10f"},
       {"render BOX -o x.png --lighting forward+",
        "--lighting must be auto|volumes|fullscreen|tiled|clustered"},
       {"render BOX -o x.png --path forward --view normal", "needs --path deferred"},

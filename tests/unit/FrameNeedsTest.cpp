@@ -85,10 +85,12 @@ TEST(FrameNeedsTest, AutoLightingFollowsTheRenderersCrossovers) {
 }
 
 // Volumes into a half-float target lose light where many overlap (ShadingExtremesGLTest): that, and
-// only that, is warned about.
+// only that, is warned about; `--hdr auto` (the default) sums volumes in fp32.
 TEST(FrameNeedsTest, WarnsWhereHalfFloatVolumeSumsStall) {
   RenderSettings s;
   s.lighting = Lighting::Volumes;
+  EXPECT_EQ(Renderer::accuracyWarning(s, 5000), nullptr);
+  s.hdrFormat = GL_RGBA16F;
   EXPECT_NE(Renderer::accuracyWarning(s, Renderer::kHalfFloatVolumesLimit), nullptr);
   EXPECT_EQ(Renderer::accuracyWarning(s, Renderer::kHalfFloatVolumesLimit - 1), nullptr);
   s.hdrFormat = GL_RGBA32F;

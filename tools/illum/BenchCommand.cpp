@@ -132,10 +132,11 @@ int benchCommand(const std::vector<std::string>& args) {
           throw UsageError("--cutoffs: " + excerpt(s) + " is outside (0, 1]");
         return c;
       });
-  o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {GL_RGBA16F}, "--hdrs",
+  o.hdrFormats = parsed<GLenum>(a.value("--hdrs"), {kHdrAuto}, "--hdrs",
                                 [](const std::string& s) { return parseHdrFormat(s); });
-  o.normals = parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Rgba16f}, "--normals",
-                                     [](const std::string& s) { return parseNormalEncoding(s); });
+  o.normals =
+      parsed<NormalEncoding>(a.value("--normals"), {NormalEncoding::Octahedral16}, "--normals",
+                             [](const std::string& s) { return parseNormalEncoding(s); });
   o.positions =
       parsed<PositionEncoding>(a.value("--positions"), {PositionEncoding::Rgba32f}, "--positions",
                                [](const std::string& s) { return parsePositionEncoding(s); });

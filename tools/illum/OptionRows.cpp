@@ -62,13 +62,14 @@ std::vector<OptionHelp> frameOptionRows() {
        "crossovers are llvmpipe's; on another renderer `auto` says it uses them unmeasured",
        "`auto`"},
       {"--hdr", "",
-       "the HDR accumulation target: `rgba16f`, `rgba32f` or `r11g11b10f` (half the bytes, 5-6 "
-       "mantissa bits)",
-       "`rgba16f`"},
+       "the HDR accumulation target: `rgba16f`, `rgba32f`, `r11g11b10f` (half the bytes, 5-6 "
+       "mantissa bits), or `auto`: `rgba32f` where light volumes add more than one light into it "
+       "(each addition to a half float rounds: 16 lights cost 15 dB), else `rgba16f`",
+       "`auto`"},
       {"--normals", "",
-       "the G-buffer's normal encoding: `rgba8`, `oct16` (octahedral, 2 x 16 bits), `rgba16f`, "
-       "`rgba32f`",
-       "`rgba16f`"},
+       "the G-buffer's normal encoding: `rgba8`, `oct16` (octahedral, 2 x 16 bits: as exact as "
+       "`rgba32f` in 4 bytes), `rgba16f`, `rgba32f`",
+       "`oct16`"},
       {"--positions", "",
        "the G-buffer's positions: `rgba16f`, `rgba32f`, or rebuilt from a `depth24` / `depth32` "
        "buffer",
@@ -210,8 +211,8 @@ std::vector<CommandHelp> commandRows() {
         {"--sizes", "WxH,...",
          "frame sizes, 1 to 65536 a side (then the context's largest texture)", "`1280x720`"},
         {"--cutoffs", "C,...", "cutoffs in (0, 1], a number or `A/B`", "`1/256`"},
-        {"--hdrs", "F,...", "HDR targets, as `--hdr` spells them", "`rgba16f`"},
-        {"--normals", "E,...", "normal encodings, as `--normals` spells them", "`rgba16f`"},
+        {"--hdrs", "F,...", "HDR targets, as `--hdr` spells them", "`auto`"},
+        {"--normals", "E,...", "normal encodings, as `--normals` spells them", "`oct16`"},
         {"--positions", "E,...", "position encodings, as `--positions` spells them", "`rgba32f`"},
         {"--layouts", "derived,full",
          "the derived G-buffer layout, the full one (`--full-gbuffer`), or both", "`derived`"},
