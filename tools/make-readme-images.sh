@@ -26,7 +26,19 @@ $illum render samples/spot_and_sun.gltf -o "$out/spot_and_sun_noshadows.png" --s
 # Real glTF content (the "after" half of the README's pairs; the "before" half came from 6fdde16).
 $illum render tests/data/gltf/NormalTangentTest/glTF/NormalTangentTest.gltf \
   -o "$out/gltf_NormalTangentTest_after.png" --size 320x320
-$illum render "$lamp" -o "$out/gltf_Lamp_after.png" --size 320x320 --exposure 0.03 --tonemap aces
+$illum render "$lamp" -o "$out/gltf_Lamp_before.png" --size 320x320
+$illum render "$lamp" -o "$out/gltf_Lamp_after.png" --size 320x320 --exposure auto --tonemap pbr-neutral
+$illum render tests/data/gltf/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf \
+  -o "$out/gltf_MeshPrimitiveModes_after.png" --size 320x320
+# An edge's stair steps, enlarged 4x: one sample a pixel, FXAA, and 4x4 supersampling.
+edge() {
+  $illum render samples/spot_and_sun.gltf -o "$out/aa_$1_small.png" --size 96x64 "${@:2}"
+  python3 tools/zoom_png.py "$out/aa_$1_small.png" "$out/aa_$1.png" 4
+  rm "$out/aa_$1_small.png"
+}
+edge none
+edge fxaa --edge-filter fxaa
+edge k4 --supersample 4
 bottle=../shared/assets/gltf/WaterBottle/glTF/WaterBottle.gltf  # not in tests/data (8 MB)
 if [[ -f $bottle ]]; then
   $illum render "$bottle" -o "$out/gltf_WaterBottle_after.png" --size 320x320
