@@ -5,7 +5,10 @@ import json
 import statistics
 import sys
 
-KEY = ("technique", "width", "height", "lights", "cutoff", "hdr", "normals", "positions", "layout", "shadows")
+KEY = ("technique", "width", "height", "lights", "shadows")
+# Knobs that pair configurations only where a run sweeps them: a default that changed between the
+# builds (the HDR target, the normal encoding) is the change being measured, not another configuration.
+SWEPT = ("cutoff", "hdr", "normals", "positions", "layout", "supersample", "edge_filter", "anisotropy")
 
 
 def shadows(s):
@@ -17,19 +20,25 @@ def shadows(s):
 
 
 def main(base_name, md_path, json_path, *runs):
-    times = {}  # configuration -> side -> [median ms per round]
+    results = []
     for run in runs:
         side, path = run.split("=", 1)
         with open(path) as f:
-            for r in json.load(f)["results"]:
-                key = tuple(shadows(r.get(k)) if k == "shadows" else r[k] for k in KEY)
-                times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
+            results.append((side, json.load(f)["results"]))
+    swept = tuple(k for k in SWEPT
+                  if any(len({str(r.get(k)) for r in rs}) > 1 for _, rs in results))
+    times = {}  # configuration -> side -> [median ms per round]
+    for side, rs in results:
+        for r in rs:
+            key = tuple(shadows(r.get(k)) if k == "shadows" else r[k] for k in KEY) + \
+                tuple(str(r.get(k)) for k in swept)
+            times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
     rows = []
     for key, sides in times.items():
         if "base" not in sides or "current" not in sides:
             continue  # a configuration only one build knows
         base, current = statistics.median(sides["base"]), statistics.median(sides["current"])
-        rows.append(dict(zip(KEY, key), base_ms=base, current_ms=current, speedup=base / current,
+        rows.append(dict(zip(KEY + swept, key), base_ms=base, current_ms=current, speedup=base / current,
                          rounds=min(len(sides["base"]), len(sides["current"]))))
     with open(json_path, "w") as f:
         json.dump({"schema": "illum-bench-compare/1", "base": base_name, "results": rows}, f, indent=2)

@@ -50,4 +50,24 @@ with tempfile.TemporaryDirectory() as d:
         table = f.read()
     assert "| default | 64x32 | 8 | - | 12.0 | 5.0 | 2.40x |" in table, table
     assert "| tiled | 64x32 | 8 | 512, 3x3, 2 cascades, 1.5/1, 0.5 | 40.0 | 32.0 | 1.25x |" in table, table
+
+    # A default that changed between the builds (the HDR target) is what is compared, not a reason to
+    # leave the configuration out; a knob a run sweeps still tells its rows apart.
+    def run(path, hdrs):
+        with open(path, "w") as f:
+            json.dump({"results": [dict(entry("default", 8, ms), hdr=hdr) for hdr, ms in hdrs]}, f)
+    run(f"{d}/b.json", [("rgba16f", 10.0)])
+    run(f"{d}/c.json", [("auto", 8.0)])
+    subprocess.run([sys.executable, script, "abc123", f"{d}/d.md", f"{d}/d.json", f"base={d}/b.json",
+                    f"current={d}/c.json"], check=True)
+    with open(f"{d}/d.json") as f:
+        rows = json.load(f)["results"]
+    assert [r["speedup"] for r in rows] == [1.25], rows
+    run(f"{d}/b.json", [("rgba16f", 10.0), ("rgba32f", 20.0)])
+    run(f"{d}/c.json", [("rgba16f", 5.0), ("rgba32f", 20.0)])
+    subprocess.run([sys.executable, script, "abc123", f"{d}/d.md", f"{d}/d.json", f"base={d}/b.json",
+                    f"current={d}/c.json"], check=True)
+    with open(f"{d}/d.json") as f:
+        rows = json.load(f)["results"]
+    assert sorted(r["speedup"] for r in rows) == [1.0, 2.0], rows
 print("ok")
