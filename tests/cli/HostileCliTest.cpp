@@ -186,7 +186,7 @@ TEST(HostileCliTest, NumbersOutsideTheirRangeAreUsageErrors) {
       {"render BOX -o x.png --frames 1.9",
        "--frames expects a whole number in [1, 100000], got '1.9'"},
       {"render BOX -o x.png --exposure 1e30",
-       "--exposure expects a number in [0, 1000000], got '1e30'"},
+       "--exposure expects `auto` or a number in [0, 1000000], got '1e30'"},
       {"render BOX -o x.png --size 160x90junk",
        "--size height expects a whole number in [1, 65536], got '90junk'"},
       {"view BOX --frames 1.9", "--frames expects a whole number in [1, 1000000], got '1.9'"},

@@ -74,7 +74,12 @@ std::vector<FrameOption> makeOptions() {
        },
        [](RenderSettings& s, const std::string& v) {
          s.autoExposure = v == "auto";
-         if (!s.autoExposure) s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
+         if (!s.autoExposure) try {
+             s.exposure = parseNumber(v, "--exposure", 0.0, 1e6);
+           } catch (const UsageError&) {
+             throw UsageError("--exposure expects `auto` or a number in [0, 1000000], got " +
+                              excerpt(v));
+           }
        },
        true,
        "auto"},
