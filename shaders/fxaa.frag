@@ -1,4 +1,4 @@
-// FXAA, after Lottes (2009), its "quality" form (EdgeFilterPass): where the perceptual luma of a
+// FXAA, after Lottes (FXAA 3.11, 2011), its "quality" form (EdgeFilterPass): where the perceptual luma of a
 // pixel's neighbourhood has contrast, it finds the edge's direction, walks along the edge both ways
 // to its ends, and moves the pixel's sample across the edge by how near it lies to the end that
 // bends toward it; a sub-pixel term softens features thinner than a pixel. It reads the tone-mapped

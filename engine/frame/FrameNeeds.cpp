@@ -49,7 +49,9 @@ FrameNeeds FrameNeeds::of(const Scene& scene, std::optional<int> modelOverride) 
     n.emissive = n.emissive || (glm::any(glm::greaterThan(m.emissive, glm::vec3(0.0f))));
     n.models |= 1u << model;
     for (const auto& c : {m.ka, m.kd, m.ks}) n.unitMaterials = n.unitMaterials && (!c || unit(*c));
-    n.unitMaterials = n.unitMaterials && unit(glm::vec3(m.baseColor));
+    // metallic past 1 (a glTF factor the loader keeps) would make rho_s past 1 and rho_d negative
+    n.unitMaterials =
+        n.unitMaterials && unit(glm::vec3(m.baseColor)) && m.metallic >= 0.0f && m.metallic <= 1.0f;
   }
   for (const auto& light : scene.lights) n.lightTypes |= 1u << light.type();
   static const char* lightNames[] = {"directional", "point", "spot"};

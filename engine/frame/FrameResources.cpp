@@ -11,8 +11,10 @@ void FrameResources::allocate(const FramePlan& plan, int width, int height) {
   const bool resized = width != width_ || height != height_;
   const auto unchanged = [&](const auto& entries, const FramePlan::Resource& r) {
     const auto it = entries.find(r.name);
-    // A fixed-size texture (a shadow map's) outlives a resize of the output.
-    const bool sized = !resized || r.desc.extent.width > 0;
+    // A fixed-size texture (a shadow map's) and a buffer of the same bytes (the exposure, which the
+    // viewer adapts from frame to frame) outlive a resize of the output.
+    const bool sized =
+        !resized || r.desc.extent.width > 0 || r.desc.kind == ResourceDesc::Kind::Buffer;
     return sized && it != entries.end() && it->second.desc == r.desc;
   };
   // What is new is made first; only once all of it exists are the old objects given up, so a

@@ -32,7 +32,8 @@ bool writable(const fs::path& path, const struct stat& s) {
 
 // The temporary files of every OutputFiles, for a signal handler to remove: a fixed table of
 // fixed-size names, since a handler may neither allocate nor lock. A slot is Free, being Written
-// (by claim, which the handler skips), or Ready.
+// (by claim, which the handler skips), or Ready. A signal taken on another thread (llvmpipe's
+// workers) while the main thread claims a slot may miss that one temporary: no worse than before.
 enum SlotState : int { Free, Written, Ready };
 struct Slot {
   std::atomic<int> state{Free};
@@ -68,7 +69,13 @@ void removeTemporaries(int signal) {
 
 void removeTemporariesOnSignals() {
   std::signal(SIGPIPE, SIG_IGN);
-  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, removeTemporaries);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+    // a signal the process was started ignoring (nohup's SIGHUP, a background job's SIGINT) stays
+    // ignored
+    struct sigaction old {};
+    if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(s, removeTemporaries);
+  }
 }
 
 OutputFiles::OutputFiles(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}

@@ -41,6 +41,8 @@ public:
   // new resources only where the plan's size or formats change
   void setSettings(const RenderSettings& settings);
   const RenderSettings& settings() const { return settings_; }
+  // what the frame runs at: K times the size for --supersample K, --hdr auto resolved
+  const RenderSettings& resolvedSettings() const { return frame_.settings; }
   const Camera& camera() const { return camera_; }
   // linear radiance of the last frame (throws for a G-buffer channel view)
   HdrImage readHdr() const;

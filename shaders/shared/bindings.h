@@ -21,8 +21,8 @@
 #define UNIT_GBUFFER 0  // G-buffer channel i at UNIT_GBUFFER + i (GBUFFER_* defines, GBufferLayout)
 #define UNIT_GBUFFER_END 6  // one past the last channel unit: the layout holds at most 6 channels
 #define UNIT_DEPTH 7        // the G-buffer depth, sampled
-#define UNIT_HDR 8          // the HDR target, sampled (the light-count view)
-#define UNIT_BASE_COLOR 9   // material textures, drawn by GpuScene
+#define UNIT_HDR 8  // the HDR target, sampled (the light-count view, SupersamplePass, ExposurePass)
+#define UNIT_BASE_COLOR 9  // material textures, drawn by GpuScene
 #define UNIT_EMISSIVE 10
 #define UNIT_NORMAL_MAP 11
 #define UNIT_OCCLUSION 12

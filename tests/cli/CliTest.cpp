@@ -415,7 +415,7 @@ TEST(CliTest, InfoPrintsTheFrameGraphWithItsBytes) {
     resources[res["name"]] = res;
     if (res["kind"] != "imported") frameBytes += res["bytes"].get<std::size_t>();
   }
-  EXPECT_EQ(resources["gbuffer.albedo"]["bytes"], 100 * 50 * 8);  // rgba16f
+  EXPECT_EQ(resources["gbuffer.albedo"]["bytes"], 100 * 50 * 8);  // rgba16
   EXPECT_EQ(resources["depth"]["bytes"], 100 * 50 * 4);
   EXPECT_EQ(resources["ldr"]["bytes"], 100 * 50 * 4);
   EXPECT_EQ(resources["hdr"]["createdBy"], "LightingPass");

@@ -42,6 +42,34 @@ TEST(FrameNeedsTest, CountsTheMaterialsActuallyDrawn) {
 
 // The variants are the scene's needs through the registry: a toon sphere under the default light
 // compiles in toon and directional lights alone; the full set is every row.
+// The G-buffer holds colours as 16-bit unorm square roots only where every colour a drawn material
+// gives lies in [0, 1]; a scene-file kd past 1, or a metallic past 1 (rho_s past 1), keeps half
+// floats.
+TEST(FrameNeedsTest, UnormColoursOnlyWhereEveryColourIsInZeroToOne) {
+  Material m;
+  m.model = ShadingModel::Phong;
+  m.kd = glm::vec3(0.2f, 1.0f, 0.5f);
+  Scene scene = shapeScene(makeSphere(4, 8, 0), m, 3.0f);
+  EXPECT_TRUE(FrameNeeds::of(scene).unitMaterials);
+  const auto layout = [&] {
+    return GBufferLayout::make(NormalEncoding::Octahedral16, PositionEncoding::Rgba32f,
+                               FrameNeeds::of(scene));
+  };
+  EXPECT_EQ(layout().channels[0].format, static_cast<GLenum>(GL_RGBA16));
+  EXPECT_NE(layout().defines().find("UNIT_MATERIALS"), std::string::npos);
+  scene.materials[0].kd = glm::vec3(0.2f, 1.5f, 0.5f);
+  EXPECT_FALSE(FrameNeeds::of(scene).unitMaterials);
+  EXPECT_EQ(layout().channels[0].format, static_cast<GLenum>(GL_RGBA16F));
+  EXPECT_EQ(layout().defines().find("UNIT_MATERIALS"), std::string::npos);
+  scene.materials[0].kd.reset();
+  scene.materials[0].metallic = 1.5f;
+  EXPECT_FALSE(FrameNeeds::of(scene).unitMaterials);
+  scene.materials[0].metallic = 0.5f;
+  scene.materials[0].ka = glm::vec3(-0.1f);
+  EXPECT_FALSE(FrameNeeds::of(scene).unitMaterials);
+  EXPECT_FALSE(FrameNeeds::all().unitMaterials);
+}
+
 TEST(FrameNeedsTest, ShaderVariantsAreWhatTheSceneUses) {
   Material toon;
   toon.model = ShadingModel::Toon;

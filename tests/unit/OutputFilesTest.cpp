@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <csignal>
 #include <fstream>
 
@@ -67,6 +68,18 @@ TEST(OutputFilesTest, ASignalLeavesNoTemporaryBehind) {
     EXPECT_EQ(entries(dir), 1u) << "signal " << signal;
     EXPECT_EQ(contents(dir / "done.png"), "D");
   }
+}
+
+// A signal the process was started ignoring (nohup's SIGHUP) stays ignored.
+TEST(OutputFilesTest, AnIgnoredSignalStaysIgnored) {
+  EXPECT_EXIT(
+      {
+        std::signal(SIGHUP, SIG_IGN);
+        removeTemporariesOnSignals();
+        std::raise(SIGHUP);
+        ::_exit(3);  // no atexit handlers in a forked child
+      },
+      testing::ExitedWithCode(3), "");
 }
 
 TEST(OutputFilesTest, TemporaryNamesAreFreshAndLinksAreNeverFollowed) {

@@ -184,11 +184,12 @@ void Panel::frameSection(ViewerState& state, const Scene& scene, const Renderer&
           // the row's word as a checkbox; the one worded row is --exposure, whose slider then
           // shows what `auto` measured, and which a click off keeps
           bool on = worded;
+          const float measured = worded ? renderer.exposure() : v;  // a read back: once
           if (ImGui::Checkbox((std::string(row.word) + "##" + row.option).c_str(), &on))
-            chosen = on ? std::string(row.word) : fmt::format("{}", renderer.exposure());
+            chosen = on ? std::string(row.word) : fmt::format("{}", measured);
           remember(std::string(row.option) + "=" + row.word);
           ImGui::SameLine();
-          if (worded) v = renderer.exposure();
+          v = measured;
         }
         ImGui::BeginDisabled(worded);
         if (row.stops) {
