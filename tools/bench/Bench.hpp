@@ -58,7 +58,10 @@ struct PixelLightPairs {
 std::optional<PixelLightPairs> countPairs(const Scene& scene, const RenderSettings& settings,
                                           Lighting lighting);
 
-// The Markdown table of a run's results.
+// The Markdown table of a run's results (BenchMarkdown.cpp).
 std::string markdown(const nlohmann::json& results);
+// An entry's shadow settings as its tables and progress lines show them: "off", or "resolution,
+// PCF, cascades, slope/constant bias, normal offset".
+std::string shadowKnobs(const nlohmann::json& shadows);
 
 }  // namespace illum::bench
