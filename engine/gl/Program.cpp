@@ -109,6 +109,10 @@ void Program::set(const char* name, std::span<const glm::mat3> v) const {
   glProgramUniformMatrix3fv(id(), location(name), static_cast<GLsizei>(v.size()), GL_FALSE,
                             glm::value_ptr(v.front()));
 }
+void Program::set(const char* name, std::span<const glm::vec4> v) const {
+  glProgramUniform4fv(id(), location(name), static_cast<GLsizei>(v.size()),
+                      glm::value_ptr(v.front()));
+}
 void Program::set(const char* name, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(id(), location(name), 1, GL_FALSE, glm::value_ptr(v));
 }

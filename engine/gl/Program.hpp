@@ -39,6 +39,7 @@ public:
   void set(const char* name, const glm::ivec4& v) const;
   void set(const char* name, const glm::mat3& v) const;
   void set(const char* name, std::span<const glm::mat3> v) const;  // a uniform array
+  void set(const char* name, std::span<const glm::vec4> v) const;  // a uniform array
   void set(const char* name, const glm::mat4& v) const;
 
 private:

@@ -39,6 +39,36 @@ gpu::GpuMaterial pack(const Material& m) {
 }
 }  // namespace
 
+gl::VertexArrayHandle GpuScene::vertexArray(const GpuPrimitive& g, const gl::Buffer& vertices,
+                                            const gl::Buffer* tangents) {
+  GLuint vao = 0;
+  glCreateVertexArrays(1, &vao);
+  glVertexArrayVertexBuffer(vao, 0, vertices.id(), 0, sizeof(Vertex));
+  glVertexArrayElementBuffer(vao, g.indices.id());
+  const GLuint offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal),
+                            offsetof(Vertex, texcoord)};
+  const GLint sizes[] = {3, 3, 2};
+  for (GLuint a = 0; a < 3; ++a) {
+    glEnableVertexArrayAttrib(vao, a);
+    glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
+    glVertexArrayAttribBinding(vao, a, 0);
+  }
+  // The streams only some primitives have, each in a binding of its own; where one is missing
+  // its attribute is off and unread (uVertexColors, TEXTURE_NORMAL).
+  auto stream = [&](const gl::Buffer* buffer, GLuint a, GLint components) {
+    if (!buffer) return;
+    glVertexArrayVertexBuffer(vao, a, buffer->id(), 0,
+                              static_cast<GLsizei>(components * sizeof(float)));
+    glEnableVertexArrayAttrib(vao, a);
+    glVertexArrayAttribFormat(vao, a, components, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, a, a);
+  };
+  stream(tangents, ATTRIB_TANGENT, 4);
+  stream(g.hasColors ? &g.colors : nullptr, ATTRIB_COLOR, 4);
+  stream(g.hasTexcoords1 ? &g.texcoords1 : nullptr, ATTRIB_TEXCOORD_1, 2);
+  return gl::VertexArrayHandle(vao);
+}
+
 GpuScene::GpuScene(const Scene& scene, bool gpuSrgbDecode) : scene_(scene) {
   // Each material at an offset a uniform-block binding may start at; index -1 (a primitive with
   // none) is the default material, stored last.
@@ -104,36 +134,19 @@ GpuScene::GpuScene(const Scene& scene, bool gpuSrgbDecode) : scene_(scene) {
       g.hasTangents = !p.tangents.empty();
       g.hasColors = !p.colors.empty();
       g.hasTexcoords1 = !p.texcoords1.empty();
-      GLuint vao = 0;
-      glCreateVertexArrays(1, &vao);
-      g.vao = gl::VertexArrayHandle(vao);
-      glVertexArrayVertexBuffer(vao, 0, g.vertices.id(), 0, sizeof(Vertex));
-      glVertexArrayElementBuffer(vao, g.indices.id());
-      const GLuint offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal),
-                                offsetof(Vertex, texcoord)};
-      const GLint sizes[] = {3, 3, 2};
-      for (GLuint a = 0; a < 3; ++a) {
-        glEnableVertexArrayAttrib(vao, a);
-        glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
-        glVertexArrayAttribBinding(vao, a, 0);
-      }
-      // The streams only some primitives have, each in a buffer and binding of its own; where
-      // one is missing its attribute is off and unread (uVertexColors, TEXTURE_NORMAL).
-      auto stream = [&](gl::Buffer& buffer, const auto& values, GLuint a) {
-        if (values.empty()) return;
+      // The streams only some primitives have, each in a buffer of its own.
+      auto stream = [&](gl::Buffer& buffer, const auto& values) {
         using Value = typename std::decay_t<decltype(values)>::value_type;
-        buffer.upload(std::span<const Value>(values));
-        glVertexArrayVertexBuffer(vao, a, buffer.id(), 0, sizeof(Value));
-        glEnableVertexArrayAttrib(vao, a);
-        glVertexArrayAttribFormat(vao, a, Value::length(), GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(vao, a, a);
+        if (!values.empty()) buffer.upload(std::span<const Value>(values));
       };
-      stream(g.tangents, p.tangents, ATTRIB_TANGENT);
-      stream(g.colors, p.colors, ATTRIB_COLOR);
-      stream(g.texcoords1, p.texcoords1, ATTRIB_TEXCOORD_1);
+      stream(g.tangents, p.tangents);
+      stream(g.colors, p.colors);
+      stream(g.texcoords1, p.texcoords1);
+      g.vao = vertexArray(g, g.vertices, g.hasTangents ? &g.tangents : nullptr);
       out.push_back(std::move(g));
     }
   }
+  makePoses();
   // One draw per instance and primitive, in the queue of its material's alpha mode, sorted by
   // the centre of its node's bounds (docs/lighting.md, "Transparency"): a node's primitives keep
   // their order.
@@ -154,13 +167,41 @@ GpuScene::GpuScene(const Scene& scene, bool gpuSrgbDecode) : scene_(scene) {
   }
 }
 
+// Posed instances draw from their own vertex arrays, over the streams GpuPoses writes.
+void GpuScene::makePoses() {
+  if (std::none_of(scene_.instances.begin(), scene_.instances.end(),
+                   [](const MeshInstance& i) { return i.pose.has_value(); }))
+    return;
+  std::vector<std::vector<GpuPoses::RestStreams>> rest;
+  for (const auto& mesh : meshes_) {
+    auto& streams = rest.emplace_back();
+    for (const GpuPrimitive& g : mesh)
+      streams.push_back({g.vertices, g.hasTangents ? &g.tangents : nullptr});
+  }
+  poses_.emplace(scene_, rest);
+  posedVaos_.resize(scene_.instances.size());
+  for (std::size_t i = 0; i < scene_.instances.size(); ++i) {
+    if (!poses_->posed(i)) continue;
+    const auto& primitives = meshes_[static_cast<std::size_t>(scene_.instances[i].mesh)];
+    for (std::size_t p = 0; p < primitives.size(); ++p)
+      posedVaos_[i].push_back(
+          vertexArray(primitives[p], poses_->vertices(i, p),
+                      primitives[p].hasTangents ? &poses_->tangents(i, p) : nullptr));
+  }
+}
+
+void GpuScene::pose(ShaderLibrary& shaders) {
+  if (poses_) poses_->update(shaders);
+}
+
 void GpuScene::sort(const glm::dmat4& view) {
   for (auto& queue : queues_) {
-    for (auto& d : queue)
-      d.distance =
-          -(view * glm::dmat4(scene_.instances[static_cast<std::size_t>(d.instance)].world) *
-            glm::dvec4(glm::dvec3(d.center), 1.0))
-               .z;
+    for (auto& d : queue) {
+      const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
+      const glm::vec3 center =
+          instance.pose ? instance.pose->bounds.center() : d.center;  // a pose moves its bounds
+      d.distance = -(view * glm::dmat4(instance.world) * glm::dvec4(glm::dvec3(center), 1.0)).z;
+    }
   }
   const auto nearFirst = [](const Draw& a, const Draw& b) { return a.distance < b.distance; };
   auto& opaque = queues_[static_cast<int>(DrawQueue::Opaque)];
@@ -216,6 +257,10 @@ void GpuScene::draw(const gl::Program& program, const DrawView& view, DrawQueue 
   const GpuPrimitive* last = nullptr;  // the one whose material is set
   for (const Draw& d : queues_[static_cast<int>(queue)]) {
     const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
+    // An animation may scale a node to 0 to hide it: nothing to draw, and no normal matrix.
+    if (!scene_.hierarchy.nodes.empty() &&
+        std::abs(glm::determinant(glm::mat3(instance.world))) < 1e-30f)
+      continue;
     if (d.instance != current) {
       current = d.instance;
       const glm::mat4 modelView(view.view *
@@ -237,7 +282,10 @@ void GpuScene::draw(const gl::Program& program, const DrawView& view, DrawQueue 
       last = &primitive;
       setMaterial(program, primitive);
     }
-    glBindVertexArray(primitive.vao.id());
+    glBindVertexArray(instance.pose ? posedVaos_[static_cast<std::size_t>(d.instance)]
+                                                [static_cast<std::size_t>(d.primitive)]
+                                                    .id()
+                                    : primitive.vao.id());
     glDrawElements(GL_TRIANGLES, primitive.indexCount, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);

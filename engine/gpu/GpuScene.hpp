@@ -3,9 +3,11 @@
 #include "gl/Handle.hpp"
 #include "gl/Program.hpp"
 #include "gl/Texture.hpp"
+#include "gpu/GpuPoses.hpp"
 #include "scene/Scene.hpp"
 
 #include <glm/vec3.hpp>
+#include <optional>
 #include <tuple>
 #include <vector>
 
@@ -52,6 +54,9 @@ public:
     glm::vec3 center;       // of its mesh's bounds (its node's), in the mesh's space
     double distance = 0.0;  // from the camera, set by sort()
   };
+  // Poses the skinned and morphed instances as the scene's poses now are (once per frame, before
+  // any draw; nothing where no pose changed).
+  void pose(ShaderLibrary& shaders);
   // Orders the queues for this view, by the distance of each draw's bounds centre (once per frame).
   void sort(const glm::dmat4& view);
   // The material textures' anisotropic filtering (RenderSettings::anisotropy).
@@ -78,6 +83,11 @@ private:
     }
   };
   void setMaterial(const gl::Program& program, const GpuPrimitive& primitive) const;
+  // A vertex array over the primitive's streams, with `vertices` and `tangents` as its positions,
+  // normals, UVs and tangents: the rest ones, or an instance's posed ones.
+  static gl::VertexArrayHandle vertexArray(const GpuPrimitive& g, const gl::Buffer& vertices,
+                                           const gl::Buffer* tangents);
+  void makePoses();
 
   const Scene& scene_;
   gl::Buffer
@@ -86,6 +96,8 @@ private:
   mutable gl::Buffer view_;                        // ViewData of the current draw()
   std::vector<Draw> queues_[3];                    // by DrawQueue
   std::vector<std::vector<GpuPrimitive>> meshes_;  // per Scene::meshes, per primitive
+  std::optional<GpuPoses> poses_;                  // where instances are skinned or morphed
+  std::vector<std::vector<gl::VertexArrayHandle>> posedVaos_;  // per instance, per primitive
   // Per Scene::textures: its image uploaded as colour (sRGB: base colour, emissive) and as data
   // (linear: normal, occlusion), each only where a material reads it so (-1: none, or no usable
   // image), and its sampler.

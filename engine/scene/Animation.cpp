@@ -1,6 +1,9 @@
 #include "scene/Animation.hpp"
 
+#include "scene/Pose.hpp"
 #include "scene/Scene.hpp"
+#include "util/Errors.hpp"
+#include "util/Printable.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -25,6 +28,24 @@ void animate(Scene& scene, float seconds) {
     scene.ambient = s.ambient;
     scene.background = s.sky;
   }
+  poseHierarchy(scene, seconds);
+}
+
+std::vector<bool> chooseClips(const std::vector<Clip>& clips, const std::string& choice) {
+  std::vector<bool> playing(clips.size(), choice != "none");
+  if (choice == "all" || choice == "none") return playing;
+  std::fill(playing.begin(), playing.end(), false);
+  for (std::size_t i = 0; i < clips.size(); ++i)
+    if (clips[i].name == choice || std::to_string(i) == choice) {
+      playing[i] = true;
+      return playing;
+    }
+  std::string names;
+  for (std::size_t i = 0; i < clips.size(); ++i)
+    names += (i ? ", " : "") + std::to_string(i) + " " + excerpt(clips[i].name);
+  throw Error("--animation " + excerpt(choice) + ": " +
+              (clips.empty() ? "the scene has no animations"
+                             : "no animation of that name or index (" + names + "; or all, none)"));
 }
 
 }  // namespace illum

@@ -6,6 +6,18 @@
 
 namespace illum {
 
+bool Camera::place(const glm::mat4& nodeWorld) {
+  const glm::vec3 up(nodeWorld[1]), back(nodeWorld[2]);
+  if (!(glm::length(back) > 1e-12f &&
+        glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
+    return false;
+  const glm::vec3 z = glm::normalize(back);
+  const glm::vec3 x = glm::normalize(glm::cross(up, z));
+  world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f),
+                    nodeWorld[3]);
+  return true;
+}
+
 glm::dmat4 Camera::view() const { return glm::inverse(glm::dmat4(world)); }
 
 glm::mat4 Camera::projection(float aspect) const {

@@ -17,6 +17,11 @@ struct Camera {
   float znear = 0.1f;
   std::optional<float> zfar;  // absent: infinite far plane (perspective only)
 
+  // Takes the position and orientation of its node's world transform, without its scale: lighting
+  // happens in view space, so the view must be rigid. False (and unchanged) where the transform
+  // is singular and gives no direction.
+  bool place(const glm::mat4& nodeWorld);
+
   // double: composed with model transforms before the result goes to float
   glm::dmat4 view() const;
   glm::mat4 projection(float aspect) const;

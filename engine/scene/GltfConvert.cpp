@@ -250,20 +250,13 @@ Camera convertCamera(const tinygltf::Camera& camera, const glm::mat4& world, int
   const bool finiteFar = zfar <= std::numeric_limits<float>::max();
   if (orthographic && !finiteFar)
     throw Error(where + ": an orthographic zfar must be finite in single precision");
-  const glm::vec3 up(world[1]), back(world[2]);
-  if (!(glm::length(back) > 1e-12f &&
-        glm::length(glm::cross(up, back)) > 1e-12f * glm::length(back) * glm::length(up)))
+  Camera c;
+  // A scaled camera node (the Duck's camera sits under a 0.01 root) would otherwise scale every
+  // light distance.
+  if (!c.place(world))
     throw Error(
         where +
         ": its node's transform is singular (a zero scale), so the camera has no direction");
-  Camera c;
-  // Lighting happens in view space, so the view must be rigid: a scaled camera node (the Duck's
-  // camera sits under a 0.01 root) would otherwise scale every light distance. Keep position and
-  // orientation.
-  const glm::vec3 z = glm::normalize(glm::vec3(world[2]));
-  const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(world[1]), z));
-  c.world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(glm::cross(z, x), 0.0f), glm::vec4(z, 0.0f),
-                      world[3]);
   if (orthographic)
     c.ymag = static_cast<float>(o.ymag);
   else
@@ -289,9 +282,10 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
   // Shadows are asked for on the light, or on its node (docs/lighting.md, "Shadows").
   auto casts = IllumExtras(src.extras, at).boolean("castShadows");
   if (!casts) casts = IllumExtras(node.extras, where).boolean("castShadows");
-  const auto made = [&](auto kind) {
+  const auto made = [&](auto kind, const glm::mat4& at) {
     Light light{name, kind};
     light.castShadows = casts.value_or(false);
+    light.place(at);
     return light;
   };
 
@@ -302,24 +296,20 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     if (!finiteNonNegative(v)) throw Error(at + ": colour and intensity must be finite and >= 0");
   if (!(src.range >= 0.0) || !std::isfinite(src.range)) throw Error(at + ": range must be > 0");
 
-  // Lights shine down the node's local -Z; node scale changes neither range nor intensity.
-  const glm::vec3 position(world[3]);
-  const glm::vec3 axis = glm::vec3(world * glm::vec4(0, 0, -1, 0));
-  const glm::vec3 direction = glm::length(axis) > 0.0f ? glm::normalize(axis) : glm::vec3(0, 0, -1);
+  // Lights shine down the node's local -Z (Light::place); node scale changes neither range nor
+  // intensity.
   auto local = [&](LocalLight& l) {
     static_cast<LightColor&>(l) = color;
-    l.position = position;
     if (src.range > 0.0) l.range = static_cast<float>(src.range);
   };
   if (src.type == "point") {
     PointLight p;
     local(p);
-    return made(p);
+    return made(p, world);
   }
   if (src.type == "spot") {
     SpotLight s;
     local(s);
-    s.direction = direction;
     s.innerCone = static_cast<float>(src.spot.innerConeAngle);
     s.outerCone = static_cast<float>(src.spot.outerConeAngle);
     if (!(s.innerCone >= 0.0f && s.innerCone <= s.outerCone &&
@@ -329,13 +319,12 @@ std::optional<Light> nodeLight(const tinygltf::Model& model, const tinygltf::Nod
     if (!exponent) exponent = IllumExtras(node.extras, where).number("spotExponent");
     if (exponent && *exponent < 0) throw Error(at + ": spotExponent must be >= 0");
     s.exponent = static_cast<float>(exponent.value_or(0.0));
-    return made(s);
+    return made(s, world);
   }
   if (src.type == "directional") {
     DirectionalLight d;
     static_cast<LightColor&>(d) = color;
-    d.direction = direction;
-    return made(d);
+    return made(d, world);
   }
   throw Error(at + ": type must be directional, point or spot (KHR_lights_punctual), not " +
               excerpt(src.type));

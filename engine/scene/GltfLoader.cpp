@@ -1,10 +1,12 @@
 #include "scene/GltfLoader.hpp"
 
 #include "scene/GltfAccessor.hpp"
+#include "scene/GltfAnimation.hpp"
 #include "scene/GltfConvert.hpp"
 #include "scene/GltfFiles.hpp"
 #include "scene/GltfSchema.hpp"
 #include "scene/InputFile.hpp"
+#include "scene/Pose.hpp"
 #include "scene/PrimitiveBuilder.hpp"
 #include "scene/StrictJson.hpp"
 #include "scene/Tangents.hpp"
@@ -18,6 +20,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
+#include <map>
 
 namespace illum {
 
@@ -72,26 +75,10 @@ tinygltf::Model parse(const std::filesystem::path& file, SceneLoad& load) {
   return model;
 }
 
-glm::mat4 localTransform(const tinygltf::Node& node) {
-  if (node.matrix.size() == 16) {
-    glm::dmat4 m;
-    std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(m));
-    return glm::mat4(m);
-  }
-  glm::dvec3 t(0.0), s(1.0);
-  glm::dquat r(1.0, 0.0, 0.0, 0.0);
-  if (node.translation.size() == 3)
-    t = {node.translation[0], node.translation[1], node.translation[2]};
-  if (node.scale.size() == 3) s = {node.scale[0], node.scale[1], node.scale[2]};
-  if (node.rotation.size() == 4)
-    r = glm::normalize(
-        glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
-  return glm::mat4(glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) *
-                   glm::scale(glm::dmat4(1.0), s));
-}
-
-constexpr const char* kAttributesRead[] = {"POSITION",   "NORMAL",     "TANGENT",
-                                           "TEXCOORD_0", "TEXCOORD_1", "COLOR_0"};
+constexpr const char* kAttributesRead[] = {"POSITION",   "NORMAL",   "TANGENT",  "TEXCOORD_0",
+                                           "TEXCOORD_1", "COLOR_0",  "JOINTS_0", "WEIGHTS_0",
+                                           "JOINTS_1",   "WEIGHTS_1"};
+constexpr const char* kTargetAttributes[] = {"POSITION", "NORMAL", "TANGENT"};
 
 // An accessor's declared count (0 for a missing one, which is reported where it is read).
 std::uint64_t countOf(const tinygltf::Model& model, int accessor) {
@@ -109,12 +96,24 @@ void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int p
   const std::uint64_t corners = countOf(model, prim.indices >= 0 ? prim.indices : positions);
   budget.triangles(prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners, "triangles");
   std::vector<int> read{prim.indices};
-  for (const char* name : kAttributesRead)
-    if (auto it = prim.attributes.find(name); it != prim.attributes.end()) {
-      if (countOf(model, it->second) != countOf(model, positions))
-        throw Error(std::string(name) + " has a different count than POSITION");
-      read.push_back(it->second);
+  const auto attributes = [&](const std::map<std::string, int>& of, const std::string& where) {
+    for (const auto& [name, accessor] : of) {
+      if (countOf(model, accessor) != countOf(model, positions))
+        throw Error(where + name + " has a different count than POSITION");
+      read.push_back(accessor);
     }
+  };
+  std::map<std::string, int> used;
+  for (const char* name : kAttributesRead)
+    if (auto it = prim.attributes.find(name); it != prim.attributes.end()) used.insert(*it);
+  attributes(used, "");
+  if (prim.targets.size() > limits::kMorphTargets)
+    throw Error(std::to_string(prim.targets.size()) + " morph targets, over the limit of " +
+                std::to_string(limits::kMorphTargets));
+  for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+    budget.morphVertices(countOf(model, positions), "morph target vertices");
+    attributes(prim.targets[t], "morph target " + std::to_string(t) + " ");
+  }
   for (const int a : read)
     if (a >= 0 && a < static_cast<int>(model.accessors.size()) &&
         model.accessors[a].bufferView < 0) {
@@ -129,27 +128,39 @@ void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int p
 
 // The accessor formats glTF 2.0 allows for each attribute illum reads (3.7.2.1; illum does not
 // claim KHR_mesh_quantization): a non-normalized byte colour has no meaning there.
-void checkAttributeFormat(const tinygltf::Model& model, const std::string& name, int accessor) {
+void checkAttributeFormat(const tinygltf::Model& model, const std::string& name, int accessor,
+                          bool target = false) {
   if (accessor < 0 || accessor >= static_cast<int>(model.accessors.size())) return;
   const auto& a = model.accessors[accessor];
   const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
   const bool unorm = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
   const bool texcoord = name.rfind("TEXCOORD_", 0) == 0, color = name == "COLOR_0";
-  const bool ok = (isFloat && !a.normalized) || ((texcoord || color) && unorm);
+  const bool weights = name.rfind("WEIGHTS_", 0) == 0, joints = name.rfind("JOINTS_", 0) == 0;
+  if (joints) {
+    if (a.type != TINYGLTF_TYPE_VEC4 || a.normalized ||
+        (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
+      throw Error(name + " (accessor " + std::to_string(accessor) +
+                  ") must be VEC4 of unsigned bytes or shorts (glTF 2.0)");
+    return;
+  }
+  const bool ok = (isFloat && !a.normalized) || ((texcoord || color || weights) && unorm);
   const int type = a.type;
-  const bool typeOk = name == "TANGENT" ? type == TINYGLTF_TYPE_VEC4
-                      : texcoord        ? type == TINYGLTF_TYPE_VEC2
-                      : color           ? type == TINYGLTF_TYPE_VEC3 || type == TINYGLTF_TYPE_VEC4
-                                        : type == TINYGLTF_TYPE_VEC3;
+  const bool vec4 = (name == "TANGENT" && !target) || weights;
+  const bool typeOk = vec4       ? type == TINYGLTF_TYPE_VEC4
+                      : texcoord ? type == TINYGLTF_TYPE_VEC2
+                      : color    ? type == TINYGLTF_TYPE_VEC3 || type == TINYGLTF_TYPE_VEC4
+                                 : type == TINYGLTF_TYPE_VEC3;
   if (!ok || !typeOk)
     throw Error(name + " (accessor " + std::to_string(accessor) + ") must be " +
-                (name == "TANGENT" ? "VEC4"
-                 : texcoord        ? "VEC2"
-                 : color           ? "VEC3 or VEC4"
-                                   : "VEC3") +
-                (texcoord || color ? " of floats or of normalized unsigned bytes or shorts"
-                                   : " of floats") +
+                (vec4       ? "VEC4"
+                 : texcoord ? "VEC2"
+                 : color    ? "VEC3 or VEC4"
+                            : "VEC3") +
+                (texcoord || color || weights
+                     ? " of floats or of normalized unsigned bytes or shorts"
+                     : " of floats") +
                 " (glTF 2.0)");
 }
 
@@ -166,8 +177,46 @@ std::vector<float> readColors(const tinygltf::Model& model, int accessor) {
   return rgba;
 }
 
+int attributeOf(const std::map<std::string, int>& attributes, const std::string& name) {
+  const auto it = attributes.find(name);
+  return it == attributes.end() ? -1 : it->second;
+}
+
+// JOINTS_0 and WEIGHTS_0, then JOINTS_1 and WEIGHTS_1 where given too: four and eight influences.
+void readSkin(const tinygltf::Model& model, const tinygltf::Primitive& prim, PrimitiveInput& in) {
+  for (const char* set : {"0", "1"}) {
+    const int joints = attributeOf(prim.attributes, std::string("JOINTS_") + set),
+              weights = attributeOf(prim.attributes, std::string("WEIGHTS_") + set);
+    if ((joints < 0) != (weights < 0))
+      throw Error(std::string(joints < 0 ? "WEIGHTS_" : "JOINTS_") + set + " without " +
+                  (joints < 0 ? "JOINTS_" : "WEIGHTS_") + set);
+    if (joints < 0) return;
+    in.joints.push_back(readFloats(model, joints, 4));
+    in.weights.push_back(readFloats(model, weights, 4));
+  }
+}
+
+void readTargets(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                 PrimitiveInput& in) {
+  for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+    auto& target = in.targets.emplace_back();
+    for (const char* name : kTargetAttributes) {
+      const int accessor = attributeOf(prim.targets[t], name);
+      if (accessor < 0) continue;
+      try {
+        checkAttributeFormat(model, name, accessor, true);
+      } catch (const Error& e) {
+        throw Error("morph target " + std::to_string(t) + ": " + e.what());
+      }
+      (name == std::string("POSITION") ? target.positions
+       : name == std::string("NORMAL") ? target.normals
+                                       : target.tangents) = readFloats(model, accessor, 3);
+    }
+  }
+}
+
 Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Material>& materials,
-                 SceneBudget& budget) {
+                 SceneBudget& budget, bool skinned) {
   const auto& src = model.meshes[index];
   Mesh mesh{src.name.empty() ? "mesh " + std::to_string(index) : src.name, {}};
   for (std::size_t p = 0; p < src.primitives.size(); ++p) {
@@ -217,6 +266,8 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (normalMapped && attribute("TANGENT") >= 0 && !in.normals.empty())
         in.tangents = sized("TANGENT", 4);
       if (prim.indices >= 0) in.indices = readIndices(model, prim.indices);
+      if (skinned) readSkin(model, prim, in);
+      readTargets(model, prim, in);
       Primitive out;
       out.material = prim.material;
       BuildReport report;
@@ -228,6 +279,9 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
       if (report.repairedNormals > 0)
         log::warn("{}: replaced {} zero-length or non-finite normals", where,
                   report.repairedNormals);
+      if (report.unweighted > 0)
+        log::warn("{}: {} vertices have skin weights summing to 0; they stay unskinned", where,
+                  report.unweighted);
       if (out.indices.empty() && report.droppedTriangles > 0)
         throw Error("all " + std::to_string(report.droppedTriangles) +
                     " triangles have out-of-range indices or non-finite positions");
@@ -240,7 +294,7 @@ Mesh convertMesh(const tinygltf::Model& model, int index, const std::vector<Mate
 }
 
 // Walks the node hierarchy depth first, without recursion (a hierarchy 10,000 deep is a valid
-// file).
+// file), numbering the nodes it visits in Scene::hierarchy (parents first).
 struct Traversal {
   const tinygltf::Model& model;
   Scene& scene;
@@ -248,7 +302,10 @@ struct Traversal {
   std::vector<int> meshSlot =
       std::vector<int>(model.meshes.size(), -1);  // glTF mesh -> Scene::meshes, on first use
   std::vector<int> parent =
-      std::vector<int>(model.nodes.size(), -2);  // -2: not visited, -1: a root
+      std::vector<int>(model.nodes.size(), -2);                      // -2: not visited, -1: a root
+  std::vector<int> slot = std::vector<int>(model.nodes.size(), -1);  // -> Hierarchy::nodes
+  const std::vector<bool> animated = animatedNodes(model);
+  std::vector<int> skinOf{};  // per Scene::instances: the glTF skin, or -1
 
   bool isAncestor(int node, int of) const {
     for (int n = of; n >= 0; n = parent[n])
@@ -256,45 +313,107 @@ struct Traversal {
     return false;
   }
 
-  void enter(int index, const glm::mat4& world) {
+  // The node as posing sees it: its rest transform and morph weights.
+  Node restNode(int index, int parentSlot, const std::string& where) const {
+    const auto& node = model.nodes[static_cast<std::size_t>(index)];
+    Node n;
+    n.parent = parentSlot;
+    n.moves =
+        (parentSlot >= 0 && scene.hierarchy.nodes[static_cast<std::size_t>(parentSlot)].moves) ||
+        animated[static_cast<std::size_t>(index)];
+    if (node.matrix.size() == 16) {
+      glm::dmat4 m;
+      std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(m));
+      n.matrix = m;
+    }
+    if (node.translation.size() == 3)
+      n.rest.translation = {node.translation[0], node.translation[1], node.translation[2]};
+    if (node.scale.size() == 3) n.rest.scale = {node.scale[0], node.scale[1], node.scale[2]};
+    if (node.rotation.size() == 4)
+      n.rest.rotation = glm::normalize(
+          glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+    if (node.mesh < 0) return n;
+    const auto& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+    const std::size_t targets = mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+    for (const auto& p : mesh.primitives)
+      if (p.targets.size() != targets)
+        throw Error(where + ": the primitives of its mesh have different numbers of morph targets");
+    const auto& weights = !node.weights.empty() ? node.weights : mesh.weights;
+    if (!weights.empty() && weights.size() != targets)
+      throw Error(where + ": " + std::to_string(weights.size()) + " morph weights for " +
+                  std::to_string(targets) + " morph targets");
+    n.rest.weights.assign(targets, 0.0f);
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      if (!std::isfinite(weights[i])) throw Error(where + ": a morph weight is not finite");
+      n.rest.weights[i] = static_cast<float>(weights[i]);
+    }
+    return n;
+  }
+
+  void attach(Attachment::Kind kind, std::size_t index, int node) {
+    scene.hierarchy.attachments.push_back({kind, static_cast<int>(index), node});
+  }
+
+  void enter(int index, int parentSlot) {
     const auto& node = model.nodes[index];
     const std::string where = "node " + std::to_string(index);
-    // A transform that overflows single precision would put NaN into every pixel it touches.
-    for (int c = 0; c < 16; ++c)
-      if (!std::isfinite(world[c / 4][c % 4]))
-        throw Error(where + ": its transform is not finite in single precision");
     if (node.mesh >= static_cast<int>(model.meshes.size()) || node.mesh < -1)
       throw Error(where + " refers to mesh " + std::to_string(node.mesh) +
                   ", which does not exist");
     if (node.skin >= static_cast<int>(model.skins.size()))
       throw Error(where + " refers to a missing skin");
+    const int self = slot[index] = static_cast<int>(scene.hierarchy.nodes.size());
+    scene.hierarchy.nodes.push_back(restNode(index, parentSlot, where));
+    Node& n = scene.hierarchy.nodes.back();
+    n.world = (parentSlot >= 0 ? scene.hierarchy.nodes[static_cast<std::size_t>(parentSlot)].world
+                               : glm::dmat4(1.0)) *
+              (n.matrix ? *n.matrix : n.rest.matrix());
+    const glm::mat4 world(n.world);
+    // A transform that overflows single precision would put NaN into every pixel it touches.
+    for (int c = 0; c < 16; ++c)
+      if (!std::isfinite(world[c / 4][c % 4]))
+        throw Error(where + ": its transform is not finite in single precision");
     // A zero scale hides a node (glTF animations use it); nearly singular, its normals would be
-    // NaN.
-    if (node.mesh >= 0 && std::abs(glm::determinant(glm::dmat3(world))) < 1e-30) {
+    // NaN. An animated one is kept, since its scale may grow: GpuScene draws no singular instance.
+    if (node.mesh >= 0 && !n.moves && std::abs(glm::determinant(glm::dmat3(world))) < 1e-30) {
       log::warn("{}: its transform is singular (a zero scale); its mesh is not drawn", where);
     } else if (node.mesh >= 0) {
       if (meshSlot[node.mesh] < 0) {
         meshSlot[node.mesh] = static_cast<int>(scene.meshes.size());
-        scene.meshes.push_back(convertMesh(model, node.mesh, scene.materials, budget));
+        scene.meshes.push_back(
+            convertMesh(model, node.mesh, scene.materials, budget, !model.skins.empty()));
       }
+      const auto& primitives =
+          scene.meshes[static_cast<std::size_t>(meshSlot[node.mesh])].primitives;
+      const bool skinned =
+          node.skin >= 0 && std::any_of(primitives.begin(), primitives.end(),
+                                        [](const auto& p) { return !p.joints.empty(); });
+      attach(Attachment::Kind::Instance, scene.instances.size(), self);
+      skinOf.push_back(skinned ? node.skin : -1);
       scene.instances.push_back({meshSlot[node.mesh], world});
+      if (skinned || !n.rest.weights.empty()) scene.instances.back().pose = Pose{};
     }
     if (node.camera >= static_cast<int>(model.cameras.size()))
       throw Error(where + " refers to a missing camera");
     if (node.camera >= 0) {
+      attach(Attachment::Kind::Camera, scene.cameras.size(), self);
       scene.cameras.push_back(convertCamera(model.cameras[node.camera], world, node.camera));
-      if (!scene.camera) scene.camera = scene.cameras.back();
+      if (!scene.camera) {
+        scene.camera = scene.cameras.back();
+        scene.cameraIndex = static_cast<int>(scene.cameras.size()) - 1;
+      }
     }
-    if (auto light = nodeLight(model, node, index, world))
+    if (auto light = nodeLight(model, node, index, world)) {
+      attach(Attachment::Kind::Light, scene.lights.size(), self);
       scene.lights.push_back(std::move(*light));
+    }
   }
 
   void walk(int root) {
     struct Visit {
       int node, parent;
-      glm::mat4 parentWorld;
     };
-    std::vector<Visit> stack{{root, -1, glm::mat4(1.0f)}};
+    std::vector<Visit> stack{{root, -1}};
     while (!stack.empty()) {
       const Visit v = stack.back();
       stack.pop_back();
@@ -306,33 +425,39 @@ struct Traversal {
                          ? " is its own ancestor (cycle in the node hierarchy)"
                          : " has more than one parent"));
       parent[v.node] = v.parent;
-      const glm::mat4 world = v.parentWorld * localTransform(model.nodes[v.node]);
-      enter(v.node, world);
+      enter(v.node, v.parent >= 0 ? slot[v.parent] : -1);
       const auto& children = model.nodes[v.node].children;
       for (auto c = children.rbegin(); c != children.rend(); ++c)
-        stack.push_back({*c, v.node, world});  // in file order
+        stack.push_back({*c, v.node});  // in file order
     }
   }
-};
 
-// What the file holds that illum does not draw yet, said rather than dropped in silence.
-void noteIgnored(const tinygltf::Model& model, Scene& scene) {
-  std::size_t morphed = 0;
-  for (const auto& mesh : model.meshes)
-    morphed += std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
-                           [](const auto& p) { return !p.targets.empty(); });
-  const auto note = [&](std::size_t n, const char* what, const char* how) {
-    if (n == 0) return;
-    scene.ignored.push_back(fmt::format("{} {}: {}", n, what, how));
-    log::warn("{}: {}", scene.source, scene.ignored.back());
-  };
-  note(model.animations.size(), model.animations.size() == 1 ? "animation" : "animations",
-       "not played, the scene is drawn at rest");
-  note(model.skins.size(), model.skins.size() == 1 ? "skin" : "skins",
-       "not applied, skinned meshes are drawn as stored");
-  note(morphed, morphed == 1 ? "mesh with morph targets" : "meshes with morph targets",
-       "drawn without them");
-}
+  // The skins the drawn instances use, and the animations, once every node has its slot; then the
+  // hierarchy is kept only where something moves.
+  void finish() {
+    std::map<int, int> skins;  // glTF skin -> Hierarchy::skins
+    for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+      if (skinOf[i] < 0) continue;
+      auto [it, added] =
+          skins.try_emplace(skinOf[i], static_cast<int>(scene.hierarchy.skins.size()));
+      if (added) scene.hierarchy.skins.push_back(convertSkin(model, skinOf[i], slot, budget));
+      const Skin& skin = scene.hierarchy.skins[static_cast<std::size_t>(it->second)];
+      const Mesh& mesh = scene.meshes[static_cast<std::size_t>(scene.instances[i].mesh)];
+      for (const auto& p : mesh.primitives)
+        if (p.jointBounds.size() > skin.joints.size() + 1)
+          throw Error("mesh " + excerpt(mesh.name) + ": JOINTS_n names joint " +
+                      std::to_string(p.jointBounds.size() - 2) + ", but " + excerpt(skin.name) +
+                      " has " + std::to_string(skin.joints.size()) + " joints");
+      scene.instances[i].skin = it->second;
+    }
+    for (std::size_t a = 0; a < model.animations.size(); ++a)
+      scene.animation.clips.push_back(convertAnimation(model, static_cast<int>(a), slot, budget));
+    scene.animation.playing.assign(scene.animation.clips.size(), true);
+    const bool posed = std::any_of(scene.instances.begin(), scene.instances.end(),
+                                   [](const MeshInstance& i) { return i.pose.has_value(); });
+    if (!posed && scene.animation.clips.empty()) scene.hierarchy = {};
+  }
+};
 
 }  // namespace
 
@@ -360,7 +485,8 @@ Scene loadGltf(const std::filesystem::path& file, SceneLoad& load) {
     scene.ambient = sceneAmbient(gltfScene);
     Traversal traversal{model, scene, load.budget};
     for (int root : gltfScene.nodes) traversal.walk(root);
-    noteIgnored(model, scene);
+    traversal.finish();
+    poseHierarchy(scene, 0.0);
     return scene;
   } catch (const Error& e) {
     throw errorOf(file, e.what());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 namespace illum {
 
@@ -16,6 +17,18 @@ glm::vec3 directionToView(const glm::dmat4& view, const glm::vec3& d) {
   return glm::vec3(v / std::sqrt(std::max(glm::dot(v, v), 1e-24)));
 }
 }  // namespace
+
+void Light::place(const glm::mat4& world) {
+  const glm::vec3 axis(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
+  const glm::vec3 direction =
+      glm::length(axis) > 0.0f ? glm::normalize(axis) : glm::vec3(0.0f, 0.0f, -1.0f);
+  std::visit(
+      [&](auto& l) {
+        if constexpr (requires { l.position; }) l.position = glm::vec3(world[3]);
+        if constexpr (requires { l.direction; }) l.direction = direction;
+      },
+      kind);
+}
 
 float LightColor::peak() const { return intensity * std::max({color.r, color.g, color.b}); }
 

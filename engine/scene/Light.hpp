@@ -55,6 +55,8 @@ struct Light {
   bool castShadows = false;
 
   int type() const;  // LIGHT_* constant
+  // Puts it where its node's world transform does: at the origin, shining down local -Z.
+  void place(const glm::mat4& world);
   gpu::GpuLight pack(const glm::dmat4& view, float cutoff) const {
     return std::visit([&](const auto& l) { return l.pack(view, cutoff); }, kind);
   }

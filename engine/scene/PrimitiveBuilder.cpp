@@ -34,6 +34,45 @@ std::vector<glm::vec<N, float>> gather(const std::vector<float>& values,
   return out;
 }
 
+// Joints and weights per output vertex, vertex-major, with each vertex's weights summing to 1, and
+// the bounds of the vertices each joint moves.
+void gatherSkin(const PrimitiveInput& in, const std::vector<std::uint32_t>& source, Primitive& out,
+                BuildReport& report) {
+  const auto sets = in.joints.size();
+  out.influenceSets = static_cast<int>(sets);
+  for (std::size_t v = 0; v < source.size(); ++v) {
+    float sum = 0.0f;
+    glm::uvec4 joints[2];
+    glm::vec4 weights[2];
+    for (std::size_t s = 0; s < sets; ++s)
+      for (int c = 0; c < 4; ++c) {
+        const float w = in.weights[s][4 * source[v] + c];
+        weights[s][c] = std::isfinite(w) && w > 0.0f ? w : 0.0f;
+        // an unweighted influence names joint 0, which every skin has: nothing reads past it
+        joints[s][c] =
+            weights[s][c] > 0.0f ? static_cast<std::uint32_t>(in.joints[s][4 * source[v] + c]) : 0u;
+        sum += weights[s][c];
+      }
+    if (!(sum > 0.0f) || !std::isfinite(sum)) ++report.unweighted;
+    const float scale = sum > 0.0f && std::isfinite(sum) ? 1.0f / sum : 0.0f;
+    for (std::size_t s = 0; s < sets; ++s) {
+      out.joints.push_back(joints[s]);
+      out.weights.push_back(weights[s] * scale);
+      for (int c = 0; c < 4; ++c)
+        if (out.weights.back()[c] > 0.0f) {
+          if (out.jointBounds.size() <= joints[s][c]) out.jointBounds.resize(joints[s][c] + 1);
+          out.jointBounds[joints[s][c]].add(out.vertices[v].position);
+        }
+    }
+  }
+  Bounds unmoved;  // last: the vertices no joint moves
+  for (std::size_t v = 0; v < source.size(); ++v)
+    if (out.weights[v * sets] + (sets > 1 ? out.weights[v * sets + 1] : glm::vec4(0.0f)) ==
+        glm::vec4(0.0f))
+      unmoved.add(out.vertices[v].position);
+  out.jointBounds.push_back(unmoved);
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> triangulate(const std::vector<std::uint32_t>& order, int mode) {
@@ -139,6 +178,17 @@ bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& repor
   });
   out.tangents = gather<4>(in.tangents, source, finiteOr0);
   out.texcoords1 = gather<2>(in.texcoords1, source, finiteOr0);
+  out.flatNormals = flat;
+  out.joints.clear(), out.weights.clear(), out.jointBounds.clear();
+  if (!in.joints.empty()) gatherSkin(in, source, out, report);
+  out.targets.clear();
+  for (const auto& t : in.targets) {
+    auto& target = out.targets.emplace_back();
+    target.positions = gather<3>(t.positions, source, finiteOr0);
+    target.normals = gather<3>(t.normals, source, finiteOr0);
+    target.tangents = gather<3>(t.tangents, source, finiteOr0);
+    for (const glm::vec3& d : target.positions) target.positionDeltas.add(d);
+  }
   out.bounds = Bounds{};
   for (const std::uint32_t i : out.indices) out.bounds.add(out.vertices[i].position);
   return true;

@@ -17,16 +17,24 @@ struct PrimitiveInput {
   std::vector<float> tangents;         // xyzw per vertex, or empty
   std::vector<std::uint32_t> indices;  // empty: non-indexed
   int mode = 4;                        // glTF primitive mode
+  // JOINTS_n and WEIGHTS_n, four per vertex, for each set given (the second only with the first)
+  std::vector<std::vector<float>> joints, weights;
+  struct Target {
+    std::vector<float> positions, normals, tangents;  // xyz deltas per vertex, or empty
+  };
+  std::vector<Target> targets;
 };
 
 struct BuildReport {
   std::size_t droppedTriangles = 0;  // out-of-range indices or non-finite positions
   std::size_t repairedNormals = 0;   // zero-length or non-finite normals replaced by face normals
+  std::size_t unweighted = 0;        // skinned vertices whose weights sum to 0: left unskinned
 };
 
 // Turns triangles, strips and fans into an indexed triangle list; generates flat normals when the
 // input has none (glTF rule), normalises given normals, repairs unusable ones, drops broken
-// triangles; colours are clamped to [0, 1] and a non-finite colour or tangent component becomes 1
+// triangles; skin weights are divided by their sum (a non-finite or negative one counts as 0);
+// colours are clamped to [0, 1] and a non-finite colour or tangent component becomes 1
 // and 0. Returns false (with nothing built) for point and line modes, which the engine does not
 // draw.
 bool buildPrimitive(const PrimitiveInput& in, Primitive& out, BuildReport& report);

@@ -6,11 +6,18 @@ namespace illum {
 
 bool MeshInstance::mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
 
+Bounds MeshInstance::bounds(const Mesh& of) const {
+  if (pose) return pose->bounds;
+  Bounds b;
+  for (const auto& primitive : of.primitives) b.add(primitive.bounds);
+  return b;
+}
+
 Bounds Scene::bounds() const {
   Bounds b;
   for (const auto& instance : instances)
-    for (const auto& primitive : meshes[instance.mesh].primitives)
-      b.add(primitive.bounds.transformed(instance.world));
+    b.add(instance.bounds(meshes[static_cast<std::size_t>(instance.mesh)])
+              .transformed(instance.world));
   return b;
 }
 

@@ -5,6 +5,7 @@
 #include "scene/Light.hpp"
 #include "scene/LightGenerator.hpp"
 #include "scene/Material.hpp"
+#include "scene/Nodes.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -35,7 +36,22 @@ struct Primitive {
   std::vector<std::uint32_t> indices;
   int material = -1;  // -1: the glTF default material
   bool hasTexcoords = false;
+  bool flatNormals = false;  // one vertex per corner with its face's normal (no NORMAL given)
   Bounds bounds;
+  // Skinning: `influenceSets` (1 or 2: JOINTS_0/WEIGHTS_0, and JOINTS_1/WEIGHTS_1) groups of four
+  // per vertex, vertex-major; the weights are divided by their sum, and a vertex whose weights
+  // sum to 0 has all four 0 and stays where its mesh's node puts it.
+  int influenceSets = 0;
+  std::vector<glm::uvec4> joints;
+  std::vector<glm::vec4> weights;
+  // The bounds of the vertices each joint moves, by joint index, and last of those no joint moves:
+  // a posed primitive lies within the union of each joint's bounds moved by that joint.
+  std::vector<Bounds> jointBounds;
+  struct MorphTarget {
+    std::vector<glm::vec3> positions, normals, tangents;  // per vertex, or empty
+    Bounds positionDeltas;
+  };
+  std::vector<MorphTarget> targets;
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
@@ -44,11 +60,22 @@ struct Mesh {
   std::vector<Primitive> primitives;
 };
 
+// What a skinned or morphed instance's vertices are posed with (on the GPU, GpuScene), and the
+// bounds of that pose in its mesh's space.
+struct Pose {
+  std::vector<glm::mat4> joints;  // the skin's joint matrices; empty: not skinned
+  std::vector<float> weights;     // morph target weights; empty: no morph targets
+  Bounds bounds;
+};
+
 // One node's use of a mesh; `world` may mirror (negative determinant), which reverses the winding.
 struct MeshInstance {
   int mesh = 0;
   glm::mat4 world{1.0f};
+  int skin = -1;               // Hierarchy::skins
+  std::optional<Pose> pose{};  // skinned or morphed: its vertices move
   bool mirrored() const;
+  Bounds bounds(const Mesh& mesh) const;  // in the mesh's space, posed
 };
 
 struct TextureImage {
@@ -69,13 +96,14 @@ struct Scene {
   std::vector<TextureImage> textures;
   std::vector<Light> lights;
   std::optional<Camera>
-      camera;  // the one drawn: a glTF file's first (or --camera N's), a scene file's
+      camera;            // the one drawn: a glTF file's first (or --camera N's), a scene file's
+  int cameraIndex = -1;  // which of `cameras` it is (-1: a scene file's own)
   std::vector<Camera> cameras;       // every camera of a glTF file, depth first over its scene
   std::optional<glm::vec3> ambient;  // extras.illum.ambient of the glTF scene
   glm::vec3 background{0.0f};        // linear radiance where no geometry is (the sky)
   Animation animation;
-  // What its files hold that illum does not draw (animations, skins, morph targets): logged when
-  // loaded, listed by `illum info`.
+  Hierarchy hierarchy;  // the glTF nodes that animations, skins and morph targets need
+  // What its files hold that illum does not draw: logged when loaded, listed by `illum info`.
   std::vector<std::string> ignored;
   float time =
       0.0f;  // what it was posed at when loaded (a scene file's "time"): where a clock starts

@@ -55,6 +55,7 @@ Material materialOf(const JsonObject& o, const std::string& name) {
 struct GltfPart {
   std::vector<MeshInstance> instances;
   std::vector<Light> lights;
+  std::vector<Attachment> attachments;  // of its instances and lights, by their index here
 };
 
 GltfPart append(Scene& into, Scene part) {
@@ -67,15 +68,45 @@ GltfPart append(Scene& into, Scene part) {
   for (auto& mesh : part.meshes)
     for (auto& p : mesh.primitives) p.material = p.material >= 0 ? p.material + materials : -1;
   for (auto& i : part.instances) i.mesh += meshes;
+  // Its nodes, skins and animations once, however often it is placed; its placements attach to
+  // them.
+  Hierarchy& h = into.hierarchy;
+  const int nodes = static_cast<int>(h.nodes.size()), skins = static_cast<int>(h.skins.size());
+  for (auto& n : part.hierarchy.nodes)
+    if (n.parent >= 0) n.parent += nodes;
+  for (auto& skin : part.hierarchy.skins)
+    for (int& j : skin.joints) j += nodes;
+  for (auto& i : part.instances)
+    if (i.skin >= 0) i.skin += skins;
+  for (auto& clip : part.animation.clips)
+    for (auto& c : clip.channels) c.node += nodes;
+  std::vector<Attachment> attachments;
+  for (Attachment a : part.hierarchy.attachments)
+    if (a.kind != Attachment::Kind::Camera)
+      attachments.push_back({a.kind, a.index, a.node + nodes});
+  std::move(part.hierarchy.nodes.begin(), part.hierarchy.nodes.end(), std::back_inserter(h.nodes));
+  std::move(part.hierarchy.skins.begin(), part.hierarchy.skins.end(), std::back_inserter(h.skins));
+  auto& clips = into.animation.clips;
+  std::move(part.animation.clips.begin(), part.animation.clips.end(), std::back_inserter(clips));
+  into.animation.playing.assign(clips.size(), true);
   std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
   std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
   std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
   for (auto& note : part.ignored) into.ignored.push_back(part.source + ": " + note);
-  return {std::move(part.instances), std::move(part.lights)};
+  return {std::move(part.instances), std::move(part.lights), std::move(attachments)};
 }
 
 void place(Scene& into, const GltfPart& part, const glm::mat4& transform) {
-  for (const auto& i : part.instances) into.instances.push_back({i.mesh, transform * i.world});
+  const std::size_t instances = into.instances.size(), lights = into.lights.size();
+  for (Attachment a : part.attachments) {
+    a.index += static_cast<int>(a.kind == Attachment::Kind::Instance ? instances : lights);
+    a.placement = transform;
+    into.hierarchy.attachments.push_back(a);
+  }
+  for (MeshInstance i : part.instances) {
+    i.world = transform * i.world;
+    into.instances.push_back(std::move(i));
+  }
   for (Light light : part.lights) {
     std::visit(
         [&](auto& l) {
@@ -149,6 +180,8 @@ void addObject(Scene& scene, const JsonObject& o, const std::map<std::string, in
     part = &gltfPart(scene, o, *file, state);
     if (!o.boolean("lights").value_or(true)) {  // placed without its own lights
       unlit.instances = part->instances;
+      for (const Attachment& a : part->attachments)
+        if (a.kind == Attachment::Kind::Instance) unlit.attachments.push_back(a);
       part = &unlit;
     }
   } else {

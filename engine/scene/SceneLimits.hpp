@@ -24,6 +24,11 @@ inline constexpr std::uint64_t kTexels = 1u << 28;     // texels of all images (
 // Accessors with no bufferView are zeros (glTF 3.6.2.3) that no file pays for: what they expand
 // to, as 32-bit components, all meshes.
 inline constexpr std::uint64_t kZeroFilledBytes = 64u << 20;
+inline constexpr std::uint64_t kJoints = 1024;         // joints of one skin
+inline constexpr std::uint64_t kMorphTargets = 256;    // morph targets of one mesh
+inline constexpr std::uint64_t kKeyframes = 1u << 24;  // keyframe values (floats), all animations
+// morph target deltas stored, vertices x targets, all meshes
+inline constexpr std::uint64_t kMorphVertices = 1u << 24;
 }  // namespace limits
 
 // The running totals of one scene load, each charged before the thing it counts is allocated.
@@ -47,9 +52,16 @@ public:
   void zeroFilled(std::uint64_t n, const std::string& what) {
     charge(zeroFilled_, n, limits::kZeroFilledBytes, what);
   }
+  void keyframes(std::uint64_t n, const std::string& what) {
+    charge(keyframes_, n, limits::kKeyframes, what);
+  }
+  void morphVertices(std::uint64_t n, const std::string& what) {
+    charge(morphVertices_, n, limits::kMorphVertices, what);
+  }
 
 private:
-  std::uint64_t bytes_ = 0, vertices_ = 0, triangles_ = 0, texels_ = 0, zeroFilled_ = 0;
+  std::uint64_t bytes_ = 0, vertices_ = 0, triangles_ = 0, texels_ = 0, zeroFilled_ = 0,
+                keyframes_ = 0, morphVertices_ = 0;
 };
 
 struct Scene;

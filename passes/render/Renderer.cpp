@@ -165,6 +165,7 @@ void Renderer::render() {
   frameData_.upload(&data, sizeof data);
   frameData_.bindBase(GL_UNIFORM_BUFFER, BINDING_FRAME);
   lights_.update(scene_.lights, view, settings_.cutoff, frame_.shadows);
+  gpuScene_.pose(shaders_);
   gpuScene_.sort(view);
   const char* warning = accuracyWarning(
       settings_, static_cast<std::size_t>(lights_.spheres.count + lights_.cones.count));

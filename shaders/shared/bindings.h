@@ -15,6 +15,18 @@
 #define BINDING_LIGHT_BINS 1  // storage buffer: the light lists of screen tiles (LightBinPass)
 #define BINDING_EXPOSURE 2    // storage buffer: the measured exposure (ExposurePass)
 #define BINDING_EXPOSURE_PARTIALS 3  // storage buffer: each work group's log-luminance sum
+// Storage buffers of pose.comp (GpuPoses): a primitive's rest vertices and tangents, its joints,
+// weights and morph deltas, the instance's joint matrices, and the posed vertices and tangents.
+#define BINDING_POSE_REST 4
+#define BINDING_POSE_REST_TANGENTS 5
+#define BINDING_POSE_JOINTS 6
+#define BINDING_POSE_WEIGHTS 7
+#define BINDING_POSE_DELTAS 8
+#define BINDING_POSE_JOINT_MATRICES 9
+#define BINDING_POSE_POSED 10
+#define BINDING_POSE_POSED_TANGENTS 11
+#define POSE_GROUP 64          // vertices per work group
+#define MORPH_TARGETS_MAX 256  // = limits::kMorphTargets: uMorphWeights holds them four to a vec4
 
 // Texture units, each for one thing: a pass never samples a unit that an earlier pass left bound to
 // a texture the pass is drawing into.
