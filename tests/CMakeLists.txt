@@ -21,7 +21,7 @@ else()
                  "-DILLUM_ASSETS=/path/to/assets runs them")
 endif()
 
-add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Scenes.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp)
+add_library(illum_test_support STATIC support/GlEnvironment.cpp support/ImageCompare.cpp support/Analytic.cpp support/Scenes.cpp support/Models.cpp support/Hostile.cpp support/Cli.cpp support/Files.cpp support/Skinning.cpp)
 target_include_directories(illum_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_test_support PUBLIC illum_engine GTest::gtest)
 target_compile_definitions(illum_test_support PUBLIC
@@ -33,7 +33,7 @@ add_executable(illum_unit_tests
   unit/ShadingTest.cpp unit/MaterialTest.cpp unit/PrimitiveBuilderTest.cpp unit/VolumeMeshesTest.cpp
   unit/GltfLoaderTest.cpp unit/BrokenAssetsTest.cpp unit/ShaderLibraryTest.cpp unit/ArgumentsTest.cpp unit/ShapesTest.cpp unit/SunTest.cpp unit/SceneFileTest.cpp unit/DefaultLightTest.cpp unit/TangentsTest.cpp
   unit/ControlsTest.cpp unit/FrameNeedsTest.cpp unit/FramePlanTest.cpp unit/HostileInputTest.cpp unit/HostileSceneFileTest.cpp unit/FuzzRegressionTest.cpp unit/EncodedImageTest.cpp unit/OutputFilesTest.cpp
-  unit/FrameOptionsTest.cpp unit/FrameTimesTest.cpp unit/SrgbTest.cpp unit/SceneSaveTest.cpp unit/InputScriptTest.cpp unit/FileWatchTest.cpp)
+  unit/FrameOptionsTest.cpp unit/FrameTimesTest.cpp unit/SrgbTest.cpp unit/SceneSaveTest.cpp unit/InputScriptTest.cpp unit/FileWatchTest.cpp unit/AnimationTest.cpp)
 target_include_directories(illum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/illum)
 target_link_libraries(illum_unit_tests PRIVATE illum_test_support illum_tools GTest::gtest_main)
 gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)
@@ -41,7 +41,7 @@ gtest_discover_tests(illum_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(illum_gl_tests
   gl/AnalyticGLTest.cpp gl/LightVolumeGLTest.cpp gl/DeferredForwardGLTest.cpp gl/ModelsGLTest.cpp
   gl/GoldenGLTest.cpp gl/DebugViewGLTest.cpp gl/GouraudGLTest.cpp gl/LightingTechniquesGLTest.cpp gl/GBufferLayoutGLTest.cpp gl/ContextGLTest.cpp
-  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/MaterialFeaturesGLTest.cpp gl/TransparencyGLTest.cpp gl/MaterialModelsGLTest.cpp gl/FrameGLTest.cpp gl/ShadowGLTest.cpp gl/AntiAliasingGLTest.cpp gl/ToneMapGLTest.cpp gl/ExposureGLTest.cpp gl/TechniquePrecisionGLTest.cpp gl/TextureFilteringGLTest.cpp gl/GlMain.cpp)
+  gl/ShadingExtremesGLTest.cpp gl/PrecisionGLTest.cpp gl/MaterialFeaturesGLTest.cpp gl/TransparencyGLTest.cpp gl/MaterialModelsGLTest.cpp gl/FrameGLTest.cpp gl/ShadowGLTest.cpp gl/AntiAliasingGLTest.cpp gl/ToneMapGLTest.cpp gl/ExposureGLTest.cpp gl/TechniquePrecisionGLTest.cpp gl/TextureFilteringGLTest.cpp gl/AnimationGLTest.cpp gl/GlMain.cpp)
 target_link_libraries(illum_gl_tests PRIVATE illum_test_support GTest::gtest)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

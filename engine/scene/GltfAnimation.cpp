@@ -67,12 +67,15 @@ Sampler convertSampler(const tinygltf::Model& model, const tinygltf::AnimationSa
                      : "") +
                 " (glTF 2.0)");
   if (input.count == 0) throw Error(what + ": it has no keyframes");
-  const std::uint64_t perKey = width * (out.interpolation == Interpolation::CubicSpline ? 3u : 1u);
-  if (output.count * (type == TINYGLTF_TYPE_SCALAR ? 1u : width) != input.count * perKey)
+  // elements per key: CUBICSPLINE's three, and a weights output's one per target
+  const std::uint64_t perKey = (out.interpolation == Interpolation::CubicSpline ? 3u : 1u) *
+                               (type == TINYGLTF_TYPE_SCALAR ? width : 1u);
+  if (output.count != input.count * perKey)
     throw Error(what + ": " + std::to_string(input.count) + " keyframe times need " +
-                std::to_string(input.count * perKey) + " output values, it has " +
-                std::to_string(output.count * (type == TINYGLTF_TYPE_SCALAR ? 1u : width)));
-  budget.keyframes(input.count + input.count * perKey, what + " keyframes");
+                std::to_string(input.count * perKey) + " output elements, it has " +
+                std::to_string(output.count));
+  budget.keyframes(input.count + output.count * (type == TINYGLTF_TYPE_SCALAR ? 1u : width),
+                   what + " keyframes");
   out.times = readFloats(model, src.input, 1);
   for (std::size_t k = 0; k < out.times.size(); ++k) {
     if (!std::isfinite(out.times[k]))
@@ -103,7 +106,7 @@ Skin convertSkin(const tinygltf::Model& model, int index, const std::vector<int>
                  SceneBudget& budget) {
   const auto& src = model.skins[static_cast<std::size_t>(index)];
   Skin skin;
-  skin.name = src.name.empty() ? "skin " + std::to_string(index) : src.name;
+  skin.name = src.name;
   const std::string what = "skin " + std::to_string(index);
   if (src.joints.empty()) throw Error(what + " has no joints");
   if (src.joints.size() > limits::kJoints)

@@ -446,8 +446,9 @@ struct Traversal {
       for (const auto& p : mesh.primitives)
         if (p.jointBounds.size() > skin.joints.size() + 1)
           throw Error("mesh " + excerpt(mesh.name) + ": JOINTS_n names joint " +
-                      std::to_string(p.jointBounds.size() - 2) + ", but " + excerpt(skin.name) +
-                      " has " + std::to_string(skin.joints.size()) + " joints");
+                      std::to_string(p.jointBounds.size() - 2) + ", but skin " +
+                      std::to_string(skinOf[i]) + " has " + std::to_string(skin.joints.size()) +
+                      " joints");
       scene.instances[i].skin = it->second;
     }
     for (std::size_t a = 0; a < model.animations.size(); ++a)

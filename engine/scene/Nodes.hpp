@@ -27,7 +27,7 @@ struct Node {
 // glTF skin: joint j moves a vertex by inverse(world(mesh node)) x world(joint j) x inverseBind[j]
 // (docs/lighting.md, "Animation").
 struct Skin {
-  std::string name;
+  std::string name;         // as the file gives it (may be empty)
   std::vector<int> joints;  // Hierarchy::nodes
   std::vector<glm::dmat4> inverseBind;
 };

@@ -103,8 +103,6 @@ struct Scene {
   glm::vec3 background{0.0f};        // linear radiance where no geometry is (the sky)
   Animation animation;
   Hierarchy hierarchy;  // the glTF nodes that animations, skins and morph targets need
-  // What its files hold that illum does not draw: logged when loaded, listed by `illum info`.
-  std::vector<std::string> ignored;
   float time =
       0.0f;  // what it was posed at when loaded (a scene file's "time"): where a clock starts
   std::vector<LightGenerator> generators;  // a scene file's; their lights follow the fixed ones

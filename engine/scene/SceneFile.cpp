@@ -92,7 +92,6 @@ GltfPart append(Scene& into, Scene part) {
   std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(into.meshes));
   std::move(part.materials.begin(), part.materials.end(), std::back_inserter(into.materials));
   std::move(part.textures.begin(), part.textures.end(), std::back_inserter(into.textures));
-  for (auto& note : part.ignored) into.ignored.push_back(part.source + ": " + note);
   return {std::move(part.instances), std::move(part.lights), std::move(attachments)};
 }
 

@@ -2,6 +2,7 @@
 // the problem, outputs that exist only on success, and both headless contexts.
 #include "image/Image.hpp"
 #include "support/Cli.hpp"
+#include "support/Files.hpp"
 #include "support/Hostile.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
@@ -367,14 +368,31 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
   r = illum("info " + kSample);
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("0 point, 1 spot, 1 directional"), std::string::npos) << r.output;
-  // what the engine does not draw is said, in the text, the JSON and the log
+  // what moves is listed: the animations as --animation names them, the skins, the morph targets
   const std::string skin =
       quote(testData("gltf/SimpleSkin/glTF-Embedded/SimpleSkin.gltf").string());
   r = illum("info " + skin);
-  EXPECT_NE(r.output.find("ignored: 1 skin: not applied"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("warning: "), std::string::npos) << r.output;
-  r = illum("info " + skin + " --json 2>/dev/null");
-  EXPECT_EQ(nlohmann::json::parse(r.output)["ignored"].size(), 2u) << r.output;
+  EXPECT_NE(r.output.find("animations 1 (--animation NAME|INDEX|all|none)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("0 animation 0: 5.5 s, 1 channels (1 rotation) on 1 nodes, plays"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("skin 0: 2 joints"), std::string::npos) << r.output;
+  r = illum("info " + skin + " --json --animation none 2>/dev/null");
+  const auto motion = nlohmann::json::parse(r.output);
+  EXPECT_EQ(motion["skins"][0]["joints"], 2) << r.output;
+  EXPECT_EQ(motion["animations"][0]["plays"], false) << r.output;
+  const std::string morph =
+      quote(testData("gltf/SimpleMorph/glTF-Embedded/SimpleMorph.gltf").string());
+  r = illum("info " + morph + " --json 2>/dev/null");
+  EXPECT_EQ(nlohmann::json::parse(r.output)["morphTargets"][0]["targets"], 2) << r.output;
+  r = illum("render " + skin + " --animation Walk -o " +
+            quote((freshFolder("cli-animation") / "x.png").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(
+      r.output.find("--animation 'Walk': no animation of that name or index (0 'animation 0'"),
+      std::string::npos)
+      << r.output;
 }
 
 // A glTF file without lights (most of them) is lit by the default light, named in the log and in

@@ -1,6 +1,6 @@
 // The sweep over the optional corpus (-DILLUM_ASSETS): every model in its gltf/ loads and renders
-// on every path (and lighting technique) without a GL error or a non-finite pixel. Without a
-// corpus, one case skips and says so.
+// on every path (and lighting technique), an animated one posed mid-motion, without a GL error or a
+// non-finite pixel. Without a corpus, one case skips and says so.
 #include "scene/GltfLoader.hpp"
 #include "support/Analytic.hpp"
 #include "support/GlEnvironment.hpp"
@@ -23,6 +23,10 @@ TEST_P(ModelsGLTest, RendersFinite) {
   if (GetParam().empty()) GTEST_SKIP() << kNoCorpus;
   Scene scene = loadGltf(GetParam());
   if (scene.lights.empty()) addTestLights(scene);
+  // An animated model mid-motion: skins, morph targets and moving nodes on every path.
+  double longest = 0.0;
+  for (const Clip& clip : scene.animation.clips) longest = std::max(longest, clip.duration);
+  animate(scene, static_cast<float>(0.37 * longest));
   const std::pair<RenderPath, Lighting> ways[] = {
       {RenderPath::Deferred, Lighting::Auto},      {RenderPath::Deferred, Lighting::Tiled},
       {RenderPath::Deferred, Lighting::Clustered}, {RenderPath::Forward, Lighting::Auto},

@@ -50,23 +50,22 @@ TEST(GltfLoaderTest, EveryCameraIsListed) {
   EXPECT_FALSE(s.camera->ymag);
 }
 
-// What illum does not draw yet is said, not dropped in silence: a skin, its animation and morph
-// targets are listed in Scene::ignored (logged, and printed by `illum info`); a static model has
-// none.
-TEST(GltfLoaderTest, SkinsAnimationsAndMorphTargetsAreReportedAsIgnored) {
-  const auto has = [](const Scene& s, const std::string& what) {
-    return std::any_of(s.ignored.begin(), s.ignored.end(),
-                       [&](const std::string& note) { return note.rfind(what, 0) == 0; });
-  };
+// Skins, animations and morph targets load with the nodes they need; a static model keeps no
+// nodes at all, so posing it costs nothing.
+TEST(GltfLoaderTest, SkinsAnimationsAndMorphTargetsLoadWithTheirNodes) {
   const Scene skin = loadGltf(testData("gltf/SimpleSkin/glTF-Embedded/SimpleSkin.gltf"));
-  EXPECT_TRUE(has(skin, "1 skin: not applied")) << ::testing::PrintToString(skin.ignored);
-  EXPECT_TRUE(has(skin, "1 animation: not played"));
-  EXPECT_GT(skin.triangleCount(), 0u);
+  ASSERT_EQ(skin.hierarchy.skins.size(), 1u);
+  EXPECT_EQ(skin.hierarchy.skins[0].joints.size(), 2u);
+  ASSERT_EQ(skin.animation.clips.size(), 1u);
+  EXPECT_EQ(skin.animation.clips[0].channels.size(), 1u);
+  EXPECT_EQ(skin.meshes[0].primitives[0].influenceSets, 1);
+  ASSERT_TRUE(skin.instances[0].pose);
+  EXPECT_EQ(skin.instances[0].pose->joints.size(), 2u);
   const Scene morph = loadGltf(testData("gltf/SimpleMorph/glTF-Embedded/SimpleMorph.gltf"));
-  EXPECT_TRUE(has(morph, "1 mesh with morph targets: drawn without them"))
-      << ::testing::PrintToString(morph.ignored);
-  EXPECT_TRUE(has(morph, "1 animation"));
-  EXPECT_TRUE(loadGltf(testData("gltf/Box/glTF/Box.gltf")).ignored.empty());
+  ASSERT_EQ(morph.meshes[0].primitives[0].targets.size(), 2u);
+  ASSERT_TRUE(morph.instances[0].pose);
+  EXPECT_EQ(morph.instances[0].pose->weights, (std::vector<float>{0.0f, 0.0f}));  // its t = 0 key
+  EXPECT_TRUE(loadGltf(testData("gltf/Box/glTF/Box.gltf")).hierarchy.nodes.empty());
 }
 
 TEST(GltfLoaderTest, AllFormsOfAModelLoadTheSame) {

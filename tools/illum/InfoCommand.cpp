@@ -12,6 +12,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -26,6 +27,44 @@ std::vector<std::string> reasons(const FrameNeeds& needs, const RenderSettings& 
       settings.path == RenderPath::Gouraud || settings.path == RenderPath::GouraudFlat;
   if (gouraud && needs.normalMaps)
     out.push_back("normal maps ignored: Gouraud shades per vertex, where there is no texel");
+  return out;
+}
+
+// What moves: each animation with its channels by path, the nodes they move and its duration.
+nlohmann::json animationsJson(const Scene& scene) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto& clips = scene.animation.clips;
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    std::map<std::string, int> paths;
+    std::set<int> nodes;
+    for (const Channel& c : clips[i].channels) {
+      static const char* names[] = {"translation", "rotation", "scale", "weights"};
+      ++paths[names[static_cast<int>(c.path)]];
+      nodes.insert(c.node);
+    }
+    out.push_back({{"index", i},
+                   {"name", clips[i].name},
+                   {"channels", clips[i].channels.size()},
+                   {"paths", paths},
+                   {"nodes", nodes.size()},
+                   {"duration", clips[i].duration},
+                   {"plays", static_cast<bool>(scene.animation.playing[i])}});
+  }
+  return out;
+}
+
+nlohmann::json skinsJson(const Scene& scene) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Skin& skin : scene.hierarchy.skins)
+    out.push_back({{"name", skin.name}, {"joints", skin.joints.size()}});
+  return out;
+}
+
+nlohmann::json morphTargetsJson(const Scene& scene) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Mesh& mesh : scene.meshes)
+    if (!mesh.primitives.empty() && !mesh.primitives[0].targets.empty())
+      out.push_back({{"mesh", mesh.name}, {"targets", mesh.primitives[0].targets.size()}});
   return out;
 }
 
@@ -84,33 +123,38 @@ nlohmann::json describe(const Scene& scene, const RenderSettings& settings) {
   for (const Camera& c : scene.cameras) cameras.push_back(cameraJson(c));
   std::size_t primitives = 0;
   for (const auto& m : scene.meshes) primitives += m.primitives.size();
-  return {{"file", scene.source},
-          {"meshes", scene.meshes.size()},
-          {"primitives", primitives},
-          {"instances", scene.instances.size()},
-          {"triangles", scene.triangleCount()},
-          {"materials", materials},
-          {"textures", scene.textures.size()},
-          {"ignored", scene.ignored},
-          {"lights", lights},
-          {"camera", camera},
-          {"cameras", cameras},
-          {"bounds", b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}},
-                                      {"max", {b.max.x, b.max.y, b.max.z}}}
-                               : json()},
-          {"frame",
-           {{"path", toString(settings.path)},
-            {"lighting", settings.path == RenderPath::Deferred ? toString(frame.lighting) : "-"},
-            {"view", toString(settings.view)},
-            {"graph", frame.plan.describe(settings.width, settings.height)},
-            {"shadingModels", models},
-            {"gbuffer", channels},
-            {"gbufferBytesPerPixel", layout.bytesPerPixel()},
-            {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
-            {"gbufferWhy", reasons(frame.needs, settings)},
-            {"shaderVariants", frame.variants.defines},
-            {"lightDraws",
-             {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
+  return {
+      {"file", scene.source},
+      {"animations", animationsJson(scene)},
+      {"skins", skinsJson(scene)},
+      {"morphTargets", morphTargetsJson(scene)},
+      {"posedInstances", std::count_if(scene.instances.begin(), scene.instances.end(),
+                                       [](const MeshInstance& i) { return i.pose.has_value(); })},
+      {"meshes", scene.meshes.size()},
+      {"primitives", primitives},
+      {"instances", scene.instances.size()},
+      {"triangles", scene.triangleCount()},
+      {"materials", materials},
+      {"textures", scene.textures.size()},
+      {"lights", lights},
+      {"camera", camera},
+      {"cameras", cameras},
+      {"bounds",
+       b.valid() ? json{{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}
+                 : json()},
+      {"frame",
+       {{"path", toString(settings.path)},
+        {"lighting", settings.path == RenderPath::Deferred ? toString(frame.lighting) : "-"},
+        {"view", toString(settings.view)},
+        {"graph", frame.plan.describe(settings.width, settings.height)},
+        {"shadingModels", models},
+        {"gbuffer", channels},
+        {"gbufferBytesPerPixel", layout.bytesPerPixel()},
+        {"fullGbufferBytesPerPixel", full.bytesPerPixel()},
+        {"gbufferWhy", reasons(frame.needs, settings)},
+        {"shaderVariants", frame.variants.defines},
+        {"lightDraws",
+         {{"fullscreen", volumes[0]}, {"spheres", volumes[1]}, {"cones", volumes[2]}}}}}};
 }
 
 std::string mib(std::size_t bytes) {
@@ -167,6 +211,33 @@ void printGraph(const nlohmann::json& f) {
   }
 }
 
+// The animations (with what --animation calls them), skins and morph targets.
+void printMotion(const nlohmann::json& j) {
+  if (!j["animations"].empty())
+    say("  animations %zu (--animation NAME|INDEX|all|none):\n", j["animations"].size());
+  for (const auto& a : j["animations"]) {
+    std::string paths;
+    for (const auto& [path, n] : a["paths"].items())
+      paths += (paths.empty() ? "" : ", ") + std::to_string(n.get<int>()) + " " + path;
+    say("    %zu %s: %.3g s, %zu channels (%s) on %zu nodes%s\n", a["index"].get<std::size_t>(),
+        a["name"].get<std::string>().c_str(), a["duration"].get<double>(),
+        a["channels"].get<std::size_t>(), paths.empty() ? "none drawn" : paths.c_str(),
+        a["nodes"].get<std::size_t>(), a["plays"].get<bool>() ? ", plays" : "");
+  }
+  for (std::size_t i = 0; i < j["skins"].size(); ++i)
+    say("  skin %zu%s: %zu joints\n", i,
+        j["skins"][i]["name"] == ""
+            ? ""
+            : (" " + excerpt(j["skins"][i]["name"].get<std::string>())).c_str(),
+        j["skins"][i]["joints"].get<std::size_t>());
+  for (const auto& m : j["morphTargets"])
+    say("  morph targets: %zu on mesh %s\n", m["targets"].get<std::size_t>(),
+        m["mesh"].get<std::string>().c_str());
+  if (j["posedInstances"].get<std::size_t>() > 0)
+    say("  posed on the GPU each frame its pose changes: %zu instances\n",
+        j["posedInstances"].get<std::size_t>());
+}
+
 void printText(const nlohmann::json& j) {
   say("%s\n", j["file"].get<std::string>().c_str());
   say("  meshes %zu (%zu primitives, %zu instances), %zu triangles\n",
@@ -180,7 +251,7 @@ void printText(const nlohmann::json& j) {
         m["doubleSided"].get<bool>() ? ", double-sided" : "",
         m["ignoredExtensions"].empty() ? ""
                                        : (", ignores " + joined(m["ignoredExtensions"])).c_str());
-  for (const auto& note : j["ignored"]) say("  ignored: %s\n", note.get<std::string>().c_str());
+  printMotion(j);
   say("  lights: %d point, %d spot, %d directional%s\n", j["lights"]["point"].get<int>(),
       j["lights"]["spot"].get<int>(), j["lights"]["directional"].get<int>(),
       j["lights"]["default"].get<bool>() ? " (the default light: the scene has none)" : "");
@@ -213,7 +284,8 @@ int infoCommand(const std::vector<std::string>& args) {
   const Arguments a = parseArguments(args, commandHelp("info"));
   if (a.positional().size() != 1) throw UsageError("info takes one SCENE");
   RenderSettings settings = frameSettings(a);
-  const Scene scene = loadScene(a, false);  // nothing here needs a texel
+  Scene scene = loadScene(a, false);  // nothing here needs a texel
+  if (const auto time = a.number("--time", -kLargestTime, kLargestTime)) animate(scene, *time);
   applySceneDefaults(settings, scene, a);
   const auto j = describe(scene, settings);
   // File and material names need not be UTF-8: JSON gets U+FFFD for what is not.

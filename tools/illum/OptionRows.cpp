@@ -125,6 +125,11 @@ std::vector<OptionHelp> frameOptionRows() {
        "the scene's clock in seconds, in [-1e9, 1e9] like a scene file's `time`: where the sun "
        "and orbiting lights are",
        "the scene file's `time`, else 0"},
+      {"--animation", "NAME|INDEX|all|none",
+       "which glTF animations play at `--time` ([lighting.md](lighting.md#animation): each from "
+       "t = 0, repeating over its own duration): one by its name or index, as `illum info` lists "
+       "them, every one, or none (the nodes at rest, the skins and morph targets still applied)",
+       "`all`"},
       {"--verbose", "", "debug messages in the log", "off"},
       {"--unconfined", "",
        "let a scene file name its glTF files by absolute paths (see [What illum reads and "

@@ -61,7 +61,7 @@ int renderCommand(const std::vector<std::string>& args) {
   Renderer renderer(scene, settings);
   const float start = time.value_or(scene.time);  // a sequence starts at the scene file's time
   for (int f = 0; f < count; ++f) {
-    if (time || count > 1) animate(scene, start + static_cast<float>(f) / fps);
+    animate(scene, start + static_cast<float>(f) / fps);
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();

@@ -32,6 +32,15 @@ Scene loadScene(const Arguments& a, const std::filesystem::path& file, bool pixe
               ? std::string("no glTF cameras")
               : fmt::format("cameras 0 to {} (illum info lists them)", scene.cameras.size() - 1)));
     scene.camera = scene.cameras[static_cast<std::size_t>(*n)];
+    scene.cameraIndex = *n;
+  }
+  if (const auto choice = a.value("--animation")) {
+    try {
+      scene.animation.playing = chooseClips(scene.animation.clips, *choice);
+    } catch (const Error& e) {
+      throw UsageError(std::string(e.what()) + " in " + scene.source);
+    }
+    animate(scene, scene.time);
   }
   // info --json reports it in its JSON, the one thing it prints
   if (addDefaultLight(scene) && !a.flag("--json"))

@@ -307,7 +307,7 @@ const char* keyHelp() {
   [ / ]         a spot's cone narrower / wider      ; / '   its exponent -1 / +1
   , / .         every material's shininess /2 / x2
   L / Shift+L   double / halve the generated lights
-  P             pause the sun (and orbits)   O / Shift+O   time twice as fast / slow
+  P             pause the clock (sun, orbits, animations)   O / Shift+O   twice as fast / slow
   mouse drag    orbit   wheel   zoom   W A S D Q E   fly   R   back to the scene's camera
   F1            the panel on/off   Ctrl+S   save the camera and lights as a scene file
   F12           screenshot (PNG, without the panel)   H   this help   Esc   quit

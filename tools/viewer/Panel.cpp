@@ -4,6 +4,7 @@
 #include "render/FramePaths.hpp"
 #include "util/Errors.hpp"
 #include "util/Log.hpp"
+#include "util/Printable.hpp"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -152,6 +153,7 @@ void Panel::draw(ViewerState& state, Scene& scene, OrbitCamera& camera, const Re
   if (ImGui::CollapsingHeader("Cost", ImGuiTreeNodeFlags_DefaultOpen)) costSection(scene, renderer);
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
     lightsSection(state, scene, camera);
+  if (ImGui::CollapsingHeader("Time", ImGuiTreeNodeFlags_DefaultOpen)) timeSection(state, scene);
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) filesSection(state, files);
   ImGui::PopItemWidth();
   ImGui::End();
@@ -376,6 +378,11 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
     remember("casts-shadows");
     if (edited) keepInRange(scene.lights[index]);
   }
+}
+
+// The scene's clock: the sun's time of day, the glTF animations that play and where they are, the
+// clock's speed and its pause.
+void Panel::timeSection(ViewerState& state, Scene& scene) {
   if (scene.animation.sun) {
     const float period = scene.animation.sun->period;
     float day = std::fmod(state.time, period);
@@ -387,6 +394,7 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   } else {
     ImGui::Text("time %.2f s", state.time);
   }
+  animationRows(state, scene);
   ImGui::SliderFloat("clock speed", &state.sunSpeed, kSlowestClock, kFastestClock, "x%.3g",
                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   remember("clock-speed");
@@ -394,6 +402,44 @@ void Panel::lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera)
   ImGui::Checkbox("paused", &state.sunPaused);
   remember("paused");
   showKeys(keys(Action::PauseSun));
+}
+
+void Panel::animationRows(ViewerState& state, Scene& scene) {
+  auto& animation = scene.animation;
+  if (animation.clips.empty()) return;
+  const auto playing = [&](std::size_t i) { return animation.playing[i]; };
+  std::size_t count = 0, first = 0;
+  double longest = 0.0;
+  for (std::size_t i = animation.clips.size(); i-- > 0;)
+    if (playing(i)) ++count, first = i, longest = std::max(longest, animation.clips[i].duration);
+  // what --animation would say: all, none, or the one index playing
+  const std::string current = count == animation.clips.size() ? "all"
+                              : count == 0                    ? "none"
+                                                              : std::to_string(first);
+  const auto label = [&](const std::string& choice) {
+    return choice == "all" || choice == "none"
+               ? choice
+               : choice + " " + excerpt(animation.clips[std::stoul(choice)].name, 40);
+  };
+  if (ImGui::BeginCombo("animation", label(current).c_str())) {
+    std::vector<std::string> choices{"all", "none"};
+    for (std::size_t i = 0; i < animation.clips.size(); ++i) choices.push_back(std::to_string(i));
+    for (const auto& choice : choices) {
+      if (ImGui::Selectable(label(choice).c_str(), choice == current))
+        animation.playing = chooseClips(animation.clips, choice);
+      remember("animation=" + choice);
+    }
+    ImGui::EndCombo();
+  }
+  remember("animation");
+  // The timeline spans the longest playing animation; a shorter one repeats within it.
+  if (longest <= 0.0) return;
+  const auto span = static_cast<float>(longest);
+  float at = std::fmod(state.time, span);
+  if (at < 0.0f) at += span;
+  if (ImGui::SliderFloat("timeline", &at, 0.0f, span, "%.2f s", ImGuiSliderFlags_AlwaysClamp))
+    state.time = std::floor(state.time / span) * span + at;
+  remember("timeline");
 }
 
 void Panel::filesSection(ViewerState& state, const FilesStatus& files) {

@@ -54,6 +54,8 @@ private:
   void costSection(const Scene& scene, const Renderer& renderer);
   void gbufferSection(ViewerState& state, const Renderer& renderer);
   void lightsSection(ViewerState& state, Scene& scene, OrbitCamera& camera);
+  void timeSection(ViewerState& state, Scene& scene);
+  void animationRows(ViewerState& state, Scene& scene);
   void filesSection(ViewerState& state, const FilesStatus& files);
   void remember(const std::string& name);  // the last widget's rectangle
   // keysForOption and keysFor, kept: each scans every key
