@@ -47,3 +47,23 @@ fi
 # server; Xvfb stands in for one).
 xvfb-run -a -s "-screen 0 1600x1000x24" $illum view samples/many_lights.scene.json --size 1280x720 --frames 40 \
   --time 3 --screenshot-ui "$out/viewer_panel.png"
+# Animation: CesiumMan's walk seen from the side, six frames over its 1.92 s cycle, its shadow
+# following the pose, side by side.
+cesium=$(realpath -q ../shared/assets/gltf/CesiumMan/glTF-Embedded/CesiumMan.gltf || true)  # 680 KB
+if [[ -n $cesium ]]; then
+  walk=$(mktemp -d)
+  cat > "$walk/walk.scene.json" <<SCENE
+{
+  "camera": {"position": [0, 1.1, 3.4], "target": [0, 0.75, 0], "yfov": 0.55},
+  "ambient": [0.04, 0.04, 0.05], "background": [0.03, 0.03, 0.04],
+  "objects": [
+    {"gltf": "$cesium", "rotation": [0, 90, 0]},
+    {"shape": "plane", "scale": [3, 1, 2], "material": {"kd": [0.35, 0.35, 0.35], "model": "phong"}}
+  ],
+  "lights": [{"type": "directional", "direction": [-0.4, -1, -0.5], "intensity": 1.4, "castShadows": true}]
+}
+SCENE
+  $illum render "$walk/walk.scene.json" --unconfined -o "$walk/walk.png" --size 160x200 --frames 6 --fps 3.125
+  python3 tools/strip_png.py "$out/animation_walk.png" "$walk"/walk_000*.png
+  rm -r "$walk"
+fi

@@ -194,6 +194,33 @@ TEST(ViewerPanelTest, AScrolledToLightIsEdited) {
   EXPECT_NE(hidden.output.find("no widget 'thumbnail:normal'"), std::string::npos) << hidden.output;
 }
 
+// The Time section: the animation combo plays what --animation names, and the timeline scrubs the
+// clock (a scripted run's clock stands still at --time, so only the panel moves it).
+TEST(ViewerPanelTest, TheTimeSectionPicksAndScrubsTheAnimations) {
+  const std::string rigged =
+      quote(testData("gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf").string()) +
+      " --time 1" + kSize;
+  const auto shot = out("animation-none.png");
+  Outcome v = view(rigged + " --frames 16 --input " +
+                   script("animation.input",
+                          "2 scroll -30\n5 click animation\n9 click animation=none\n")
+                       .string() +
+                   " --screenshot " + shot.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  const LdrImage none = readPng(shot);
+  EXPECT_LE(maxDifference(none, rendered(rigged + " --animation none", "animation-none-render.png"),
+                          0, kWidth),
+            1);
+  const LdrImage bent = rendered(rigged, "animation-bent.png");
+  EXPECT_GT(meanDifference(none, bent, 0, kWidth), 0.5) << "none is the rest pose, not t = 1";
+  const auto scrubbed = out("animation-scrubbed.png");
+  v = view(rigged + " --frames 16 --input " +
+           script("timeline.input", "2 scroll -30\n5 drag timeline -40\n").string() +
+           " --screenshot " + scrubbed.string());
+  ASSERT_EQ(v.status, 0) << v.output;
+  EXPECT_GT(meanDifference(readPng(scrubbed), bent, 0, kWidth), 0.5) << "the timeline moved nothing";
+}
+
 TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {
   EXPECT_EQ(view(kScene + " --frames 2 --input /no/such.input").status, 1);
   const Outcome v = view(kScene + " --frames 3 --input " +
