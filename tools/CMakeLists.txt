@@ -6,7 +6,7 @@ target_link_libraries(illum_tools PUBLIC illum_engine nlohmann_json::nlohmann_js
 target_compile_options(illum_tools PRIVATE -Wall -Wextra)
 
 add_executable(illum illum/main.cpp illum/RenderCommand.cpp illum/InfoCommand.cpp illum/ReportCommand.cpp
-  illum/ViewCommand.cpp illum/BenchCommand.cpp bench/Bench.cpp bench/BenchMarkdown.cpp bench/ShadowError.cpp viewer/Viewer.cpp viewer/Panel.cpp viewer/CostGraph.cpp
+  illum/ViewCommand.cpp illum/BenchCommand.cpp bench/Bench.cpp bench/BenchMarkdown.cpp bench/Machine.cpp bench/PairFloor.cpp bench/ShadowError.cpp viewer/Viewer.cpp viewer/Panel.cpp viewer/CostGraph.cpp
   report/Gallery.cpp report/Scenes.cpp report/Shading.cpp report/Lights.cpp)
 target_compile_definitions(illum PRIVATE ILLUM_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ILLUM_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Pairs the configurations of alternating `illum bench` runs of two builds (tools/bench-compare.sh):
-median over the rounds of each build's median frame time, and their ratio base / current."""
+for each build, the median, minimum and spread over the rounds of its runs' median frame times, and the
+ratio of the medians, base / current. Names the machine the runs recorded, and warns where a build's
+rounds spread more than 20%: there the machine was busy, and a difference below that is noise."""
 import json
 import statistics
 import sys
@@ -9,6 +11,7 @@ KEY = ("technique", "width", "height", "lights", "shadows")
 # Knobs that pair configurations only where a run sweeps them: a default that changed between the
 # builds (the HDR target, the normal encoding) is the change being measured, not another configuration.
 SWEPT = ("cutoff", "hdr", "normals", "positions", "layout", "supersample", "edge_filter", "anisotropy")
+NOISY = 0.20
 
 
 def shadows(s):
@@ -19,12 +22,19 @@ def shadows(s):
             f"{s['slope_bias']:g}/{s['constant_bias']:g}, {s['normal_offset']:g}")
 
 
+def spread(values):
+    """(largest - smallest) / median of one build's round medians."""
+    return (max(values) - min(values)) / statistics.median(values)
+
+
 def main(base_name, md_path, json_path, *runs):
-    results = []
+    results, machines = [], []
     for run in runs:
         side, path = run.split("=", 1)
         with open(path) as f:
-            results.append((side, json.load(f)["results"]))
+            data = json.load(f)
+        results.append((side, data["results"]))
+        machines.append(data.get("machine_summary", data.get("renderer", "an unnamed machine")))
     swept = tuple(k for k in SWEPT
                   if any(len({str(r.get(k)) for r in rs}) > 1 for _, rs in results))
     times = {}  # configuration -> side -> [median ms per round]
@@ -33,20 +43,37 @@ def main(base_name, md_path, json_path, *runs):
             key = tuple(shadows(r.get(k)) if k == "shadows" else r[k] for k in KEY) + \
                 tuple(str(r.get(k)) for k in swept)
             times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
-    rows = []
+    rows, warnings = [], []
     for key, sides in times.items():
         if "base" not in sides or "current" not in sides:
             continue  # a configuration only one build knows
-        base, current = statistics.median(sides["base"]), statistics.median(sides["current"])
-        rows.append(dict(zip(KEY + swept, key), base_ms=base, current_ms=current, speedup=base / current,
-                         rounds=min(len(sides["base"]), len(sides["current"]))))
+        b, c = sides["base"], sides["current"]
+        row = dict(zip(KEY + swept, key), base_ms=statistics.median(b), current_ms=statistics.median(c),
+                   base_min_ms=min(b), current_min_ms=min(c), base_spread=spread(b), current_spread=spread(c),
+                   rounds=min(len(b), len(c)))
+        row["speedup"] = row["base_ms"] / row["current_ms"]
+        rows.append(row)
+        for side in ("base", "current"):
+            if row[f"{side}_spread"] > NOISY:
+                warnings.append(f"{row['technique']} {row['width']}x{row['height']} {row['lights']} lights: "
+                                f"the {side} build's rounds spread {100 * row[f'{side}_spread']:.0f}%, over "
+                                f"{100 * NOISY:.0f}%: the machine was busy, a smaller difference is noise")
+    machine = machines[0] if len(set(machines)) == 1 else " / ".join(sorted(set(machines)))
     with open(json_path, "w") as f:
-        json.dump({"schema": "illum-bench-compare/1", "base": base_name, "results": rows}, f, indent=2)
-    lines = [f"base {base_name} against the current tree, alternating runs, median of each build's medians\n",
-             "| technique | size | lights | shadows | base ms | current ms | speed-up |", "|---|---|---:|---|---:|---:|---:|"]
+        json.dump({"schema": "illum-bench-compare/2", "base": base_name, "machine": machine,
+                   "warnings": warnings, "results": rows}, f, indent=2)
+    lines = [f"base {base_name} against the current tree on {machine}: alternating runs; per build the median, "
+             "minimum and spread of its rounds' medians\n",
+             "| technique | size | lights | shadows | base ms (min, spread) | current ms (min, spread) | speed-up |",
+             "|---|---|---:|---|---:|---:|---:|"]
     for r in rows:
-        lines.append(f"| {r['technique']} | {r['width']}x{r['height']} | {r['lights']} | {r['shadows']} | {r['base_ms']:.1f} | "
-                     f"{r['current_ms']:.1f} | {r['speedup']:.2f}x |")
+        lines.append(f"| {r['technique']} | {r['width']}x{r['height']} | {r['lights']} | {r['shadows']} | "
+                     f"{r['base_ms']:.1f} ({r['base_min_ms']:.1f}, {100 * r['base_spread']:.0f}%) | "
+                     f"{r['current_ms']:.1f} ({r['current_min_ms']:.1f}, {100 * r['current_spread']:.0f}%) | "
+                     f"{r['speedup']:.2f}x |")
+    lines += [""] + [f"warning: {w}" for w in warnings]
+    for w in warnings:
+        print(f"bench-compare: warning: {w}", file=sys.stderr)
     with open(md_path, "w") as f:
         f.write("\n".join(lines) + "\n")
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """tools/bench_compare.py pairs the same configuration across alternating runs of two builds: the
-median over each build's rounds, and the ratio base / current. Run by ctest (BenchCompareTest)."""
+median, minimum and spread over each build's rounds, the ratio base / current, the machine the runs
+name, and a warning where a build's rounds spread over 20%. Run by ctest (BenchCompareTest)."""
 import json
 import os
 import subprocess
@@ -25,7 +26,7 @@ def entry(technique, lights, ms, shadows=None):
 def bench(path, medians):  # one `illum bench` JSON: configuration (technique, lights[, shadows]) -> ms
     results = [entry(*configuration[:2], ms, *configuration[2:]) for configuration, ms in medians.items()]
     with open(path, "w") as f:
-        json.dump({"results": results}, f)
+        json.dump({"machine_summary": "AMD EPYC, 2 cores (AVX2)", "results": results}, f)
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -37,19 +38,28 @@ with tempfile.TemporaryDirectory() as d:
                                  ("tiled", 8, "off"): 20.0, ("tiled", 8, "on"): 40.0})
         bench(f"{d}/c{i}.json", {("default", 8): current, ("tiled", 8, "off"): 20.0, ("tiled", 8, "on"): 32.0})
         runs += [f"base={d}/b{i}.json", f"current={d}/c{i}.json"]
-    subprocess.run([sys.executable, script, "abc123", f"{d}/c.md", f"{d}/c.json", *runs], check=True)
+    done = subprocess.run([sys.executable, script, "abc123", f"{d}/c.md", f"{d}/c.json", *runs], check=True,
+                          capture_output=True, text=True)
     with open(f"{d}/c.json") as f:
-        rows = json.load(f)["results"]
+        compared = json.load(f)
+    rows = compared["results"]
+    assert compared["machine"] == "AMD EPYC, 2 cores (AVX2)", compared
+    # the default rounds spread 167% (10, 30, 12) and 40% (5, 6, 4) of their medians: both said
+    assert len(compared["warnings"]) == 2 and "base build's rounds spread 167%" in compared["warnings"][0], compared
+    assert "warning" in done.stderr, done.stderr
     assert len(rows) == 3, rows  # a configuration only one build ran is not compared
     row = rows[0]
     assert [r["speedup"] for r in rows[1:]] == [1.0, 1.25], rows
     assert row["technique"] == "default" and row["rounds"] == 3, row
     assert row["base_ms"] == 12.0 and row["current_ms"] == 5.0, row  # medians, not means (30 is an outlier)
+    assert row["base_min_ms"] == 10.0 and row["current_min_ms"] == 4.0, row
+    assert abs(row["current_spread"] - 0.4) < 1e-12, row  # (6 - 4) / 5
     assert abs(row["speedup"] - 2.4) < 1e-12, row
     with open(f"{d}/c.md") as f:
         table = f.read()
-    assert "| default | 64x32 | 8 | - | 12.0 | 5.0 | 2.40x |" in table, table
-    assert "| tiled | 64x32 | 8 | 512, 3x3, 2 cascades, 1.5/1, 0.5 | 40.0 | 32.0 | 1.25x |" in table, table
+    assert "on AMD EPYC, 2 cores (AVX2)" in table, table
+    assert "| default | 64x32 | 8 | - | 12.0 (10.0, 167%) | 5.0 (4.0, 40%) | 2.40x |" in table, table
+    assert "| tiled | 64x32 | 8 | 512, 3x3, 2 cascades, 1.5/1, 0.5 | 40.0 (40.0, 0%) | 32.0 (32.0, 0%) | 1.25x |" in table, table
 
     # A default that changed between the builds (the HDR target) is what is compared, not a reason to
     # leave the configuration out; a knob a run sweeps still tells its rows apart.

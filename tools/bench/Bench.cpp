@@ -1,6 +1,8 @@
 #include "Bench.hpp"
 
 #include "FrameTimes.hpp"
+#include "Machine.hpp"
+#include "PairFloor.hpp"
 #include "ShadowError.hpp"
 
 #include "image/ImageMetrics.hpp"
@@ -327,6 +329,8 @@ std::optional<PixelLightPairs> countPairs(const Scene& scene, const RenderSettin
 }
 
 nlohmann::json run(const Scene& base, const Options& o, const std::string& renderer) {
+  const Machine machine = Machine::current();
+  log::info("on {}", machine.describe());
   nlohmann::json results = nlohmann::json::array();
   const bool timerQueries =
       o.clock == "timer" ||
@@ -352,6 +356,9 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
           refRenderer.readHdr(), refRenderer.readLdr(),
           o.shadows.empty() ? std::nullopt : std::optional(shadowTruth(scene, reference))};
       const std::vector<Configuration> configs = configurations(o, width, height);
+      const double floor = pairFloorNs(width, height);
+      log::info("{}x{}: the floor, one Blinn-Phong pair with the light in registers: {:.2f} ns",
+                width, height, floor);
       std::vector<FrameTimes> times(configs.size(), FrameTimes(rounds));
       std::vector<nlohmann::json> entries(configs.size());
       // Round after round, every configuration in turn, each round starting one further on: a
@@ -385,6 +392,9 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
       for (std::size_t i = 0; i < configs.size(); ++i) {
         nlohmann::json& entry = entries[i];
         entry["frame_ms"] = times[i].json();
+        entry["floor_ns_per_pair"] = floor;
+        if (entry.contains("lighting_ns_per_pair"))
+          entry["lighting_over_floor"] = entry["lighting_ns_per_pair"].get<double>() / floor;
         if (entry.contains("pixel_light_pairs") && !entry["pixel_light_pairs"].is_null() &&
             entry["pixel_light_pairs"].get<double>() > 0)
           entry["ns_per_pair"] =
@@ -401,6 +411,8 @@ nlohmann::json run(const Scene& base, const Options& o, const std::string& rende
   return {{"schema", "illum-bench/1"},
           {"scene", base.source},
           {"renderer", renderer},
+          {"machine", machine.json()},
+          {"machine_summary", machine.describe()},
           {"clock", timerQueries
                         ? "frames: glFinish + steady_clock; passes: GL_TIME_ELAPSED timer queries"
                         : "glFinish + steady_clock (timer queries under-read on llvmpipe)"},

@@ -28,10 +28,10 @@ std::string sampling(const nlohmann::json& r) {
 }  // namespace
 
 std::string markdown(const nlohmann::json& run) {
-  std::string md = fmt::format("{} on {}, {}, median of {} frames over {} interleaved rounds\n\n",
-                               run["scene"].get<std::string>(), run["renderer"].get<std::string>(),
-                               run["clock"].get<std::string>(), run["frames"].get<int>(),
-                               run["rounds"].get<int>());
+  std::string md = fmt::format(
+      "{} on {}, {}, median of {} frames over {} interleaved rounds\n\n",
+      run["scene"].get<std::string>(), run["machine_summary"].get<std::string>(),
+      run["clock"].get<std::string>(), run["frames"].get<int>(), run["rounds"].get<int>());
   md +=
       "| technique | size | lights | cutoff | HDR | normals | positions | layout | sampling | G-buffer B/px | median ms | min-max ms | rounds' spread | pixel-light pairs | pairs empty | ns/pair (frame) | ns/pair (lighting pass) | PSNR (8-bit) | 8-bit px > 1/255 |\n"
       "|---|---|---:|---:|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -56,7 +56,11 @@ std::string markdown(const nlohmann::json& run) {
         r.contains("empty_pair_fraction")
             ? fmt::format("{:.1f}%", 100.0 * r["empty_pair_fraction"].get<double>())
             : std::string("-"),
-        nsPerPair("ns_per_pair"), nsPerPair("lighting_ns_per_pair"),
+        nsPerPair("ns_per_pair"),
+        r.contains("lighting_over_floor")
+            ? fmt::format("{:.1f} ({:.1f}x the floor)", r["lighting_ns_per_pair"].get<double>(),
+                          r["lighting_over_floor"].get<double>())
+            : nsPerPair("lighting_ns_per_pair"),
         e["ldr"]["psnr_db"].is_string()
             ? "inf"
             : fmt::format("{:.1f} dB", e["ldr"]["psnr_db"].get<double>()),
