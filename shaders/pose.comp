@@ -66,7 +66,8 @@ mat4 skinMatrix(uint v) {
   float total = 0.0;
   for (int s = 0; s < uInfluenceSets; ++s) {
     const uint at = v * uint(uInfluenceSets) + uint(s);
-    const uvec4 j = joints[at];
+    // the loader checks every weighted joint against the skin; a clamp keeps any other in bounds
+    const uvec4 j = min(joints[at], uvec4(uint(jointMatrices.length()) - 1u));
     const vec4 w = weights[at];
     m += w.x * jointMatrices[j.x] + w.y * jointMatrices[j.y] + w.z * jointMatrices[j.z] +
          w.w * jointMatrices[j.w];
@@ -115,6 +116,7 @@ void main() {
   posed[8u * v + 6u] = rest[8u * v + 6u];
   posed[8u * v + 7u] = rest[8u * v + 7u];
 #ifdef HAS_TANGENTS
-  posedTangents[v] = vec4(a * m.tangent, restTangents[v].w);
+  // a mirroring skin reverses the frame's handedness, as the normal's sign does
+  posedTangents[v] = vec4(a * m.tangent, restTangents[v].w * sign);
 #endif
 }

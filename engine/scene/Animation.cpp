@@ -35,11 +35,13 @@ std::vector<bool> chooseClips(const std::vector<Clip>& clips, const std::string&
   std::vector<bool> playing(clips.size(), choice != "none");
   if (choice == "all" || choice == "none") return playing;
   std::fill(playing.begin(), playing.end(), false);
-  for (std::size_t i = 0; i < clips.size(); ++i)
-    if (clips[i].name == choice || std::to_string(i) == choice) {
-      playing[i] = true;
-      return playing;
-    }
+  // an index first, then a name: the panel names clips by index, whatever they are called
+  for (const bool byIndex : {true, false})
+    for (std::size_t i = 0; i < clips.size(); ++i)
+      if (byIndex ? std::to_string(i) == choice : clips[i].name == choice) {
+        playing[i] = true;
+        return playing;
+      }
   std::string names;
   for (std::size_t i = 0; i < clips.size(); ++i)
     names += (i ? ", " : "") + std::to_string(i) + " " + excerpt(clips[i].name);

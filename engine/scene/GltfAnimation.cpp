@@ -31,6 +31,19 @@ std::size_t targetCount(const tinygltf::Model& model, int node) {
   return model.meshes[static_cast<std::size_t>(mesh)].primitives[0].targets.size();
 }
 
+// A sampler's input: finite times that increase.
+std::vector<float> keyTimes(const tinygltf::Model& model, int input, const std::string& what) {
+  std::vector<float> times = readFloats(model, input, 1);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (!std::isfinite(times[k]))
+      throw Error(what + ": keyframe time " + std::to_string(k) + " is not finite");
+    if (k > 0 && !(times[k] > times[k - 1]))
+      throw Error(what + ": keyframe times must increase (time " + std::to_string(k) +
+                  " is not after time " + std::to_string(k - 1) + ")");
+  }
+  return times;
+}
+
 Sampler convertSampler(const tinygltf::Model& model, const tinygltf::AnimationSampler& src,
                        ChannelPath path, std::size_t width, const std::string& what,
                        SceneBudget& budget) {
@@ -67,6 +80,10 @@ Sampler convertSampler(const tinygltf::Model& model, const tinygltf::AnimationSa
                      : "") +
                 " (glTF 2.0)");
   if (input.count == 0) throw Error(what + ": it has no keyframes");
+  for (const auto* a : {&input, &output})  // before the products below, which could wrap
+    if (a->count > limits::kKeyframes)
+      throw Error(what + ": " + std::to_string(a->count) + " keyframes, over the limit of " +
+                  std::to_string(limits::kKeyframes));
   // elements per key: CUBICSPLINE's three, and a weights output's one per target
   const std::uint64_t perKey = (out.interpolation == Interpolation::CubicSpline ? 3u : 1u) *
                                (type == TINYGLTF_TYPE_SCALAR ? width : 1u);
@@ -76,14 +93,7 @@ Sampler convertSampler(const tinygltf::Model& model, const tinygltf::AnimationSa
                 std::to_string(output.count));
   budget.keyframes(input.count + output.count * (type == TINYGLTF_TYPE_SCALAR ? 1u : width),
                    what + " keyframes");
-  out.times = readFloats(model, src.input, 1);
-  for (std::size_t k = 0; k < out.times.size(); ++k) {
-    if (!std::isfinite(out.times[k]))
-      throw Error(what + ": keyframe time " + std::to_string(k) + " is not finite");
-    if (k > 0 && !(out.times[k] > out.times[k - 1]))
-      throw Error(what + ": keyframe times must increase (time " + std::to_string(k) +
-                  " is not after time " + std::to_string(k - 1) + ")");
-  }
+  out.times = keyTimes(model, src.input, what);
   out.values =
       readFloats(model, src.output, type == TINYGLTF_TYPE_SCALAR ? 1 : static_cast<int>(width));
   for (float& v : out.values)
@@ -127,7 +137,8 @@ Skin convertSkin(const tinygltf::Model& model, int index, const std::vector<int>
     if (a.count < skin.joints.size())
       throw Error(what + ": " + std::to_string(a.count) + " inverseBindMatrices for " +
                   std::to_string(skin.joints.size()) + " joints");
-    budget.keyframes(skin.joints.size() * 16, what + " inverseBindMatrices");
+    // all of it is read: charged whole, and a zeros accessor as the zeros it expands to
+    budget.keyframes(static_cast<std::uint64_t>(a.count) * 16, what + " inverseBindMatrices");
     const std::vector<float> m = readFloats(model, src.inverseBindMatrices, 16);
     for (std::size_t j = 0; j < skin.joints.size(); ++j) {
       skin.inverseBind[j] = glm::dmat4(glm::make_mat4(m.data() + 16 * j));
@@ -158,6 +169,7 @@ Clip convertAnimation(const tinygltf::Model& model, int index, const std::vector
         {"rotation", ChannelPath::Rotation},
         {"scale", ChannelPath::Scale},
         {"weights", ChannelPath::Weights}};
+    if (slot[static_cast<std::size_t>(node)] < 0) continue;  // moves nothing drawn
     const auto path = paths.find(channel.target_path);
     if (path == paths.end()) {
       log::warn("{}: target path {} is not supported; the channel is ignored", what,
@@ -176,7 +188,6 @@ Clip convertAnimation(const tinygltf::Model& model, int index, const std::vector
     if (channel.sampler < 0 || channel.sampler >= static_cast<int>(src.samplers.size()))
       throw Error(what + " refers to sampler " + std::to_string(channel.sampler) +
                   ", which does not exist");
-    if (slot[static_cast<std::size_t>(node)] < 0) continue;  // moves nothing drawn
     auto [it, added] =
         converted.try_emplace(channel.sampler, static_cast<int>(clip.samplers.size()), width);
     if (added)
@@ -187,8 +198,15 @@ Clip convertAnimation(const tinygltf::Model& model, int index, const std::vector
       throw Error(what + ": sampler " + std::to_string(channel.sampler) +
                   " serves channels of different widths");
     clip.channels.push_back({it->second.first, slot[static_cast<std::size_t>(node)], path->second});
-    clip.duration =
-        std::max(clip.duration, static_cast<double>(clip.samplers[it->second.first].times.back()));
+  }
+  // The duration is every sampler's, whether or not its channels move anything drawn.
+  for (std::size_t k = 0; k < src.samplers.size(); ++k) {
+    const std::string what = at + " sampler " + std::to_string(k);
+    const auto& input = accessorOf(model, src.samplers[k].input, what + " input");
+    if (input.count == 0 || input.count > limits::kKeyframes) continue;  // refused where used
+    budget.keyframes(input.count, what + " keyframes");
+    clip.duration = std::max(
+        clip.duration, static_cast<double>(keyTimes(model, src.samplers[k].input, what).back()));
   }
   return clip;
 }

@@ -110,8 +110,12 @@ void charge(const tinygltf::Model& model, const tinygltf::Primitive& prim, int p
   if (prim.targets.size() > limits::kMorphTargets)
     throw Error(std::to_string(prim.targets.size()) + " morph targets, over the limit of " +
                 std::to_string(limits::kMorphTargets));
+  // Without normals every corner is a vertex of its own (flat normals), and so are its deltas.
+  const bool flat = prim.attributes.find("NORMAL") == prim.attributes.end();
   for (std::size_t t = 0; t < prim.targets.size(); ++t) {
-    budget.morphVertices(countOf(model, positions), "morph target vertices");
+    budget.morphVertices(flat ? 3 * (prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners)
+                              : countOf(model, positions),
+                         "morph target vertices");
     attributes(prim.targets[t], "morph target " + std::to_string(t) + " ");
   }
   for (const int a : read)

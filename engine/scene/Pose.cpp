@@ -56,6 +56,12 @@ Bounds morphReach(const Primitive& p, const std::vector<float>& weights) {
   return reach;
 }
 
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 16; ++c)
+    if (!std::isfinite(m[c / 4][c % 4])) return false;
+  return true;
+}
+
 Bounds widened(const Bounds& b, const Bounds& reach) {
   if (!b.valid()) return b;
   Bounds out;
@@ -99,18 +105,22 @@ void poseHierarchy(Scene& scene, double seconds) {
   }
   for (const Attachment& a : h.attachments) {
     const Node& node = h.nodes[static_cast<std::size_t>(a.node)];
+    // Keys can take a world past single precision: a light or camera then stays where it was,
+    // an instance is hidden (GpuScene draws no singular one), so no Inf reaches a pixel.
     const glm::mat4 world = a.placement * glm::mat4(node.world);
+    const bool usable = finite(world);
     if (a.kind == Attachment::Kind::Light) {
-      if (node.moves) scene.lights[static_cast<std::size_t>(a.index)].place(world);
+      if (node.moves && usable) scene.lights[static_cast<std::size_t>(a.index)].place(world);
       continue;
     }
     if (a.kind == Attachment::Kind::Camera) {
       Camera& camera = scene.cameras[static_cast<std::size_t>(a.index)];
-      if (node.moves && camera.place(world) && a.index == scene.cameraIndex) scene.camera = camera;
+      if (node.moves && usable && camera.place(world) && a.index == scene.cameraIndex)
+        scene.camera = camera;
       continue;
     }
     MeshInstance& instance = scene.instances[static_cast<std::size_t>(a.index)];
-    instance.world = world;
+    instance.world = usable ? world : glm::mat4(0.0f);
     if (!instance.pose) continue;
     Pose& pose = *instance.pose;
     const auto& weights = locals[static_cast<std::size_t>(a.node)].weights;
@@ -119,9 +129,11 @@ void poseHierarchy(Scene& scene, double seconds) {
       const Skin& skin = h.skins[static_cast<std::size_t>(instance.skin)];
       const glm::dmat4 toMesh = glm::inverse(node.world);
       pose.joints.resize(skin.joints.size());
-      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+      for (std::size_t j = 0; j < skin.joints.size(); ++j) {
         pose.joints[j] = glm::mat4(
             toMesh * h.nodes[static_cast<std::size_t>(skin.joints[j])].world * skin.inverseBind[j]);
+        if (!finite(pose.joints[j])) instance.world = glm::mat4(0.0f);  // hidden, as above
+      }
     }
     pose.bounds = posedBounds(scene.meshes[static_cast<std::size_t>(instance.mesh)], pose);
   }

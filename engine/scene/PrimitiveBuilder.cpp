@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <numeric>
 
 namespace illum {
@@ -48,21 +49,24 @@ void gatherSkin(const PrimitiveInput& in, const std::vector<std::uint32_t>& sour
       for (int c = 0; c < 4; ++c) {
         const float w = in.weights[s][4 * source[v] + c];
         weights[s][c] = std::isfinite(w) && w > 0.0f ? w : 0.0f;
-        // an unweighted influence names joint 0, which every skin has: nothing reads past it
-        joints[s][c] =
-            weights[s][c] > 0.0f ? static_cast<std::uint32_t>(in.joints[s][4 * source[v] + c]) : 0u;
+        joints[s][c] = static_cast<std::uint32_t>(in.joints[s][4 * source[v] + c]);
         sum += weights[s][c];
       }
-    if (!(sum > 0.0f) || !std::isfinite(sum)) ++report.unweighted;
-    const float scale = sum > 0.0f && std::isfinite(sum) ? 1.0f / sum : 0.0f;
+    // (a sum under FLT_MIN would divide into infinities: no weight at all)
+    const bool weighted = sum >= std::numeric_limits<float>::min() && std::isfinite(sum);
+    if (!weighted) ++report.unweighted;
     for (std::size_t s = 0; s < sets; ++s) {
-      out.joints.push_back(joints[s]);
-      out.weights.push_back(weights[s] * scale);
+      const glm::vec4 w = weighted ? weights[s] / sum : glm::vec4(0.0f);
+      // an influence left at weight 0 names joint 0, which every skin has: nothing reads past it
+      glm::uvec4 j(0u);
       for (int c = 0; c < 4; ++c)
-        if (out.weights.back()[c] > 0.0f) {
-          if (out.jointBounds.size() <= joints[s][c]) out.jointBounds.resize(joints[s][c] + 1);
-          out.jointBounds[joints[s][c]].add(out.vertices[v].position);
+        if (w[c] > 0.0f) {
+          j[c] = joints[s][c];
+          if (out.jointBounds.size() <= j[c]) out.jointBounds.resize(j[c] + 1);
+          out.jointBounds[j[c]].add(out.vertices[v].position);
         }
+      out.joints.push_back(j);
+      out.weights.push_back(w);
     }
   }
   Bounds unmoved;  // last: the vertices no joint moves

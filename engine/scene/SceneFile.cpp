@@ -344,6 +344,9 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
   scene.background = root.vec3("background", 0.0f, 1e6f).value_or(glm::vec3(0.0f));
   scene.defaultPath = root.string("path", {"deferred", "forward", "gouraud", "gouraud-flat"});
   scene.defaultModel = root.string("model", shadingModelNames());
+  // posed before a camera given in part is framed on its bounds
+  scene.time = static_cast<float>(root.number("time", -1e9, 1e9).value_or(0.0));
+  animate(scene, scene.time);
   if (auto c = root.object("camera")) {
     const float yfov = static_cast<float>(c->number("yfov", 1e-4, 3.14).value_or(0.8));  // glTF's
     // A camera given in part frames the scene for the rest (as a scene without one is framed):
@@ -370,8 +373,6 @@ Scene loadSceneFile(const std::filesystem::path& file, const LoadOptions& option
     c->finish();
     scene.camera = camera;
   }
-  scene.time = static_cast<float>(root.number("time", -1e9, 1e9).value_or(0.0));
-  animate(scene, scene.time);
   root.finish();
   checkSceneCost(scene);
   return scene;

@@ -386,6 +386,28 @@ TEST(CliTest, InfoReportsTheSceneAndWhatTheFrameNeeds) {
       quote(testData("gltf/SimpleMorph/glTF-Embedded/SimpleMorph.gltf").string());
   r = illum("info " + morph + " --json 2>/dev/null");
   EXPECT_EQ(nlohmann::json::parse(r.output)["morphTargets"][0]["targets"], 2) << r.output;
+  // A glTF camera on an animated node: each frame of a sequence is drawn from where the node takes
+  // it, the frame at 1 s the single render at --time 1.
+  nlohmann::json rigged = nlohmann::json::parse(
+      std::ifstream(testData("gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf")));
+  rigged["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+  rigged["nodes"].push_back({{"translation", {0.0, -8.0, 0.0}},
+                             {"rotation", {0.7071068, 0, 0, 0.7071068}},
+                             {"camera", 0}});
+  rigged["nodes"][4]["children"] = {rigged["nodes"].size() - 1};
+  const auto moving = freshFolder("cli-moving-camera");
+  std::ofstream(moving / "camera.gltf") << rigged.dump();
+  const std::string camera = quote((moving / "camera.gltf").string());
+  r = illum("render " + camera + " --size 64x48 --frames 2 --fps 1 -o " +
+            quote((moving / "seq.png").string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = illum("render " + camera + " --size 64x48 --time 1 -o " +
+            quote((moving / "one.png").string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(compare(readPng(moving / "seq_0001.png"), readPng(moving / "one.png"), 0).maxAbs, 0.0);
+  EXPECT_GT(
+      compare(readPng(moving / "seq_0000.png"), readPng(moving / "seq_0001.png"), 2).fractionOver,
+      0.01);
   r = illum("render " + skin + " --animation Walk -o " +
             quote((freshFolder("cli-animation") / "x.png").string()));
   EXPECT_EQ(r.status, 2);

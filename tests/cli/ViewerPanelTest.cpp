@@ -198,14 +198,14 @@ TEST(ViewerPanelTest, AScrolledToLightIsEdited) {
 // clock (a scripted run's clock stands still at --time, so only the panel moves it).
 TEST(ViewerPanelTest, TheTimeSectionPicksAndScrubsTheAnimations) {
   const std::string rigged =
-      quote(testData("gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf").string()) +
-      " --time 1" + kSize;
+      quote(testData("gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf").string()) + " --time 1" +
+      kSize;
   const auto shot = out("animation-none.png");
-  Outcome v = view(rigged + " --frames 16 --input " +
-                   script("animation.input",
-                          "2 scroll -30\n5 click animation\n9 click animation=none\n")
-                       .string() +
-                   " --screenshot " + shot.string());
+  Outcome v =
+      view(rigged + " --frames 16 --input " +
+           script("animation.input", "2 scroll -30\n5 click animation\n9 click animation=none\n")
+               .string() +
+           " --screenshot " + shot.string());
   ASSERT_EQ(v.status, 0) << v.output;
   const LdrImage none = readPng(shot);
   EXPECT_LE(maxDifference(none, rendered(rigged + " --animation none", "animation-none-render.png"),
@@ -218,7 +218,8 @@ TEST(ViewerPanelTest, TheTimeSectionPicksAndScrubsTheAnimations) {
            script("timeline.input", "2 scroll -30\n5 drag timeline -40\n").string() +
            " --screenshot " + scrubbed.string());
   ASSERT_EQ(v.status, 0) << v.output;
-  EXPECT_GT(meanDifference(readPng(scrubbed), bent, 0, kWidth), 0.5) << "the timeline moved nothing";
+  EXPECT_GT(meanDifference(readPng(scrubbed), bent, 0, kWidth), 0.5)
+      << "the timeline moved nothing";
 }
 
 TEST(ViewerPanelTest, BadInputScriptsAndScreenshotsAreRefused) {

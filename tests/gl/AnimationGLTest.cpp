@@ -5,12 +5,15 @@
 #include "render/Renderer.hpp"
 #include "scene/GltfLoader.hpp"
 #include "support/Analytic.hpp"
+#include "support/Files.hpp"
 #include "support/GlEnvironment.hpp"
 #include "support/ImageCompare.hpp"
 #include "support/Models.hpp"
 #include "support/Skinning.hpp"
 
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 namespace illum::test {
 namespace {
@@ -86,6 +89,31 @@ TEST_F(AnimationGLTest, ABentSkinMatchesTheDoubleReference) {
   const Difference d = compare(renderLdr(rest, settingsFor(kTechniques[0])),
                                renderLdr(scene, settingsFor(kTechniques[0])), 2);
   EXPECT_GT(d.fractionOver, 0.02);
+}
+
+// Eight influences: RiggedSimple with JOINTS_1 and WEIGHTS_1 repeating the first set, so each
+// joint's weight counts twice and the sum halves it back: the same pose as four influences, which a
+// shader that read only the first set (at half weight) or summed without the second would miss.
+TEST_F(AnimationGLTest, EightInfluencesBlendBothSets) {
+  const char* model = "gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(testData(model)));
+  auto& attributes = j["meshes"][0]["primitives"][0]["attributes"];
+  attributes["JOINTS_1"] = attributes["JOINTS_0"];
+  attributes["WEIGHTS_1"] = attributes["WEIGHTS_0"];
+  const auto file = freshFolder("animation-eight") / "RiggedSimple8.gltf";
+  std::ofstream(file) << j.dump();
+  Scene eight = loadGltf(file), four = loadGltf(testData(model));
+  ASSERT_EQ(eight.meshes[0].primitives[0].influenceSets, 2);
+  for (Scene* s : {&eight, &four}) {
+    addTestLights(*s);
+    animate(*s, 1.0f);
+  }
+  const Camera camera = framing(referencePosed(four, 1.0));
+  for (const Technique& t : {kTechniques[0], kTechniques[3]}) {
+    expectSameImage(framed(eight, camera), framed(four, camera), t, "eight influences");
+    expectSameImage(framed(eight, camera), framed(referencePosed(eight, 1.0), camera), t,
+                    "eight influences, reference");
+  }
 }
 
 // SimpleMorph's two targets at weights 0, 0.5 and 1: positions moved by w·Δ, flat normals from the

@@ -3,6 +3,7 @@
 // refused by name (or, for weights that sum to 0, the documented fallback).
 #include "scene/Animation.hpp"
 #include "scene/GltfLoader.hpp"
+#include "scene/PrimitiveBuilder.hpp"
 #include "support/Files.hpp"
 #include "support/Models.hpp"
 #include "support/Skinning.hpp"
@@ -116,6 +117,8 @@ TEST(AnimationTest, TheAnimationOptionChoosesWhatPlays) {
   EXPECT_EQ(chooseClips(clips, "all"), (std::vector<bool>{true, true, true}));
   EXPECT_EQ(chooseClips(clips, "none"), (std::vector<bool>{false, false, false}));
   EXPECT_EQ(chooseClips(clips, "Walk"), (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(chooseClips(clips, "2"), (std::vector<bool>{false, false, true}));
+  clips[0].name = "2";  // an index wins over a name: the panel picks clips by index
   EXPECT_EQ(chooseClips(clips, "2"), (std::vector<bool>{false, false, true}));
   try {
     chooseClips(clips, "Jump");
@@ -254,7 +257,7 @@ TEST(AnimationTest, HostileAnimationDataIsRefusedByName) {
          j["animations"][0]["samplers"][0]["input"] = j["accessors"].size() - 2;
          j["animations"][0]["samplers"][0]["output"] = j["accessors"].size() - 1;
        },
-       "more would pass the limit of 16777216"},
+       "33554432 keyframes, over the limit of 16777216"},
       {"bad-interpolation", rigged,
        [](json& j) { j["animations"][0]["samplers"][0]["interpolation"] = "BEZIER"; },
        "interpolation 'BEZIER' is not STEP, LINEAR or CUBICSPLINE"},
@@ -276,6 +279,12 @@ TEST(AnimationTest, HostileAnimationDataIsRefusedByName) {
        "257 morph targets, over the limit of 256"},
       {"weight-count", morph, [](json& j) { j["meshes"][0]["weights"] = {0.5}; },
        "1 morph weights for 2 morph targets"},
+      {"inverse-bind-bomb", rigged,
+       [](json& j) {
+         j["accessors"].push_back({{"componentType", 5126}, {"count", 1 << 21}, {"type", "MAT4"}});
+         j["skins"][0]["inverseBindMatrices"] = j["accessors"].size() - 1;
+       },
+       "inverseBindMatrices: 33554432 more would pass the limit of 16777216"},
       {"joints-without-weights", rigged,
        [](json& j) { j["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0"); },
        "JOINTS_0 without WEIGHTS_0"},
@@ -312,6 +321,39 @@ TEST(AnimationTest, WeightsSummingToZeroLeaveTheVertexUnskinned) {
   EXPECT_EQ(scene.instances[0].pose->bounds.min, p.bounds.min);  // the rest bounds
 }
 
+// A clip lasts as long as its longest sampler, even one whose node is not drawn.
+TEST(AnimationTest, AClipLastsAsLongAsItsLongestSampler) {
+  const auto file =
+      edited("long-sampler", "gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf", [](json& j) {
+        j["nodes"].push_back({{"name", "not in the scene"}});
+        auto& a = j["animations"][0];
+        a["samplers"].push_back({{"input", floats(j, {0, 9}, "SCALAR")},
+                                 {"output", floats(j, std::vector<float>(6, 0), "VEC3")}});
+        a["channels"].push_back(
+            {{"sampler", a["samplers"].size() - 1},
+             {"target", {{"node", j["nodes"].size() - 1}, {"path", "translation"}}}});
+      });
+  const Scene scene = loadGltf(file);
+  EXPECT_DOUBLE_EQ(scene.animation.clips[0].duration, 9.0);
+  EXPECT_EQ(scene.animation.clips[0].channels.size(), 3u);  // the undrawn node's channel left out
+}
+
+// Weights too small to divide by (subnormal: 1 / sum is infinite) leave the vertex unskinned
+// rather than NaN.
+TEST(AnimationTest, SubnormalWeightsLeaveTheVertexUnskinned) {
+  PrimitiveInput in;
+  in.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  in.joints = {std::vector<float>(12, 0.0f)};
+  in.weights = {{1e-40f, 1e-40f, 0, 0, 1e-40f, 0, 0, 0, 1, 0, 0, 0}};
+  Primitive p;
+  BuildReport report;
+  ASSERT_TRUE(buildPrimitive(in, p, report));
+  EXPECT_EQ(report.unweighted, 2u);
+  for (const glm::vec4& w : p.weights)
+    for (int c = 0; c < 4; ++c) EXPECT_TRUE(std::isfinite(w[c]));
+  EXPECT_EQ(p.weights[2], glm::vec4(1, 0, 0, 0));
+}
+
 // Lights and cameras on an animated node move with it.
 TEST(AnimationTest, LightsAndCamerasFollowTheirNodes) {
   const auto file =
@@ -338,6 +380,35 @@ TEST(AnimationTest, LightsAndCamerasFollowTheirNodes) {
   EXPECT_GT(glm::length(light1 - light0), 0.1f);
   EXPECT_LT(glm::length(camera1 - light1), 1e-5f);  // one node carries both
   EXPECT_LT(glm::length(camera0 - light0), 1e-5f);
+}
+
+// Keys that take a world transform past single precision (a bone scaled by 1e20 over a child
+// scaled by 1e20): the light on it stays where it was and the mesh on it is hidden, so no Inf
+// reaches a pixel.
+TEST(AnimationTest, APoseBeyondSinglePrecisionHidesRatherThanOverflows) {
+  const auto file =
+      edited("overflow", "gltf/RiggedSimple/glTF-Embedded/RiggedSimple.gltf", [](json& j) {
+        j["extensionsUsed"] = {"KHR_lights_punctual"};
+        j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}};
+        j["nodes"].push_back({{"scale", {1e20, 1e20, 1e20}},
+                              {"mesh", 0},
+                              {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+        j["nodes"][4]["children"] = {j["nodes"].size() - 1};
+        auto& sampler = j["animations"][0]["samplers"][2];  // the bone's scale
+        sampler["input"] = floats(j, {0, 1}, "SCALAR");
+        sampler["output"] = floats(j, {1, 1, 1, 1e20f, 1e20f, 1e20f}, "VEC3");
+      });
+  Scene scene = loadGltf(file);
+  ASSERT_EQ(scene.instances.size(), 2u);
+  const glm::vec3 before = std::get<PointLight>(scene.lights[0].kind).position;
+  animate(scene, 1.0f);
+  const glm::vec3 after = std::get<PointLight>(scene.lights[0].kind).position;
+  EXPECT_EQ(after, before);
+  EXPECT_TRUE(std::isfinite(after.x) && std::isfinite(after.y) && std::isfinite(after.z));
+  // the child comes first, depth first under the bone; the skinned cylinder after it
+  EXPECT_EQ(scene.instances[0].world, glm::mat4(0.0f));  // the mesh on the child: hidden
+  animate(scene, 0.0f);
+  EXPECT_NE(scene.instances[0].world, glm::mat4(0.0f));  // back within range, drawn again
 }
 
 }  // namespace

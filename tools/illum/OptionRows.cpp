@@ -123,7 +123,7 @@ std::vector<OptionHelp> frameOptionRows() {
        "the file's first camera, else the scene framed"},
       {"--time", "T",
        "the scene's clock in seconds, in [-1e9, 1e9] like a scene file's `time`: where the sun "
-       "and orbiting lights are",
+       "and orbiting lights are, and the pose of the glTF animations",
        "the scene file's `time`, else 0"},
       {"--animation", "NAME|INDEX|all|none",
        "which glTF animations play at `--time` ([lighting.md](lighting.md#animation): each from "

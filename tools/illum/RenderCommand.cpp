@@ -58,10 +58,12 @@ int renderCommand(const std::vector<std::string>& args) {
         scene.source);
   outputs.protect(scene.inputs);
   const auto context = Context::create(backend);
-  Renderer renderer(scene, settings);
   const float start = time.value_or(scene.time);  // a sequence starts at the scene file's time
+  animate(scene, start);  // framed (where the scene has no camera) on the first frame's pose
+  Renderer renderer(scene, settings);
   for (int f = 0; f < count; ++f) {
     animate(scene, start + static_cast<float>(f) / fps);
+    if (scene.camera) renderer.setCamera(*scene.camera);  // a glTF camera on an animated node
     const auto start = std::chrono::steady_clock::now();
     renderer.render();
     glFinish();
