@@ -7,7 +7,7 @@ add_library(illum_core STATIC
   context/Context.cpp context/OsmesaContext.cpp context/EglContext.cpp context/GlfwWindow.cpp
   scene/Light.cpp scene/DefaultLight.cpp scene/Material.cpp scene/Shapes.cpp scene/Sun.cpp scene/Animation.cpp scene/LightGenerator.cpp scene/JsonReader.cpp scene/SceneFile.cpp scene/Camera.cpp scene/Scene.cpp
   scene/SceneLimits.cpp scene/StrictJson.cpp scene/InputFile.cpp
-  scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/Tangents.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp scene/GltfAnimation.cpp scene/Keyframes.cpp scene/Pose.cpp
+  scene/GltfAccessor.cpp scene/PrimitiveBuilder.cpp scene/Tangents.cpp scene/GltfExtras.cpp scene/GltfFiles.cpp scene/GltfSchema.cpp scene/GltfConvert.cpp scene/GltfLoader.cpp scene/GltfMesh.cpp scene/GltfAnimation.cpp scene/Keyframes.cpp scene/Pose.cpp
   gpu/ShaderLibrary.cpp gpu/GpuScene.cpp gpu/GpuPoses.cpp gpu/LightList.cpp gpu/VolumeMeshes.cpp
   frame/FrameNeeds.cpp frame/ShaderVariants.cpp frame/ShadowLayout.cpp frame/GBufferLayout.cpp frame/RenderSettings.cpp frame/Resource.cpp frame/FramePlan.cpp frame/FrameResources.cpp frame/FrameContext.cpp
   shading/Visibility.cpp image/Image.cpp image/ImageMetrics.cpp image/EncodedImage.cpp image/Srgb.cpp gpu/SrgbDecode.cpp)

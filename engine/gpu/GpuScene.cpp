@@ -254,15 +254,16 @@ void GpuScene::draw(const gl::Program& program, const DrawView& view, DrawQueue 
   glBindBufferBase(GL_UNIFORM_BUFFER, BINDING_VIEW, view_.id());
   // Transforms and materials are set where they change from the draw before.
   int current = -1;
+  bool hidden = false;                 // the current instance's
   const GpuPrimitive* last = nullptr;  // the one whose material is set
   for (const Draw& d : queues_[static_cast<int>(queue)]) {
     const MeshInstance& instance = scene_.instances[static_cast<std::size_t>(d.instance)];
-    // An animation may scale a node to 0 to hide it: nothing to draw, and no normal matrix.
-    if (!scene_.hierarchy.nodes.empty() &&
-        std::abs(glm::determinant(glm::mat3(instance.world))) < 1e-30f)
-      continue;
     if (d.instance != current) {
       current = d.instance;
+      // An animation may scale a node to 0 to hide it: nothing to draw, and no normal matrix.
+      hidden = !scene_.hierarchy.nodes.empty() &&
+               std::abs(glm::determinant(glm::mat3(instance.world))) < 1e-30f;
+      if (hidden) continue;
       const glm::mat4 modelView(view.view *
                                 glm::dmat4(instance.world));  // in double: see Light.cpp
       program.set("uModelView", modelView);
@@ -270,6 +271,7 @@ void GpuScene::draw(const gl::Program& program, const DrawView& view, DrawQueue 
                                        ? glm::mat3(modelView)
                                        : glm::transpose(glm::inverse(glm::mat3(modelView))));
     }
+    if (hidden) continue;
     const GpuPrimitive& primitive =
         meshes_[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
     // Single-sided back faces are culled (glTF; the pass's state leaves the cull face at the back);

@@ -9,10 +9,12 @@ namespace illum::test {
 
 namespace {
 
-// Every node's world transform at t, by recursion over its parents.
-std::vector<glm::dmat4> nodeWorlds(const Scene& scene, double t) {
+// Every node's transform and morph weights at t (`local`), and its world transform, by recursion
+// over its parents.
+std::vector<glm::dmat4> nodeWorlds(const Scene& scene, double t,
+                                   std::vector<NodeTransform>& local) {
   const Hierarchy& h = scene.hierarchy;
-  std::vector<NodeTransform> local(h.nodes.size());
+  local.resize(h.nodes.size());
   for (std::size_t i = 0; i < h.nodes.size(); ++i) local[i] = h.nodes[i].rest;
   for (std::size_t c = 0; c < scene.animation.clips.size(); ++c) {
     if (!scene.animation.playing[c]) continue;
@@ -27,7 +29,10 @@ std::vector<glm::dmat4> nodeWorlds(const Scene& scene, double t) {
         case ChannelPath::Translation: n.translation = {v[0], v[1], v[2]}; break;
         case ChannelPath::Scale: n.scale = {v[0], v[1], v[2]}; break;
         case ChannelPath::Rotation: n.rotation = glm::dquat(v[3], v[0], v[1], v[2]); break;
-        case ChannelPath::Weights: break;  // nodeWeights
+        case ChannelPath::Weights:
+          for (std::size_t i = 0; i < n.weights.size(); ++i)
+            n.weights[i] = static_cast<float>(v[i]);
+          break;
       }
     }
   }
@@ -46,23 +51,6 @@ std::vector<glm::dmat4> nodeWorlds(const Scene& scene, double t) {
   };
   for (std::size_t i = 0; i < h.nodes.size(); ++i) of(i);
   return world;
-}
-
-std::vector<float> nodeWeights(const Scene& scene, double t, int node) {
-  std::vector<float> w = scene.hierarchy.nodes[static_cast<std::size_t>(node)].rest.weights;
-  for (std::size_t c = 0; c < scene.animation.clips.size(); ++c) {
-    if (!scene.animation.playing[c]) continue;
-    const Clip& clip = scene.animation.clips[c];
-    const double at = clip.duration > 0.0 ? t - clip.duration * std::floor(t / clip.duration) : 0.0;
-    for (const Channel& channel : clip.channels)
-      if (channel.node == node && channel.path == ChannelPath::Weights) {
-        const Sampler& s = clip.samplers[static_cast<std::size_t>(channel.sampler)];
-        std::vector<double> v(static_cast<std::size_t>(s.width));
-        s.sample(at, false, v.data());
-        for (std::size_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(v[i]);
-      }
-  }
-  return w;
 }
 
 Primitive posedPrimitive(const Primitive& rest, const std::vector<float>& weights,
@@ -114,7 +102,8 @@ Primitive posedPrimitive(const Primitive& rest, const std::vector<float>& weight
 
 Scene referencePosed(const Scene& scene, double t) {
   Scene out = scene;
-  const std::vector<glm::dmat4> world = nodeWorlds(scene, t);
+  std::vector<NodeTransform> local;
+  const std::vector<glm::dmat4> world = nodeWorlds(scene, t, local);
   for (const Attachment& a : scene.hierarchy.attachments) {
     if (a.kind != Attachment::Kind::Instance) continue;
     MeshInstance& instance = out.instances[static_cast<std::size_t>(a.index)];
@@ -128,7 +117,7 @@ Scene referencePosed(const Scene& scene, double t) {
         joints.push_back(glm::inverse(meshWorld) * world[static_cast<std::size_t>(skin.joints[j])] *
                          skin.inverseBind[j]);
     }
-    const std::vector<float> weights = nodeWeights(scene, t, a.node);
+    const std::vector<float>& weights = local[static_cast<std::size_t>(a.node)].weights;
     Mesh posed{scene.meshes[static_cast<std::size_t>(instance.mesh)].name + " (posed)", {}};
     for (const Primitive& p : scene.meshes[static_cast<std::size_t>(instance.mesh)].primitives)
       posed.primitives.push_back(posedPrimitive(p, weights, joints));

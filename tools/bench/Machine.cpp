@@ -4,8 +4,8 @@
 #include "gl/Program.hpp"
 
 #include <fmt/format.h>
+#include <cctype>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -63,9 +63,13 @@ Machine Machine::current() {
   if (m.cpu.empty()) m.cpu = "unknown CPU";
   m.cores = std::thread::hardware_concurrency();
   m.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  std::smatch bits;
-  if (std::regex_search(m.renderer, bits, std::regex("llvmpipe.*?([0-9]+) bits")))
-    m.vectorBits = std::stoi(bits[1]);
+  // "llvmpipe (LLVM 15.0.6, 256 bits)": the number before " bits"
+  if (const auto end = m.renderer.find(" bits");
+      m.renderer.rfind("llvmpipe", 0) == 0 && end != std::string::npos) {
+    auto begin = end;
+    while (begin > 0 && std::isdigit(static_cast<unsigned char>(m.renderer[begin - 1]))) --begin;
+    if (begin < end) m.vectorBits = std::stoi(m.renderer.substr(begin, end - begin));
+  }
   m.subgroupSize = measureSubgroupSize();
   return m;
 }
