@@ -1,19 +1,25 @@
-#extension GL_ARB_shader_ballot : require
 // deferred-tiled: a compute work group per TILE_SIZE square tile, split into four SUBTILE squares.
 // Each sub-tile's depth bounds and pixel corners give a view-space box; every point or spot light
 // of the tile's coarse bin (LightBinPass) whose sphere (centre, range) touches it joins the
 // sub-tile's list; each pixel is then shaded once from its sub-tile's list. Directional lights
 // (LightList puts them first) light every pixel.
+//
+// Each invocation shades a 2 x 2 block of pixels: a light fetched from the list serves all four. On
+// llvmpipe a fetch is a gather, lane by lane, that cost as much as shading the pair it fetched for
+// (docs/benchmarks.md, "The floor"). The four pixels are four variables, not an array in a loop:
+// Mesa leaves such loops rolled, and the array then lives in memory (20% of the pass).
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
 #include "common/light_bins.glsl"
-#include "common/light_batch.glsl"
+#include "common/light_terms.glsl"
 
+#define BLOCK 2
 #define SUBTILE (TILE_SIZE / 2)
-#define SUBTILE_PIXELS (SUBTILE * SUBTILE)
+#define SUBTILE_SIDE (SUBTILE / BLOCK)  // blocks along a sub-tile's side
+#define SUBTILE_BLOCKS (SUBTILE_SIDE * SUBTILE_SIDE)
 #define MAX_SUBTILE_LIGHTS 1024
 
-layout(local_size_x = TILE_SIZE * TILE_SIZE) in;
+layout(local_size_x = 4 * SUBTILE_BLOCKS) in;
 layout(HDR_IMAGE_FORMAT, binding = IMAGE_HDR) uniform writeonly image2D uHdr;
 
 uniform int uDirectionalCount;  // lights[0, uDirectionalCount) reach every pixel (LightList)
@@ -25,17 +31,59 @@ shared uint sNear[4], sFar[4];
 shared uint sCount[4];
 shared uint sLights[4][MAX_SUBTILE_LIGHTS];
 
-// Invocations run sub-tile by sub-tile, each sub-tile row by row: a subgroup (up to SUBTILE_PIXELS
-// invocations on every GPU and on llvmpipe) then lies inside one sub-tile and walks one list.
-uint subtileOf(uint invocation) { return invocation / uint(SUBTILE_PIXELS); }
+// Invocations run sub-tile by sub-tile, each sub-tile block row by block row.
+uint subtileOf(uint invocation) { return invocation / uint(SUBTILE_BLOCKS); }
 
 ivec2 subtileOrigin(uint subtile) {
   return ivec2(gl_WorkGroupID.xy) * TILE_SIZE + ivec2(subtile % 2u, subtile / 2u) * SUBTILE;
 }
 
-ivec2 pixelOf(uint invocation) {
-  uint i = invocation % uint(SUBTILE_PIXELS);
-  return subtileOrigin(subtileOf(invocation)) + ivec2(i % uint(SUBTILE), i / uint(SUBTILE));
+// The top-left pixel of the invocation's block.
+ivec2 blockOrigin(uint invocation) {
+  uint b = invocation % uint(SUBTILE_BLOCKS);
+  ivec2 block = ivec2(b % uint(SUBTILE_SIDE), b / uint(SUBTILE_SIDE));
+  return subtileOrigin(subtileOf(invocation)) + block * BLOCK;
+}
+
+// One pixel of a block, through the pass.
+struct Pixel {
+  ivec2 at;
+  bool geometry;
+  Surface s;
+  vec3 radiance;
+  float lit;  // pairs its lights reach (the light-count view)
+};
+
+Pixel readPixel(ivec2 at) {
+  ivec2 texel = min(at, ivec2(uSize) - 1);
+  Pixel px;
+  px.at = at;
+  px.geometry = all(lessThan(at, ivec2(uSize))) && hasGeometry(texel);
+  px.s = readGBuffer(texel);
+  px.radiance = unlistedRadiance(px.s, uDirectionalCount);
+  px.lit = 0.0;
+  return px;
+}
+
+// The view distance of the pixel's surface where it has one, for the sub-tile's depth bounds.
+float nearOf(Pixel px) { return px.geometry ? -px.s.p.z : 3.0e38; }
+float farOf(Pixel px) { return px.geometry ? -px.s.p.z : 0.0; }
+
+void addLight(inout Pixel px, GpuLight light) {
+  Incident l = incidentPunctual(light, px.s.p);
+  px.radiance += weighted(lightTerms(px.s, l));
+#ifdef LIGHT_COUNT
+  if (reaches(l)) px.lit += 1.0;
+#endif
+}
+
+void writePixel(Pixel px, uint listed) {
+#ifdef LIGHT_COUNT
+  // Pairs listed (directional lights included) and pairs the light reaches.
+  px.radiance = vec3(float(uDirectionalCount + int(listed)), float(uDirectionalCount) + px.lit, 0.0);
+#endif
+  if (all(lessThan(px.at, ivec2(uSize))))
+    imageStore(uHdr, px.at, px.geometry ? vec4(px.radiance, 1.0) : vec4(uBackground, 0.0));
 }
 
 // A sub-tile's slice of the view frustum between its nearest and farthest surface, bounded twice:
@@ -68,54 +116,50 @@ bool touches(vec4 sphere, Bounds b) {
 
 void main() {
   uint invocation = gl_LocalInvocationIndex, subtile = subtileOf(invocation);
-  ivec2 pixel = pixelOf(invocation);
-  // Every invocation runs to the end, those outside the image or the geometry too: the subgroup
-  // broadcasts below read from every lane.
-  bool inside = all(lessThan(pixel, ivec2(uSize)));
-  ivec2 texel = min(pixel, ivec2(uSize) - 1);
-  bool geometry = inside && hasGeometry(texel);
-  Surface s = readGBuffer(texel);
+  ivec2 origin = blockOrigin(invocation);
+  Pixel p0 = readPixel(origin), p1 = readPixel(origin + ivec2(1, 0)),
+        p2 = readPixel(origin + ivec2(0, 1)), p3 = readPixel(origin + ivec2(1, 1));
+  float near = min(min(nearOf(p0), nearOf(p1)), min(nearOf(p2), nearOf(p3)));
+  float far = max(max(farOf(p0), farOf(p1)), max(farOf(p2), farOf(p3)));
   if (invocation < 4u) {
     sNear[invocation] = floatBitsToUint(3.0e38);
     sFar[invocation] = 0u;
     sCount[invocation] = 0u;
   }
   barrier();
-  if (geometry) {
-    atomicMin(sNear[subtile], floatBitsToUint(-s.p.z));
-    atomicMax(sFar[subtile], floatBitsToUint(-s.p.z));
+  if (far > 0.0) {
+    atomicMin(sNear[subtile], floatBitsToUint(near));
+    atomicMax(sFar[subtile], floatBitsToUint(far));
   }
   barrier();
 
-  Bounds bounds[4];
-  for (uint t = 0u; t < 4u; ++t) bounds[t] = subtileBounds(t);
-  // The candidates: the coarse bin's lights, or all of them where it is full.
+  // Each sub-tile's invocations test the candidates against its bounds alone: the coarse bin's
+  // lights, or all of them where it is full.
   BinList candidates = binList(gl_WorkGroupID.xy * uint(TILE_SIZE) / uint(BIN_TILE), 0u,
                                uDirectionalCount, uLightCount);
-  for (uint k = invocation; k < candidates.count; k += uint(TILE_SIZE * TILE_SIZE)) {
-    uint i = binLight(candidates, k, uDirectionalCount);
-    vec4 sphere = lights[i].positionRange;
-    for (uint t = 0u; t < 4u; ++t) {
-      if (sFar[t] == 0u || !touches(sphere, bounds[t])) continue;
+  if (sFar[subtile] != 0u) {
+    Bounds bounds = subtileBounds(subtile);
+    for (uint k = invocation % uint(SUBTILE_BLOCKS); k < candidates.count; k += uint(SUBTILE_BLOCKS)) {
+      uint i = binLight(candidates, k, uDirectionalCount);
+      if (!touches(lights[i].positionRange, bounds)) continue;
       // A full list keeps counting: its sub-tile then shades every light, slower, never wrong.
-      uint slot = atomicAdd(sCount[t], 1u);
-      if (slot < uint(MAX_SUBTILE_LIGHTS)) sLights[t][slot] = i;
+      uint slot = atomicAdd(sCount[subtile], 1u);
+      if (slot < uint(MAX_SUBTILE_LIGHTS)) sLights[subtile][slot] = i;
     }
   }
   barrier();
 
-  vec3 radiance = unlistedRadiance(s, uDirectionalCount);
-  float lit = 0.0;
   bool overflow = sCount[subtile] > uint(MAX_SUBTILE_LIGHTS);
   uint count = overflow ? uint(uLightCount - uDirectionalCount) : sCount[subtile];
-  for (uint first = 0u; first < count; first += gl_SubGroupSizeARB) {
-    uint index = min(first + gl_SubGroupInvocationARB, count - 1u);
-    GpuLight mine = lights[overflow ? uint(uDirectionalCount) + index : sLights[subtile][index]];
-    shadeBatch(s, mine, min(gl_SubGroupSizeARB, count - first), true, radiance, lit);
+  for (uint k = 0u; k < count; ++k) {
+    GpuLight light = lights[overflow ? uint(uDirectionalCount) + k : sLights[subtile][k]];
+    addLight(p0, light);
+    addLight(p1, light);
+    addLight(p2, light);
+    addLight(p3, light);
   }
-#ifdef LIGHT_COUNT
-  // Pairs listed (directional lights included) and pairs the light reaches.
-  radiance = vec3(float(uDirectionalCount + int(count)), float(uDirectionalCount) + lit, 0.0);
-#endif
-  if (inside) imageStore(uHdr, pixel, geometry ? vec4(radiance, 1.0) : vec4(uBackground, 0.0));
+  writePixel(p0, count);
+  writePixel(p1, count);
+  writePixel(p2, count);
+  writePixel(p3, count);
 }

@@ -1,8 +1,10 @@
-// Shading a list of point and spot lights a subgroup at a time (GL_ARB_shader_ballot): each
-// invocation fetches one light of the batch, then every invocation takes each in turn from its
-// lane. One storage-buffer fetch per subgroup of lights instead of one per light: llvmpipe gathers a
-// per-invocation fetch lane by lane, a broadcast is a register move. Every invocation of the
-// subgroup must run this together: an inactive lane has nothing to hand out.
+// Shading a list of point and spot lights a subgroup at a time (GL_ARB_shader_ballot), for the
+// clustered pass, whose neighbouring pixels may walk different lists: each invocation fetches one
+// light of the batch, then every invocation takes each in turn from its lane. One storage-buffer
+// fetch per subgroup of lights instead of one per light; on Mesa 22.3's llvmpipe the broadcast,
+// which searches the lanes for an active one, costs about what the fetch did (docs/benchmarks.md,
+// "The floor"). Every invocation of the subgroup must run this together: an inactive lane has
+// nothing to hand out.
 
 #include "common/light_terms.glsl"
 
@@ -28,12 +30,4 @@ void shadeBatch(Surface s, GpuLight mine, uint lanes, bool applies, inout vec3 r
     if (reaches(light)) lit += 1.0;
     radiance += weighted(t);
   }
-}
-
-// What lights every pixel before any list: emission, ambient and the directional lights
-// lights[0, directionalCount) (LightList puts them first).
-vec3 unlistedRadiance(Surface s, int directionalCount) {
-  vec3 radiance = unlitRadiance(s);
-  for (int i = 0; i < directionalCount; ++i) radiance += weighted(lightTerms(s, incident(lights[i], s.p)));
-  return radiance;
 }

@@ -1,8 +1,9 @@
 // The one place where a light's contribution, and the frame's sum of the terms, are formed, for
-// every technique: light volumes (lighting.frag), the fullscreen loop (lighting_all.frag), tiles and
-// clusters (light_batch.glsl), forward (forward_phong.frag), Gouraud (gouraud.vert) and blended
-// surfaces (transparent.frag). A lighting feature written here (a light's visibility, for shadows)
-// lands in all of them at once; the light-count view's "lit" count (reaches) is apart.
+// every technique: light volumes (lighting.frag), the fullscreen loop (lighting_all.frag), tiles
+// (lighting_tiled.comp), clusters (light_batch.glsl), forward (forward_phong.frag), Gouraud
+// (gouraud.vert) and blended surfaces (transparent.frag). A lighting feature written here (a
+// light's visibility, for shadows) lands in all of them at once; the light-count view's "lit"
+// count (reaches) is apart.
 // engine/shading/Shading.hpp's lightTerms and unlitRadiance are the same in double precision.
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
@@ -32,3 +33,12 @@ vec3 weighted(Terms t) { return frame.terms.z * t.diffuse + frame.terms.w * t.sp
 vec3 unlitRadiance(Surface s) {
   return frame.terms.x * s.emissive + frame.terms.y * s.ka * frame.ambient.rgb;
 }
+
+// What lights every pixel before any list: emission, ambient and the directional lights
+// lights[0, directionalCount) (LightList puts them first).
+vec3 unlistedRadiance(Surface s, int directionalCount) {
+  vec3 radiance = unlitRadiance(s);
+  for (int i = 0; i < directionalCount; ++i) radiance += weighted(lightTerms(s, incident(lights[i], s.p)));
+  return radiance;
+}
+

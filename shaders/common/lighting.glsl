@@ -22,10 +22,11 @@ vec3 safeNormalize(vec3 x) { return x * inversesqrt(max(dot(x, x), 1e-12)); }
 // pow() is only ever called with a base in (0, 1] and an exponent >= 1; 0 gives 0 (GLSL leaves pow(0, y) loose).
 float safePow(float base, float exponent) { return base > 0.0 ? pow(min(base, 1.0), exponent) : 0.0; }
 
-float attenuation(float d, float range) {
-  float q = d / range;
-  q *= q;
-  return clamp(1.0 - q * q, 0.0, 1.0) / max(d * d, 1e-8);
+// att(d) = clamp(1 - (d/range)^4, 0, 1) / max(d^2, 1e-8), from d^2 alone: no square root, and
+// 1/range^2 once per light wherever a light is shaded at several pixels.
+float attenuation(float d2, float range) {
+  float q = d2 * (1.0 / max(range * range, 1e-37));  // (d/range)^2
+  return clamp(1.0 - q * q, 0.0, 1.0) / max(d2, 1e-8);
 }
 
 float spotFactor(float cd, vec4 spot) {
@@ -55,9 +56,9 @@ struct Incident {
 // A point or spot light (the light volumes and tiles hold no directional light).
 Incident incidentPunctual(GpuLight light, vec3 p) {
   vec3 toLight = light.positionRange.xyz - p;
-  float d = length(toLight);
-  Incident result = Incident(safeNormalize(toLight), light.radiance.rgb * attenuation(d, light.positionRange.w),
-                             int(light.radiance.w));
+  float d2 = dot(toLight, toLight);
+  Incident result = Incident(toLight * inversesqrt(max(d2, 1e-12)),
+                             light.radiance.rgb * attenuation(d2, light.positionRange.w), int(light.radiance.w));
 #ifdef HAS_SPOT
   if (int(light.directionType.w) == LIGHT_SPOT)
     result.radiance *= spotFactor(dot(light.directionType.xyz, -result.l), light.spot);

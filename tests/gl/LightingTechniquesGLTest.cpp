@@ -88,6 +88,24 @@ TEST_F(LightingTechniquesCullingGLTest, DepthDiscontinuitiesDropNoLight) {
   }
 }
 
+// The tiled pass shades pixels in 2 x 2 blocks and tiles of 16: at odd sizes the last column and
+// row are blocks and tiles cut by the image's edge. Every pixel there must still be shaded from its
+// own surface and sub-tile, and none written outside: the fullscreen loop's image, pixel for pixel.
+TEST_F(LightingTechniquesCullingGLTest, OddSizesShadeTheCutBlocks) {
+  const Scene scene = loadScene(sample("many_lights.scene.json"));
+  for (const auto& [width, height] : {std::pair{161, 97}, std::pair{33, 17}}) {
+    RenderSettings settings = exactSettings(width, height);
+    settings.lighting = Lighting::Fullscreen;
+    const HdrImage fullscreen = renderHdr(scene, settings);
+    settings.lighting = Lighting::Tiled;
+    const HdrImage tiled = renderHdr(scene, settings);
+    ASSERT_EQ(tiled.rgb.size(), fullscreen.rgb.size());
+    const RelativeError e = relativeError(tiled, fullscreen, 1e-3);
+    EXPECT_LE(e.worst, 1e-5) << width << "x" << height << " at " << e.x << "," << e.y << ": "
+                             << e.gl << " vs " << e.ref;
+  }
+}
+
 // More lights over one screen tile than its bins hold (1100 long-range lights over a 32 x 24 image,
 // past the tiles' 1024 and, at 16 slices each, the clusters' 4096): the full tile shades every
 // light, and the image is still the fullscreen loop's.
