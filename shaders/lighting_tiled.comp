@@ -4,19 +4,21 @@
 // sub-tile's list; each pixel is then shaded once from its sub-tile's list. Directional lights
 // (LightList puts them first) light every pixel.
 //
-// Each invocation shades a 2 x 2 block of pixels: a light fetched from the list serves all four. On
-// llvmpipe a fetch is a gather, lane by lane, that cost as much as shading the pair it fetched for
-// (docs/benchmarks.md, "The floor"). The four pixels are four variables, not an array in a loop:
-// Mesa leaves such loops rolled, and the array then lives in memory (20% of the pass).
+// Each invocation shades a 2 x 4 block of pixels: a light fetched from the list serves all eight.
+// On llvmpipe a fetch is a gather, lane by lane, that cost as much as shading the pair it was
+// fetched for; 4 pixels a fetch made the pass 2x faster, 8 a further 10%, 16 no more
+// (docs/benchmarks.md, "The floor"). The pixels are variables p0..p7, not an array in a loop: Mesa
+// leaves such a loop rolled, and the array then lives in memory (20% of the pass).
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
 #include "common/light_bins.glsl"
 #include "common/light_terms.glsl"
 
-#define BLOCK 2
+#define BLOCK_W 2
+#define BLOCK_H 4
+#define EACH_PIXEL(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7)
 #define SUBTILE (TILE_SIZE / 2)
-#define SUBTILE_SIDE (SUBTILE / BLOCK)  // blocks along a sub-tile's side
-#define SUBTILE_BLOCKS (SUBTILE_SIDE * SUBTILE_SIDE)
+#define SUBTILE_BLOCKS ((SUBTILE / BLOCK_W) * (SUBTILE / BLOCK_H))
 #define MAX_SUBTILE_LIGHTS 1024
 
 layout(local_size_x = 4 * SUBTILE_BLOCKS) in;
@@ -40,9 +42,8 @@ ivec2 subtileOrigin(uint subtile) {
 
 // The top-left pixel of the invocation's block.
 ivec2 blockOrigin(uint invocation) {
-  uint b = invocation % uint(SUBTILE_BLOCKS);
-  ivec2 block = ivec2(b % uint(SUBTILE_SIDE), b / uint(SUBTILE_SIDE));
-  return subtileOrigin(subtileOf(invocation)) + block * BLOCK;
+  uint b = invocation % uint(SUBTILE_BLOCKS), across = uint(SUBTILE / BLOCK_W);
+  return subtileOrigin(subtileOf(invocation)) + ivec2(b % across, b / across) * ivec2(BLOCK_W, BLOCK_H);
 }
 
 // One pixel of a block, through the pass.
@@ -117,10 +118,12 @@ bool touches(vec4 sphere, Bounds b) {
 void main() {
   uint invocation = gl_LocalInvocationIndex, subtile = subtileOf(invocation);
   ivec2 origin = blockOrigin(invocation);
-  Pixel p0 = readPixel(origin), p1 = readPixel(origin + ivec2(1, 0)),
-        p2 = readPixel(origin + ivec2(0, 1)), p3 = readPixel(origin + ivec2(1, 1));
-  float near = min(min(nearOf(p0), nearOf(p1)), min(nearOf(p2), nearOf(p3)));
-  float far = max(max(farOf(p0), farOf(p1)), max(farOf(p2), farOf(p3)));
+  float near = 3.0e38, far = 0.0;  // the block's
+#define READ(j)                                                    \
+  Pixel p##j = readPixel(origin + ivec2(j % BLOCK_W, j / BLOCK_W)); \
+  near = min(near, nearOf(p##j));                                  \
+  far = max(far, farOf(p##j));
+  EACH_PIXEL(READ)
   if (invocation < 4u) {
     sNear[invocation] = floatBitsToUint(3.0e38);
     sFar[invocation] = 0u;
@@ -153,13 +156,9 @@ void main() {
   uint count = overflow ? uint(uLightCount - uDirectionalCount) : sCount[subtile];
   for (uint k = 0u; k < count; ++k) {
     GpuLight light = lights[overflow ? uint(uDirectionalCount) + k : sLights[subtile][k]];
-    addLight(p0, light);
-    addLight(p1, light);
-    addLight(p2, light);
-    addLight(p3, light);
+#define ADD(j) addLight(p##j, light);
+    EACH_PIXEL(ADD)
   }
-  writePixel(p0, count);
-  writePixel(p1, count);
-  writePixel(p2, count);
-  writePixel(p3, count);
+#define WRITE(j) writePixel(p##j, count);
+  EACH_PIXEL(WRITE)
 }

@@ -14,10 +14,12 @@ SWEPT = ("cutoff", "hdr", "normals", "positions", "layout", "supersample", "edge
 NOISY = 0.20
 
 
-def shadows(s):
-    """A bench entry's shadow settings in a few words: a sweep's rows differ in them alone."""
-    if not isinstance(s, dict):
-        return s or "-"
+def shadows(r):
+    """A bench entry's shadow settings in a few words: a sweep's rows differ in them alone. Settings
+    that drew no map (a scene whose lights cast none) are no shadows, as in a build that had none."""
+    s = r.get("shadows")
+    if not isinstance(s, dict) or r.get("shadow_bytes") == 0:
+        return "-"
     return (f"{s['resolution']}, {s['pcf']}x{s['pcf']}, {s['cascades']} cascades, "
             f"{s['slope_bias']:g}/{s['constant_bias']:g}, {s['normal_offset']:g}")
 
@@ -40,7 +42,7 @@ def main(base_name, md_path, json_path, *runs):
     times = {}  # configuration -> side -> [median ms per round]
     for side, rs in results:
         for r in rs:
-            key = tuple(shadows(r.get(k)) if k == "shadows" else r[k] for k in KEY) + \
+            key = tuple(shadows(r) if k == "shadows" else r[k] for k in KEY) + \
                 tuple(str(r.get(k)) for k in swept)
             times.setdefault(key, {}).setdefault(side, []).append(r["frame_ms"]["median"])
     rows, warnings = [], []

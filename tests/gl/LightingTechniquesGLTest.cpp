@@ -88,7 +88,7 @@ TEST_F(LightingTechniquesCullingGLTest, DepthDiscontinuitiesDropNoLight) {
   }
 }
 
-// The tiled pass shades pixels in 2 x 2 blocks and tiles of 16: at odd sizes the last column and
+// The tiled pass shades pixels in 2 x 4 blocks and tiles of 16: at these sizes the last column and
 // row are blocks and tiles cut by the image's edge. Every pixel there must still be shaded from its
 // own surface and sub-tile, and none written outside: the fullscreen loop's image, pixel for pixel.
 TEST_F(LightingTechniquesCullingGLTest, OddSizesShadeTheCutBlocks) {

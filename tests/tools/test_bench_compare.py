@@ -80,4 +80,16 @@ with tempfile.TemporaryDirectory() as d:
     with open(f"{d}/d.json") as f:
         rows = json.load(f)["results"]
     assert sorted(r["speedup"] for r in rows) == [1.0, 2.0], rows
+
+    # A build older than shadows wrote no settings; a newer one writes them even where the scene's
+    # lights cast none (no map drawn): the same configuration, compared.
+    with open(f"{d}/b.json", "w") as f:
+        json.dump({"results": [entry("default", 8, 30.0)]}, f)
+    with open(f"{d}/c.json", "w") as f:
+        json.dump({"results": [dict(entry("default", 8, 10.0, "on"), shadow_bytes=0)]}, f)
+    subprocess.run([sys.executable, script, "abc123", f"{d}/d.md", f"{d}/d.json", f"base={d}/b.json",
+                    f"current={d}/c.json"], check=True)
+    with open(f"{d}/d.json") as f:
+        rows = json.load(f)["results"]
+    assert [(r["shadows"], r["speedup"]) for r in rows] == [("-", 3.0)], rows
 print("ok")
