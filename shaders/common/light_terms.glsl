@@ -41,4 +41,3 @@ vec3 unlistedRadiance(Surface s, int directionalCount) {
   for (int i = 0; i < directionalCount; ++i) radiance += weighted(lightTerms(s, incident(lights[i], s.p)));
   return radiance;
 }
-

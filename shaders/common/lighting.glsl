@@ -22,8 +22,7 @@ vec3 safeNormalize(vec3 x) { return x * inversesqrt(max(dot(x, x), 1e-12)); }
 // pow() is only ever called with a base in (0, 1] and an exponent >= 1; 0 gives 0 (GLSL leaves pow(0, y) loose).
 float safePow(float base, float exponent) { return base > 0.0 ? pow(min(base, 1.0), exponent) : 0.0; }
 
-// att(d) = clamp(1 - (d/range)^4, 0, 1) / max(d^2, 1e-8), from d^2 alone: no square root, and
-// 1/range^2 once per light wherever a light is shaded at several pixels.
+// att(d) = clamp(1 - (d/range)^4, 0, 1) / max(d^2, 1e-8), from d^2 alone: no square root.
 float attenuation(float d2, float range) {
   float q = d2 * (1.0 / max(range * range, 1e-37));  // (d/range)^2
   return clamp(1.0 - q * q, 0.0, 1.0) / max(d2, 1e-8);
